@@ -1,0 +1,13 @@
+"""FMI 2.0 co-simulation FMUs: thin pythonfmu slaves over :mod:`plant` and :mod:`controllers`.
+
+``python -m fmus --out DIR`` builds all of them (:mod:`fmus.build`). This package
+ships inside every FMU, so importing it must stay cheap.
+"""
+
+#: FMU name (modelIdentifier and file name ``<name>.fmu``) -> slave script in this folder.
+FMUS = {
+    "Plant": "plant_fmu.py",
+    "Reference": "reference_fmu.py",
+}
+
+__all__ = ["FMUS"]

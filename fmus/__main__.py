@@ -1,0 +1,5 @@
+import sys
+
+from fmus.build import main
+
+sys.exit(main())

@@ -1,0 +1,161 @@
+"""Build every FMU of the project into a folder: ``python -m fmus --out DIR``.
+
+Each FMU is built by pythonfmu from its slave script, carrying copies of the
+packages it needs (``plant``, ``controllers``, ``fmus``) and a
+``resources/requirements.txt`` listing the wheels it needs at run time. The
+model description is then completed where pythonfmu 0.7.0 leaves gaps:
+
+- ``unit`` attributes on every Real and the matching ``UnitDefinitions``;
+- ``ModelStructure/InitialUnknowns`` listing the outputs (they are
+  ``initial="calculated"``: valid right after initialisation).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+import shutil
+import sys
+import tempfile
+import zipfile
+from pathlib import Path
+from xml.dom import minidom
+from xml.etree import ElementTree as ET
+
+from . import FMUS
+
+__all__ = ["build_fmu", "build_all", "UNITS", "main"]
+
+ROOT = Path(__file__).resolve().parent.parent
+PACKAGES = ("plant", "controllers", "fmus")
+
+#: SI base-unit exponents (and factor) of every unit the FMUs use, for UnitDefinitions.
+UNITS: dict[str, dict[str, float]] = {
+    "kg": {"kg": 1},
+    "m": {"m": 1},
+    "s": {"s": 1},
+    "m/s2": {"m": 1, "s": -2},
+    "kg.m2": {"kg": 1, "m": 2},
+    "N": {"kg": 1, "m": 1, "s": -2},
+    "N/m": {"kg": 1, "s": -2},
+    "N/m2": {"kg": 1, "m": -1, "s": -2},
+    "N.m": {"kg": 1, "m": 2, "s": -2},
+    "N.m/A": {"kg": 1, "m": 2, "s": -2, "A": -1},
+    "N.m.s/rad": {"kg": 1, "m": 2, "s": -1, "rad": -1},
+    "V": {"kg": 1, "m": 2, "s": -3, "A": -1},
+    "Ohm": {"kg": 1, "m": 2, "s": -3, "A": -2},
+    "rad": {"rad": 1},
+    "rad/s": {"rad": 1, "s": -1},
+    "rad/s2": {"rad": 1, "s": -2},
+    "deg": {"rad": 1, "factor": math.pi / 180.0},
+}
+
+
+def _load_slave_class(script: Path):
+    """Import a slave script under its own module name and return its FMU class."""
+    spec = importlib.util.spec_from_file_location(script.stem, script)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    name = FMUS_BY_SCRIPT[script.name]
+    return getattr(module, name)
+
+
+FMUS_BY_SCRIPT = {script: name for name, script in FMUS.items()}
+
+
+def _complete_model_description(xml: bytes, table) -> bytes:
+    root = ET.fromstring(xml)
+    for element in root.iter():
+        element.text = element.text.strip() or None if element.text else None
+        element.tail = None
+    units = {v.name: v.unit for v in table}
+    used: list[str] = []
+    variables = root.find("ModelVariables")
+    output_indices = []
+    for index, sv in enumerate(variables.findall("ScalarVariable"), start=1):
+        real = sv.find("Real")
+        unit = units.get(sv.get("name"), "")
+        if real is not None and unit not in ("", "1"):
+            if unit not in UNITS:
+                raise ValueError(f"unit {unit!r} of variable {sv.get('name')!r} has no entry in fmus.build.UNITS")
+            real.set("unit", unit)
+            if unit not in used:
+                used.append(unit)
+        if sv.get("causality") == "output":
+            output_indices.append(index)
+    if used:
+        definitions = ET.Element("UnitDefinitions")
+        for unit in used:
+            element = ET.SubElement(definitions, "Unit", name=unit)
+            ET.SubElement(element, "BaseUnit", {k: repr(float(v)) if k == "factor" else str(int(v)) for k, v in UNITS[unit].items()})
+        # UnitDefinitions precede TypeDefinitions/LogCategories/DefaultExperiment/ModelVariables
+        position = list(root).index(root.find("CoSimulation")) + 1
+        root.insert(position, definitions)
+    structure = root.find("ModelStructure")
+    if output_indices and structure.find("InitialUnknowns") is None:
+        initial = ET.SubElement(structure, "InitialUnknowns")
+        for index in output_indices:
+            ET.SubElement(initial, "Unknown", index=str(index))
+    return minidom.parseString(ET.tostring(root, encoding="UTF-8")).toprettyxml(indent="  ", encoding="UTF-8")
+
+
+def build_fmu(name: str, out: Path) -> Path:
+    """Build the FMU ``name`` (a key of :data:`fmus.FMUS`) into ``out/<name>.fmu``."""
+    from pythonfmu.builder import FmuBuilder
+
+    if name not in FMUS:
+        raise ValueError(f"unknown FMU {name!r}; known: {sorted(FMUS)}")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    script = ROOT / "fmus" / FMUS[name]
+    target = out / f"{name}.fmu"
+    with tempfile.TemporaryDirectory(prefix="msk-fmu-") as tmp:
+        staging = Path(tmp)
+        for package in PACKAGES:
+            shutil.copytree(ROOT / package, staging / package, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+        staged_script = staging / script.name
+        shutil.copy2(script, staged_script)
+        if str(staging) not in sys.path:
+            sys.path.insert(0, str(staging))
+        try:
+            built = FmuBuilder.build_FMU(
+                staged_script,
+                dest=staging / "fmu",
+                project_files=[staging / p for p in PACKAGES],
+                canGetAndSetFMUstate=False,
+                canSerializeFMUstate=False,
+            )
+        finally:
+            sys.path.remove(str(staging))
+            sys.modules.pop(script.stem, None)
+        slave = _load_slave_class(script)
+        table = slave.variables()
+        requirements = "\n".join(slave.requirements) + "\n"
+        with zipfile.ZipFile(built) as source, zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as sink:
+            for item in source.infolist():
+                data = source.read(item.filename)
+                if item.filename == "modelDescription.xml":
+                    data = _complete_model_description(data, table)
+                sink.writestr(item, data)
+            sink.writestr("resources/requirements.txt", requirements)
+    return target
+
+
+def build_all(out: Path, names=None) -> list[Path]:
+    """Build the FMUs ``names`` (default: all of :data:`fmus.FMUS`) into ``out``."""
+    return [build_fmu(name, out) for name in (names or FMUS)]
+
+
+def main(argv=None) -> int:
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m fmus", description="Build the project's FMUs.")
+    parser.add_argument("--out", default="build/fmus", help="destination folder (default: build/fmus)")
+    parser.add_argument("names", nargs="*", help=f"FMUs to build (default: all of {', '.join(FMUS)})")
+    args = parser.parse_args(argv)
+    try:
+        for path in build_all(Path(args.out), args.names or None):
+            print(path)
+    except ValueError as error:
+        parser.error(str(error))
+    return 0

@@ -1,0 +1,205 @@
+"""Table-driven pythonfmu slaves: variables declared once, values in one flat buffer.
+
+Every FMU class lists its variables (:class:`Variable`: name, causality, unit,
+description, start) and implements :meth:`TableSlave.initialize` and
+:meth:`TableSlave.step` over the library. Values live in one float buffer in
+value-reference order, so an array such as ``v[1]..v[5]`` is a contiguous slice
+(:meth:`TableSlave.group`) that ``step`` reads or writes in one operation.
+
+Failures never escape as Python exceptions mid-run: pythonfmu 0.7.0 turns any
+exception into ``fmi2Fatal`` and releases the instance. A failed step is logged
+at error level and returns ``fmi2Discard`` (the FMI 2.0 way of refusing a
+step; ``fmi2GetBooleanStatus(fmi2Terminated)`` is then true). A failed
+initialisation is logged at error level and raised, which pythonfmu reports
+as ``fmi2Fatal``: its wrapper has no way for Python to return ``fmi2Error``.
+
+This module ships inside every FMU; it imports nothing of this project but
+the library it wraps.
+"""
+
+from __future__ import annotations
+
+import traceback
+from dataclasses import dataclass
+from typing import ClassVar, Sequence
+
+import numpy as np
+from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real
+from pythonfmu.enums import Fmi2Initial, Fmi2Status
+
+__all__ = ["Variable", "TableSlave", "array_variables"]
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One FMU variable.
+
+    Attributes
+    ----------
+    name : str
+        FMI structured name, e.g. ``v[1]`` or ``H[2,3]``.
+    causality : {"parameter", "input", "output"}
+    unit : str
+        Unit symbol (``"1"`` for dimensionless), also written into the description.
+    description : str
+    start : float
+        Start value of parameters and inputs.
+    integer : bool
+        An Integer variable instead of a Real.
+    tunable : bool
+        A parameter that may change between steps.
+    """
+
+    name: str
+    causality: str
+    unit: str
+    description: str
+    start: float = 0.0
+    integer: bool = False
+    tunable: bool = False
+
+    @property
+    def base(self) -> str:
+        """The name without its index: ``v`` of ``v[1]``."""
+        return self.name.split("[")[0]
+
+
+def array_variables(base: str, shape: int | tuple[int, ...], causality: str, unit: str, description: str, start=0.0) -> list[Variable]:
+    """Variables ``base[1]``...``base[n]`` (or ``base[i,j]`` for a 2-d shape) in row-major order.
+
+    ``description`` may contain ``{i}`` (and ``{j}``) for the 1-based indices;
+    ``start`` is a scalar or an array of the shape.
+    """
+    shape = (shape,) if isinstance(shape, int) else tuple(shape)
+    starts = np.broadcast_to(np.asarray(start, dtype=float), shape)
+    out = []
+    for index in np.ndindex(*shape):
+        one_based = [k + 1 for k in index]
+        label = ",".join(str(k) for k in one_based)
+        names = dict(zip("ij", one_based))
+        out.append(Variable(f"{base}[{label}]", causality, unit, description.format(**names), float(starts[index])))
+    return out
+
+
+_CAUSALITY = {"parameter": Fmi2Causality.parameter, "input": Fmi2Causality.input, "output": Fmi2Causality.output}
+
+
+class TableSlave(Fmi2Slave):
+    """A pythonfmu slave whose variables come from :meth:`variables`.
+
+    Subclasses set :attr:`description`, :attr:`default_experiment` and
+    implement :meth:`variables`, :meth:`initialize` and :meth:`step`.
+    """
+
+    #: Extra wheels the FMU needs at run time (written into its requirements.txt).
+    requirements: ClassVar[Sequence[str]] = ("numpy",)
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__(**kwargs)
+        table = self.variables()
+        self._table = table
+        self._buffer = np.array([v.start for v in table], dtype=float)
+        self._index = {v.name: k for k, v in enumerate(table)}
+        self._groups: dict[str, slice] = {}
+        for k, var in enumerate(table):
+            first = self._groups.get(var.base)
+            self._groups[var.base] = slice(first.start if first else k, k + 1)
+            self._register(k, var)
+        self.start_time = 0.0
+
+    def _register(self, k: int, var: Variable) -> None:
+        buffer = self._buffer
+        causality = _CAUSALITY[var.causality]
+        if var.causality == "parameter":
+            variability = Fmi2Variability.tunable if var.tunable else Fmi2Variability.fixed
+            initial = Fmi2Initial.exact
+        elif var.causality == "input":
+            variability, initial = Fmi2Variability.continuous, None
+        else:
+            variability, initial = Fmi2Variability.continuous, Fmi2Initial.calculated
+        description = var.description if var.unit in ("", "1") else f"{var.description} ({var.unit})"
+        if var.integer:
+            cls, getter = Integer, (lambda: int(buffer[k]))
+        else:
+            cls, getter = Real, (lambda: float(buffer[k]))
+
+        def setter(value) -> None:
+            buffer[k] = value
+
+        self.register_variable(
+            cls(
+                var.name,
+                causality=causality,
+                variability=variability,
+                initial=initial,
+                description=description,
+                getter=getter,
+                setter=None if var.causality == "output" else setter,
+            )
+        )
+
+    # -- to be provided by each FMU ---------------------------------------------------------
+
+    @classmethod
+    def variables(cls) -> list[Variable]:
+        """The FMU's variables in value-reference order."""
+        raise NotImplementedError
+
+    def initialize(self) -> None:
+        """Build the library objects from the parameters and write the initial outputs."""
+        raise NotImplementedError
+
+    def step(self, t: float, h: float) -> None:
+        """Advance from ``t`` by ``h`` seconds; raise ``ValueError`` to refuse the step."""
+        raise NotImplementedError
+
+    # -- helpers ---------------------------------------------------------------------------------
+
+    def group(self, base: str) -> np.ndarray:
+        """The values of ``base[...]`` (or of the scalar ``base``) as a writable view of the buffer."""
+        return self._buffer[self._groups[base]]
+
+    def value(self, name: str) -> float:
+        return float(self._buffer[self._index[name]])
+
+    def parameters(self, names: Sequence[str]) -> dict[str, float]:
+        """Current values of scalar variables by name."""
+        return {n: self.value(n) for n in names}
+
+    # -- FMI ------------------------------------------------------------------------------------
+
+    def setup_experiment(self, start_time: float, stop_time=None, tolerance=None) -> None:
+        self.start_time = float(start_time)
+
+    def exit_initialization_mode(self) -> None:
+        try:
+            self.initialize()
+        except Exception as error:
+            self.log(f"{self.instance_name}: initialisation failed: {error}", Fmi2Status.error)
+            self._survive_release_on_exception()
+            raise
+
+    def _survive_release_on_exception(self) -> None:
+        """Take the extra references that pythonfmu 0.7.0 releases when a call raises.
+
+        Its ``PySlaveInstance::handle_py_exception`` releases the instance, its
+        class and its log queue without clearing the pointers, and
+        ``fmi2FreeInstance`` releases them a second time: without these extra
+        references a failed initialisation followed by ``fmi2FreeInstance``
+        (what every master does) crashes the host process.
+        """
+        import ctypes
+
+        for obj in (self, type(self), self.log_queue):
+            ctypes.pythonapi.Py_IncRef(ctypes.py_object(obj))
+
+    def do_step(self, current_time: float, step_size: float) -> bool:
+        try:
+            self.step(current_time, step_size)
+        except ValueError as error:
+            self.log(f"{self.instance_name}: step at t = {current_time:g} s refused: {error}", Fmi2Status.error)
+            return False
+        except Exception:
+            self.log(f"{self.instance_name}: step at t = {current_time:g} s failed:\n{traceback.format_exc()}", Fmi2Status.error)
+            return False
+        return True

@@ -1,0 +1,289 @@
+"""Rig parameters: one validated, immutable object per musculoskeletal rig.
+
+The default is the reference rig of SPEC section 2 (one spherical joint, five
+muscles) at the ``low`` friction preset. Every field carries its unit, a
+description and its allowed range as dataclass metadata; the FMUs generate their
+parameter tables from these fields, so names and units are declared once.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import Any, Mapping
+
+import numpy as np
+
+__all__ = [
+    "RigParameters",
+    "FRICTION_PRESETS",
+    "Range",
+    "reference_origins",
+    "reference_insertions",
+    "cylinder_inertia",
+    "check_range",
+]
+
+
+@dataclass(frozen=True)
+class Range:
+    """Allowed interval of a scalar parameter, with open or closed ends."""
+
+    low: float = -math.inf
+    high: float = math.inf
+    low_closed: bool = True
+    high_closed: bool = True
+
+    def contains(self, x: float) -> bool:
+        above = x >= self.low if self.low_closed else x > self.low
+        below = x <= self.high if self.high_closed else x < self.high
+        return bool(above and below)
+
+    def describe(self) -> str:
+        if self.high == math.inf:
+            return f"{'>=' if self.low_closed else '>'} {self.low:g}"
+        if self.low == -math.inf:
+            return f"{'<=' if self.high_closed else '<'} {self.high:g}"
+        left = "[" if self.low_closed else "("
+        right = "]" if self.high_closed else ")"
+        return f"in {left}{self.low:g}, {self.high:g}{right}"
+
+
+POSITIVE = Range(0.0, low_closed=False)
+NON_NEGATIVE = Range(0.0)
+
+
+def check_range(name: str, value: Any, allowed: Range, unit: str = "") -> float:
+    """Return ``value`` as a float, or raise ``ValueError`` naming the parameter.
+
+    The message reads like ``K must be > 0 N/m, got -1.0``.
+    """
+    suffix = f" {unit}" if unit and unit != "1" else ""
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number {allowed.describe()}{suffix}, got {value!r}") from None
+    if not math.isfinite(x) or not allowed.contains(x):
+        raise ValueError(f"{name} must be {allowed.describe()}{suffix}, got {x!r}")
+    return x
+
+
+def _scalar(default: float, unit: str, description: str, allowed: Range = POSITIVE) -> Any:
+    return field(default=default, metadata={"unit": unit, "description": description, "range": allowed})
+
+
+def _array(factory, unit: str, description: str, fmi_name: str) -> Any:
+    return field(default_factory=factory, metadata={"unit": unit, "description": description, "fmi_name": fmi_name})
+
+
+def cylinder_inertia(m: float, length: float, radius: float) -> np.ndarray:
+    """Inertia (kg m^2) of a solid cylinder about the centre of its base, body axes.
+
+    ``Ixx = Iyy = m (3 r^2 + h^2) / 12 + m (h/2)^2``, ``Izz = m r^2 / 2``.
+    """
+    ixx = m * (3.0 * radius**2 + length**2) / 12.0 + m * (length / 2.0) ** 2
+    return np.diag([ixx, ixx, m * radius**2 / 2.0])
+
+
+def _ring(radius: float, z: float, azimuths_deg) -> np.ndarray:
+    a = np.radians(np.asarray(azimuths_deg, dtype=float))
+    return np.column_stack([radius * np.cos(a), radius * np.sin(a), np.full(a.shape, z)])
+
+
+def reference_origins() -> np.ndarray:
+    """Muscle origins o_i (world, m) of the reference rig (SPEC section 2)."""
+    return _ring(0.12, -0.03, [30.0, 150.0, 90.0, 210.0, 330.0])
+
+
+def reference_insertions() -> np.ndarray:
+    """Muscle insertions p_i (body, m) of the reference rig; muscles 1 and 2 are eccentric."""
+    return _ring(0.04, 0.10, [80.0, 100.0, 90.0, 210.0, 330.0])
+
+
+#: Joint and tendon friction of the paper's two scenarios (Section VI).
+FRICTION_PRESETS: dict[str, dict[str, float]] = {
+    "low": {"tau_s": 0.01, "tau_c": 0.008, "mu_c": 0.0},
+    "high": {"tau_s": 0.05, "tau_c": 0.04, "mu_c": 0.4},
+}
+
+
+@dataclass(frozen=True)
+class RigParameters:
+    """Parameters of a musculoskeletal rig: one link on a spherical joint, m muscles.
+
+    All quantities are SI. Arrays are stored read-only as ``numpy.ndarray``.
+    Construct variants with :meth:`replace` or :meth:`reference`; every
+    construction validates all fields and raises ``ValueError`` with a message
+    naming the parameter and its allowed range.
+
+    Attributes
+    ----------
+    m : float
+        Link mass (kg), > 0.
+    c : ndarray, shape (3,)
+        Centre of mass in the body frame (m).
+    H : ndarray, shape (3, 3)
+        Link inertia about the joint centre, body frame (kg m^2), symmetric
+        positive definite.
+    g : float
+        Gravitational acceleration along world -z (m/s^2), >= 0.
+    origins : ndarray, shape (m, 3)
+        Muscle origins o_i on the base, world frame (m). FMI name ``o[i,k]``.
+    insertions : ndarray, shape (m, 3)
+        Muscle insertions p_i on the link, body frame (m). FMI name ``p[i,k]``.
+    K, K_nl : float
+        Series-elastic spring: ``f = K delta + K_nl delta^2`` for extension
+        ``delta > 0`` (N/m, N/m^2); ``K_nl = 0`` is the linear default.
+    r_s : float
+        Spindle radius (m).
+    N, eta_G : float
+        Gear reduction (motor turns per spindle turn) and gear efficiency.
+    R_A, c_M, J_m, V_max : float
+        Armature resistance (ohm), motor constant (N m/A), rotor inertia
+        (kg m^2), voltage limit (V).
+    f_min : float
+        Minimum muscle force of the force distribution (N).
+    tau_s, tau_c, mu_v, omega_s, delta_s, omega_eps : float
+        Stribeck joint friction (eq. 57 with sign, SPEC section 1): stiction
+        and Coulomb torques (N m), viscous coefficient (N m s/rad), Stribeck
+        velocity (rad/s), Stribeck exponent, regularisation velocity (rad/s).
+    mu_c : float
+        Coulomb tendon friction coefficient in [0, 1): the link receives
+        ``(1 - mu_c) f`` (eq. 58).
+    """
+
+    m: float = _scalar(1.0, "kg", "link mass")
+    c: np.ndarray = _array(lambda: np.array([0.0, 0.0, 0.15]), "m", "centre of mass in the body frame", "c")
+    H: np.ndarray = _array(lambda: cylinder_inertia(1.0, 0.30, 0.05), "kg.m2", "link inertia about the joint centre, body frame", "H")
+    g: float = _scalar(9.81, "m/s2", "gravitational acceleration along world -z", NON_NEGATIVE)
+    origins: np.ndarray = _array(reference_origins, "m", "muscle origin on the base, world frame", "o")
+    insertions: np.ndarray = _array(reference_insertions, "m", "muscle insertion on the link, body frame", "p")
+    K: float = _scalar(5000.0, "N/m", "series spring stiffness")
+    K_nl: float = _scalar(0.0, "N/m2", "quadratic series spring coefficient (0: linear spring)", NON_NEGATIVE)
+    r_s: float = _scalar(0.006, "m", "spindle radius")
+    N: float = _scalar(53.0, "1", "gear reduction (motor turns per spindle turn)")
+    eta_G: float = _scalar(0.75, "1", "gear efficiency", Range(0.0, 1.0, low_closed=False))
+    R_A: float = _scalar(2.32, "Ohm", "armature resistance")
+    c_M: float = _scalar(0.0234, "N.m/A", "motor torque constant")
+    J_m: float = _scalar(1.03e-6, "kg.m2", "motor rotor inertia")
+    V_max: float = _scalar(24.0, "V", "motor voltage limit (symmetric saturation)")
+    f_min: float = _scalar(5.0, "N", "minimum muscle force of the force distribution", NON_NEGATIVE)
+    tau_s: float = _scalar(0.01, "N.m", "joint stiction torque", NON_NEGATIVE)
+    tau_c: float = _scalar(0.008, "N.m", "joint Coulomb friction torque", NON_NEGATIVE)
+    mu_v: float = _scalar(0.0, "N.m.s/rad", "joint viscous friction coefficient", NON_NEGATIVE)
+    omega_s: float = _scalar(0.1, "rad/s", "Stribeck velocity")
+    delta_s: float = _scalar(2.0, "1", "Stribeck exponent")
+    omega_eps: float = _scalar(0.01, "rad/s", "friction sign regularisation velocity (tanh)")
+    mu_c: float = _scalar(0.0, "1", "Coulomb tendon friction coefficient", Range(0.0, 1.0, high_closed=False))
+
+    def __post_init__(self) -> None:
+        for f in dataclasses.fields(self):
+            if "range" in f.metadata:
+                value = check_range(f.name, getattr(self, f.name), f.metadata["range"], f.metadata["unit"])
+                object.__setattr__(self, f.name, value)
+        self._set_array("c", (3,))
+        self._set_array("H", (3, 3))
+        self._set_array("origins", (None, 3))
+        self._set_array("insertions", (None, 3))
+        if self.origins.shape != self.insertions.shape:
+            raise ValueError(
+                f"origins and insertions must have the same number of muscles, "
+                f"got {self.origins.shape[0]} and {self.insertions.shape[0]}"
+            )
+        if self.origins.shape[0] < 1:
+            raise ValueError("a rig needs at least one muscle, got 0 origins")
+        if not np.allclose(self.H, self.H.T, rtol=1e-12, atol=1e-15):
+            raise ValueError(f"H must be symmetric, got {self.H.tolist()}")
+        eigenvalues = np.linalg.eigvalsh(self.H)
+        if eigenvalues[0] <= 0.0:
+            raise ValueError(f"H must be positive definite (eigenvalues > 0 kg.m2), got eigenvalues {eigenvalues.tolist()}")
+
+    def _set_array(self, name: str, shape: tuple) -> None:
+        value = np.array(getattr(self, name), dtype=float)
+        if value.ndim != len(shape) or any(s is not None and s != n for s, n in zip(shape, value.shape)):
+            expected = "x".join("m" if s is None else str(s) for s in shape)
+            raise ValueError(f"{name} must have shape {expected}, got {value.shape}")
+        if not np.all(np.isfinite(value)):
+            raise ValueError(f"{name} must be finite, got {value.tolist()}")
+        value.setflags(write=False)
+        object.__setattr__(self, name, value)
+
+    # -- construction ---------------------------------------------------------------------
+
+    @classmethod
+    def reference(cls, friction: str = "low", **overrides: Any) -> "RigParameters":
+        """The reference rig of SPEC section 2 at a friction preset (``"low"`` or ``"high"``)."""
+        if friction not in FRICTION_PRESETS:
+            raise ValueError(f"friction must be one of {sorted(FRICTION_PRESETS)}, got {friction!r}")
+        return cls(**{**FRICTION_PRESETS[friction], **overrides})
+
+    def replace(self, **changes: Any) -> "RigParameters":
+        """A copy with some fields changed, validated again."""
+        unknown = set(changes) - {f.name for f in dataclasses.fields(self)}
+        if unknown:
+            raise ValueError(f"unknown rig parameter(s) {sorted(unknown)}; known: {sorted(self.scalar_names())}")
+        return dataclasses.replace(self, **changes)
+
+    @classmethod
+    def scalar_names(cls) -> list[str]:
+        """Names of the scalar fields (the FMU parameters of the same name)."""
+        return [f.name for f in dataclasses.fields(cls) if "range" in f.metadata]
+
+    @classmethod
+    def field_info(cls) -> Mapping[str, Mapping[str, Any]]:
+        """Unit, description, range and FMI name of every field, by field name."""
+        return {f.name: dict(f.metadata) for f in dataclasses.fields(cls)}
+
+    # -- derived quantities ------------------------------------------------------------------
+
+    @property
+    def n_muscles(self) -> int:
+        return int(self.origins.shape[0])
+
+    @property
+    def J_T(self) -> float:
+        """Rotor inertia reflected to the spindle, ``N^2 J_m`` (kg m^2)."""
+        return self.N**2 * self.J_m
+
+    @property
+    def motor_damping(self) -> float:
+        """``N^2 eta_G c_M^2 / (R_A J_T)`` (1/s): the back-EMF term of f2 (eq. 4)."""
+        return self.N**2 * self.eta_G * self.c_M**2 / (self.R_A * self.J_T)
+
+    @property
+    def g1(self) -> float:
+        """Input gain of the force dynamics, ``K r_s`` (N/rad), eq. 11 (linear spring)."""
+        return self.K * self.r_s
+
+    @property
+    def g2(self) -> float:
+        """Input gain of the spindle dynamics, ``N eta_G c_M / (R_A J_T)`` (rad/(V s^2)), eq. 12."""
+        return self.N * self.eta_G * self.c_M / (self.R_A * self.J_T)
+
+    def holding_voltage(self, f) -> np.ndarray:
+        """Voltage (V) that holds the spindles still against muscle forces ``f`` (N).
+
+        From eq. 4 with ``theta_dot = theta_ddot = 0``: ``v = R_A r_s f / (N eta_G c_M)``.
+        """
+        return self.R_A * self.r_s * np.asarray(f, dtype=float) / (self.N * self.eta_G * self.c_M)
+
+    def max_stable_substep(self) -> float:
+        """Largest RK4 substep (s) for which the regularised joint friction is stable.
+
+        Near rest the friction is a damper of slope ``b = tau_s / omega_eps + mu_v``
+        on the lightest axis ``I_min``; RK4 needs ``dt b / I_min < 2.78``
+        (SPEC section 1).
+        """
+        b = self.tau_s / self.omega_eps + self.mu_v
+        if b == 0.0:
+            return math.inf
+        return RK4_STABILITY_LIMIT * float(np.linalg.eigvalsh(self.H)[0]) / b
+
+    def min_substeps(self, step: float) -> int:
+        """Smallest number of RK4 substeps that keeps a communication step ``step`` (s) stable."""
+        return int(math.floor(step / self.max_stable_substep())) + 1
+
+
+#: Real-axis extent of the RK4 stability region, rounded down (exact: 2.785...).
+RK4_STABILITY_LIMIT = 2.78

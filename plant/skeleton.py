@@ -1,0 +1,107 @@
+"""Skeletal dynamics (eqs. 1-3) behind a small interface.
+
+The muscle code needs only where a body point is and how it moves
+(:meth:`Skeleton.point_positions`, :meth:`Skeleton.point_jacobians`); the
+joint-space dynamics need ``H``, ``C``, ``tau_G`` and the pose map ``A``. A
+skeleton with more joints implements the same methods.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+import numpy as np
+
+from . import quaternion as quat
+
+__all__ = ["Skeleton", "SphericalJoint"]
+
+
+class Skeleton(Protocol):
+    """What the muscle and dynamics code needs from a skeleton.
+
+    ``n_pose`` is the size of the pose vector ``alpha``, ``n_dof`` of the
+    velocity ``q_dot``.
+    """
+
+    n_pose: int
+    n_dof: int
+
+    def mass_matrix(self, alpha: np.ndarray) -> np.ndarray: ...
+
+    def coriolis(self, alpha: np.ndarray, q_dot: np.ndarray) -> np.ndarray: ...
+
+    def gravity_torque(self, alpha: np.ndarray) -> np.ndarray: ...
+
+    def pose_map(self, alpha: np.ndarray) -> np.ndarray: ...
+
+    def point_positions(self, alpha: np.ndarray, points: np.ndarray) -> np.ndarray: ...
+
+    def point_jacobians(self, alpha: np.ndarray, points: np.ndarray) -> np.ndarray: ...
+
+
+class SphericalJoint:
+    """One rigid link on a spherical joint at the world origin (SPEC section 1).
+
+    Pose ``alpha``: unit quaternion (world <- body); velocity: body-frame angular
+    velocity ``omega`` (rad/s).
+
+    Parameters
+    ----------
+    H : array_like, shape (3, 3)
+        Inertia about the joint centre in the body frame (kg m^2).
+    m : float
+        Link mass (kg).
+    c : array_like, shape (3,)
+        Centre of mass in the body frame (m).
+    g : float
+        Gravitational acceleration along world -z (m/s^2).
+    """
+
+    n_pose = 4
+    n_dof = 3
+
+    def __init__(self, H, m: float, c, g: float) -> None:
+        self.H = np.asarray(H, dtype=float)
+        self.m = float(m)
+        self.c = np.asarray(c, dtype=float)
+        self.g_world = np.array([0.0, 0.0, -float(g)])
+
+    @classmethod
+    def from_parameters(cls, params) -> "SphericalJoint":
+        """The joint of a :class:`~plant.parameters.RigParameters`."""
+        return cls(params.H, params.m, params.c, params.g)
+
+    def mass_matrix(self, alpha: np.ndarray) -> np.ndarray:
+        """``H`` (kg m^2): constant in the body frame."""
+        return self.H
+
+    def coriolis(self, alpha: np.ndarray, omega: np.ndarray) -> np.ndarray:
+        """``C(omega) = -S(H omega)``, so ``C omega = omega x (H omega)`` (eq. 2)."""
+        return -quat.skew(self.H @ omega)
+
+    def gravity_torque(self, alpha: np.ndarray) -> np.ndarray:
+        """``tau_G = -m c x (R^T g)`` (N m): the torque needed to hold the link."""
+        g_body = quat.to_matrix(alpha).T @ self.g_world
+        return -self.m * np.cross(self.c, g_body)
+
+    def pose_map(self, alpha: np.ndarray) -> np.ndarray:
+        """``A(alpha)`` of eq. 3 (4x3)."""
+        return quat.rate_map(alpha)
+
+    def point_positions(self, alpha: np.ndarray, points: np.ndarray) -> np.ndarray:
+        """World positions ``R p`` (m) of body points ``p`` (rows)."""
+        return np.asarray(points) @ quat.to_matrix(alpha).T
+
+    def point_jacobians(self, alpha: np.ndarray, points: np.ndarray) -> np.ndarray:
+        """World velocity Jacobians of body points, shape (k, 3, 3): ``d(R p)/dt = -R S(p) omega``."""
+        R = quat.to_matrix(alpha)
+        return -R @ quat.skew(points)
+
+    def potential_energy(self, alpha: np.ndarray) -> float:
+        """Gravitational potential energy ``-m g_world . (R c)`` (J)."""
+        return float(-self.m * self.g_world @ (quat.to_matrix(alpha) @ self.c))
+
+    def kinetic_energy(self, omega: np.ndarray) -> float:
+        """``1/2 omega^T H omega`` (J)."""
+        return float(0.5 * omega @ self.H @ omega)

@@ -1,0 +1,100 @@
+"""Shared fixtures: the FMUs built once per test session, and an FMPy slave that records its log."""
+
+from __future__ import annotations
+
+from ctypes import byref
+from pathlib import Path
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    calloc,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    free,
+)
+from fmpy.logging import addLoggerProxy
+
+from fmus.build import build_all
+
+STATUS = ["OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING"]
+
+
+@pytest.fixture(scope="session")
+def fmu_dir(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("fmus")
+    build_all(out)
+    return out
+
+
+class LoggedSlave:
+    """An instantiated FMPy ``FMU2Slave`` whose log messages are kept in :attr:`messages`."""
+
+    def __init__(self, fmu: Path, unzip_dir: str, instance_name: str = "instance") -> None:
+        self.md = read_model_description(fmu)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages: list[tuple[str, str]] = []
+        self.slave = FMU2Slave(
+            guid=self.md.guid, unzipDirectory=unzip_dir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name
+        )
+        callbacks = fmi2CallbackFunctions()
+        callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
+        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(callbacks))
+        self._callbacks = callbacks
+        self.slave.instantiate(callbacks=callbacks, loggingOn=True)
+
+    def _log(self, component, instance_name, status, category, message) -> None:
+        self.messages.append((STATUS[status], message.decode("utf-8")))
+
+    def log_text(self) -> str:
+        return "\n".join(f"[{s}] {m}" for s, m in self.messages)
+
+    def set(self, values: dict[str, float]) -> None:
+        reals = {k: v for k, v in values.items() if k != "substeps"}
+        if reals:
+            self.slave.setReal([self.vr[k] for k in reals], [float(v) for v in reals.values()])
+        if "substeps" in values:
+            self.slave.setInteger([self.vr["substeps"]], [int(values["substeps"])])
+
+    def get(self, names) -> list[float]:
+        return self.slave.getReal([self.vr[n] for n in names])
+
+    def initialize(self, parameters: dict[str, float] | None = None, start_time: float = 0.0) -> None:
+        self.slave.setupExperiment(startTime=start_time)
+        self.slave.enterInitializationMode()
+        if parameters:
+            self.set(parameters)
+        self.slave.exitInitializationMode()
+
+    def close(self) -> None:
+        try:
+            self.slave.terminate()
+        finally:
+            self.slave.freeInstance()
+
+
+@pytest.fixture
+def open_slave(fmu_dir, tmp_path):
+    """Factory: ``open_slave("Plant")`` gives an instantiated :class:`LoggedSlave`, freed at teardown."""
+    opened: list[LoggedSlave] = []
+    extracted: dict[str, str] = {}
+
+    def factory(name: str, instance_name: str = "instance") -> LoggedSlave:
+        fmu = fmu_dir / f"{name}.fmu"
+        if name not in extracted:
+            extracted[name] = extract(fmu, unzipdir=tmp_path / name)
+        s = LoggedSlave(fmu, extracted[name], instance_name)
+        opened.append(s)
+        return s
+
+    yield factory
+    for s in opened:
+        try:
+            s.close()
+        except Exception:
+            pass
