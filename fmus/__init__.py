@@ -8,6 +8,11 @@ ships inside every FMU, so importing it must stay cheap.
 FMUS = {
     "Plant": "plant_fmu.py",
     "Reference": "reference_fmu.py",
+    "CFC": "cfc_fmu.py",
+    "ForceControl": "forcecontrol_fmu.py",
+    "DSC": "dsc_fmu.py",
+    "AdaptiveDSC": "adaptivedsc_fmu.py",
+    "DSCMuscle": "dscmuscle_fmu.py",
 }
 
 __all__ = ["FMUS"]

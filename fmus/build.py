@@ -48,6 +48,11 @@ UNITS: dict[str, dict[str, float]] = {
     "rad/s": {"rad": 1, "s": -1},
     "rad/s2": {"rad": 1, "s": -2},
     "deg": {"rad": 1, "factor": math.pi / 180.0},
+    "N/s": {"kg": 1, "m": 1, "s": -3},
+    "1/s": {"s": -1},
+    "1/s2": {"s": -2},
+    "V/N": {"m": -1, "s": 1, "A": -1},
+    "V/(N.s)": {"m": -1, "A": -1},
 }
 
 

@@ -2,17 +2,15 @@
 
 from __future__ import annotations
 
-import numpy as np
 from pythonfmu.default_experiment import DefaultExperiment
 
 from fmus.slave import TableSlave, Variable, array_variables
+from fmus.tables import rig_parameters, rig_variables
 from plant import Plant as PlantModel
 from plant import RigParameters
 
 STEP = 1e-3
 _DEFAULT = RigParameters()
-_INFO = RigParameters.field_info()
-_ARRAYS = {"c": (3,), "H": (3, 3), "origins": (_DEFAULT.n_muscles, 3), "insertions": (_DEFAULT.n_muscles, 3)}
 
 
 class Plant(TableSlave):
@@ -25,14 +23,7 @@ class Plant(TableSlave):
     @classmethod
     def variables(cls) -> list[Variable]:
         m = _DEFAULT.n_muscles
-        table = []
-        for name in RigParameters.scalar_names():
-            info = _INFO[name]
-            table.append(Variable(name, "parameter", info["unit"], info["description"], getattr(_DEFAULT, name)))
-        for field, shape in _ARRAYS.items():
-            info = _INFO[field]
-            suffix = " of muscle {i}, axis {j}" if field in ("origins", "insertions") else ", entry {i},{j}" if len(shape) == 2 else ", axis {i}"
-            table += array_variables(info["fmi_name"], shape, "parameter", info["unit"], info["description"] + suffix, getattr(_DEFAULT, field))
+        table = rig_variables()
         table += array_variables("alpha0", 4, "parameter", "1", "initial orientation quaternion [eta, ex, ey, ez], component {i}", [1.0, 0.0, 0.0, 0.0])
         table.append(Variable("substeps", "parameter", "1", "RK4 substeps per communication step", 2, integer=True))
         # inputs start at the voltages that hold the default rig at rest
@@ -46,10 +37,7 @@ class Plant(TableSlave):
         return table
 
     def initialize(self) -> None:
-        values = self.parameters(RigParameters.scalar_names())
-        for field, shape in _ARRAYS.items():
-            values[field] = self.group(_INFO[field]["fmi_name"]).reshape(shape)
-        params = RigParameters(**values)
+        params = rig_parameters(self)
         substeps = self.value("substeps")
         self.model = PlantModel(params, alpha0=self.group("alpha0"), substeps=substeps)
         self._v = self.group("v")

@@ -114,9 +114,11 @@ class TableSlave(Fmi2Slave):
             variability = Fmi2Variability.tunable if var.tunable else Fmi2Variability.fixed
             initial = Fmi2Initial.exact
         elif var.causality == "input":
-            variability, initial = Fmi2Variability.continuous, None
+            variability = Fmi2Variability.discrete if var.integer else Fmi2Variability.continuous
+            initial = None
         else:
-            variability, initial = Fmi2Variability.continuous, Fmi2Initial.calculated
+            variability = Fmi2Variability.discrete if var.integer else Fmi2Variability.continuous
+            initial = Fmi2Initial.calculated
         description = var.description if var.unit in ("", "1") else f"{var.description} ({var.unit})"
         if var.integer:
             cls, getter = Integer, (lambda: int(buffer[k]))
@@ -158,6 +160,10 @@ class TableSlave(Fmi2Slave):
     def group(self, base: str) -> np.ndarray:
         """The values of ``base[...]`` (or of the scalar ``base``) as a writable view of the buffer."""
         return self._buffer[self._groups[base]]
+
+    def declares(self, name: str) -> bool:
+        """Whether the FMU has a variable of this name."""
+        return name in self._index
 
     def value(self, name: str) -> float:
         return float(self._buffer[self._index[name]])

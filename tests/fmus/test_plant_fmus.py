@@ -17,7 +17,7 @@ def voltage_profile(t, hold):
     return hold + 1.5 * np.sin(2 * np.pi * 0.7 * t + np.arange(M)) + 0.5 * (t > 1.0)
 
 
-@pytest.mark.parametrize("name", ["Plant", "Reference"])
+@pytest.mark.parametrize("name", ["Plant", "Reference", "CFC", "ForceControl", "DSC", "AdaptiveDSC", "DSCMuscle"])
 def test_fmu_passes_fmpy_validate(fmu_dir, name):
     assert validate_fmu(str(fmu_dir / f"{name}.fmu")) == []
 

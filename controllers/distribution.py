@@ -1,0 +1,57 @@
+"""Force distribution (eq. 14) with a relaxed fallback that never raises mid-run."""
+
+from __future__ import annotations
+
+import numpy as np
+import qpsolvers
+
+from plant.statics import minimum_norm_forces
+
+__all__ = ["ForceDistribution"]
+
+
+class ForceDistribution:
+    """``min |f|^2`` s.t. ``-L^T f = tau``, ``f >= f_min`` (eq. 14), solved with qpsolvers.
+
+    When no admissible forces produce ``tau`` exactly (muscles only pull), the
+    relaxed problem ``min |L^T f + tau|^2 + eps |f|^2`` s.t. ``f >= f_min`` is
+    solved instead: the closest torque the muscles can make. Every use of the
+    fallback is counted in :attr:`fallbacks`.
+
+    Parameters
+    ----------
+    f_min : float
+        Lower force bound (N).
+    solver : str
+        qpsolvers solver name; the reference is ``"quadprog"``.
+    """
+
+    #: Regularisation of the relaxed problem, relative to |L|^2: picks the smallest forces among equal torque errors.
+    RELAXATION = 1e-6
+
+    def __init__(self, f_min: float, solver: str = "quadprog") -> None:
+        self.f_min = float(f_min)
+        self.solver = solver
+        self.fallbacks = 0
+
+    def __call__(self, L: np.ndarray, tau: np.ndarray) -> np.ndarray:
+        """Forces (N) for Jacobian ``L`` (m x n) and torque ``tau`` (N m); always finite."""
+        if not (np.all(np.isfinite(L)) and np.all(np.isfinite(tau))):
+            raise ValueError("force distribution got a non-finite muscle Jacobian or torque")
+        try:
+            f = minimum_norm_forces(L, tau, self.f_min, self.solver)
+        except ValueError:  # some solvers raise on inconsistent constraints instead of returning None
+            f = None
+        if f is not None and np.all(np.isfinite(f)):
+            return f
+        self.fallbacks += 1
+        return self.relaxed(L, tau)
+
+    def relaxed(self, L: np.ndarray, tau: np.ndarray) -> np.ndarray:
+        """Least-squares torque error subject to ``f >= f_min`` (never infeasible)."""
+        m = L.shape[0]
+        eps = self.RELAXATION * max(float(np.sum(L * L)), 1e-12)
+        f = qpsolvers.solve_qp(P=L @ L.T + eps * np.eye(m), q=L @ tau, lb=np.full(m, self.f_min), solver=self.solver)
+        if f is None or not np.all(np.isfinite(f)):
+            return np.full(m, self.f_min)
+        return f

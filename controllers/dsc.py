@@ -1,0 +1,108 @@
+"""Dynamic Surface Control: central law (eqs. 15, 16, 59) and muscle-level law (eqs. 17, 21, 24, 25)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from plant import RigParameters
+
+from .distribution import ForceDistribution
+from .gains import DSCGains
+from .model import RigModel
+from .orientation import orientation_error
+
+__all__ = ["DSCCentral", "DSCMuscle"]
+
+
+class DSCCentral:
+    """Central DSC, 200 Hz: the virtual force ``phi1`` and the feed-forward ``phi2_ffw`` of each muscle.
+
+    ``r = omega - omega_d - Lambda1 dq`` (eq. 16);
+    ``phi1 = QP(H (omega_dot_d + Lambda1 (omega_d - omega)) + C (omega_d + Lambda1 dq) + tau_G - K_d H r)`` (eq. 15);
+    ``phi2_ffw = L r - K L omega`` (eq. 59).
+    """
+
+    def __init__(self, params: RigParameters, gains: DSCGains | None = None) -> None:
+        self.model = RigModel(params)
+        self.gains = gains or DSCGains()
+        self.distribution = ForceDistribution(params.f_min)
+
+    def reset(self) -> None:
+        self.distribution.fallbacks = 0
+
+    def errors(self, alpha, omega, alpha_d, omega_d) -> tuple[np.ndarray, np.ndarray]:
+        """Orientation error ``dq`` and generalised error ``r`` (eq. 16)."""
+        dq = orientation_error(alpha, alpha_d)
+        return dq, omega - omega_d - self.gains.Lambda1 * dq
+
+    def torque(self, alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r) -> np.ndarray:
+        """The joint torque of eq. 15 that ``phi1`` must produce (N m)."""
+        g, m = self.gains, self.model
+        return (
+            m.H @ (omega_dot_d + g.Lambda1 * (omega_d - omega))
+            + m.coriolis(omega) @ (omega_d + g.Lambda1 * dq)
+            + m.gravity(alpha)
+            - g.K_d * (m.H @ r)
+        )
+
+    def step(self, alpha, omega, f, alpha_d, omega_d, omega_dot_d, h: float) -> tuple[np.ndarray, np.ndarray]:
+        """``phi1`` (N) and ``phi2_ffw`` (N/s) for every muscle; ``h`` is the central step (s)."""
+        dq, r = self.errors(alpha, omega, alpha_d, omega_d)
+        L = self.model.jacobian(alpha)
+        phi1 = self.distribution(L, self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r))
+        return phi1, self.feedforward(L, omega, r)
+
+    def feedforward(self, L: np.ndarray, omega: np.ndarray, r: np.ndarray) -> np.ndarray:
+        """``phi2_ffw = L r - f1`` with ``f1 = K l_dot = K L omega`` (eq. 59)."""
+        return L @ r - self.model.params.K * (L @ omega)
+
+
+class DSCMuscle:
+    """Muscle-level DSC, 1 kHz, for one or several muscles (arrays per muscle).
+
+    ``z1 = f - s1``, ``phi2 = (s1_dot + phi2_ffw - Lambda2 z1) / g1`` (eq. 21);
+    ``z2 = theta_dot - s2``, ``v = (s2_dot - g1 z1 - Lambda3 z2 - f2) / g2`` (eq. 24), saturated.
+    The filters ``mu_i s_i_dot + s_i = phi_i`` (eq. 17) are discretised exactly:
+    ``s_dot = (phi - s) / mu`` (eq. 25) before ``s += (1 - exp(-h/mu)) (phi - s)``.
+    On the first step the filters start at their inputs (``s1 = phi1``, ``s2 = phi2``).
+    """
+
+    def __init__(self, params: RigParameters, gains: DSCGains | None = None, n: int = 1) -> None:
+        self.model = RigModel(params)
+        self.gains = gains or DSCGains()
+        self.n = n
+        self.reset()
+
+    def reset(self) -> None:
+        self.s1 = np.zeros(self.n)
+        self.s2 = np.zeros(self.n)
+        self.started = False
+
+    @property
+    def state(self) -> np.ndarray:
+        return np.concatenate([self.s1, self.s2, [float(self.started)]])
+
+    def set_state(self, state) -> None:
+        state = np.asarray(state, dtype=float)
+        self.s1[:], self.s2[:], self.started = state[: self.n], state[self.n : 2 * self.n], bool(state[-1])
+
+    def step(self, phi1, phi2_ffw, f, theta_dot, h: float) -> np.ndarray:
+        """Voltages (V) from the central outputs and the measured force (N) and spindle velocity (rad/s)."""
+        g, p = self.gains, self.model.params
+        g1, g2 = p.g1, p.g2
+        if not self.started:
+            self.s1[:] = phi1
+        s1_dot = (phi1 - self.s1) / g.mu1
+        z1 = f - self.s1
+        phi2 = (s1_dot + phi2_ffw - g.Lambda2 * z1) / g1
+        if not self.started:
+            self.s2[:] = phi2
+            self.started = True
+        s2_dot = (phi2 - self.s2) / g.mu2
+        z2 = theta_dot - self.s2
+        v = (s2_dot - g1 * z1 - g.Lambda3 * z2 - self.model.f2(theta_dot, f)) / g2
+        self.s1 += (1.0 - math.exp(-h / g.mu1)) * (phi1 - self.s1)
+        self.s2 += (1.0 - math.exp(-h / g.mu2)) * (phi2 - self.s2)
+        return np.clip(v, -p.V_max, p.V_max)

@@ -1,0 +1,46 @@
+"""AdaptiveDSC FMU: central DSC with RBF friction compensation, eqs. 46-51 (thin slave over :mod:`controllers.adaptive`)."""
+
+from __future__ import annotations
+
+from pythonfmu.default_experiment import DefaultExperiment
+
+from controllers.adaptive import AdaptiveDSCCentral
+from controllers.gains import AdaptiveGains, DSCGains
+from fmus.controller_io import M
+from fmus.dsc_fmu import CENTRAL_GAINS, DSC
+from fmus.slave import Variable, array_variables
+from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_parameters
+
+STEP = 5e-3
+
+
+class AdaptiveDSC(DSC):
+    """Central DSC whose RBF networks learn joint (Stribeck) and tendon (Coulomb) friction online."""
+
+    description = "Central adaptive Dynamic Surface Control with RBF friction compensation (eqs. 46-51)"
+    default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=STEP)
+
+    @classmethod
+    def variables(cls) -> list[Variable]:
+        table = DSC.variables()
+        split = next(k for k, v in enumerate(table) if v.name == CENTRAL_GAINS[-1]) + 1
+        table[split:split] = gain_variables(AdaptiveGains)
+        table += array_variables("tau_F_hat", 3, "output", "N.m", "estimated joint friction torque, axis {i}")
+        table += array_variables("f_F_hat", M, "output", "N", "estimated tendon friction force of muscle {i}")
+        return table
+
+    def make_law(self):
+        self.adaptive = GainReader(self, AdaptiveGains)
+        return AdaptiveDSCCentral(rig_parameters(self, CONTROLLER_RIG), self.gains.read(), self.adaptive.read())
+
+    def initialize(self) -> None:
+        self._tau_F_hat, self._f_F_hat = self.group("tau_F_hat"), self.group("f_F_hat")
+        super().initialize()
+
+    def _publish(self, law, h: float) -> None:
+        super()._publish(law, h)
+        self._tau_F_hat[:], self._f_F_hat[:] = law.tau_F_hat, law.f_F_hat
+
+    def step(self, t: float, h: float) -> None:
+        self.law.adaptive = self.adaptive.read()
+        super().step(t, h)

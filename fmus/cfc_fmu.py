@@ -1,0 +1,47 @@
+"""CFC FMU: central Computed Force Control, eq. 13 (thin slave over :mod:`controllers.cfc`)."""
+
+from __future__ import annotations
+
+import copy
+
+from pythonfmu.default_experiment import DefaultExperiment
+
+from controllers.cfc import CFCCentral
+from controllers.gains import CFCGains
+from fmus.controller_io import M, plant_feedback, reference_inputs
+from fmus.slave import TableSlave, Variable, array_variables
+from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_parameters, rig_variables
+
+STEP = 5e-3
+_GAINS = ("P", "D")
+
+
+class CFC(TableSlave):
+    """Computed Force Control: desired muscle forces from the joint-space law and the force distribution QP."""
+
+    description = "Central Computed Force Control (eq. 13) with minimum-norm force distribution (eq. 14)"
+    default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=STEP)
+    requirements = ("numpy", "scipy", "qpsolvers", "quadprog")
+
+    @classmethod
+    def variables(cls) -> list[Variable]:
+        table = rig_variables(CONTROLLER_RIG) + [v for v in gain_variables(CFCGains) if v.name in _GAINS]
+        table += plant_feedback(with_forces=False) + reference_inputs()
+        table += array_variables("f_d", M, "output", "N", "desired force of muscle {i}")
+        table.append(Variable("qp_fallbacks", "output", "1", "number of steps that used the relaxed force distribution", integer=True))
+        return table
+
+    def initialize(self) -> None:
+        self.gains = GainReader(self, CFCGains)
+        self.law = CFCCentral(rig_parameters(self, CONTROLLER_RIG), self.gains.read())
+        self._inputs = [self.group(n) for n in ("alpha", "omega", "alpha_d", "omega_d", "omega_dot_d")]
+        self._f_d, self._fallbacks = self.group("f_d"), self.group("qp_fallbacks")
+        self._publish(copy.deepcopy(self.law))
+
+    def _publish(self, law: CFCCentral) -> None:
+        self._f_d[:] = law.step(*self._inputs)
+        self._fallbacks[:] = law.distribution.fallbacks
+
+    def step(self, t: float, h: float) -> None:
+        self.law.gains = self.gains.read()
+        self._publish(self.law)

@@ -1,0 +1,29 @@
+"""Input and output declarations shared by the controller FMUs (SPEC section 4)."""
+
+from __future__ import annotations
+
+from plant import RigParameters
+
+from .slave import Variable, array_variables
+
+__all__ = ["plant_feedback", "reference_inputs", "M"]
+
+#: Number of muscles of the rig the FMUs are built for.
+M = RigParameters().n_muscles
+
+
+def plant_feedback(with_forces: bool) -> list[Variable]:
+    """Inputs from the plant: orientation, body rate (and muscle forces)."""
+    table = array_variables("alpha", 4, "input", "1", "measured link orientation quaternion [eta, ex, ey, ez], component {i}", [1.0, 0.0, 0.0, 0.0])
+    table += array_variables("omega", 3, "input", "rad/s", "measured body-frame angular velocity, axis {i}")
+    if with_forces:
+        table += array_variables("f", M, "input", "N", "measured force of muscle {i}")
+    return table
+
+
+def reference_inputs() -> list[Variable]:
+    """Inputs from the reference trajectory."""
+    table = array_variables("alpha_d", 4, "input", "1", "desired orientation quaternion [eta, ex, ey, ez], component {i}", [1.0, 0.0, 0.0, 0.0])
+    table += array_variables("omega_d", 3, "input", "rad/s", "desired body-frame angular velocity, axis {i}")
+    table += array_variables("omega_dot_d", 3, "input", "rad/s2", "desired body-frame angular acceleration, axis {i}")
+    return table

@@ -1,0 +1,50 @@
+"""ForceControl FMU: one muscle's PI force controller of CFC (thin slave over :mod:`controllers.cfc`)."""
+
+from __future__ import annotations
+
+import copy
+
+from pythonfmu.default_experiment import DefaultExperiment
+
+from controllers.cfc import ForceController
+from controllers.gains import CFCGains
+from fmus.slave import TableSlave, Variable
+from fmus.tables import MUSCLE_RIG, GainReader, gain_variables, rig_parameters, rig_variables
+
+STEP = 1e-3
+_GAINS = ("kp", "ki")
+
+
+class ForceControl(TableSlave):
+    """PI force control of one muscle with static feed-forward and anti-windup."""
+
+    description = "Low-level PI force controller of one muscle (CFC), static feed-forward, anti-windup"
+    default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=STEP)
+    requirements = ("numpy", "scipy", "qpsolvers", "quadprog")
+
+    @classmethod
+    def variables(cls) -> list[Variable]:
+        table = [Variable("muscle", "parameter", "1", "1-based index of the muscle this controller drives", 1, integer=True)]
+        table += rig_variables(MUSCLE_RIG) + [v for v in gain_variables(CFCGains) if v.name in _GAINS]
+        table += [
+            Variable("f_d", "input", "N", "desired muscle force"),
+            Variable("f", "input", "N", "measured muscle force"),
+            Variable("theta_dot", "input", "rad/s", "measured spindle velocity (not used by the PI law)"),
+            Variable("v", "output", "V", "armature voltage"),
+        ]
+        return table
+
+    def initialize(self) -> None:
+        if self.value("muscle") < 1:
+            raise ValueError(f"muscle must be an integer >= 1, got {int(self.value('muscle'))}")
+        self.gains = GainReader(self, CFCGains)
+        self.law = ForceController(rig_parameters(self, MUSCLE_RIG), self.gains.read())
+        self._f_d, self._f, self._v = self.group("f_d"), self.group("f"), self.group("v")
+        self._publish(copy.deepcopy(self.law), type(self).default_experiment.step_size)
+
+    def _publish(self, law: ForceController, h: float) -> None:
+        self._v[:] = law.step(self._f_d, self._f, h)
+
+    def step(self, t: float, h: float) -> None:
+        self.law.gains = self.gains.read()
+        self._publish(self.law, h)

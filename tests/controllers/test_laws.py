@@ -1,0 +1,66 @@
+"""Force distribution, orientation error and the stability check."""
+
+import numpy as np
+import pytest
+
+from controllers.distribution import ForceDistribution
+from controllers.gains import DSCGains
+from controllers.orientation import orientation_error, rotation_angle
+from controllers.stability import check_stability
+from plant import RigParameters, SphericalJoint, muscle_jacobian
+from plant import quaternion as quat
+
+PARAMS = RigParameters()
+JOINT = SphericalJoint.from_parameters(PARAMS)
+
+
+def feasible_instances(n, seed=0):
+    """Random poses and torques that some forces >= f_min produce exactly."""
+    rng = np.random.default_rng(seed)
+    for _ in range(n):
+        alpha = quat.from_rotation_vector(rng.normal(scale=0.3, size=3))
+        L = muscle_jacobian(JOINT, alpha, PARAMS)
+        f = rng.uniform(PARAMS.f_min + 1.0, 80.0, PARAMS.n_muscles)
+        yield L, -L.T @ f
+
+
+def test_qp_meets_the_torque_and_the_bounds_and_agrees_with_a_second_solver():
+    quadprog, daqp = ForceDistribution(PARAMS.f_min, "quadprog"), ForceDistribution(PARAMS.f_min, "daqp")
+    for L, tau in feasible_instances(100):
+        f = quadprog(L, tau)
+        np.testing.assert_allclose(-L.T @ f, tau, atol=1e-8)
+        assert np.all(f >= PARAMS.f_min - 1e-9)
+        np.testing.assert_allclose(daqp(L, tau), f, atol=1e-6)
+    assert quadprog.fallbacks == 0
+
+
+def test_infeasible_torque_takes_the_counted_fallback_and_gives_finite_forces():
+    distribution = ForceDistribution(PARAMS.f_min)
+    # the reference rig's muscles positively span torque space: every torque is feasible there.
+    # With all moment arms about x of one sign (as after losing muscles), +x torque is not.
+    L = muscle_jacobian(JOINT, np.array([1.0, 0, 0, 0]), PARAMS)
+    L[:, 0] = np.abs(L[:, 0]) + 0.01
+    tau = np.array([0.5, 0.0, 0.0])
+    f = distribution(L, tau)
+    assert distribution.fallbacks == 1
+    assert np.all(np.isfinite(f)) and np.all(f >= PARAMS.f_min - 1e-9)
+    np.testing.assert_allclose(f, PARAMS.f_min, atol=1e-6)  # the least -x torque it can make
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_orientation_error_is_half_a_small_body_rotation(seed):
+    rng = np.random.default_rng(seed)
+    alpha = quat.from_rotation_vector(rng.normal(size=3))
+    rho = rng.normal(scale=1e-3, size=3)
+    alpha_d = quat.multiply(alpha, quat.from_rotation_vector(rho))
+    np.testing.assert_allclose(orientation_error(alpha, alpha_d), rho / 2, atol=1e-9)
+    assert rotation_angle(alpha, alpha_d) == pytest.approx(np.linalg.norm(rho), rel=1e-6)
+    np.testing.assert_allclose(orientation_error(alpha, -alpha_d), rho / 2, atol=1e-9)  # sign-invariant
+
+
+def test_stability_conditions_hold_for_the_defaults_and_fail_for_a_violating_set():
+    assert check_stability().holds
+    assert check_stability(DSCGains(), c1=10.0, c2=0.005, k_e=1.0).holds
+    bad = check_stability(DSCGains(Lambda2=1.0), c1=10.0, c2=0.005, k_e=1.0)
+    assert not bad.conditions["31"] and bad.conditions["28"]
+    assert not check_stability(DSCGains(mu1=0.5), c1=10.0, c2=0.005, k_e=0.1).conditions["28"]
