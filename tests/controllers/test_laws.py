@@ -64,3 +64,11 @@ def test_stability_conditions_hold_for_the_defaults_and_fail_for_a_violating_set
     bad = check_stability(DSCGains(Lambda2=1.0), c1=10.0, c2=0.005, k_e=1.0)
     assert not bad.conditions["31"] and bad.conditions["28"]
     assert not check_stability(DSCGains(mu1=0.5), c1=10.0, c2=0.005, k_e=0.1).conditions["28"]
+
+
+def test_stability_command_prints_every_condition(capsys):
+    from controllers.stability import main
+
+    assert main() == 0
+    out = capsys.readouterr().out
+    assert all(f"({n}) holds" in out for n in range(28, 33))
