@@ -5,7 +5,7 @@ from __future__ import annotations
 from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.adaptive import AdaptiveDSCCentral
-from controllers.gains import AdaptiveGains, DSCGains
+from controllers.gains import AdaptiveGains
 from fmus.controller_io import M
 from fmus.dsc_fmu import CENTRAL_GAINS, DSC
 from fmus.slave import Variable, array_variables

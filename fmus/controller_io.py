@@ -6,7 +6,7 @@ from plant import RigParameters
 
 from .slave import Variable, array_variables
 
-__all__ = ["plant_feedback", "reference_inputs", "M"]
+__all__ = ["plant_feedback", "reference_inputs", "muscle_index", "check_muscle_index", "M"]
 
 #: Number of muscles of the rig the FMUs are built for.
 M = RigParameters().n_muscles
@@ -27,3 +27,14 @@ def reference_inputs() -> list[Variable]:
     table += array_variables("omega_d", 3, "input", "rad/s", "desired body-frame angular velocity, axis {i}")
     table += array_variables("omega_dot_d", 3, "input", "rad/s2", "desired body-frame angular acceleration, axis {i}")
     return table
+
+
+def muscle_index() -> Variable:
+    """The Integer parameter ``muscle`` of a per-muscle FMU (SPEC section 4)."""
+    return Variable("muscle", "parameter", "1", "1-based index of the muscle this controller drives", 1, integer=True)
+
+
+def check_muscle_index(slave) -> None:
+    """Raise ``ValueError`` unless the slave's ``muscle`` parameter is >= 1."""
+    if slave.value("muscle") < 1:
+        raise ValueError(f"muscle must be an integer >= 1, got {int(slave.value('muscle'))}")

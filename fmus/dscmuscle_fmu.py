@@ -8,6 +8,7 @@ from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.dsc import DSCMuscle as DSCMuscleLaw
 from controllers.gains import DSCGains
+from fmus.controller_io import check_muscle_index, muscle_index
 from fmus.slave import TableSlave, Variable
 from fmus.tables import MUSCLE_RIG, GainReader, gain_variables, rig_parameters, rig_variables
 
@@ -24,7 +25,7 @@ class DSCMuscle(TableSlave):
 
     @classmethod
     def variables(cls) -> list[Variable]:
-        table = [Variable("muscle", "parameter", "1", "1-based index of the muscle this controller drives", 1, integer=True)]
+        table = [muscle_index()]
         table += rig_variables(MUSCLE_RIG) + [v for v in gain_variables(DSCGains) if v.name in _GAINS]
         table += [
             Variable("phi1", "input", "N", "virtual control force from the central DSC"),
@@ -36,8 +37,7 @@ class DSCMuscle(TableSlave):
         return table
 
     def initialize(self) -> None:
-        if self.value("muscle") < 1:
-            raise ValueError(f"muscle must be an integer >= 1, got {int(self.value('muscle'))}")
+        check_muscle_index(self)
         self.gains = GainReader(self, DSCGains)
         self.law = DSCMuscleLaw(rig_parameters(self, MUSCLE_RIG), self.gains.read())
         self._inputs = [self.group(n) for n in ("phi1", "phi2_ffw", "f", "theta_dot")]

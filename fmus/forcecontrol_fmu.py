@@ -8,6 +8,7 @@ from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.cfc import ForceController
 from controllers.gains import CFCGains
+from fmus.controller_io import check_muscle_index, muscle_index
 from fmus.slave import TableSlave, Variable
 from fmus.tables import MUSCLE_RIG, GainReader, gain_variables, rig_parameters, rig_variables
 
@@ -24,7 +25,7 @@ class ForceControl(TableSlave):
 
     @classmethod
     def variables(cls) -> list[Variable]:
-        table = [Variable("muscle", "parameter", "1", "1-based index of the muscle this controller drives", 1, integer=True)]
+        table = [muscle_index()]
         table += rig_variables(MUSCLE_RIG) + [v for v in gain_variables(CFCGains) if v.name in _GAINS]
         table += [
             Variable("f_d", "input", "N", "desired muscle force"),
@@ -35,8 +36,7 @@ class ForceControl(TableSlave):
         return table
 
     def initialize(self) -> None:
-        if self.value("muscle") < 1:
-            raise ValueError(f"muscle must be an integer >= 1, got {int(self.value('muscle'))}")
+        check_muscle_index(self)
         self.gains = GainReader(self, CFCGains)
         self.law = ForceController(rig_parameters(self, MUSCLE_RIG), self.gains.read())
         self._f_d, self._f, self._v = self.group("f_d"), self.group("f"), self.group("v")

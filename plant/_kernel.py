@@ -1,6 +1,6 @@
 """Compiled plant step: the equations of :mod:`plant.dynamics`, fused for numba.
 
-This file is self-contained (numpy, numba and math only) because
+This file is self-contained (numba and math only) because
 :mod:`plant.compiled` copies it to a content-addressed cache folder and imports
 it from there, so that numba's on-disk cache, which is keyed by the source
 file's path, survives FMUs being extracted to fresh folders.
@@ -12,7 +12,6 @@ scalars at the indices below, ``o``/``p`` the origins (world) and insertions
 
 import math
 
-import numpy as np
 from numba import njit
 
 # indices into the packed scalar array ``sc``
