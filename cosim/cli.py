@@ -1,36 +1,135 @@
-"""The ``cosim`` command line."""
+"""The ``cosim`` command line: build, run, reproduce, draw, demo."""
 
 from __future__ import annotations
 
 import argparse
 import sys
+import time
 from pathlib import Path
 
-__all__ = ["main"]
+__all__ = ["main", "parse_set"]
+
+
+def parse_set(items: list[str]) -> dict[str, float | int]:
+    """``["dsc.Lambda1=8", "muscle1.muscle=1"]`` -> ``{"dsc.Lambda1": 8, ...}``; a clear error for bad items."""
+    out: dict[str, float | int] = {}
+    for item in items or []:
+        key, sep, value = item.partition("=")
+        component, dot, name = key.partition(".")
+        if not sep or not dot or not component or not name:
+            raise ValueError(f"--set {item!r} must read COMPONENT.PARAMETER=VALUE, e.g. plant.mu_c=0.2")
+        try:
+            out[key] = int(value)
+        except ValueError:
+            try:
+                out[key] = float(value)
+            except ValueError:
+                raise ValueError(f"--set {item!r}: {value!r} is not a number") from None
+    return out
+
+
+class Progress:
+    """A one-line progress bar on stderr."""
+
+    def __init__(self, label: str, stream=sys.stderr) -> None:
+        self.label, self.stream, self.start = label, stream, time.perf_counter()
+        self.shown = -1
+
+    def __call__(self, fraction: float) -> None:
+        percent = int(100 * fraction)
+        if percent == self.shown:
+            return
+        if not self.stream.isatty():  # a log file: a few lines, not a redrawn bar
+            if percent % 25 == 0:
+                self.stream.write(f"{self.label}: {percent}% ({time.perf_counter() - self.start:.1f} s)\n")
+                self.stream.flush()
+            self.shown = percent
+            return
+        self.shown = percent
+        bar = "#" * (percent // 4)
+        self.stream.write(f"\r{self.label} [{bar:<25}] {percent:3d}% {time.perf_counter() - self.start:5.1f} s")
+        if percent >= 100:
+            self.stream.write("\n")
+        self.stream.flush()
+
+
+def _run(args) -> int:
+    from .api import run
+    from .fmi import CosimError
+
+    out = Path(args.out or f"results/{Path(args.loop).stem}-{args.friction}")
+    try:
+        overrides = parse_set(args.set)
+        result = run(args.loop, args.friction, overrides, args.stop_time, args.algorithm, args.fmu_dir, progress=Progress(f"{Path(args.loop).stem} {args.friction}"))
+    except CosimError as error:
+        print(f"\nerror: {error}", file=sys.stderr)
+        if error.result is not None and len(error.result.time):
+            error.result.save(out)
+            print(f"wrote what was recorded up to t = {error.result.time[-1]:g} s to {out}", file=sys.stderr)
+        return 1
+    except ValueError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    result.save(out)
+    m = result.metrics
+    print(f"mean error {m['mean_error']:.5f} rad, RMS {m['rms_error']:.5f} rad, max {m['max_error']:.5f} rad; mean |v| {m['mean_effort']:.3f} V, max |v| {m['max_effort']:.2f} V")
+    print(f"wrote {out / 'results.csv'}, {out / 'metrics.json'} and {out / 'errors.png'}")
+    return 0
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="cosim", description="Musculoskeletal co-simulation with FMUs.")
     commands = parser.add_subparsers(dest="command", required=True)
+
     build = commands.add_parser("build", help="build all FMUs (same as python -m fmus)")
     build.add_argument("--out", default="build/fmus", help="destination folder (default: build/fmus)")
-    demo = commands.add_parser("demo", help="run the Plant FMU under a voltage profile and plot it")
+
+    run = commands.add_parser("run", help="run a closed loop through its FMUs")
+    run.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
+    run.add_argument("--friction", choices=("low", "high"), default="low", help="friction preset of the plant (default: low)")
+    run.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
+    run.add_argument("--stop-time", type=float, default=15.0, help="simulated time in s (default: 15)")
+    run.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"), default="gauss-seidel", help="master algorithm (default: gauss-seidel)")
+    run.add_argument("--fmu-dir", default=None, help="folder of FMUs for sources not found beside the .ssd (default: the project's, built on demand)")
+    run.add_argument("--out", default=None, help="output folder (default: results/LOOP-FRICTION)")
+
+    reproduce = commands.add_parser("reproduce", help="the paper's five scenarios: table, figures, REPORT.md")
+    reproduce.add_argument("--out", default="results", help="output folder (default: results)")
+    reproduce.add_argument("--stop-time", type=float, default=15.0, help="simulated time per run in s (default: 15)")
+
+    draw = commands.add_parser("draw", help="draw the reference rig (3D and top view) as PNG")
+    draw.add_argument("--out", default="rig.png", help="PNG file (default: rig.png)")
+
+    demo = commands.add_parser("demo", help="run the Plant FMU alone under a voltage profile and plot it")
     demo.add_argument("--out", default="results/demo", help="output folder (default: results/demo)")
     demo.add_argument("--stop-time", type=float, default=3.0, help="simulated time (s)")
-    args = parser.parse_args(argv)
 
+    args = parser.parse_args(argv)
     if args.command == "build":
         from fmus.build import build_all
 
         for path in build_all(Path(args.out)):
             print(path)
-    elif args.command == "demo":
-        from cosim.demo import plant_demo
+        return 0
+    if args.command == "run":
+        return _run(args)
+    if args.command == "reproduce":
+        from .reproduce import main as reproduce_main
+
+        return reproduce_main(args.out, args.stop_time)
+    if args.command == "draw":
+        from .draw import draw_rig
+
+        print(draw_rig(args.out))
+        return 0
+    if args.command == "demo":
+        from .demo import plant_demo
 
         if not args.stop_time > 2.0:
             parser.error(f"--stop-time must be > 2 s (the profile ends at 1.5 s), got {args.stop_time}")
         plant_demo(args.out, args.stop_time)
-    return 0
+        return 0
+    return 2
 
 
 if __name__ == "__main__":

@@ -3,7 +3,8 @@
 Every 1 ms tick at time ``t``, in Gauss-Seidel order: the reference and the
 central controller (when their 5 ms period divides the tick) from the plant's
 outputs at ``t``; the muscle controllers from the central outputs (held) and
-the plant's outputs at ``t``; then the plant over ``[t, t + 1 ms)``.
+the plant's outputs at ``t``; then the plant over ``[t, t + 1 ms)``. Samples
+every 5 ms and at the stop time, where nothing steps, as :mod:`cosim.master`.
 """
 
 from __future__ import annotations
@@ -74,7 +75,11 @@ def run_direct(
     n_ticks = int(round(stop_time / PLANT_STEP))
     rows = {k: [] for k in ("time", "alpha", "omega", "alpha_d", "omega_d", "v", "f")}
     v = np.zeros(m)
-    for k in range(n_ticks + 1):
+    def record(t):
+        for name, value in (("time", t), ("alpha", plant.alpha), ("omega", plant.omega), ("alpha_d", alpha_d), ("omega_d", omega_d), ("v", v), ("f", plant.f)):
+            rows[name].append(np.array(value, dtype=float))
+
+    for k in range(n_ticks):
         t = k * PLANT_STEP
         if k % CENTRAL_EVERY == 0:
             alpha_d, omega_d, omega_dot_d = trajectory.at(t)
@@ -82,15 +87,14 @@ def run_direct(
                 f_d = central.step(plant.alpha, plant.omega, alpha_d, omega_d, omega_dot_d)
             else:
                 phi1, phi2_ffw = central.step(plant.alpha, plant.omega, plant.f, alpha_d, omega_d, omega_dot_d, CENTRAL_EVERY * PLANT_STEP)
-        if k == n_ticks:
-            break
         for i, muscle in enumerate(muscles):
             if loop == "cfc":
                 v[i] = muscle.step(f_d[i : i + 1], plant.f[i : i + 1], PLANT_STEP)[0]
             else:
                 v[i] = muscle.step(phi1[i : i + 1], phi2_ffw[i : i + 1], plant.f[i : i + 1], plant.theta_dot[i : i + 1], PLANT_STEP)[0]
         if k % CENTRAL_EVERY == 0:
-            for name, value in (("time", t), ("alpha", plant.alpha), ("omega", plant.omega), ("alpha_d", alpha_d), ("omega_d", omega_d), ("v", v), ("f", plant.f)):
-                rows[name].append(np.array(value, dtype=float))
+            record(t)
         plant.step(v, PLANT_STEP)
+    alpha_d, omega_d, _ = trajectory.at(n_ticks * PLANT_STEP)
+    record(n_ticks * PLANT_STEP)  # the stop time: recorded, nothing steps
     return DirectResult(**{k: np.array(val) for k, val in rows.items()}, controllers={"central": central, "muscles": muscles})

@@ -7,7 +7,9 @@ model description is then completed where pythonfmu 0.7.0 leaves gaps:
 
 - ``unit`` attributes on every Real and the matching ``UnitDefinitions``;
 - ``ModelStructure/InitialUnknowns`` listing the outputs (they are
-  ``initial="calculated"``: valid right after initialisation).
+  ``initial="calculated"``: valid right after initialisation);
+- ``dependencies=""`` on the outputs of FMUs without direct feedthrough
+  (plant, reference), which a Gauss-Seidel master uses to order the steps.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ from xml.etree import ElementTree as ET
 
 from . import FMUS
 
-__all__ = ["build_fmu", "build_all", "UNITS", "main"]
+__all__ = ["build_fmu", "build_script", "build_all", "UNITS", "main"]
 
 ROOT = Path(__file__).resolve().parent.parent
 PACKAGES = ("plant", "controllers", "fmus")
@@ -56,19 +58,15 @@ UNITS: dict[str, dict[str, float]] = {
 }
 
 
-def _load_slave_class(script: Path):
-    """Import a slave script under its own module name and return its FMU class."""
+def _load_slave_class(script: Path, name: str):
+    """Import a slave script under its own module name and return its FMU class ``name``."""
     spec = importlib.util.spec_from_file_location(script.stem, script)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    name = FMUS_BY_SCRIPT[script.name]
     return getattr(module, name)
 
 
-FMUS_BY_SCRIPT = {script: name for name, script in FMUS.items()}
-
-
-def _complete_model_description(xml: bytes, table) -> bytes:
+def _complete_model_description(xml: bytes, table, feedthrough: bool) -> bytes:
     root = ET.fromstring(xml)
     for element in root.iter():
         element.text = element.text.strip() or None if element.text else None
@@ -97,6 +95,9 @@ def _complete_model_description(xml: bytes, table) -> bytes:
         position = list(root).index(root.find("CoSimulation")) + 1
         root.insert(position, definitions)
     structure = root.find("ModelStructure")
+    if not feedthrough:
+        for unknown in structure.findall("Outputs/Unknown"):
+            unknown.set("dependencies", "")
     if output_indices and structure.find("InitialUnknowns") is None:
         initial = ET.SubElement(structure, "InitialUnknowns")
         for index in output_indices:
@@ -106,13 +107,22 @@ def _complete_model_description(xml: bytes, table) -> bytes:
 
 def build_fmu(name: str, out: Path) -> Path:
     """Build the FMU ``name`` (a key of :data:`fmus.FMUS`) into ``out/<name>.fmu``."""
-    from pythonfmu.builder import FmuBuilder
-
     if name not in FMUS:
         raise ValueError(f"unknown FMU {name!r}; known: {sorted(FMUS)}")
+    return build_script(ROOT / "fmus" / FMUS[name], name, out)
+
+
+def build_script(script: Path, name: str, out: Path) -> Path:
+    """Build the slave class ``name`` of ``script`` (a :class:`~fmus.slave.TableSlave`) into ``out/<name>.fmu``.
+
+    The script's file name is its module name inside the FMU: it must be unique
+    among all FMUs loaded into one process.
+    """
+    from pythonfmu.builder import FmuBuilder
+
+    script = Path(script)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    script = ROOT / "fmus" / FMUS[name]
     target = out / f"{name}.fmu"
     with tempfile.TemporaryDirectory(prefix="msk-fmu-") as tmp:
         staging = Path(tmp)
@@ -133,14 +143,14 @@ def build_fmu(name: str, out: Path) -> Path:
         finally:
             sys.path.remove(str(staging))
             sys.modules.pop(script.stem, None)
-        slave = _load_slave_class(script)
+        slave = _load_slave_class(script, name)
         table = slave.variables()
         requirements = "\n".join(slave.requirements) + "\n"
         with zipfile.ZipFile(built) as source, zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as sink:
             for item in source.infolist():
                 data = source.read(item.filename)
                 if item.filename == "modelDescription.xml":
-                    data = _complete_model_description(data, table)
+                    data = _complete_model_description(data, table, slave.feedthrough)
                 sink.writestr(item, data)
             sink.writestr("resources/requirements.txt", requirements)
     return target

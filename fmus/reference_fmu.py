@@ -18,6 +18,7 @@ class Reference(TableSlave):
 
     description = "Reference trajectory: rotation up and back about a fixed axis in the X-Y plane"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=STEP)
+    feedthrough = False
 
     @classmethod
     def variables(cls) -> list[Variable]:

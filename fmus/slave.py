@@ -93,6 +93,10 @@ class TableSlave(Fmi2Slave):
 
     #: Extra wheels the FMU needs at run time (written into its requirements.txt).
     requirements: ClassVar[Sequence[str]] = ("numpy",)
+    #: Whether outputs after ``doStep(t, h)`` depend on the inputs set at ``t`` (a sampled controller).
+    #: ``False`` for models whose outputs are functions of their state only (the plant, the
+    #: reference); the model description then lists their outputs with ``dependencies=""``.
+    feedthrough: ClassVar[bool] = True
 
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)

@@ -2,25 +2,14 @@
 
 from __future__ import annotations
 
-from ctypes import byref
 from pathlib import Path
 
 import pytest
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import (
-    FMU2Slave,
-    calloc,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    free,
-)
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Slave
 
+from cosim.fmi import logging_callbacks, release_log
 from fmus.build import build_all
-
-STATUS = ["OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING"]
 
 
 @pytest.fixture(scope="session")
@@ -36,23 +25,15 @@ class LoggedSlave:
     def __init__(self, fmu: Path, unzip_dir: str, instance_name: str = "instance") -> None:
         self.md = read_model_description(fmu)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.messages: list[tuple[str, str]] = []
+        self.messages: list[str] = []
         self.slave = FMU2Slave(
             guid=self.md.guid, unzipDirectory=unzip_dir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name
         )
-        callbacks = fmi2CallbackFunctions()
-        callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
-        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(callbacks))
-        self._callbacks = callbacks
-        self.slave.instantiate(callbacks=callbacks, loggingOn=True)
-
-    def _log(self, component, instance_name, status, category, message) -> None:
-        self.messages.append((STATUS[status], message.decode("utf-8")))
+        self._callbacks = logging_callbacks(self.messages)
+        self.slave.instantiate(callbacks=self._callbacks, loggingOn=True)
 
     def log_text(self) -> str:
-        return "\n".join(f"[{s}] {m}" for s, m in self.messages)
+        return "\n".join(self.messages)
 
     def set(self, values: dict[str, float]) -> None:
         reals = {k: v for k, v in values.items() if k != "substeps"}
@@ -76,6 +57,7 @@ class LoggedSlave:
             self.slave.terminate()
         finally:
             self.slave.freeInstance()
+            release_log(self._callbacks)
 
 
 @pytest.fixture

@@ -1,0 +1,203 @@
+"""Python API: ``cosim.run("dsc", friction="high")`` runs a loop through the FMUs and returns a :class:`CosimResult`."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from plant.parameters import FRICTION_PRESETS
+
+from .master import Master, Recording
+from .metrics import error_rotation_vectors, tracking_metrics
+from .system import LOOPS, SystemDescription, SystemError, loop_path, read_ssd
+
+__all__ = ["run", "load_system", "CosimResult", "friction_overrides"]
+
+
+@dataclass
+class CosimResult:
+    """A co-simulation's time series by variable name (``"plant.alpha[1]"``), with its metrics.
+
+    Attributes
+    ----------
+    name : str
+        The system (loop) name.
+    time : ndarray
+        Sample times (s).
+    series : dict[str, ndarray]
+        Every recorded output, ``component.variable``.
+    metrics : dict[str, float]
+        SPEC section 5 (rad, rad/s, V), plus ``qp_fallbacks`` when the central controller reports them.
+    settings : dict
+        How the run was made (loop, friction, overrides, algorithm, stop time).
+    """
+
+    name: str
+    time: np.ndarray
+    series: dict[str, np.ndarray]
+    metrics: dict[str, float] = field(default_factory=dict)
+    settings: dict = field(default_factory=dict)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        if name == "time":
+            return self.time
+        return self.series[name]
+
+    def _stack(self, component: str, base: str, n: int) -> np.ndarray:
+        return np.column_stack([self.series[f"{component}.{base}[{k}]"] for k in range(1, n + 1)])
+
+    @property
+    def alpha(self) -> np.ndarray:
+        return self._stack("plant", "alpha", 4)
+
+    @property
+    def omega(self) -> np.ndarray:
+        return self._stack("plant", "omega", 3)
+
+    @property
+    def alpha_d(self) -> np.ndarray:
+        return self._stack("reference", "alpha_d", 4)
+
+    @property
+    def omega_d(self) -> np.ndarray:
+        return self._stack("reference", "omega_d", 3)
+
+    @property
+    def error_vectors(self) -> np.ndarray:
+        """Body-frame rotation vectors from actual to desired orientation (rad), per sample."""
+        return error_rotation_vectors(self.alpha, self.alpha_d)
+
+    @property
+    def angle_error(self) -> np.ndarray:
+        return np.linalg.norm(self.error_vectors, axis=1)
+
+    def to_csv(self, path: str | Path) -> Path:
+        """Write every series as CSV in FMI cross-check form (``fmpy.util.read_csv`` reads it)."""
+        return write_series_csv(path, self.time, self.series)
+
+    def plot(self, path: str | Path, title: str | None = None) -> Path:
+        """The velocity and angle errors of Fig. 3 as PNG."""
+        from .plots import plot_errors
+
+        return plot_errors(self, path, title)
+
+    def save(self, out: str | Path) -> Path:
+        """Write ``results.csv``, ``metrics.json`` and ``errors.png`` into ``out``."""
+        out = Path(out)
+        out.mkdir(parents=True, exist_ok=True)
+        self.to_csv(out / "results.csv")
+        (out / "metrics.json").write_text(json.dumps({**self.metrics, "settings": self.settings}, indent=2) + "\n")
+        if len(self.time) > 1 and "plant.alpha[1]" in self.series:
+            self.plot(out / "errors.png")
+        return out
+
+
+def write_series_csv(path: str | Path, time: np.ndarray, series: dict[str, np.ndarray]) -> Path:
+    names = ["time"] + list(series)
+    data = np.column_stack([time] + [series[n] for n in series]) if len(time) else np.zeros((0, len(names)))
+    path = Path(path)
+    with open(path, "w") as f:
+        f.write(",".join(f'"{n}"' for n in names) + "\n")
+        np.savetxt(f, data, fmt="%.17g", delimiter=",")
+    return path
+
+
+def load_system(loop: str | Path) -> SystemDescription:
+    """A built-in loop (``"cfc"``, ``"dsc"``, ``"adsc"``) or an ``.ssd`` file."""
+    if str(loop) in LOOPS:
+        return read_ssd(loop_path(str(loop)))
+    path = Path(loop)
+    if path.suffix != ".ssd":
+        raise SystemError(f"loop must be one of {', '.join(LOOPS)} or a path to an .ssd file, got {str(loop)!r}")
+    return read_ssd(path)
+
+
+def friction_overrides(friction: str) -> dict[str, float]:
+    """The plant parameters of a friction preset, as ``{"plant.tau_s": ...}``."""
+    if friction not in FRICTION_PRESETS:
+        raise SystemError(f"friction must be one of {', '.join(FRICTION_PRESETS)}, got {friction!r}")
+    return {f"plant.{k}": v for k, v in FRICTION_PRESETS[friction].items()}
+
+
+def _split(overrides: dict[str, float]) -> dict[str, dict[str, float]]:
+    by_component: dict[str, dict[str, float]] = {}
+    for key, value in overrides.items():
+        component, _, name = key.partition(".")
+        if not name:
+            raise SystemError(f"override {key!r} must be COMPONENT.PARAMETER, e.g. plant.mu_c")
+        by_component.setdefault(component, {})[name] = value
+    return by_component
+
+
+def effort_sources(system: SystemDescription) -> list[str]:
+    """The outputs that drive the plant's voltage inputs ``v[i]`` (the control effort)."""
+    return [f"{c.start_element}.{c.start_connector}" for c in system.connections if c.end_element == "plant" and c.end_connector.startswith("v[")]
+
+
+def result_from(system: SystemDescription, recording: Recording, settings: dict) -> CosimResult:
+    series = {name: recording.values[:, k].copy() for k, name in enumerate(recording.names)}
+    result = CosimResult(system.name, recording.time.copy(), series, {}, settings)
+    if len(result.time) and "plant.alpha[1]" in series and "reference.alpha_d[1]" in series:
+        v = np.column_stack([series[s] for s in effort_sources(system)])
+        result.metrics = tracking_metrics(result.alpha, result.omega, result.alpha_d, result.omega_d, v)
+        fallbacks = [series[n][-1] for n in series if n.endswith(".qp_fallbacks")]
+        if fallbacks:
+            result.metrics["qp_fallbacks"] = int(sum(fallbacks))
+    return result
+
+
+def run(
+    loop: str | Path | SystemDescription = "dsc",
+    friction: str = "low",
+    overrides: dict[str, float] | None = None,
+    stop_time: float = 15.0,
+    algorithm: str = "gauss-seidel",
+    fmu_dir: str | Path | None = None,
+    record_interval: float = 5e-3,
+    progress: Callable[[float], None] | None = None,
+) -> CosimResult:
+    """Run a closed loop through its FMUs with the multi-rate master.
+
+    Parameters
+    ----------
+    loop : {"cfc", "dsc", "adsc"}, path to an ``.ssd`` file, or a SystemDescription
+    friction : {"low", "high"}
+        Friction preset applied to the component ``plant`` when the system has one (before ``overrides``).
+    overrides : dict, optional
+        ``{"component.parameter": value}``, e.g. ``{"dsc.Lambda1": 8}``.
+    stop_time : float
+        Simulated time (s).
+    algorithm : {"gauss-seidel", "jacobi"}
+    fmu_dir : path, optional
+        Where to find FMUs that are not beside the system description;
+        default: the project's FMUs, built on first use.
+    record_interval : float
+        Sampling interval of the recorded series and the metrics (s).
+
+    Raises
+    ------
+    CosimError
+        With the component, variable and time of the failure; its ``result``
+        holds the series recorded up to the failure.
+    """
+    from .fmi import CosimError
+    from .fmucache import project_fmu_dir
+
+    system = loop if isinstance(loop, SystemDescription) else load_system(loop)
+    settings = {"loop": system.name, "friction": friction, "overrides": dict(overrides or {}), "algorithm": algorithm, "stop_time": stop_time}
+    preset = friction_overrides(friction) if any(c.name == "plant" for c in system.components) else {}
+    parameters = _split({**preset, **(overrides or {})})
+    fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir()
+    with Master(system, fmu_dir, algorithm) as master:
+        record = [f"{i.name}.{v.name}" for i in master.instances for v in i.fmu.md.modelVariables if v.causality == "output"]
+        try:
+            recording = master.run(stop_time, record, record_interval, parameters, progress)
+        except CosimError as error:
+            if error.result is not None:
+                error.result = result_from(system, error.result, settings)
+            raise
+    return result_from(system, recording, settings)

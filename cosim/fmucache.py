@@ -1,0 +1,59 @@
+"""The project's FMUs, built on demand into a cache folder keyed by a hash of their sources."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+__all__ = ["project_fmu_dir", "source_hash", "PROJECT_FMUS"]
+
+ROOT = Path(__file__).resolve().parent.parent
+PACKAGES = ("plant", "controllers", "fmus")
+
+
+def _fmus():
+    from fmus import FMUS
+
+    return FMUS
+
+
+PROJECT_FMUS = tuple(_fmus())
+
+
+def source_hash() -> str:
+    """Hash of every source file an FMU carries, and of the pythonfmu version that wraps it."""
+    import pythonfmu
+
+    digest = hashlib.sha256(pythonfmu.__version__.encode())
+    for package in PACKAGES:
+        for path in sorted((ROOT / package).rglob("*.py")):
+            digest.update(str(path.relative_to(ROOT)).encode())
+            digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def project_fmu_dir(progress=None) -> Path:
+    """A folder holding every project FMU built from the current sources (built once, then reused)."""
+    from fmus.build import build_all
+    from plant.compiled import cache_root
+
+    target = cache_root() / f"fmus-{source_hash()}"
+    if all((target / f"{name}.fmu").is_file() for name in PROJECT_FMUS):
+        return target
+    if progress:
+        progress(f"building the FMUs into {target}")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=".fmus-", dir=target.parent))
+    try:
+        build_all(staging)
+        try:
+            os.replace(staging, target)
+        except OSError:  # another process built them first
+            shutil.rmtree(staging, ignore_errors=True)
+    finally:
+        if staging.exists():
+            shutil.rmtree(staging, ignore_errors=True)
+    return target

@@ -1,0 +1,308 @@
+"""The multi-rate co-simulation master on FMPy.
+
+Semantics (what the tests check):
+
+- The base tick is the greatest common divisor of the components' step sizes;
+  a component steps at the ticks its period divides, from ``t`` by its own
+  step, and its outputs are held in between.
+- **Gauss-Seidel** (default, the paper's Simulink setup): within a tick,
+  components with direct feedthrough (the controllers) step first, in the
+  topological order of the connections among them (central controller before
+  the muscle controllers), each reading the newest values; components without
+  direct feedthrough (plant, reference: outputs that depend on their state
+  only, declared by ``dependencies=""`` in their model description) are read
+  as they are at ``t`` and step last. So controller outputs computed from
+  the plant's outputs at ``t`` drive the plant over ``[t, t + h)``.
+- **Jacobi** (what libcosim does): every due component steps from the values
+  as they were at the start of the tick, which delays each sampled
+  controller by one of its steps.
+- Variables are recorded every ``record_interval`` as the consumers see them
+  at ``t``, and at the stop time.
+- Every instance is terminated and freed, also when a step fails; the error
+  then carries what was recorded so far.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+
+from .fmi import CosimError, FMUFile, Instance
+from .system import SystemDescription
+
+__all__ = ["Master", "Recording", "ALGORITHMS", "CosimError"]
+
+ALGORITHMS = ("gauss-seidel", "jacobi")
+_NS = 1e9  # step sizes are handled as integer nanoseconds
+
+
+@dataclass
+class Recording:
+    """Recorded time series: ``time`` (s) and ``values`` (samples x variables) named ``component.variable``."""
+
+    time: np.ndarray
+    names: list[str]
+    values: np.ndarray
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            return self.values[:, self.names.index(name)]
+        except ValueError:
+            raise KeyError(f"{name!r} was not recorded") from None
+
+
+def _ticks(step: float, what: str) -> int:
+    if not (isinstance(step, (int, float)) and math.isfinite(step) and step > 0):
+        raise CosimError(f"{what} must be a positive number of seconds, got {step!r}")
+    n = round(step * _NS)
+    if n < 1 or abs(n - step * _NS) > 1e-3:
+        raise CosimError(f"{what} = {step!r} s is not a whole number of nanoseconds; step sizes must be commensurate")
+    return int(n)
+
+
+class Master:
+    """Load a system's FMUs, connect and initialise the components, and step them at their own rates.
+
+    Parameters
+    ----------
+    system : SystemDescription
+        Components (instance names, FMU sources, steps, parameters) and connections.
+    fmu_dir : path, optional
+        Folder in which to look for FMU sources that are not found beside the
+        system description (the project's FMU cache for the built-in loops).
+    algorithm : {"gauss-seidel", "jacobi"}
+
+    Use as a context manager, or call :meth:`close`: every instance is freed.
+    """
+
+    def __init__(self, system: SystemDescription, fmu_dir: str | Path | None = None, algorithm: str = "gauss-seidel") -> None:
+        if algorithm not in ALGORITHMS:
+            raise CosimError(f"algorithm must be one of {', '.join(ALGORITHMS)}, got {algorithm!r}")
+        self.system = system
+        self.algorithm = algorithm
+        self.instances: list[Instance] = []
+        self._unzip_root = Path(tempfile.mkdtemp(prefix="msk-cosim-"))
+        try:
+            self._load(Path(fmu_dir) if fmu_dir else None)
+            self._wire()
+        except BaseException:
+            self.close()
+            raise
+
+    # -- loading and wiring ------------------------------------------------------------------
+
+    def _resolve(self, spec) -> Path:
+        candidates = []
+        source = Path(spec.source)
+        if source.is_absolute():
+            candidates.append(source)
+        else:
+            if self.system.path is not None:
+                candidates.append(self.system.path.parent / source)
+            if self._fmu_dir is not None:
+                candidates.append(self._fmu_dir / source.name)
+        for c in candidates:
+            if c.is_file():
+                return c
+        looked = ", ".join(str(c) for c in candidates) or spec.source
+        raise CosimError(f"component {spec.name!r}: FMU file {spec.source!r} not found (looked in {looked})", spec.name)
+
+    def _load(self, fmu_dir: Path | None) -> None:
+        self._fmu_dir = fmu_dir
+        files: dict[Path, FMUFile] = {}
+        names = [c.name for c in self.system.components]
+        if len(set(names)) != len(names):
+            raise CosimError(f"component names must be unique, got {names}")
+        for spec in self.system.components:
+            path = self._resolve(spec).resolve()
+            if path not in files:
+                try:
+                    files[path] = FMUFile(path, self._unzip_root)
+                except Exception as error:
+                    raise CosimError(f"component {spec.name!r}: cannot read FMU {path}: {error}", spec.name) from None
+            instance = Instance(spec.name, files[path], spec.step)
+            self.instances.append(instance)
+        self.by_name = {i.name: i for i in self.instances}
+
+    def _wire(self) -> None:
+        system = self.system
+        # step sizes: integer ticks of the greatest common divisor
+        steps = {i.name: _ticks(i.step, f"step size of component {i.name!r}") for i in self.instances}
+        tick = 0
+        for s in steps.values():
+            tick = math.gcd(tick, s)
+        self.tick_ns = tick
+        self.tick = tick / _NS
+        self.period = {name: s // tick for name, s in steps.items()}
+        # connections: one source per input, outputs to inputs
+        sources: dict[tuple[str, str], tuple[str, str]] = {}
+        for c in system.connections:
+            for element in (c.start_element, c.end_element):
+                if element not in self.by_name:
+                    raise CosimError(f"connection {c}: no component {element!r}; components: {', '.join(self.by_name)}")
+            self.by_name[c.start_element].fmu.variable(c.start_connector, c.start_element, "output")
+            self.by_name[c.end_element].fmu.variable(c.end_connector, c.end_element, "input")
+            key = (c.end_element, c.end_connector)
+            if key in sources:
+                raise CosimError(f"input {c.end_element}.{c.end_connector} is connected twice: from {'.'.join(sources[key])} and {c.start_element}.{c.start_connector}")
+            sources[key] = (c.start_element, c.start_connector)
+        self.sources = sources
+        outputs = {i.name: [] for i in self.instances}
+        for (src, var) in sources.values():
+            if var not in outputs[src]:
+                outputs[src].append(var)
+        self._extra_outputs = outputs
+        # order: feedthrough components topologically, then the state-only ones
+        feed = [i for i in self.instances if i.fmu.feedthrough]
+        after = {i.name: set() for i in feed}
+        for (dst, _), (src, _) in sources.items():
+            if dst in after and src in after and src != dst:
+                after[dst].add(src)
+        order: list[Instance] = []
+        placed: set[str] = set()
+        while len(order) < len(feed):
+            ready = [i for i in feed if i.name not in placed and after[i.name] <= placed]
+            if not ready:
+                loop = sorted(set(after) - placed)
+                raise CosimError(f"algebraic loop among components with direct feedthrough: {', '.join(loop)}")
+            order.append(ready[0])
+            placed.add(ready[0].name)
+        self.order = order + [i for i in self.instances if not i.fmu.feedthrough]
+
+    def _bind(self, record: Sequence[str]) -> None:
+        recorded = {i.name: [] for i in self.instances}
+        for name in record:
+            component, _, variable = name.partition(".")
+            if component not in self.by_name:
+                raise CosimError(f"cannot record {name!r}: no component {component!r}; components: {', '.join(self.by_name)}")
+            self.by_name[component].fmu.variable(variable, component, "output")
+            recorded[component].append(variable)
+        for instance in self.instances:
+            names = list(dict.fromkeys(self._extra_outputs[instance.name] + recorded[instance.name]))
+            inputs = [var for (dst, var) in self.sources if dst == instance.name]
+            instance.bind(inputs, names)
+        # per instance: where each input comes from (source instance, index into its outputs)
+        self._links = []
+        for instance in self.instances:
+            links = []
+            for k, var in enumerate(instance.input_names):
+                src, out = self.sources[(instance.name, var)]
+                links.append((k, self.by_name[src], self.by_name[src].output_names.index(out)))
+            self._links.append((instance, links))
+        self._recorded = [(self.by_name[n.partition(".")[0]], self.by_name[n.partition(".")[0]].output_names.index(n.partition(".")[2])) for n in record]
+
+    # -- running -------------------------------------------------------------------------------
+
+    def run(
+        self,
+        stop_time: float,
+        record: Sequence[str] = (),
+        record_interval: float | None = None,
+        parameters: dict[str, dict[str, float | int]] | None = None,
+        progress: Callable[[float], None] | None = None,
+    ) -> Recording:
+        """Initialise every component and run from 0 to ``stop_time`` seconds.
+
+        ``parameters`` (``{component: {name: value}}``) are applied on top of the
+        system description's. Raises :class:`CosimError`; its ``result`` then
+        holds the recording up to the failure.
+        """
+        stop_ticks = _ticks(stop_time, "stop time")
+        if stop_ticks % self.tick_ns:
+            raise CosimError(f"stop time {stop_time} s is not a multiple of the base tick {self.tick} s")
+        n_ticks = stop_ticks // self.tick_ns
+        record_interval = record_interval or max(i.step for i in self.instances)
+        every = _ticks(record_interval, "record interval")
+        if every % self.tick_ns:
+            raise CosimError(f"record interval {record_interval} s is not a multiple of the base tick {self.tick} s")
+        every //= self.tick_ns
+        self._bind(record)
+        times: list[float] = []
+        rows: list[np.ndarray] = []
+
+        def recording() -> Recording:
+            values = np.array(rows) if rows else np.zeros((0, len(record)))
+            return Recording(np.array(times), list(record), values)
+
+        try:
+            self._initialize(stop_time, parameters or {})
+            self._loop(n_ticks, every, times, rows, progress)
+        except CosimError as error:
+            error.result = recording()
+            raise
+        return recording()
+
+    def _initialize(self, stop_time: float, overrides: dict) -> None:
+        specs = {c.name: c for c in self.system.components}
+        for name in overrides:
+            if name not in self.by_name:
+                raise CosimError(f"no component {name!r} to set parameters on; components: {', '.join(self.by_name)}")
+        # state-only components first, so that the controllers start from their outputs
+        order = [i for i in self.order if not i.fmu.feedthrough] + [i for i in self.order if i.fmu.feedthrough]
+        links = {inst.name: lk for inst, lk in self._links}
+        for instance in order:
+            instance.enter_initialization(0.0, stop_time)
+            instance.set_parameters({**specs[instance.name].parameters, **overrides.get(instance.name, {})})
+            for k, src, j in links[instance.name]:
+                instance.inputs[k] = src.outputs[j]
+            instance.write_inputs()
+            instance.exit_initialization()
+
+    def _loop(self, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
+        gauss_seidel = self.algorithm == "gauss-seidel"
+        snapshot = {i.name: i.outputs.copy() for i in self.instances}
+        held = {i.name: (i.outputs if (gauss_seidel and i.fmu.feedthrough) else snapshot[i.name]) for i in self.instances}
+        plan = []
+        for instance, links in self._links:
+            plan.append((instance, self.period[instance.name], [(k, held[src.name], j) for k, src, j in links]))
+        order = {i.name: n for n, i in enumerate(self.order)}
+        plan.sort(key=lambda p: order[p[0].name])
+        recorded = [(held[inst.name], j) for inst, j in self._recorded]
+        report = max(1, n_ticks // 100)
+        for k in range(n_ticks + 1):
+            t = k * self.tick
+            for i in self.instances:
+                snapshot[i.name][:] = i.outputs
+            if k < n_ticks:
+                for instance, period, links in plan:
+                    if k % period:
+                        continue
+                    if gauss_seidel and not instance.fmu.feedthrough:
+                        break  # record between the controllers and the state-only components
+                    self._step(instance, links, t)
+            if k % every == 0 or k == n_ticks:
+                times.append(t)
+                rows.append(np.array([arr[j] for arr, j in recorded]))
+            if k < n_ticks and gauss_seidel:
+                for instance, period, links in plan:
+                    if not instance.fmu.feedthrough and k % period == 0:
+                        self._step(instance, links, t)
+            if progress and (k % report == 0 or k == n_ticks):
+                progress(k / n_ticks if n_ticks else 1.0)
+
+    @staticmethod
+    def _step(instance: Instance, links, t: float) -> None:
+        inputs = instance.inputs
+        for k, arr, j in links:
+            inputs[k] = arr[j]
+        instance.do_step(t)
+
+    # -- tear-down -----------------------------------------------------------------------------
+
+    def close(self) -> None:
+        """Terminate and free every instance and remove the extracted FMUs."""
+        for instance in self.instances:
+            instance.close()
+        shutil.rmtree(self._unzip_root, ignore_errors=True)
+
+    def __enter__(self) -> "Master":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()

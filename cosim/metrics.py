@@ -1,0 +1,44 @@
+"""Metrics of a closed-loop run (SPEC section 5), sampled at the recording rate (200 Hz)."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+__all__ = ["error_rotation_vectors", "tracking_metrics", "METRIC_UNITS"]
+
+#: Units of every metric, as written into metrics.json's companion text.
+METRIC_UNITS = {
+    "mean_error": "rad",
+    "rms_error": "rad",
+    "max_error": "rad",
+    "mean_velocity_error": "rad/s",
+    "mean_effort": "V",
+    "max_effort": "V",
+}
+
+
+def error_rotation_vectors(alpha: np.ndarray, alpha_d: np.ndarray) -> np.ndarray:
+    """Body-frame rotation vectors (rad) from actual to desired orientation, shape (n, 3).
+
+    ``log(alpha^-1 ⊗ alpha_d)``; their norms are the angle errors ``e(t)``.
+    """
+    actual = Rotation.from_quat(np.asarray(alpha), scalar_first=True)
+    desired = Rotation.from_quat(np.asarray(alpha_d), scalar_first=True)
+    return (actual.inv() * desired).as_rotvec()
+
+
+def tracking_metrics(alpha, omega, alpha_d, omega_d, v) -> dict[str, float]:
+    """Position error ``e = 2 atan2(|vec q_e|, |eta_e|)`` (mean, RMS, max, rad), mean velocity error
+    ``|omega - omega_d|`` (rad/s) and control effort (mean and max ``|v|`` over muscles and samples, V).
+    """
+    e = np.linalg.norm(error_rotation_vectors(alpha, alpha_d), axis=1)
+    v = np.abs(np.asarray(v))
+    return {
+        "mean_error": float(np.mean(e)),
+        "rms_error": float(np.sqrt(np.mean(e * e))),
+        "max_error": float(np.max(e)),
+        "mean_velocity_error": float(np.mean(np.linalg.norm(np.asarray(omega) - np.asarray(omega_d), axis=1))),
+        "mean_effort": float(np.mean(v)),
+        "max_effort": float(np.max(v)),
+    }

@@ -1,0 +1,65 @@
+"""Figures: the error plots of the paper's Fig. 3, one run or all five scenarios."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Sequence
+
+
+__all__ = ["plot_errors", "plot_scenarios"]
+
+AXES = ("X", "Y", "Z")
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _draw(ax_velocity, ax_angle, result, title: str) -> None:
+    t = result.time
+    dw = result.omega_d - result.omega
+    de = result.error_vectors
+    for k, axis in enumerate(AXES):
+        ax_velocity.plot(t, dw[:, k], lw=1, label=axis)
+        ax_angle.plot(t, de[:, k], lw=1, label=axis)
+    ax_velocity.set_title(title, fontsize=10)
+    ax_velocity.set_ylabel("velocity error (rad/s)")
+    ax_angle.set_ylabel("angle error (rad)")
+    ax_angle.set_xlabel("time (s)")
+    for ax in (ax_velocity, ax_angle):
+        ax.grid(alpha=0.3)
+    ax_angle.legend(loc="upper right", fontsize=8, ncol=3)
+
+
+def plot_errors(result, path: str | Path, title: str | None = None) -> Path:
+    """Velocity and angle errors over time per body axis, as in Fig. 3; written as PNG."""
+    plt = _pyplot()
+    fig, (a, b) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    m = result.metrics
+    _draw(a, b, result, title or f"{result.name}: mean error {m['mean_error']:.4f} rad, mean |v| {m['mean_effort']:.2f} V")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return Path(path)
+
+
+def plot_scenarios(results: Sequence[tuple[str, object]], path: str | Path) -> Path:
+    """Fig. 3 (a)-(e): one column per scenario, velocity errors above angle errors, each panel on its own scale."""
+    plt = _pyplot()
+    n = len(results)
+    fig, axes = plt.subplots(2, n, figsize=(3.6 * n, 6), sharex=True, squeeze=False)
+    for col, (label, result) in enumerate(results):
+        m = result.metrics
+        _draw(axes[0, col], axes[1, col], result, f"({chr(97 + col)}) {label}\nmean error {m['mean_error']:.4f} rad")
+        if col:
+            axes[0, col].set_ylabel("")
+            axes[1, col].set_ylabel("")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return Path(path)

@@ -1,0 +1,229 @@
+"""The paper's Section VI reproduced through the FMUs: ``cosim reproduce``.
+
+Five scenarios (low friction: CFC, DSC; high friction: CFC, DSC, adaptive DSC)
+with the default gains of one protocol, plus four attribution runs that split
+the high-friction preset into its joint part and its tendon part, so that the
+report can say from measurements what makes this reproduction differ from the
+paper. Runs go on two worker processes (this machine's two cores).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from plant.parameters import FRICTION_PRESETS
+
+__all__ = ["SCENARIOS", "PAPER", "reproduce", "Scenario"]
+
+#: The paper's mean position errors (rad), Section VI.
+PAPER = {"low": {"cfc": 0.052, "dsc": 0.004}, "high": {"cfc": 0.080, "dsc": 0.069, "adsc": 0.009}}
+LABELS = {"cfc": "CFC", "dsc": "DSC", "adsc": "adaptive DSC"}
+
+
+@dataclass(frozen=True)
+class Scenario:
+    key: str
+    loop: str
+    friction: str
+    overrides: tuple = ()
+    label: str = ""
+
+
+SCENARIOS = [
+    Scenario("low-cfc", "cfc", "low", label="low friction, CFC"),
+    Scenario("low-dsc", "dsc", "low", label="low friction, DSC"),
+    Scenario("high-cfc", "cfc", "high", label="high friction, CFC"),
+    Scenario("high-dsc", "dsc", "high", label="high friction, DSC"),
+    Scenario("high-adsc", "adsc", "high", label="high friction, adaptive DSC"),
+]
+_LOW, _HIGH = FRICTION_PRESETS["low"], FRICTION_PRESETS["high"]
+ATTRIBUTION = [
+    Scenario("joint-cfc", "cfc", "high", (("plant.mu_c", _LOW["mu_c"]),), "high joint friction only, CFC"),
+    Scenario("joint-dsc", "dsc", "high", (("plant.mu_c", _LOW["mu_c"]),), "high joint friction only, DSC"),
+    Scenario("tendon-cfc", "cfc", "low", (("plant.mu_c", _HIGH["mu_c"]),), "high tendon friction only, CFC"),
+    Scenario("tendon-dsc", "dsc", "low", (("plant.mu_c", _HIGH["mu_c"]),), "high tendon friction only, DSC"),
+]
+
+
+def _run_one(scenario: Scenario, out: str, fmu_dir: str, stop_time: float):
+    from .api import run
+
+    start = time.perf_counter()
+    result = run(scenario.loop, scenario.friction, dict(scenario.overrides), stop_time=stop_time, fmu_dir=fmu_dir)
+    folder = Path(out) / "runs" / scenario.key
+    result.save(folder)
+    return scenario, result, time.perf_counter() - start
+
+
+def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int = 2, log=print) -> dict:
+    """Run every scenario, write the runs, ``summary.json``, ``fig3.png``, ``rig.png`` and ``REPORT.md``; return the summary."""
+    from .draw import draw_rig
+    from .fmucache import project_fmu_dir
+    from .plots import plot_scenarios
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    fmu_dir = str(project_fmu_dir(progress=log))
+    scenarios = SCENARIOS + ATTRIBUTION
+    results = {}
+    start = time.perf_counter()
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        futures = [pool.submit(_run_one, s, str(out), fmu_dir, stop_time) for s in scenarios]
+        for n, future in enumerate(futures, start=1):
+            scenario, result, seconds = future.result()
+            results[scenario.key] = result
+            log(f"[{n}/{len(scenarios)}] {scenario.label}: mean error {result.metrics['mean_error']:.4f} rad, mean |v| {result.metrics['mean_effort']:.2f} V ({seconds:.1f} s)")
+    wall = time.perf_counter() - start
+    summary = {"low": {}, "high": {}}
+    for s in SCENARIOS:
+        summary[s.friction][s.loop] = results[s.key].metrics
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    plot_scenarios([(s.label, results[s.key]) for s in SCENARIOS], out / "fig3.png")
+    draw_rig(out / "rig.png")
+    tensions = {s.key: tension(results[s.key]) for s in SCENARIOS}
+    report = _report(summary, {s.key: results[s.key].metrics for s in ATTRIBUTION}, stop_time, wall, tensions)
+    (out / "REPORT.md").write_text(report)
+    log("")
+    log(table(summary))
+    log(f"\nwrote {out / 'REPORT.md'}, {out / 'summary.json'}, {out / 'fig3.png'} and every run under {out / 'runs'}")
+    return summary
+
+
+def table(summary: dict) -> str:
+    """The results table beside the paper's numbers."""
+    rows = ["| friction | controller | mean error (rad) | paper (rad) | RMS (rad) | max (rad) | mean \\|v\\| (V) | max \\|v\\| (V) |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for friction in ("low", "high"):
+        for loop, m in summary[friction].items():
+            rows.append(
+                f"| {friction} | {LABELS[loop]} | {m['mean_error']:.4f} | {PAPER[friction][loop]:.3f} | {m['rms_error']:.4f} | {m['max_error']:.4f} | {m['mean_effort']:.2f} | {m['max_effort']:.2f} |"
+            )
+    return "\n".join(rows)
+
+
+def targets(summary: dict) -> list[tuple[str, bool, str]]:
+    """The issue's targets: (statement, met, the numbers)."""
+    low, high = summary["low"], summary["high"]
+    e = {f: {k: v["mean_error"] for k, v in summary[f].items()} for f in summary}
+    out = [
+        ("low friction: DSC <= 0.4 x CFC", e["low"]["dsc"] <= 0.4 * e["low"]["cfc"], f"{e['low']['dsc']:.4f} vs 0.4 x {e['low']['cfc']:.4f} = {0.4 * e['low']['cfc']:.4f}"),
+        ("low friction: DSC <= 0.01 rad", e["low"]["dsc"] <= 0.01, f"{e['low']['dsc']:.4f}"),
+        ("high friction: adaptive DSC <= 0.25 x DSC", e["high"]["adsc"] <= 0.25 * e["high"]["dsc"], f"{e['high']['adsc']:.4f} vs {0.25 * e['high']['dsc']:.4f}"),
+        ("high friction: adaptive DSC < CFC", e["high"]["adsc"] < e["high"]["cfc"], f"{e['high']['adsc']:.4f} vs {e['high']['cfc']:.4f}"),
+        ("high friction: adaptive DSC <= 0.02 rad", e["high"]["adsc"] <= 0.02, f"{e['high']['adsc']:.4f}"),
+    ]
+    for friction, runs in (("low", low), ("high", high)):
+        efforts = [m["mean_effort"] for m in runs.values()]
+        ratio = max(efforts) / min(efforts)
+        listed = ", ".join(f"{LABELS[k]} {m['mean_effort']:.2f} V" for k, m in runs.items())
+        out.append((f"{friction} friction: mean efforts within a factor 1.5", ratio <= 1.5, f"max/min = {ratio:.2f} ({listed})"))
+    return out
+
+
+def tension(result, slack_below: float = 0.5) -> dict:
+    """Muscle tension over a run: the slack time (s) of each muscle that went slack, the peak
+    velocity error (rad/s) and the dominant frequency (Hz) of the velocity error's fast part."""
+    dt = float(np.median(np.diff(result.time)))
+    slack = {}
+    for i in range(1, 6):
+        f = result[f"plant.f[{i}]"]
+        if np.any(f < slack_below):
+            slack[i] = {"time": float(np.sum(f < slack_below) * dt), "from": float(result.time[np.argmax(f < slack_below)])}
+    dw = result.omega_d - result.omega
+    fast = dw[:, 0] - np.convolve(dw[:, 0], np.ones(40) / 40, mode="same")  # above ~5 Hz smoothing
+    spectrum = np.abs(np.fft.rfft(fast))
+    frequency = float(np.fft.rfftfreq(len(fast), dt)[1 + int(np.argmax(spectrum[1:]))])
+    return {"slack": slack, "peak_velocity_error": float(np.max(np.abs(dw))), "dominant_frequency": frequency}
+
+
+def _report(summary: dict, attribution: dict, stop_time: float, wall: float, tensions: dict) -> str:
+    e = {f: {k: v["mean_error"] for k, v in summary[f].items()} for f in summary}
+    a = {k: m["mean_error"] for k, m in attribution.items()}
+    ae = {k: m["mean_effort"] for k, m in attribution.items()}
+    hv = {k: m["mean_effort"] for k, m in summary["high"].items()}
+    lines = [
+        "# The paper's Section VI, reproduced through the FMUs",
+        "",
+        f"`cosim reproduce`: the reference rig (SPEC section 2), the {stop_time:g} s trajectory (45 deg up and back about",
+        "an axis at 30 deg in the X-Y plane), plant and muscle controllers at 1 ms, reference and central",
+        "controllers at 5 ms, Gauss-Seidel master, default gains by the bandwidth protocol of the README",
+        f"(the same for every scenario). {len(SCENARIOS) + len(ATTRIBUTION)} runs, {wall:.0f} s wall time on two worker processes.",
+        "",
+        "## Results",
+        "",
+        table(summary),
+        "",
+        "![Fig. 3](fig3.png)",
+        "",
+        "## Targets",
+        "",
+    ]
+    lines += [f"- {'met' if ok else 'NOT met'}: {text} ({numbers})" for text, ok, numbers in targets(summary)]
+    lines += [
+        "",
+        "## Where this reproduction differs from the paper, and why",
+        "",
+        f"- **The orderings hold.** At low friction DSC beats CFC by {e['low']['cfc'] / e['low']['dsc']:.1f}x (paper: 13x); at high friction "
+        f"the adaptive DSC beats DSC by {e['high']['dsc'] / e['high']['adsc']:.0f}x and CFC by {e['high']['cfc'] / e['high']['adsc']:.0f}x (paper: 7.7x and 8.9x).",
+        f"- **CFC is better here at low friction** ({e['low']['cfc']:.4f} rad against the paper's 0.052). The paper gives neither its "
+        "CFC gains nor its force controller, so the cause cannot be measured here; ours give CFC the same joint-level bandwidth as "
+        "DSC (10 rad/s) and a PI force loop with static feed-forward.",
+        f"- **CFC and DSC lose far more to high friction** ({e['high']['cfc']:.3f} and {e['high']['dsc']:.3f} rad against the paper's 0.080 and 0.069). "
+        "The attribution runs split the high preset into its two parts:",
+        "",
+        "  | high-friction part | CFC mean error (rad) | DSC mean error (rad) |",
+        "  | --- | --- | --- |",
+        f"  | joint friction only (tau_s = {_HIGH['tau_s']}, tau_c = {_HIGH['tau_c']} N m, mu_c = 0) | {a['joint-cfc']:.4f} | {a['joint-dsc']:.4f} |",
+        f"  | tendon friction only (mu_c = {_HIGH['mu_c']}, low joint friction) | {a['tendon-cfc']:.4f} | {a['tendon-dsc']:.4f} |",
+        f"  | both (the high preset) | {e['high']['cfc']:.4f} | {e['high']['dsc']:.4f} |",
+        "",
+        f"  The tendon loss does it: with `mu_c = {_HIGH['mu_c']}` only {1 - _HIGH['mu_c']:.0%} of every measured muscle force reaches the link "
+        "(eq. 58 as SPEC fixes it: a loss `mu_c f`, whatever the tendon's motion), so the controllers, which model no friction, deliver "
+        f"{1 - _HIGH['mu_c']:.0%} of the torque they ask for, and the link sags under gravity: the error grows while the link is "
+        "lifted and shrinks on the way back down (panels (c), (d)). Joint friction alone costs far less, and gives errors of the paper's order. So the paper's "
+        "numbers are consistent with a much weaker effect of its tendon friction than eq. 58 read as a loss of `mu_c f`; the paper "
+        "does not say how its Simulink model applied it.",
+        f"- **Efforts.** The mean voltages are not within a factor 1.5 of each other at high friction when the target says they should be: "
+        f"CFC draws {hv['cfc']:.2f} V against DSC's {hv['dsc']:.2f} V and the adaptive DSC's {hv['adsc']:.2f} V. The gains are the same "
+        "for every scenario by protocol and were not retuned to equalise effort; the extra voltage is CFC fighting its large "
+        f"error (the tendon-only runs draw {ae['tendon-cfc']:.2f} V for CFC, {ae['tendon-dsc']:.2f} V for DSC). At low friction the "
+        "efforts agree closely. In a noise-free simulation effort does not constrain the gains (see the README); the comparison "
+        "under sensor noise and one voltage-noise budget is its own study.",
+        f"- **The adaptive DSC does better than the paper's** ({e['high']['adsc']:.4f} rad against 0.009). Its networks learn what "
+        "the loop needs, not the friction functions themselves (README, \"The adaptive networks\").",
+        _tension_text(tensions),
+        "",
+        "## The rig",
+        "",
+        "![The reference rig](rig.png)",
+        "",
+        "Every run's series (`results.csv`), metrics (`metrics.json`) and errors figure (`errors.png`) is under `runs/`.",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def _tension_text(tensions: dict) -> str:
+    t = tensions["high-adsc"]
+    others = [key for key, v in tensions.items() if key != "high-adsc" and v["slack"]]
+    if not t["slack"]:
+        return f"- **Tension.** No muscle went slack in the adaptive run (peak velocity error {t['peak_velocity_error']:.3f} rad/s)."
+    slack = "; ".join(f"muscle {i} for {s['time']:.1f} s from t = {s['from']:.1f} s" for i, s in t["slack"].items())
+    return (
+        f"- **But its velocity error oscillates** (panel (e)): peaks of {t['peak_velocity_error']:.3f} rad/s at about "
+        f"{t['dominant_frequency']:.1f} Hz, where a muscle runs out of tension: {slack} (force below 0.5 N). The tendon-friction "
+        "estimate is added to the distributed forces after the QP (eq. 46), so it can take a muscle's demand below `f_min` and the "
+        "tendon goes slack; the link then loses that muscle's pull and rings. "
+        + (f"Slack muscles in other runs: {', '.join(others)}." if others else "No muscle goes slack in any other scenario.")
+    )
+
+
+def main(out: str, stop_time: float) -> int:
+    reproduce(out, stop_time, log=lambda s: print(s, file=sys.stdout, flush=True))
+    return 0
