@@ -123,7 +123,8 @@ def friction_overrides(friction: str) -> dict[str, float]:
     return {f"plant.{k}": v for k, v in FRICTION_PRESETS[friction].items()}
 
 
-def _split(overrides: dict[str, float]) -> dict[str, dict[str, float]]:
+def split_overrides(overrides: dict[str, float]) -> dict[str, dict[str, float]]:
+    """``{"plant.mu_c": 0.2}`` -> ``{"plant": {"mu_c": 0.2}}``."""
     by_component: dict[str, dict[str, float]] = {}
     for key, value in overrides.items():
         component, _, name = key.partition(".")
@@ -190,7 +191,7 @@ def run(
     system = loop if isinstance(loop, SystemDescription) else load_system(loop)
     settings = {"loop": system.name, "friction": friction, "overrides": dict(overrides or {}), "algorithm": algorithm, "stop_time": stop_time}
     preset = friction_overrides(friction) if any(c.name == "plant" for c in system.components) else {}
-    parameters = _split({**preset, **(overrides or {})})
+    parameters = split_overrides({**preset, **(overrides or {})})
     fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir()
     with Master(system, fmu_dir, algorithm) as master:
         record = [f"{i.name}.{v.name}" for i in master.instances for v in i.fmu.md.modelVariables if v.causality == "output"]

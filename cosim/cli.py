@@ -77,6 +77,23 @@ def _run(args) -> int:
     return 0
 
 
+def _export(args) -> int:
+    from .api import friction_overrides, load_system, split_overrides
+    from .fmi import CosimError
+    from .fmucache import project_fmu_dir
+    from .osp import export_osp
+
+    try:
+        system = load_system(args.loop)
+        preset = friction_overrides(args.friction) if any(c.name == "plant" for c in system.components) else {}
+        path = export_osp(system, args.dir, args.fmu_dir or project_fmu_dir(), split_overrides({**preset, **parse_set(args.set)}))
+    except (CosimError, ValueError) as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 1
+    print(path)
+    return 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="cosim", description="Musculoskeletal co-simulation with FMUs.")
     commands = parser.add_subparsers(dest="command", required=True)
@@ -96,6 +113,13 @@ def main(argv=None) -> int:
     reproduce = commands.add_parser("reproduce", help="the paper's five scenarios: table, figures, REPORT.md")
     reproduce.add_argument("--out", default="results", help="output folder (default: results)")
     reproduce.add_argument("--stop-time", type=float, default=15.0, help="simulated time per run in s (default: 15)")
+
+    export = commands.add_parser("export-osp", help="write a loop as an OSP system structure for libcosim")
+    export.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
+    export.add_argument("dir", help="folder to write OspSystemStructure.xml and the FMUs into")
+    export.add_argument("--friction", choices=("low", "high"), default="low", help="friction preset of the plant (default: low)")
+    export.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
+    export.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's, built on demand)")
 
     draw = commands.add_parser("draw", help="draw the reference rig (3D and top view) as PNG")
     draw.add_argument("--out", default="rig.png", help="PNG file (default: rig.png)")
@@ -117,6 +141,8 @@ def main(argv=None) -> int:
         from .reproduce import main as reproduce_main
 
         return reproduce_main(args.out, args.stop_time)
+    if args.command == "export-osp":
+        return _export(args)
     if args.command == "draw":
         from .draw import draw_rig
 

@@ -13,9 +13,11 @@ Semantics (what the tests check):
   only, declared by ``dependencies=""`` in their model description) are read
   as they are at ``t`` and step last. So controller outputs computed from
   the plant's outputs at ``t`` drive the plant over ``[t, t + h)``.
-- **Jacobi** (what libcosim does): every due component steps from the values
-  as they were at the start of the tick, which delays each sampled
-  controller by one of its steps.
+- **Jacobi** (libcosim's fixed-step algorithm, reproduced exactly): every due
+  component steps from the inputs last transferred to it; after the tick,
+  a connection transfers its value when the new step count is a multiple of
+  the least common multiple of its two components' periods. A sampled
+  controller's output then reaches its consumer one controller period later.
 - Variables are recorded every ``record_interval`` as the consumers see them
   at ``t``, and at the stop time.
 - Every instance is terminated and freed, also when a step fails; the error
@@ -255,14 +257,21 @@ class Master:
             instance.exit_initialization()
 
     def _loop(self, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
-        gauss_seidel = self.algorithm == "gauss-seidel"
+        if self.algorithm == "gauss-seidel":
+            self._loop_gauss_seidel(n_ticks, every, times, rows, progress)
+        else:
+            self._loop_jacobi(n_ticks, every, times, rows, progress)
+
+    def _loop_gauss_seidel(self, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
         snapshot = {i.name: i.outputs.copy() for i in self.instances}
-        held = {i.name: (i.outputs if (gauss_seidel and i.fmu.feedthrough) else snapshot[i.name]) for i in self.instances}
-        plan = []
-        for instance, links in self._links:
-            plan.append((instance, self.period[instance.name], [(k, held[src.name], j) for k, src, j in links]))
+        held = {i.name: (i.outputs if i.fmu.feedthrough else snapshot[i.name]) for i in self.instances}
         order = {i.name: n for n, i in enumerate(self.order)}
-        plan.sort(key=lambda p: order[p[0].name])
+        plan = sorted(
+            ((instance, self.period[instance.name], [(k, held[src.name], j) for k, src, j in links]) for instance, links in self._links),
+            key=lambda p: order[p[0].name],
+        )
+        controllers = [p for p in plan if p[0].fmu.feedthrough]
+        state_only = [p for p in plan if not p[0].fmu.feedthrough]
         recorded = [(held[inst.name], j) for inst, j in self._recorded]
         report = max(1, n_ticks // 100)
         for k in range(n_ticks + 1):
@@ -270,21 +279,45 @@ class Master:
             for i in self.instances:
                 snapshot[i.name][:] = i.outputs
             if k < n_ticks:
-                for instance, period, links in plan:
-                    if k % period:
-                        continue
-                    if gauss_seidel and not instance.fmu.feedthrough:
-                        break  # record between the controllers and the state-only components
-                    self._step(instance, links, t)
+                for instance, period, links in controllers:
+                    if k % period == 0:
+                        self._step(instance, links, t)
             if k % every == 0 or k == n_ticks:
                 times.append(t)
                 rows.append(np.array([arr[j] for arr, j in recorded]))
-            if k < n_ticks and gauss_seidel:
-                for instance, period, links in plan:
-                    if not instance.fmu.feedthrough and k % period == 0:
+            if k < n_ticks:
+                for instance, period, links in state_only:
+                    if k % period == 0:
                         self._step(instance, links, t)
             if progress and (k % report == 0 or k == n_ticks):
                 progress(k / n_ticks if n_ticks else 1.0)
+
+    def _loop_jacobi(self, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
+        transfers = []  # (destination inputs, index, source outputs, index, lcm of the two periods)
+        for instance, links in self._links:
+            for k, src, j in links:
+                transfers.append((instance.inputs, k, src.outputs, j, math.lcm(self.period[instance.name], self.period[src.name])))
+        for inputs, k, outputs, j, _ in transfers:  # after initialisation every connection transfers
+            inputs[k] = outputs[j]
+        plan = [(i, self.period[i.name]) for i in self.instances]
+        recorded = [(inst.outputs, j) for inst, j in self._recorded]
+        report = max(1, n_ticks // 100)
+        for k in range(n_ticks + 1):
+            t = k * self.tick
+            if k % every == 0 or k == n_ticks:
+                times.append(t)
+                rows.append(np.array([arr[j] for arr, j in recorded]))
+            if k == n_ticks:
+                break
+            for instance, period in plan:
+                if k % period == 0:
+                    instance.do_step(t)
+            count = k + 1
+            for inputs, i, outputs, j, lcm in transfers:
+                if count % lcm == 0:
+                    inputs[i] = outputs[j]
+            if progress and (k % report == 0 or k == n_ticks - 1):
+                progress((k + 1) / n_ticks)
 
     @staticmethod
     def _step(instance: Instance, links, t: float) -> None:

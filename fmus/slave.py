@@ -110,6 +110,8 @@ class TableSlave(Fmi2Slave):
             self._groups[var.base] = slice(first.start if first else k, k + 1)
             self._register(k, var)
         self.start_time = 0.0
+        self._initializing = False
+        self._stale = True
 
     def _register(self, k: int, var: Variable) -> None:
         buffer = self._buffer
@@ -131,6 +133,7 @@ class TableSlave(Fmi2Slave):
 
         def setter(value) -> None:
             buffer[k] = value
+            self._stale = True
 
         self.register_variable(
             cls(
@@ -181,7 +184,34 @@ class TableSlave(Fmi2Slave):
     def setup_experiment(self, start_time: float, stop_time=None, tolerance=None) -> None:
         self.start_time = float(start_time)
 
+    def enter_initialization_mode(self) -> None:
+        self._initializing = True
+        self._stale = True
+
+    def get_real(self, vrs):
+        self._refresh_initial_outputs()
+        return super().get_real(vrs)
+
+    def get_integer(self, vrs):
+        self._refresh_initial_outputs()
+        return super().get_integer(vrs)
+
+    def _refresh_initial_outputs(self) -> None:
+        """In initialisation mode, outputs follow the parameters and inputs set so far (FMI 2.0 4.2.4).
+
+        Hosts such as libcosim read outputs there to propagate initial values. A
+        value that is not (yet) valid leaves the outputs as they were; the error
+        surfaces at ``fmi2ExitInitializationMode``.
+        """
+        if self._initializing and self._stale:
+            self._stale = False
+            try:
+                self.initialize()
+            except Exception:
+                pass
+
     def exit_initialization_mode(self) -> None:
+        self._initializing = False
         try:
             self.initialize()
         except Exception as error:

@@ -14,19 +14,36 @@ RECORD = ["counter.n", "gain.y", "gain.calls", "integrator.x"]
 
 
 def expected_chain(n_ticks: int, jacobi: bool):
-    """The chain counter (3 ticks) -> gain (2 ticks, k = 10) -> integrator (1 tick), tick 1 ms, by hand."""
+    """The chain counter (3 ticks) -> gain (2 ticks, k = 10) -> integrator (1 tick), tick 1 ms, by hand.
+
+    Gauss-Seidel: the gain reads the counter as it is at t, the integrator the gain's newest output.
+    Jacobi (libcosim): inputs change only when a transfer happens, after a tick whose new count is
+    a multiple of the lcm of the two periods: counter -> gain every 6 ticks, gain -> integrator every 2.
+    """
     h = 1e-3
     n = lambda k: math.ceil(k / 3)  # counter steps at 0, 3, 6, ...: steps taken before tick k
-    y, x, calls = 0.0, 0.0, 0
+    y, x = 0.0, 0.0
+    gain_u, integrator_u = 0.0, 0.0  # transferred at initialisation: counter 0, gain 10 * 0
     rows = []
     for k in range(n_ticks + 1):
-        y_before = y
-        if k < n_ticks and k % 2 == 0:
-            y, calls = 10.0 * n(k), calls + 1  # the gain reads the counter as it is at t
-        seen = y_before if jacobi else y  # Jacobi: the integrator and the recorder see the value of the tick's start
-        rows.append([n(k), seen, calls - (1 if jacobi and k < n_ticks and k % 2 == 0 else 0), x])
-        if k < n_ticks:
-            x += h * seen
+        if not jacobi:
+            if k < n_ticks and k % 2 == 0:
+                y = 10.0 * n(k)
+            rows.append([n(k), y, x])
+            if k < n_ticks:
+                x += h * y
+            continue
+        rows.append([n(k), y, x])
+        if k == n_ticks:
+            break
+        if k % 2 == 0:
+            y = 10.0 * gain_u
+        x += h * integrator_u
+        count = k + 1
+        if count % 6 == 0:
+            gain_u = float(n(count))
+        if count % 2 == 0:
+            integrator_u = y
     return np.array(rows)
 
 
@@ -37,7 +54,7 @@ def test_multi_rate_hold_order_and_step_counts(tiny_dir, algorithm):
         rec = master.run(12e-3, RECORD, record_interval=1e-3)
     np.testing.assert_allclose(rec.time, np.arange(13) * 1e-3, atol=1e-15)
     expected = expected_chain(12, algorithm == "jacobi")
-    np.testing.assert_allclose(rec.values[:, [0, 1, 3]], expected[:, [0, 1, 3]], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(rec.values[:, [0, 1, 3]], expected, rtol=0, atol=1e-12)
     # step counts: the gain stepped at 0, 2, ..., 10 ms; the counter at 0, 3, 6, 9 ms
     assert rec["gain.calls"][-1] == 6 and rec["counter.n"][-1] == 4
     # hold: between its steps the gain's output does not change
