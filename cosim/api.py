@@ -160,6 +160,9 @@ def run(
     fmu_dir: str | Path | None = None,
     record_interval: float = 5e-3,
     progress: Callable[[float], None] | None = None,
+    checkpoint: str | Path | None = None,
+    checkpoint_every: float | None = None,
+    resume: str | Path | None = None,
 ) -> CosimResult:
     """Run a closed loop through its FMUs with the multi-rate master.
 
@@ -178,6 +181,9 @@ def run(
         default: the project's FMUs, built on first use.
     record_interval : float
         Sampling interval of the recorded series and the metrics (s).
+    checkpoint, checkpoint_every, resume
+        Write the whole co-simulation to ``checkpoint`` every ``checkpoint_every``
+        simulated seconds; or continue from the checkpoint file ``resume``.
 
     Raises
     ------
@@ -196,7 +202,7 @@ def run(
     with Master(system, fmu_dir, algorithm) as master:
         record = [f"{i.name}.{v.name}" for i in master.instances for v in i.fmu.md.modelVariables if v.causality == "output"]
         try:
-            recording = master.run(stop_time, record, record_interval, parameters, progress)
+            recording = master.run(stop_time, record, record_interval, parameters, progress, checkpoint, checkpoint_every, resume)
         except CosimError as error:
             if error.result is not None:
                 error.result = result_from(system, error.result, settings)

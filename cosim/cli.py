@@ -60,7 +60,11 @@ def _run(args) -> int:
     out = Path(args.out or f"results/{Path(args.loop).stem}-{args.friction}")
     try:
         overrides = parse_set(args.set)
-        result = run(args.loop, args.friction, overrides, args.stop_time, args.algorithm, args.fmu_dir, progress=Progress(f"{Path(args.loop).stem} {args.friction}"))
+        result = run(
+            args.loop, args.friction, overrides, args.stop_time, args.algorithm, args.fmu_dir,
+            progress=Progress(f"{Path(args.loop).stem} {args.friction}"),
+            checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every, resume=args.resume,
+        )
     except CosimError as error:
         print(f"\nerror: {error}", file=sys.stderr)
         if error.result is not None and len(error.result.time):
@@ -109,6 +113,9 @@ def main(argv=None) -> int:
     run.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"), default="gauss-seidel", help="master algorithm (default: gauss-seidel)")
     run.add_argument("--fmu-dir", default=None, help="folder of FMUs for sources not found beside the .ssd (default: the project's, built on demand)")
     run.add_argument("--out", default=None, help="output folder (default: results/LOOP-FRICTION)")
+    run.add_argument("--checkpoint", default=None, metavar="FILE", help="write the whole co-simulation to FILE as it runs")
+    run.add_argument("--checkpoint-every", type=float, default=None, metavar="S", help="checkpoint interval in simulated seconds (default: half the stop time)")
+    run.add_argument("--resume", default=None, metavar="FILE", help="continue from a checkpoint FILE to --stop-time")
 
     reproduce = commands.add_parser("reproduce", help="the paper's five scenarios: table, figures, REPORT.md")
     reproduce.add_argument("--out", default="results", help="output folder (default: results)")

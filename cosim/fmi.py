@@ -211,6 +211,31 @@ class Instance:
         self._call("fmi2DoStep", lambda: self.slave.fmi2DoStep(self.slave.component, time, self.step, 1), time)
         self.read_outputs(time)
 
+    # -- FMU state -------------------------------------------------------------------------------
+
+    def save_state(self) -> bytes:
+        """The instance's whole state, serialised by the FMU (``fmi2SerializeFMUstate``)."""
+        def save():
+            state = self.slave.getFMUstate()
+            try:
+                return bytes(self.slave.serializeFMUstate(state))
+            finally:
+                self.slave.freeFMUstate(state)
+
+        return self._call("saving the FMU state", save)
+
+    def restore_state(self, data: bytes) -> None:
+        """Put back a state from :meth:`save_state` and read the outputs it holds."""
+        def restore():
+            state = self.slave.deSerializeFMUstate(data)
+            try:
+                self.slave.setFMUstate(state)
+            finally:
+                self.slave.freeFMUstate(state)
+
+        self._call("restoring the FMU state", restore)
+        self.read_outputs()
+
     # -- tear-down ------------------------------------------------------------------------------
 
     def close(self) -> None:

@@ -26,7 +26,9 @@ Semantics (what the tests check):
 
 from __future__ import annotations
 
+import json
 import math
+import os
 import shutil
 import tempfile
 from dataclasses import dataclass
@@ -208,12 +210,18 @@ class Master:
         record_interval: float | None = None,
         parameters: dict[str, dict[str, float | int]] | None = None,
         progress: Callable[[float], None] | None = None,
+        checkpoint: str | Path | None = None,
+        checkpoint_every: float | None = None,
+        resume: str | Path | None = None,
     ) -> Recording:
         """Initialise every component and run from 0 to ``stop_time`` seconds.
 
         ``parameters`` (``{component: {name: value}}``) are applied on top of the
-        system description's. Raises :class:`CosimError`; its ``result`` then
-        holds the recording up to the failure.
+        system description's. With ``checkpoint``, the whole co-simulation (every
+        FMU's serialised state, the master's position and the recording so far)
+        is written to that file every ``checkpoint_every`` seconds of simulated
+        time; ``resume`` continues from such a file to ``stop_time``. Raises
+        :class:`CosimError`; its ``result`` then holds the recording up to the failure.
         """
         stop_ticks = _ticks(stop_time, "stop time")
         if stop_ticks % self.tick_ns:
@@ -227,6 +235,12 @@ class Master:
         self._bind(record)
         times: list[float] = []
         rows: list[np.ndarray] = []
+        self._checkpoint = None
+        if checkpoint is not None:
+            interval = _ticks(checkpoint_every or stop_time / 2, "checkpoint interval")
+            if interval % self.tick_ns:
+                raise CosimError(f"checkpoint interval {checkpoint_every} s is not a multiple of the base tick {self.tick} s")
+            self._checkpoint = (Path(checkpoint), interval // self.tick_ns, list(record))
 
         def recording() -> Recording:
             values = np.array(rows) if rows else np.zeros((0, len(record)))
@@ -234,11 +248,47 @@ class Master:
 
         try:
             self._initialize(stop_time, parameters or {})
-            self._loop(n_ticks, every, times, rows, progress)
+            start = self._resume(Path(resume), list(record), times, rows) if resume is not None else 0
+            if start > n_ticks:
+                raise CosimError(f"the checkpoint {resume} is at t = {start * self.tick:g} s, after the stop time {stop_time:g} s")
+            self._loop(start, n_ticks, every, times, rows, progress)
         except CosimError as error:
             error.result = recording()
             raise
         return recording()
+
+    # -- checkpoints ---------------------------------------------------------------------------
+
+    def _fingerprint(self) -> list:
+        return [[i.name, i.fmu.md.guid, self.period[i.name]] for i in self.instances] + [self.algorithm, self.tick_ns]
+
+    def _maybe_checkpoint(self, k: int, start: int, n_ticks: int, times: list, rows: list) -> None:
+        if self._checkpoint is None or k == start or k >= n_ticks or k % self._checkpoint[1]:
+            return
+        path, _, record = self._checkpoint
+        meta = {"tick": k, "fingerprint": self._fingerprint(), "record": record}
+        arrays = {f"state_{n}": np.frombuffer(i.save_state(), dtype=np.uint8) for n, i in enumerate(self.instances)}
+        arrays.update({f"inputs_{n}": i.inputs for n, i in enumerate(self.instances)})
+        arrays["times"] = np.array(times)
+        arrays["rows"] = np.array(rows) if rows else np.zeros((0, len(record)))
+        tmp = path.with_name(path.name + ".tmp")
+        with open(tmp, "wb") as f:
+            np.savez(f, meta=np.array(json.dumps(meta)), **arrays)
+        os.replace(tmp, path)
+
+    def _resume(self, path: Path, record: list, times: list, rows: list) -> int:
+        if not path.is_file():
+            raise CosimError(f"checkpoint {path} does not exist")
+        with np.load(path) as data:
+            meta = json.loads(str(data["meta"]))
+            if meta["fingerprint"] != self._fingerprint() or meta["record"] != record:
+                raise CosimError(f"checkpoint {path} was written by a different system, algorithm or recording; it cannot resume this one")
+            for n, instance in enumerate(self.instances):
+                instance.restore_state(data[f"state_{n}"].tobytes())
+                instance.inputs[:] = data[f"inputs_{n}"]
+            times.extend(data["times"].tolist())
+            rows.extend(list(data["rows"]))
+        return int(meta["tick"])
 
     def _initialize(self, stop_time: float, overrides: dict) -> None:
         specs = {c.name: c for c in self.system.components}
@@ -256,13 +306,13 @@ class Master:
             instance.write_inputs()
             instance.exit_initialization()
 
-    def _loop(self, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
+    def _loop(self, start: int, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
         if self.algorithm == "gauss-seidel":
-            self._loop_gauss_seidel(n_ticks, every, times, rows, progress)
+            self._loop_gauss_seidel(start, n_ticks, every, times, rows, progress)
         else:
-            self._loop_jacobi(n_ticks, every, times, rows, progress)
+            self._loop_jacobi(start, n_ticks, every, times, rows, progress)
 
-    def _loop_gauss_seidel(self, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
+    def _loop_gauss_seidel(self, start: int, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
         snapshot = {i.name: i.outputs.copy() for i in self.instances}
         held = {i.name: (i.outputs if i.fmu.feedthrough else snapshot[i.name]) for i in self.instances}
         order = {i.name: n for n, i in enumerate(self.order)}
@@ -274,8 +324,9 @@ class Master:
         state_only = [p for p in plan if not p[0].fmu.feedthrough]
         recorded = [(held[inst.name], j) for inst, j in self._recorded]
         report = max(1, n_ticks // 100)
-        for k in range(n_ticks + 1):
+        for k in range(start, n_ticks + 1):
             t = k * self.tick
+            self._maybe_checkpoint(k, start, n_ticks, times, rows)
             for i in self.instances:
                 snapshot[i.name][:] = i.outputs
             if k < n_ticks:
@@ -292,18 +343,20 @@ class Master:
             if progress and (k % report == 0 or k == n_ticks):
                 progress(k / n_ticks if n_ticks else 1.0)
 
-    def _loop_jacobi(self, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
+    def _loop_jacobi(self, start: int, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
         transfers = []  # (destination inputs, index, source outputs, index, lcm of the two periods)
         for instance, links in self._links:
             for k, src, j in links:
                 transfers.append((instance.inputs, k, src.outputs, j, math.lcm(self.period[instance.name], self.period[src.name])))
-        for inputs, k, outputs, j, _ in transfers:  # after initialisation every connection transfers
-            inputs[k] = outputs[j]
+        if start == 0:
+            for inputs, k, outputs, j, _ in transfers:  # after initialisation every connection transfers
+                inputs[k] = outputs[j]
         plan = [(i, self.period[i.name]) for i in self.instances]
         recorded = [(inst.outputs, j) for inst, j in self._recorded]
         report = max(1, n_ticks // 100)
-        for k in range(n_ticks + 1):
+        for k in range(start, n_ticks + 1):
             t = k * self.tick
+            self._maybe_checkpoint(k, start, n_ticks, times, rows)
             if k % every == 0 or k == n_ticks:
                 times.append(t)
                 rows.append(np.array([arr[j] for arr, j in recorded]))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.adaptive import AdaptiveDSCCentral
@@ -44,3 +45,13 @@ class AdaptiveDSC(DSC):
     def step(self, t: float, h: float) -> None:
         self.law.adaptive = self.adaptive.read()
         super().step(t, h)
+
+    def internal_state(self) -> dict:
+        law = self.law
+        return {**super().internal_state(), "weights": law.state.tolist(), "tau_F_hat": law.tau_F_hat.tolist(), "f_F_hat": law.f_F_hat.tolist()}
+
+    def restore_internal_state(self, state: dict) -> None:
+        super().restore_internal_state(state)
+        self.law.set_state(state["weights"])
+        self.law.tau_F_hat = np.array(state["tau_F_hat"])
+        self.law.f_F_hat = np.array(state["f_F_hat"])

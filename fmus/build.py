@@ -137,8 +137,8 @@ def build_script(script: Path, name: str, out: Path) -> Path:
                 staged_script,
                 dest=staging / "fmu",
                 project_files=[staging / p for p in PACKAGES],
-                canGetAndSetFMUstate=False,
-                canSerializeFMUstate=False,
+                canGetAndSetFMUstate=True,
+                canSerializeFMUstate=True,
             )
         finally:
             sys.path.remove(str(staging))

@@ -45,3 +45,9 @@ class CFC(TableSlave):
     def step(self, t: float, h: float) -> None:
         self.law.gains = self.gains.read()
         self._publish(self.law)
+
+    def internal_state(self) -> dict:
+        return {"fallbacks": self.law.distribution.fallbacks}
+
+    def restore_internal_state(self, state: dict) -> None:
+        self.law.distribution.fallbacks = state["fallbacks"]

@@ -48,3 +48,9 @@ class ForceControl(TableSlave):
     def step(self, t: float, h: float) -> None:
         self.law.gains = self.gains.read()
         self._publish(self.law, h)
+
+    def internal_state(self) -> dict:
+        return {"law": self.law.state.tolist()}
+
+    def restore_internal_state(self, state: dict) -> None:
+        self.law.set_state(state["law"])

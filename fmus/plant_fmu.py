@@ -53,3 +53,9 @@ class Plant(TableSlave):
     def step(self, t: float, h: float) -> None:
         self.model.step(self._v, h)
         self._publish()
+
+    def internal_state(self) -> dict:
+        return {"x": self.model.x.tolist(), "time": self.model.time}
+
+    def restore_internal_state(self, state: dict) -> None:
+        self.model.set_state(state["x"], state["time"])

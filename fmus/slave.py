@@ -162,6 +162,33 @@ class TableSlave(Fmi2Slave):
         """Advance from ``t`` by ``h`` seconds; raise ``ValueError`` to refuse the step."""
         raise NotImplementedError
 
+    def internal_state(self) -> dict:
+        """The library objects' state beyond the variables (JSON-serialisable), for FMU state."""
+        return {}
+
+    def restore_internal_state(self, state: dict) -> None:
+        """Put back what :meth:`internal_state` returned."""
+
+    # -- FMU state (fmi2GetFMUstate / fmi2SetFMUstate and their serialisation) ------------
+
+    def _get_fmu_state(self) -> dict:
+        initialized = not self._initializing and hasattr(self, "_ready")
+        return {
+            "buffer": self._buffer.tolist(),
+            "start_time": self.start_time,
+            "internal": self.internal_state() if initialized else None,
+        }
+
+    def _set_fmu_state(self, state: dict) -> None:
+        self._buffer[:] = state["buffer"]
+        self.start_time = state["start_time"]
+        if state["internal"] is not None:
+            if not hasattr(self, "_ready"):
+                self.initialize()
+                self._ready = True
+            self.restore_internal_state(state["internal"])
+            self._buffer[:] = state["buffer"]  # outputs exactly as saved
+
     # -- helpers ---------------------------------------------------------------------------------
 
     def group(self, base: str) -> np.ndarray:
@@ -214,6 +241,7 @@ class TableSlave(Fmi2Slave):
         self._initializing = False
         try:
             self.initialize()
+            self._ready = True
         except Exception as error:
             self.log(f"{self.instance_name}: initialisation failed: {error}", Fmi2Status.error)
             self._survive_release_on_exception()
