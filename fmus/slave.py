@@ -19,8 +19,11 @@ the library it wraps.
 
 from __future__ import annotations
 
+import ctypes
+import sys
 import traceback
 from dataclasses import dataclass
+from pathlib import Path
 from typing import ClassVar, Sequence
 
 import numpy as np
@@ -83,6 +86,37 @@ def array_variables(base: str, shape: int | tuple[int, ...], causality: str, uni
 
 _CAUSALITY = {"parameter": Fmi2Causality.parameter, "input": Fmi2Causality.input, "output": Fmi2Causality.output}
 
+# Process-wide on purpose: one exit handler per loaded FMU library (see _register_orderly_teardown).
+_TEARDOWN_REGISTERED: set[str] = set()
+
+
+def _register_orderly_teardown(resources: str | None, model_identifier: str) -> None:
+    """Make the FMU library tear its interpreter state down once at process exit, not twice.
+
+    pythonfmu 0.7.0's export library holds a static ``std::shared_ptr<PyState>``
+    and also resets it in an ``__attribute__((destructor))`` function
+    (``finalizePythonInterpreter``). At exit the C++ static destructor runs first
+    and the destructor function then assigns to the destroyed pointer: a double
+    release that corrupts the heap (in a C host it aborts in libgfortran's
+    finaliser with ``free(): corrupted unsorted chunks``). Registering
+    ``finalizePythonInterpreter`` itself with ``__cxa_atexit`` after the library
+    has loaded makes it run before the static destructor (exit handlers run in
+    reverse order), so the pointer is released once and both later calls find it
+    empty. The library is never unmapped (it has STB_GNU_UNIQUE symbols), so the
+    handler stays valid.
+    """
+    if not sys.platform.startswith("linux") or not resources:
+        return
+    library = Path(resources).parent / "binaries" / "linux64" / f"{model_identifier}.so"
+    key = str(library)
+    if key in _TEARDOWN_REGISTERED or not library.is_file():
+        return
+    _TEARDOWN_REGISTERED.add(key)
+    finalize = ctypes.CDLL(key).finalizePythonInterpreter  # already loaded: the same handle
+    register = ctypes.CDLL(None).__cxa_atexit
+    register.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
+    register(ctypes.cast(finalize, ctypes.c_void_p), None, None)
+
 
 class TableSlave(Fmi2Slave):
     """A pythonfmu slave whose variables come from :meth:`variables`.
@@ -112,6 +146,7 @@ class TableSlave(Fmi2Slave):
         self.start_time = 0.0
         self._initializing = False
         self._stale = True
+        _register_orderly_teardown(kwargs.get("resources"), type(self).__name__)
 
     def _register(self, k: int, var: Variable) -> None:
         buffer = self._buffer

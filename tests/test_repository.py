@@ -27,3 +27,17 @@ def test_plant_demo_writes_a_readable_csv_and_a_plot(tmp_path):
     assert result["time"][-1] == 2.5
     assert np.all(np.isfinite(result["f[1]"])) and result["f[1]"].max() > 10.0  # muscle 1 pulled
     assert (out / "plant_demo.png").stat().st_size > 10_000
+
+
+def test_readmes_plain_fmpy_master_runs(fmu_dir, tmp_path):
+    import shutil
+    import subprocess
+    import sys
+
+    code = re.findall(r"```python\n(from fmpy import extract.+?)```", (ROOT / "README.md").read_text(), re.S)[0]
+    shutil.copy(fmu_dir / "Plant.fmu", tmp_path)
+    (tmp_path / "example.py").write_text(code)
+    done = subprocess.run([sys.executable, "example.py"], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    alpha1, omega1, f1 = eval(done.stdout.strip())
+    assert 0.99 < alpha1 < 1.0 and f1 > 10.0  # the extra volt on muscle 1 pulled the link

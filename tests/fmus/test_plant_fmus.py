@@ -121,3 +121,38 @@ def test_bad_reference_parameter_fails_initialisation(open_slave):
     with pytest.raises(FMICallException):
         s.initialize({"duration": -1.0})
     assert "duration must be > 0 s, got -1.0" in s.log_text()
+
+
+STEPS = {"Plant": 1e-3, "Reference": 5e-3, "CFC": 5e-3, "ForceControl": 1e-3, "DSC": 5e-3, "AdaptiveDSC": 5e-3, "DSCMuscle": 1e-3}
+
+
+@pytest.mark.parametrize("name", sorted(STEPS))
+def test_model_description_has_units_descriptions_and_the_fmus_step(fmu_dir, name):
+    from fmpy import read_model_description
+
+    md = read_model_description(fmu_dir / f"{name}.fmu")
+    assert float(md.defaultExperiment.stepSize) == STEPS[name]
+    assert md.coSimulation.canHandleVariableCommunicationStepSize
+    from fmus import FMUS
+    from fmus.build import ROOT, _load_slave_class
+
+    declared = {v.name: v.unit for v in _load_slave_class(ROOT / "fmus" / FMUS[name], name).variables()}
+    assert {v.name for v in md.modelVariables} == set(declared)
+    for v in md.modelVariables:
+        assert v.description, f"{name}.{v.name} has no description"
+        if v.type == "Real" and declared[v.name] != "1":
+            assert v.unit == declared[v.name] and v.description.endswith(f"({v.unit})"), f"{name}.{v.name}"
+
+
+def test_plant_fmu_handles_variable_communication_steps_like_the_library(open_slave):
+    s = open_slave("Plant")
+    s.initialize()
+    library = Plant(RigParameters())
+    v = dict(zip(V, library.holding_voltage + 1.0))
+    t = 0.0
+    for h in [1e-3, 2e-3, 0.5e-3, 3e-3, 1e-3] * 40:
+        s.set(v)
+        s.slave.doStep(t, h)
+        library.step(np.array(list(v.values())), h)
+        t += h
+    np.testing.assert_allclose(s.get(OUTPUTS), np.r_[library.alpha, library.omega, library.f], rtol=0, atol=1e-12)
