@@ -96,11 +96,12 @@ class AdaptiveDSCCentral(DSCCentral):
     def step(self, alpha, omega, f, alpha_d, omega_d, omega_dot_d, h: float) -> tuple[np.ndarray, np.ndarray]:
         a = self.adaptive
         dq, r = self.errors(alpha, omega, alpha_d, omega_d)
-        L = self.model.jacobian(alpha)
+        R = self.model.rotation(alpha)
+        L = self.model.jacobian(alpha, R)
         phi_jf, phi_mf = self.joint_net(omega), self.tendon_net(f)
         self.tau_F_hat = np.sum(self.theta_jf * phi_jf, axis=-1)
         self.f_F_hat = np.sum(self.theta_mf * phi_mf, axis=-1)
-        tau = self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r) + self.tau_F_hat
+        tau = self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r, R) + self.tau_F_hat
         phi1 = self.distribution(L, tau) + self.f_F_hat
         phi2_ffw = self.feedforward(L, omega, r)
         r_mf = -L @ r

@@ -25,15 +25,16 @@ class CFCCentral:
     def reset(self) -> None:
         self.distribution.fallbacks = 0
 
-    def torque(self, alpha, omega, alpha_d, omega_d, omega_dot_d) -> np.ndarray:
+    def torque(self, alpha, omega, alpha_d, omega_d, omega_dot_d, R=None) -> np.ndarray:
         """Desired joint torque ``tau_d`` (N m) of eq. 13."""
         g, m = self.gains, self.model
         dq = orientation_error(alpha, alpha_d)
-        return m.H @ (omega_dot_d + g.D * (omega_d - omega) + g.P * dq) + m.coriolis(omega) @ omega + m.gravity(alpha)
+        return m.H @ (omega_dot_d + g.D * (omega_d - omega) + g.P * dq) + m.coriolis(omega) @ omega + m.gravity(alpha, R)
 
     def step(self, alpha, omega, alpha_d, omega_d, omega_dot_d) -> np.ndarray:
         """Desired muscle forces ``f_d`` (N)."""
-        return self.distribution(self.model.jacobian(alpha), self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d))
+        R = self.model.rotation(alpha)
+        return self.distribution(self.model.jacobian(alpha, R), self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, R))
 
 
 class ForceController:
@@ -44,31 +45,38 @@ class ForceController:
     ``I`` of the force error stops while the output is saturated in the
     direction the error pushes (conditional integration).
 
-    Arrays are per muscle; one instance per muscle uses arrays of length 1.
+    Arrays are per muscle; one instance per muscle uses arrays of length 1. The
+    law runs as scalar code per muscle: at five muscles that is faster than
+    numpy, and one muscle computes the same numbers alone or in a bank.
     """
 
     def __init__(self, params: RigParameters, gains: CFCGains | None = None, n: int = 1) -> None:
         self.params = params
         self.gains = gains or CFCGains()
         self.n = n
+        self._feedforward = params.R_A * params.r_s / (params.N * params.eta_G * params.c_M)
+        self._v = np.zeros(n)
         self.reset()
 
     def reset(self) -> None:
-        self.integral = np.zeros(self.n)
+        self.integral = [0.0] * self.n
 
     @property
     def state(self) -> np.ndarray:
-        return self.integral.copy()
+        return np.array(self.integral)
 
     def set_state(self, state) -> None:
-        self.integral[:] = state
+        self.integral = [float(x) for x in state]
 
     def step(self, f_d, f, h: float) -> np.ndarray:
         """Voltages (V) for desired forces ``f_d`` and measured forces ``f`` (N); ``h`` is the step (s)."""
-        p, g = self.params, self.gains
-        e = np.asarray(f_d, dtype=float) - f
-        v = p.holding_voltage(f_d) + g.kp * e + g.ki * self.integral
-        saturated = np.abs(v) >= p.V_max
-        winding_up = saturated & (np.sign(e) == np.sign(v))
-        self.integral += np.where(winding_up, 0.0, e * h)
-        return np.clip(v, -p.V_max, p.V_max)
+        kp, ki, v_max, ff = self.gains.kp, self.gains.ki, self.params.V_max, self._feedforward
+        out, integral = self._v, self.integral
+        rows = (x.tolist() if isinstance(x, np.ndarray) else list(np.atleast_1d(x)) for x in (f_d, f))
+        for i, (fd, fi) in enumerate(zip(*rows)):
+            e = fd - fi
+            v = ff * fd + kp * e + ki * integral[i]
+            if not (abs(v) >= v_max and (e > 0.0) == (v > 0.0) and e != 0.0):
+                integral[i] += e * h
+            out[i] = min(max(v, -v_max), v_max)
+        return out.copy()

@@ -37,21 +37,22 @@ class DSCCentral:
         dq = orientation_error(alpha, alpha_d)
         return dq, omega - omega_d - self.gains.Lambda1 * dq
 
-    def torque(self, alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r) -> np.ndarray:
+    def torque(self, alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r, R=None) -> np.ndarray:
         """The joint torque of eq. 15 that ``phi1`` must produce (N m)."""
         g, m = self.gains, self.model
         return (
             m.H @ (omega_dot_d + g.Lambda1 * (omega_d - omega))
             + m.coriolis(omega) @ (omega_d + g.Lambda1 * dq)
-            + m.gravity(alpha)
+            + m.gravity(alpha, R)
             - g.K_d * (m.H @ r)
         )
 
     def step(self, alpha, omega, f, alpha_d, omega_d, omega_dot_d, h: float) -> tuple[np.ndarray, np.ndarray]:
         """``phi1`` (N) and ``phi2_ffw`` (N/s) for every muscle; ``h`` is the central step (s)."""
         dq, r = self.errors(alpha, omega, alpha_d, omega_d)
-        L = self.model.jacobian(alpha)
-        phi1 = self.distribution(L, self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r))
+        R = self.model.rotation(alpha)
+        L = self.model.jacobian(alpha, R)
+        phi1 = self.distribution(L, self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r, R))
         return phi1, self.feedforward(L, omega, r)
 
     def feedforward(self, L: np.ndarray, omega: np.ndarray, r: np.ndarray) -> np.ndarray:
@@ -67,42 +68,61 @@ class DSCMuscle:
     The filters ``mu_i s_i_dot + s_i = phi_i`` (eq. 17) are discretised exactly:
     ``s_dot = (phi - s) / mu`` (eq. 25) before ``s += (1 - exp(-h/mu)) (phi - s)``.
     On the first step the filters start at their inputs (``s1 = phi1``, ``s2 = phi2``).
+
+    The law runs as scalar code per muscle: at five muscles that is faster than
+    numpy, and one muscle computes the same numbers alone or in a bank.
     """
 
     def __init__(self, params: RigParameters, gains: DSCGains | None = None, n: int = 1) -> None:
         self.model = RigModel(params)
         self.gains = gains or DSCGains()
         self.n = n
+        self._v = np.zeros(n)
+        self._decay = (None, None, 0.0, 0.0)  # (h, gains) -> filter factors 1 - exp(-h/mu)
         self.reset()
 
     def reset(self) -> None:
-        self.s1 = np.zeros(self.n)
-        self.s2 = np.zeros(self.n)
+        self.s1 = [0.0] * self.n
+        self.s2 = [0.0] * self.n
         self.started = False
 
     @property
     def state(self) -> np.ndarray:
-        return np.concatenate([self.s1, self.s2, [float(self.started)]])
+        return np.array(self.s1 + self.s2 + [float(self.started)])
 
     def set_state(self, state) -> None:
-        state = np.asarray(state, dtype=float)
-        self.s1[:], self.s2[:], self.started = state[: self.n], state[self.n : 2 * self.n], bool(state[-1])
+        state = [float(x) for x in state]
+        self.s1, self.s2, self.started = state[: self.n], state[self.n : 2 * self.n], bool(state[-1])
+
+    def _factors(self, h: float) -> tuple[float, float]:
+        h0, g0, a1, a2 = self._decay
+        if h != h0 or g0 is not self.gains:
+            a1, a2 = 1.0 - math.exp(-h / self.gains.mu1), 1.0 - math.exp(-h / self.gains.mu2)
+            self._decay = (h, self.gains, a1, a2)
+        return a1, a2
 
     def step(self, phi1, phi2_ffw, f, theta_dot, h: float) -> np.ndarray:
         """Voltages (V) from the central outputs and the measured force (N) and spindle velocity (rad/s)."""
         g, p = self.gains, self.model.params
-        g1, g2 = p.g1, p.g2
-        if not self.started:
-            self.s1[:] = phi1
-        s1_dot = (phi1 - self.s1) / g.mu1
-        z1 = f - self.s1
-        phi2 = (s1_dot + phi2_ffw - g.Lambda2 * z1) / g1
-        if not self.started:
-            self.s2[:] = phi2
-            self.started = True
-        s2_dot = (phi2 - self.s2) / g.mu2
-        z2 = theta_dot - self.s2
-        v = (s2_dot - g1 * z1 - g.Lambda3 * z2 - self.model.f2(theta_dot, f)) / g2
-        self.s1 += (1.0 - math.exp(-h / g.mu1)) * (phi1 - self.s1)
-        self.s2 += (1.0 - math.exp(-h / g.mu2)) * (phi2 - self.s2)
-        return np.clip(v, -p.V_max, p.V_max)
+        g1, g2, damping, load, v_max = p.g1, p.g2, p.motor_damping, p.r_s / p.J_T, p.V_max
+        mu1, mu2, lambda2, lambda3 = g.mu1, g.mu2, g.Lambda2, g.Lambda3
+        a1, a2 = self._factors(h)
+        s1, s2, out = self.s1, self.s2, self._v
+        columns = (x.tolist() if isinstance(x, np.ndarray) else list(np.atleast_1d(x)) for x in (phi1, phi2_ffw, f, theta_dot))
+        for i, (p1, ffw, fi, td) in enumerate(zip(*columns)):
+            if not self.started:
+                s1[i] = p1
+            s1_dot = (p1 - s1[i]) / mu1
+            z1 = fi - s1[i]
+            p2 = (s1_dot + ffw - lambda2 * z1) / g1
+            if not self.started:
+                s2[i] = p2
+            s2_dot = (p2 - s2[i]) / mu2
+            z2 = td - s2[i]
+            f2 = -damping * td - load * fi
+            v = (s2_dot - g1 * z1 - lambda3 * z2 - f2) / g2
+            s1[i] += a1 * (p1 - s1[i])
+            s2[i] += a2 * (p2 - s2[i])
+            out[i] = min(max(v, -v_max), v_max)
+        self.started = True
+        return out.copy()

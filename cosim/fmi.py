@@ -9,7 +9,7 @@ the call, the time and what the FMU logged.
 from __future__ import annotations
 
 import itertools
-from ctypes import POINTER, byref, c_double, c_int
+from ctypes import CFUNCTYPE, POINTER, byref, c_double, c_int, c_size_t, c_uint, c_void_p
 from pathlib import Path
 
 import numpy as np
@@ -124,15 +124,18 @@ class Instance:
         # pythonfmu forwards no message at all, errors included, unless logging is on
         self._call("fmi2Instantiate", lambda: self.slave.instantiate(callbacks=callbacks, loggingOn=True))
         self.alive = True
+        # the hot calls go straight to the FMU's functions, without FMPy's Python wrapper
+        dll = self.slave.dll
+        self._set_real = CFUNCTYPE(c_int, c_void_p, POINTER(c_uint), c_size_t, POINTER(c_double))(("fmi2SetReal", dll))
+        self._get_real = CFUNCTYPE(c_int, c_void_p, POINTER(c_uint), c_size_t, POINTER(c_double))(("fmi2GetReal", dll))
+        self._do_step = CFUNCTYPE(c_int, c_void_p, c_double, c_double, c_int)(("fmi2DoStep", dll))
         self.bind([], [])
 
     def _call(self, what: str, fn, time: float | None = None):
         try:
             return fn()
         except FMICallException as error:
-            when = f" at t = {time:g} s" if time is not None else ""
-            log = "\n  ".join(self.log[-5:]) or "(nothing logged)"
-            raise CosimError(f"component {self.name!r}: {what} failed{when} with status {STATUS[error.status]}; FMU log:\n  {log}", self.name, time, list(self.log)) from None
+            raise self._failed(what, error.status, time) from None
         except Exception as error:  # e.g. "Failed to instantiate model"
             raise CosimError(f"component {self.name!r}: {what} failed: {error}; FMU log: {' | '.join(self.log[-5:])}", self.name, time, list(self.log)) from None
 
@@ -153,10 +156,11 @@ class Instance:
             else:
                 raise CosimError(f"{self.name}.{name} has type {v.type}; only Real and Integer parameters are supported", self.name)
 
-    def bind(self, inputs: list[str], outputs: list[str]) -> None:
+    def bind(self, inputs: list[str], outputs: list[str], input_array: np.ndarray | None = None, output_array: np.ndarray | None = None) -> None:
         """Fix the inputs set and the outputs read every step (arrays :attr:`inputs`, :attr:`outputs`).
 
         Inputs must be Real; Integer outputs are read with ``fmi2GetInteger`` and stored as floats.
+        ``input_array`` and ``output_array`` are contiguous views to use (a master's buses).
         """
         def refs(names):
             return (fmi2ValueReference * len(names))(*[self.fmu.variables[n].valueReference for n in names])
@@ -172,11 +176,13 @@ class Instance:
         self._real_index = np.array([outputs.index(n) for n in reals], dtype=int)
         self._int_index = np.array([outputs.index(n) for n in integers], dtype=int)
         self._in_vr, self._real_vr, self._int_vr = refs(inputs), refs(reals), refs(integers)
-        self.inputs = np.zeros(len(inputs))
-        self.outputs = np.zeros(len(outputs))
-        self._reals = np.zeros(len(reals))
+        self.inputs = np.zeros(len(inputs)) if input_array is None else input_array
+        self.outputs = np.zeros(len(outputs)) if output_array is None else output_array
+        self._reals = np.zeros(len(reals)) if len(integers) else self.outputs
         self._ints = np.zeros(len(integers), dtype=np.int32)
         self._in_ptr = self.inputs.ctypes.data_as(POINTER(c_double))
+        self._n_reals = len(reals)
+        self._simple_outputs = bool(reals) and not integers  # outputs read in place with one call
         self._real_ptr = self._reals.ctypes.data_as(POINTER(c_double))
         self._int_ptr = self._ints.ctypes.data_as(POINTER(c_int))
 
@@ -190,26 +196,43 @@ class Instance:
 
     # -- stepping -------------------------------------------------------------------------------
 
+    def _failed(self, what: str, status: int, time: float | None) -> CosimError:
+        when = f" at t = {time:g} s" if time is not None else ""
+        log = "\n  ".join(self.log[-5:]) or "(nothing logged)"
+        return CosimError(f"component {self.name!r}: {what} failed{when} with status {STATUS[status]}; FMU log:\n  {log}", self.name, time, list(self.log))
+
     def write_inputs(self, time: float | None = None) -> None:
-        if len(self.inputs):
-            self._call("fmi2SetReal", lambda: self.slave.fmi2SetReal(self.slave.component, self._in_vr, len(self.inputs), self._in_ptr), time)
+        n = len(self.inputs)
+        if n:
+            status = self._set_real(self.slave.component, self._in_vr, n, self._in_ptr)
+            if status > 1:
+                raise self._failed("fmi2SetReal", status, time)
 
     def read_outputs(self, time: float | None = None) -> None:
-        if len(self._reals):
-            self._call("fmi2GetReal", lambda: self.slave.fmi2GetReal(self.slave.component, self._real_vr, len(self._reals), self._real_ptr), time)
+        n = len(self._real_index)
+        if n:
+            status = self._get_real(self.slave.component, self._real_vr, n, self._real_ptr)
+            if status > 1:
+                raise self._failed("fmi2GetReal", status, time)
             if len(self._int_index):
                 self.outputs[self._real_index] = self._reals
-            else:
-                self.outputs[:] = self._reals
         if len(self._ints):
             self._call("fmi2GetInteger", lambda: self.slave.fmi2GetInteger(self.slave.component, self._int_vr, len(self._ints), self._int_ptr), time)
             self.outputs[self._int_index] = self._ints
 
     def do_step(self, time: float) -> None:
         """Set the inputs, step from ``time`` by :attr:`step`, read the outputs."""
-        self.write_inputs(time)
-        self._call("fmi2DoStep", lambda: self.slave.fmi2DoStep(self.slave.component, time, self.step, 1), time)
-        self.read_outputs(time)
+        component = self.slave.component
+        n = len(self.inputs)
+        if n and (status := self._set_real(component, self._in_vr, n, self._in_ptr)) > 1:
+            raise self._failed("fmi2SetReal", status, time)
+        if (status := self._do_step(component, time, self.step, 1)) > 1:
+            raise self._failed("fmi2DoStep", status, time)
+        if self._simple_outputs:
+            if (status := self._get_real(component, self._real_vr, self._n_reals, self._real_ptr)) > 1:
+                raise self._failed("fmi2GetReal", status, time)
+        else:
+            self.read_outputs(time)
 
     # -- FMU state -------------------------------------------------------------------------------
 

@@ -180,6 +180,11 @@ class Master:
         self.order = order + [i for i in self.instances if not i.fmu.feedthrough]
 
     def _bind(self, record: Sequence[str]) -> None:
+        """Lay every output on one bus and every input on another; work out where each input comes from.
+
+        ``self.bus`` holds the live outputs (``bus[:N]``) and the tick-start snapshot
+        (``bus[N:]``), so an input of either kind is gathered with one ``np.take``.
+        """
         recorded = {i.name: [] for i in self.instances}
         for name in record:
             component, _, variable = name.partition(".")
@@ -187,19 +192,29 @@ class Master:
                 raise CosimError(f"cannot record {name!r}: no component {component!r}; components: {', '.join(self.by_name)}")
             self.by_name[component].fmu.variable(variable, component, "output")
             recorded[component].append(variable)
+        names = {i.name: list(dict.fromkeys(self._extra_outputs[i.name] + recorded[i.name])) for i in self.instances}
+        inputs = {i.name: [var for (dst, var) in self.sources if dst == i.name] for i in self.instances}
+        n_out = sum(len(v) for v in names.values())
+        n_in = sum(len(v) for v in inputs.values())
+        self.bus = np.zeros(2 * n_out)
+        self.inbus = np.zeros(n_in)
+        self._out_offset, self._in_offset = {}, {}
+        o = i = 0
         for instance in self.instances:
-            names = list(dict.fromkeys(self._extra_outputs[instance.name] + recorded[instance.name]))
-            inputs = [var for (dst, var) in self.sources if dst == instance.name]
-            instance.bind(inputs, names)
-        # per instance: where each input comes from (source instance, index into its outputs)
-        self._links = []
-        for instance in self.instances:
-            links = []
-            for k, var in enumerate(instance.input_names):
-                src, out = self.sources[(instance.name, var)]
-                links.append((k, self.by_name[src], self.by_name[src].output_names.index(out)))
-            self._links.append((instance, links))
-        self._recorded = [(self.by_name[n.partition(".")[0]], self.by_name[n.partition(".")[0]].output_names.index(n.partition(".")[2])) for n in record]
+            no, ni = len(names[instance.name]), len(inputs[instance.name])
+            instance.bind(inputs[instance.name], names[instance.name], self.inbus[i : i + ni], self.bus[o : o + no])
+            self._out_offset[instance.name], self._in_offset[instance.name] = o, i
+            o, i = o + no, i + ni
+        self.n_out = n_out
+
+        def flat(component: str, variable: str) -> int:
+            return self._out_offset[component] + self.by_name[component].output_names.index(variable)
+
+        # per input: its source's place on the live bus
+        self._sources_flat = {
+            instance.name: np.array([flat(*self.sources[(instance.name, var)]) for var in instance.input_names], dtype=int) for instance in self.instances
+        }
+        self._recorded_flat = np.array([flat(n.partition(".")[0], n.partition(".")[2]) for n in record], dtype=int)
 
     # -- running -------------------------------------------------------------------------------
 
@@ -232,6 +247,7 @@ class Master:
         if every % self.tick_ns:
             raise CosimError(f"record interval {record_interval} s is not a multiple of the base tick {self.tick} s")
         every //= self.tick_ns
+        self._record_names = list(record)
         self._bind(record)
         times: list[float] = []
         rows: list[np.ndarray] = []
@@ -297,12 +313,11 @@ class Master:
                 raise CosimError(f"no component {name!r} to set parameters on; components: {', '.join(self.by_name)}")
         # state-only components first, so that the controllers start from their outputs
         order = [i for i in self.order if not i.fmu.feedthrough] + [i for i in self.order if i.fmu.feedthrough]
-        links = {inst.name: lk for inst, lk in self._links}
+        live = self.bus[: self.n_out]
         for instance in order:
             instance.enter_initialization(0.0, stop_time)
             instance.set_parameters({**specs[instance.name].parameters, **overrides.get(instance.name, {})})
-            for k, src, j in links[instance.name]:
-                instance.inputs[k] = src.outputs[j]
+            instance.inputs[:] = live[self._sources_flat[instance.name]]
             instance.write_inputs()
             instance.exit_initialization()
 
@@ -313,71 +328,72 @@ class Master:
             self._loop_jacobi(start, n_ticks, every, times, rows, progress)
 
     def _loop_gauss_seidel(self, start: int, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
-        snapshot = {i.name: i.outputs.copy() for i in self.instances}
-        held = {i.name: (i.outputs if i.fmu.feedthrough else snapshot[i.name]) for i in self.instances}
-        order = {i.name: n for n, i in enumerate(self.order)}
-        plan = sorted(
-            ((instance, self.period[instance.name], [(k, held[src.name], j) for k, src, j in links]) for instance, links in self._links),
-            key=lambda p: order[p[0].name],
-        )
-        controllers = [p for p in plan if p[0].fmu.feedthrough]
-        state_only = [p for p in plan if not p[0].fmu.feedthrough]
-        recorded = [(held[inst.name], j) for inst, j in self._recorded]
+        n, bus = self.n_out, self.bus
+        live, snapshot = bus[:n], bus[n:]
+        feeds = {i.name: i.fmu.feedthrough for i in self.instances}
+        plan = []
+        for instance in self.order:  # controllers read the newest values, state-only sources as they were at t
+            src = self._sources_flat[instance.name]
+            from_state = np.array([not feeds[self.sources[(instance.name, v)][0]] for v in instance.input_names], dtype=bool)
+            plan.append((instance, self.period[instance.name], src + n * from_state, instance.fmu.feedthrough))
+        controllers = [p[:3] for p in plan if p[3]]
+        state_only = [p[:3] for p in plan if not p[3]]
+        recorded = self._recorded_flat + n * np.array([not feeds[name.partition(".")[0]] for name in self._record_names], dtype=bool)
         report = max(1, n_ticks // 100)
         for k in range(start, n_ticks + 1):
             t = k * self.tick
             self._maybe_checkpoint(k, start, n_ticks, times, rows)
-            for i in self.instances:
-                snapshot[i.name][:] = i.outputs
+            snapshot[:] = live
             if k < n_ticks:
-                for instance, period, links in controllers:
+                for instance, period, index in controllers:
                     if k % period == 0:
-                        self._step(instance, links, t)
+                        np.take(bus, index, out=instance.inputs)
+                        instance.do_step(t)
             if k % every == 0 or k == n_ticks:
                 times.append(t)
-                rows.append(np.array([arr[j] for arr, j in recorded]))
+                rows.append(bus[recorded])
             if k < n_ticks:
-                for instance, period, links in state_only:
+                for instance, period, index in state_only:
                     if k % period == 0:
-                        self._step(instance, links, t)
+                        np.take(bus, index, out=instance.inputs)
+                        instance.do_step(t)
             if progress and (k % report == 0 or k == n_ticks):
                 progress(k / n_ticks if n_ticks else 1.0)
 
     def _loop_jacobi(self, start: int, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
-        transfers = []  # (destination inputs, index, source outputs, index, lcm of the two periods)
-        for instance, links in self._links:
-            for k, src, j in links:
-                transfers.append((instance.inputs, k, src.outputs, j, math.lcm(self.period[instance.name], self.period[src.name])))
+        live, inbus = self.bus[: self.n_out], self.inbus
+        by_lcm: dict[int, tuple[list, list]] = {}  # transfers grouped by the lcm of the two periods
+        for instance in self.instances:
+            for k, var in enumerate(instance.input_names):
+                src = self.sources[(instance.name, var)][0]
+                lcm = math.lcm(self.period[instance.name], self.period[src])
+                dst_list, src_list = by_lcm.setdefault(lcm, ([], []))
+                dst_list.append(self._in_offset[instance.name] + k)
+                src_list.append(self._sources_flat[instance.name][k])
+        groups = [(lcm, np.array(d, dtype=int), np.array(s, dtype=int)) for lcm, (d, s) in sorted(by_lcm.items())]
         if start == 0:
-            for inputs, k, outputs, j, _ in transfers:  # after initialisation every connection transfers
-                inputs[k] = outputs[j]
+            for _, dst, src in groups:  # after initialisation every connection transfers
+                inbus[dst] = live[src]
         plan = [(i, self.period[i.name]) for i in self.instances]
-        recorded = [(inst.outputs, j) for inst, j in self._recorded]
+        recorded = self._recorded_flat
         report = max(1, n_ticks // 100)
         for k in range(start, n_ticks + 1):
             t = k * self.tick
             self._maybe_checkpoint(k, start, n_ticks, times, rows)
             if k % every == 0 or k == n_ticks:
                 times.append(t)
-                rows.append(np.array([arr[j] for arr, j in recorded]))
+                rows.append(live[recorded])
             if k == n_ticks:
                 break
             for instance, period in plan:
                 if k % period == 0:
                     instance.do_step(t)
             count = k + 1
-            for inputs, i, outputs, j, lcm in transfers:
+            for lcm, dst, src in groups:
                 if count % lcm == 0:
-                    inputs[i] = outputs[j]
+                    inbus[dst] = live[src]
             if progress and (k % report == 0 or k == n_ticks - 1):
                 progress((k + 1) / n_ticks)
-
-    @staticmethod
-    def _step(instance: Instance, links, t: float) -> None:
-        inputs = instance.inputs
-        for k, arr, j in links:
-            inputs[k] = arr[j]
-        instance.do_step(t)
 
     # -- tear-down -----------------------------------------------------------------------------
 

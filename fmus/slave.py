@@ -146,6 +146,12 @@ class TableSlave(Fmi2Slave):
         self.start_time = 0.0
         self._initializing = False
         self._stale = True
+        #: Counts parameter and input sets, so that readers of tunable parameters can skip unchanged ones.
+        self.generation = 0
+        self._is_real = np.array([not v.integer for v in table])
+        self._settable = np.array([v.causality != "output" for v in table])
+        self._tunable = np.array([v.causality == "parameter" for v in table])
+        self._index_cache: dict = {}
         _register_orderly_teardown(kwargs.get("resources"), type(self).__name__)
 
     def _register(self, k: int, var: Variable) -> None:
@@ -169,6 +175,7 @@ class TableSlave(Fmi2Slave):
         def setter(value) -> None:
             buffer[k] = value
             self._stale = True
+            self.generation += 1
 
         self.register_variable(
             cls(
@@ -215,6 +222,7 @@ class TableSlave(Fmi2Slave):
         }
 
     def _set_fmu_state(self, state: dict) -> None:
+        self.generation += 1
         self._buffer[:] = state["buffer"]
         self.start_time = state["start_time"]
         if state["internal"] is not None:
@@ -250,9 +258,33 @@ class TableSlave(Fmi2Slave):
         self._initializing = True
         self._stale = True
 
+    # one numpy operation per call instead of pythonfmu's getter and setter per variable
+
+    def _reals(self, vrs, setting: bool) -> tuple[np.ndarray, bool]:
+        """Buffer indices of value references ``vrs`` (and whether any is a parameter), checked once per distinct list."""
+        key = (setting, tuple(vrs))
+        cached = self._index_cache.get(key)
+        if cached is None:
+            index = np.asarray(vrs, dtype=int)
+            if index.size and (index.min() < 0 or index.max() >= len(self._buffer)):
+                raise TypeError(f"valueReference out of range in {list(vrs)}")
+            if index.size and not self._is_real[index].all():
+                raise TypeError(f"a variable among valueReference {list(vrs)} is not of type Real")
+            if setting and index.size and not self._settable[index].all():
+                raise TypeError(f"valueReference {list(vrs)}: only inputs and parameters can be set")
+            cached = self._index_cache[key] = (index, bool(index.size and self._tunable[index].any()))
+        return cached
+
     def get_real(self, vrs):
         self._refresh_initial_outputs()
-        return super().get_real(vrs)
+        return self._buffer[self._reals(vrs, False)[0]].tolist()
+
+    def set_real(self, vrs, values) -> None:
+        index, tunable = self._reals(vrs, True)
+        self._buffer[index] = values
+        self._stale = True
+        if tunable:
+            self.generation += 1
 
     def get_integer(self, vrs):
         self._refresh_initial_outputs()

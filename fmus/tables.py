@@ -70,9 +70,13 @@ class GainReader:
         self.names = [n for n in cls.field_info() if slave.declares(n)]
         self.slave = slave
         self._last = None
+        self._generation = -1
         self.gains = None
 
     def read(self):
+        if self.slave.generation == self._generation:  # nothing was set since the last read
+            return self.gains
+        self._generation = self.slave.generation
         values = np.array([self.slave.value(n) for n in self.names])
         if self._last is None or not np.array_equal(values, self._last):
             self.gains = self.cls(**dict(zip(self.names, values)))

@@ -32,18 +32,19 @@ def muscle_lengths(skeleton: Skeleton, alpha: np.ndarray, params: RigParameters)
     return np.linalg.norm(muscle_vectors(skeleton, alpha, params), axis=1)
 
 
-def muscle_jacobian(skeleton: Skeleton, alpha: np.ndarray, params: RigParameters) -> np.ndarray:
+def muscle_jacobian(skeleton: Skeleton, alpha: np.ndarray, params: RigParameters, R: np.ndarray | None = None) -> np.ndarray:
     """Muscle Jacobian ``L = dl/dq`` (m/rad), shape (m, n_dof), eq. 9.
 
     Row i is ``u_i^T J_i`` with the unit direction ``u_i`` from origin to
     insertion and the point Jacobian ``J_i`` of the insertion; for the spherical
     joint ``L_i = -u_i^T R S(p_i)``. Then ``l_dot = L q_dot`` and the muscle
-    torque on the joint is ``-L^T f`` (eq. 6).
+    torque on the joint is ``-L^T f`` (eq. 6). ``R`` may be passed when known.
     """
-    w = muscle_vectors(skeleton, alpha, params)
-    u = w / np.linalg.norm(w, axis=1, keepdims=True)
-    J = skeleton.point_jacobians(alpha, params.insertions)
-    return np.einsum("ik,ikj->ij", u, J)
+    if R is None:
+        w = muscle_vectors(skeleton, alpha, params)
+        return skeleton.projected_point_jacobians(alpha, params.insertions, w / np.linalg.norm(w, axis=1, keepdims=True))
+    w = params.insertions @ R.T - params.origins
+    return skeleton.projected_point_jacobians(alpha, params.insertions, w / np.linalg.norm(w, axis=1, keepdims=True), R)
 
 
 def spring_force(delta: np.ndarray, params: RigParameters) -> np.ndarray:

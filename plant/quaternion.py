@@ -10,14 +10,21 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-__all__ = ["multiply", "conjugate", "to_matrix", "from_rotation_vector", "normalize", "skew", "rate_map"]
+__all__ = ["multiply", "conjugate", "to_matrix", "from_rotation_vector", "normalize", "skew", "rate_map", "cross_rows"]
 
 
 def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Hamilton product ``a ⊗ b`` of two scalar-first quaternions."""
-    a0, av = a[0], np.asarray(a[1:])
-    b0, bv = b[0], np.asarray(b[1:])
-    return np.concatenate(([a0 * b0 - av @ bv], a0 * bv + b0 * av + np.cross(av, bv)))
+    a0, a1, a2, a3 = a
+    b0, b1, b2, b3 = b
+    return np.array(
+        [
+            a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
+            a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
+            a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
+            a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
+        ]
+    )
 
 
 def conjugate(q: np.ndarray) -> np.ndarray:
@@ -32,8 +39,27 @@ def normalize(q: np.ndarray) -> np.ndarray:
 
 
 def to_matrix(q: np.ndarray) -> np.ndarray:
-    """Rotation matrix R (world <- body) of a quaternion (normalised first)."""
-    return Rotation.from_quat(np.asarray(q, dtype=float), scalar_first=True).as_matrix()
+    """Rotation matrix R (world <- body) of a quaternion (normalised first).
+
+    Written out (scipy's ``Rotation`` costs ~20 us a call on this hot path; the
+    tests check this against it).
+    """
+    w, x, y, z = q
+    n = 2.0 / (w * w + x * x + y * y + z * z)
+    return np.array(
+        [
+            [1.0 - n * (y * y + z * z), n * (x * y - w * z), n * (x * z + w * y)],
+            [n * (x * y + w * z), 1.0 - n * (x * x + z * z), n * (y * z - w * x)],
+            [n * (x * z - w * y), n * (y * z + w * x), 1.0 - n * (x * x + y * y)],
+        ]
+    )
+
+
+def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross products of (k, 3) arrays (``np.cross`` costs ~40 us a call at this size)."""
+    return np.column_stack(
+        (a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2], a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0])
+    )
 
 
 def from_rotation_vector(rv: np.ndarray) -> np.ndarray:

@@ -174,7 +174,7 @@ class Plant:
         v = np.asarray(v, dtype=float)
         if v.shape != (self.params.n_muscles,):
             raise ValueError(f"v must have {self.params.n_muscles} entries, got shape {v.shape}")
-        if not np.all(np.isfinite(v)):
+        if not math.isfinite(v.sum()):  # one cheap test; the message below names the culprits
             bad = ", ".join(f"v[{i + 1}] = {v[i]}" for i in np.flatnonzero(~np.isfinite(v)))
             raise ValueError(f"non-finite voltage input {bad}")
         self.check_step(h)
@@ -185,7 +185,7 @@ class Plant:
             self._kernel.rk4_step(x_new, v, h, self.substeps, k.sc, k.o, k.p, k.H, k.Hinv, k.c, k.l_rest, self._work, self._R, self._f, self._l, self._L)
         else:
             x_new = rk4_step(self.x, v, h, self.substeps, self.params, self.l_rest)
-        if not np.all(np.isfinite(x_new)):
+        if not math.isfinite(x_new.sum()):
             self._update_outputs()
             raise ValueError(f"the plant state became non-finite at t = {self.time + h:g} s (diverged)")
         self.x[:] = x_new

@@ -39,6 +39,8 @@ class Skeleton(Protocol):
 
     def point_jacobians(self, alpha: np.ndarray, points: np.ndarray) -> np.ndarray: ...
 
+    def projected_point_jacobians(self, alpha: np.ndarray, points: np.ndarray, directions: np.ndarray) -> np.ndarray: ...
+
 
 class SphericalJoint:
     """One rigid link on a spherical joint at the world origin (SPEC section 1).
@@ -80,10 +82,12 @@ class SphericalJoint:
         """``C(omega) = -S(H omega)``, so ``C omega = omega x (H omega)`` (eq. 2)."""
         return -quat.skew(self.H @ omega)
 
-    def gravity_torque(self, alpha: np.ndarray) -> np.ndarray:
-        """``tau_G = -m c x (R^T g)`` (N m): the torque needed to hold the link."""
-        g_body = quat.to_matrix(alpha).T @ self.g_world
-        return -self.m * np.cross(self.c, g_body)
+    def gravity_torque(self, alpha: np.ndarray, R: np.ndarray | None = None) -> np.ndarray:
+        """``tau_G = -m c x (R^T g)`` (N m): the torque needed to hold the link (``R`` if already known)."""
+        R = quat.to_matrix(alpha) if R is None else R
+        g_body = R.T @ self.g_world
+        c = self.c
+        return -self.m * np.array([c[1] * g_body[2] - c[2] * g_body[1], c[2] * g_body[0] - c[0] * g_body[2], c[0] * g_body[1] - c[1] * g_body[0]])
 
     def pose_map(self, alpha: np.ndarray) -> np.ndarray:
         """``A(alpha)`` of eq. 3 (4x3)."""
@@ -97,6 +101,11 @@ class SphericalJoint:
         """World velocity Jacobians of body points, shape (k, 3, 3): ``d(R p)/dt = -R S(p) omega``."""
         R = quat.to_matrix(alpha)
         return -R @ quat.skew(points)
+
+    def projected_point_jacobians(self, alpha: np.ndarray, points: np.ndarray, directions: np.ndarray, R: np.ndarray | None = None) -> np.ndarray:
+        """Rows ``d_i^T J_i`` (k, 3) for world directions ``d_i``: ``-d^T R S(p) = (p x R^T d)^T``."""
+        R = quat.to_matrix(alpha) if R is None else R
+        return quat.cross_rows(np.asarray(points), np.asarray(directions) @ R)
 
     def potential_energy(self, alpha: np.ndarray) -> float:
         """Gravitational potential energy ``-m g_world . (R c)`` (J)."""

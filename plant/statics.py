@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import qpsolvers
+import quadprog
 
 from .friction import tendon_transmission
 from .muscles import muscle_jacobian
@@ -11,6 +12,25 @@ from .parameters import RigParameters
 from .skeleton import Skeleton
 
 __all__ = ["minimum_norm_forces", "static_pretension"]
+
+
+def _quadprog(L: np.ndarray, tau: np.ndarray, f_min: float) -> np.ndarray | None:
+    """Eq. 14 with quadprog itself: ``min 1/2 f^T f`` s.t. ``C^T f >= b``, the first three as equalities.
+
+    Skips qpsolvers' conversions and checks (~30 us a call here); the tests
+    check it against qpsolvers' daqp.
+    """
+    m, n = L.shape
+    C = np.empty((m, n + m))
+    C[:, :n] = -L
+    C[:, n:] = np.eye(m)
+    b = np.empty(n + m)
+    b[:n] = tau
+    b[n:] = f_min
+    try:
+        return quadprog.solve_qp(np.eye(m), np.zeros(m), C, b, n)[0]
+    except ValueError:  # "constraints are inconsistent, no solution"
+        return None
 
 
 def minimum_norm_forces(L: np.ndarray, tau: np.ndarray, f_min: float, solver: str = "quadprog") -> np.ndarray | None:
@@ -32,6 +52,8 @@ def minimum_norm_forces(L: np.ndarray, tau: np.ndarray, f_min: float, solver: st
     ndarray of shape (m,) or None
         The forces (N), or ``None`` when the problem is infeasible.
     """
+    if solver == "quadprog":
+        return _quadprog(L, np.asarray(tau, dtype=float), float(f_min))
     m = L.shape[0]
     return qpsolvers.solve_qp(
         P=np.eye(m),
