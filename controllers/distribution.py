@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-import qpsolvers
 
 from plant.statics import minimum_norm_forces
 
@@ -49,6 +48,8 @@ class ForceDistribution:
 
     def relaxed(self, L: np.ndarray, tau: np.ndarray) -> np.ndarray:
         """Least-squares torque error subject to ``f >= f_min`` (never infeasible)."""
+        import qpsolvers
+
         m = L.shape[0]
         eps = self.RELAXATION * max(float(np.sum(L * L)), 1e-12)
         f = qpsolvers.solve_qp(P=L @ L.T + eps * np.eye(m), q=L @ tau, lb=np.full(m, self.f_min), solver=self.solver)

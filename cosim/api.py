@@ -106,10 +106,10 @@ def write_series_csv(path: str | Path, time: np.ndarray, series: dict[str, np.nd
     return path
 
 
-def load_system(loop: str | Path) -> SystemDescription:
-    """A built-in loop (``"cfc"``, ``"dsc"``, ``"adsc"``) or an ``.ssd`` file."""
+def load_system(loop: str | Path, layout: str = "distributed") -> SystemDescription:
+    """A built-in loop (``"cfc"``, ``"dsc"``, ``"adsc"``) in a layout, or an ``.ssd`` file (its own layout)."""
     if str(loop) in LOOPS:
-        return read_ssd(loop_path(str(loop)))
+        return read_ssd(loop_path(str(loop), layout))
     path = Path(loop)
     if path.suffix != ".ssd":
         raise SystemError(f"loop must be one of {', '.join(LOOPS)} or a path to an .ssd file, got {str(loop)!r}")
@@ -163,6 +163,7 @@ def run(
     checkpoint: str | Path | None = None,
     checkpoint_every: float | None = None,
     resume: str | Path | None = None,
+    layout: str = "distributed",
 ) -> CosimResult:
     """Run a closed loop through its FMUs with the multi-rate master.
 
@@ -184,6 +185,8 @@ def run(
     checkpoint, checkpoint_every, resume
         Write the whole co-simulation to ``checkpoint`` every ``checkpoint_every``
         simulated seconds; or continue from the checkpoint file ``resume``.
+    layout : {"distributed", "bank"}
+        For a built-in loop: one muscle-controller FMU instance per muscle, or one for all.
 
     Raises
     ------
@@ -194,7 +197,7 @@ def run(
     from .fmi import CosimError
     from .fmucache import project_fmu_dir
 
-    system = loop if isinstance(loop, SystemDescription) else load_system(loop)
+    system = loop if isinstance(loop, SystemDescription) else load_system(loop, layout)
     settings = {"loop": system.name, "friction": friction, "overrides": dict(overrides or {}), "algorithm": algorithm, "stop_time": stop_time}
     preset = friction_overrides(friction) if any(c.name == "plant" for c in system.components) else {}
     parameters = split_overrides({**preset, **(overrides or {})})

@@ -63,7 +63,7 @@ def _run(args) -> int:
         result = run(
             args.loop, args.friction, overrides, args.stop_time, args.algorithm, args.fmu_dir,
             progress=Progress(f"{Path(args.loop).stem} {args.friction}"),
-            checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every, resume=args.resume,
+            checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every, resume=args.resume, layout=args.layout,
         )
     except CosimError as error:
         print(f"\nerror: {error}", file=sys.stderr)
@@ -111,6 +111,7 @@ def main(argv=None) -> int:
     run.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
     run.add_argument("--stop-time", type=float, default=15.0, help="simulated time in s (default: 15)")
     run.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"), default="gauss-seidel", help="master algorithm (default: gauss-seidel)")
+    run.add_argument("--layout", choices=("distributed", "bank"), default="distributed", help="muscle controllers: one FMU per muscle (default) or one for all")
     run.add_argument("--fmu-dir", default=None, help="folder of FMUs for sources not found beside the .ssd (default: the project's, built on demand)")
     run.add_argument("--out", default=None, help="output folder (default: results/LOOP-FRICTION)")
     run.add_argument("--checkpoint", default=None, metavar="FILE", help="write the whole co-simulation to FILE as it runs")

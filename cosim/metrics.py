@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 __all__ = ["error_rotation_vectors", "tracking_metrics", "METRIC_UNITS"]
 
@@ -21,11 +20,18 @@ METRIC_UNITS = {
 def error_rotation_vectors(alpha: np.ndarray, alpha_d: np.ndarray) -> np.ndarray:
     """Body-frame rotation vectors (rad) from actual to desired orientation, shape (n, 3).
 
-    ``log(alpha^-1 ⊗ alpha_d)``; their norms are the angle errors ``e(t)``.
+    ``log(alpha^-1 ⊗ alpha_d)``, sign chosen so that the angle is at most pi; their
+    norms are the angle errors ``e(t) = 2 atan2(|vec q_e|, |eta_e|)``.
     """
-    actual = Rotation.from_quat(np.asarray(alpha), scalar_first=True)
-    desired = Rotation.from_quat(np.asarray(alpha_d), scalar_first=True)
-    return (actual.inv() * desired).as_rotvec()
+    a, d = np.asarray(alpha, dtype=float), np.asarray(alpha_d, dtype=float)
+    a0, av = a[:, :1], a[:, 1:]
+    d0, dv = d[:, :1], d[:, 1:]
+    eta = a0 * d0 + np.sum(av * dv, axis=1, keepdims=True)  # conj(a) ⊗ d
+    vec = a0 * dv - d0 * av - np.cross(av, dv)
+    vec = np.where(eta < 0.0, -vec, vec)
+    s = np.linalg.norm(vec, axis=1, keepdims=True)
+    angle = 2.0 * np.arctan2(s, np.abs(eta))
+    return np.divide(angle * vec, s, out=np.zeros_like(vec), where=s > 0.0)
 
 
 def tracking_metrics(alpha, omega, alpha_d, omega_d, v) -> dict[str, float]:

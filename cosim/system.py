@@ -31,11 +31,13 @@ __all__ = [
     "loop_system",
     "loop_path",
     "LOOPS",
+    "LAYOUTS",
     "SYSTEMS_DIR",
 ]
 
 SYSTEMS_DIR = Path(__file__).resolve().parent / "systems"
 LOOPS = ("cfc", "dsc", "adsc")
+LAYOUTS = ("distributed", "bank")
 M = 5  # muscles of the reference rig
 
 NS = {
@@ -214,10 +216,17 @@ def _indexed(base: str, n: int) -> list[str]:
     return [f"{base}[{k}]" for k in range(1, n + 1)]
 
 
-def loop_system(loop: str) -> SystemDescription:
-    """The closed loop ``"cfc"``, ``"dsc"`` or ``"adsc"`` with the paper's rates (plant and muscles 1 ms, reference and central 5 ms)."""
+def loop_system(loop: str, layout: str = "distributed") -> SystemDescription:
+    """The closed loop ``"cfc"``, ``"dsc"`` or ``"adsc"`` with the paper's rates (plant and muscles 1 ms, reference and central 5 ms).
+
+    ``layout="distributed"``: one muscle-controller instance per muscle (``muscle1`` ... ``muscle5``),
+    the paper's distributed architecture; ``"bank"``: all muscle controllers in one FMU
+    instance ``muscles`` (CFCMuscles or DSCMuscles), the same laws with fewer FMI calls.
+    """
     if loop not in LOOPS:
         raise SystemError(f"loop must be one of {', '.join(LOOPS)} or a path to an .ssd file, got {loop!r}")
+    if layout not in LAYOUTS:
+        raise SystemError(f"layout must be one of {', '.join(LAYOUTS)}, got {layout!r}")
     central_name = loop
     central_fmu = {"cfc": "CFC", "dsc": "DSC", "adsc": "AdaptiveDSC"}[loop]
     muscle_fmu = "ForceControl" if loop == "cfc" else "DSCMuscle"
@@ -236,9 +245,16 @@ def loop_system(loop: str) -> SystemDescription:
         ComponentSpec("plant", "Plant.fmu", 1e-3, {}, kinds(_indexed("v", M), plant_out)),
         ComponentSpec(central_name, f"{central_fmu}.fmu", 5e-3, {}, kinds(central_in, central_out)),
     ]
-    components += [ComponentSpec(f"muscle{i}", f"{muscle_fmu}.fmu", 1e-3, {"muscle": i}, kinds(muscle_in, ["v"])) for i in range(1, M + 1)]
     connections = [Connection("reference", n, central_name, n) for n in reference_out]
     connections += [Connection("plant", n, central_name, n) for n in central_in if n not in reference_out]
+    if layout == "bank":
+        bank_in = [f"{base}[{i}]" for base in muscle_in for i in range(1, M + 1)]
+        components.append(ComponentSpec("muscles", f"{'CFC' if loop == 'cfc' else 'DSC'}Muscles.fmu", 1e-3, {}, kinds(bank_in, _indexed("v", M))))
+        connections += [Connection(central_name, n, "muscles", n) for n in central_out]
+        connections += [Connection("plant", f"{base}[{i}]", "muscles", f"{base}[{i}]") for base in ("f", "theta_dot") for i in range(1, M + 1)]
+        connections += [Connection("muscles", f"v[{i}]", "plant", f"v[{i}]") for i in range(1, M + 1)]
+        return SystemDescription(f"{loop}_bank", components, connections)
+    components += [ComponentSpec(f"muscle{i}", f"{muscle_fmu}.fmu", 1e-3, {"muscle": i}, kinds(muscle_in, ["v"])) for i in range(1, M + 1)]
     for i in range(1, M + 1):
         muscle = f"muscle{i}"
         if loop == "cfc":
@@ -250,17 +266,20 @@ def loop_system(loop: str) -> SystemDescription:
     return SystemDescription(loop, components, connections)
 
 
-def loop_path(loop: str) -> Path:
-    """Path of the stored ``.ssd`` of a loop."""
+def loop_path(loop: str, layout: str = "distributed") -> Path:
+    """Path of the stored ``.ssd`` of a loop in a layout (``cfc.ssd``, ``cfc_bank.ssd``, ...)."""
     if loop not in LOOPS:
         raise SystemError(f"loop must be one of {', '.join(LOOPS)} or a path to an .ssd file, got {loop!r}")
-    return SYSTEMS_DIR / f"{loop}.ssd"
+    if layout not in LAYOUTS:
+        raise SystemError(f"layout must be one of {', '.join(LAYOUTS)}, got {layout!r}")
+    return SYSTEMS_DIR / (f"{loop}.ssd" if layout == "distributed" else f"{loop}_bank.ssd")
 
 
 def main() -> int:
     SYSTEMS_DIR.mkdir(exist_ok=True)
     for loop in LOOPS:
-        print(write_ssd(loop_system(loop), loop_path(loop)))
+        for layout in LAYOUTS:
+            print(write_ssd(loop_system(loop, layout), loop_path(loop, layout)))
     return 0
 
 

@@ -13,6 +13,8 @@ FMUS = {
     "DSC": "dsc_fmu.py",
     "AdaptiveDSC": "adaptivedsc_fmu.py",
     "DSCMuscle": "dscmuscle_fmu.py",
+    "CFCMuscles": "cfcmuscles_fmu.py",
+    "DSCMuscles": "dscmuscles_fmu.py",
 }
 
 __all__ = ["FMUS"]

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-import qpsolvers
 import quadprog
 
 from .friction import tendon_transmission
@@ -54,6 +53,8 @@ def minimum_norm_forces(L: np.ndarray, tau: np.ndarray, f_min: float, solver: st
     """
     if solver == "quadprog":
         return _quadprog(L, np.asarray(tau, dtype=float), float(f_min))
+    import qpsolvers  # only for other solvers: it imports scipy.sparse (~0.2 s)
+
     m = L.shape[0]
     return qpsolvers.solve_qp(
         P=np.eye(m),

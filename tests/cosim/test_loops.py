@@ -51,8 +51,10 @@ def test_fmu_loop_equals_the_library_loop_without_fmi(fmu_dir, loop, friction):
 
 
 def test_stored_ssds_are_the_generated_loops():
-    for loop in ("cfc", "dsc", "adsc"):
-        stored, generated = read_ssd(f"cosim/systems/{loop}.ssd"), loop_system(loop)
+    from cosim.system import loop_path
+
+    for loop, layout in [(loop, layout) for loop in ("cfc", "dsc", "adsc") for layout in ("distributed", "bank")]:
+        stored, generated = read_ssd(loop_path(loop, layout)), loop_system(loop, layout)
         assert [(c.name, c.source, c.step, c.parameters) for c in stored.components] == [(c.name, c.source, c.step, c.parameters) for c in generated.components]
         assert stored.connections == generated.connections
 
@@ -101,3 +103,14 @@ def test_malformed_ssd_names_file_and_element(tmp_path):
     path.write_text(text)
     with pytest.raises(cosim.system.SystemError, match=r"bad.ssd, line \d+: element <ssd:FixedStepMaster>: stepSize of component 'reference'"):
         read_ssd(path)
+
+
+@pytest.mark.parametrize("loop", ["cfc", "dsc"])
+def test_bank_layout_gives_the_distributed_results_exactly(fmu_dir, loop):
+    bank = cosim.run(loop, "high", stop_time=1.0, fmu_dir=fmu_dir, layout="bank")
+    distributed = cosim.run(loop, "high", stop_time=1.0, fmu_dir=fmu_dir)
+    assert np.array_equal(bank.alpha, distributed.alpha)
+    v_bank = np.column_stack([bank[f"muscles.v[{i}]"] for i in range(1, 6)])
+    v_distributed = np.column_stack([distributed[f"muscle{i}.v"] for i in range(1, 6)])
+    assert np.array_equal(v_bank, v_distributed)
+    assert bank.metrics == distributed.metrics

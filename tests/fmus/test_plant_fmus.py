@@ -17,7 +17,7 @@ def voltage_profile(t, hold):
     return hold + 1.5 * np.sin(2 * np.pi * 0.7 * t + np.arange(M)) + 0.5 * (t > 1.0)
 
 
-@pytest.mark.parametrize("name", ["Plant", "Reference", "CFC", "ForceControl", "DSC", "AdaptiveDSC", "DSCMuscle"])
+@pytest.mark.parametrize("name", ["Plant", "Reference", "CFC", "ForceControl", "DSC", "AdaptiveDSC", "DSCMuscle", "CFCMuscles", "DSCMuscles"])
 def test_fmu_passes_fmpy_validate(fmu_dir, name):
     assert validate_fmu(str(fmu_dir / f"{name}.fmu")) == []
 
@@ -123,7 +123,7 @@ def test_bad_reference_parameter_fails_initialisation(open_slave):
     assert "duration must be > 0 s, got -1.0" in s.log_text()
 
 
-STEPS = {"Plant": 1e-3, "Reference": 5e-3, "CFC": 5e-3, "ForceControl": 1e-3, "DSC": 5e-3, "AdaptiveDSC": 5e-3, "DSCMuscle": 1e-3}
+STEPS = {"Plant": 1e-3, "Reference": 5e-3, "CFC": 5e-3, "ForceControl": 1e-3, "DSC": 5e-3, "AdaptiveDSC": 5e-3, "DSCMuscle": 1e-3, "CFCMuscles": 1e-3, "DSCMuscles": 1e-3}
 
 
 @pytest.mark.parametrize("name", sorted(STEPS))

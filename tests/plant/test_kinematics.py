@@ -68,3 +68,20 @@ def test_reference_rig_geometry_matches_the_spec():
     np.testing.assert_allclose(np.diag(PARAMS.H), [0.030625, 0.030625, 0.00125])
     np.testing.assert_allclose(np.hypot(*PARAMS.origins[:, :2].T), 0.12)
     np.testing.assert_allclose(np.degrees(np.arctan2(PARAMS.insertions[:, 1], PARAMS.insertions[:, 0])) % 360, [80, 100, 90, 210, 330])
+
+
+def test_hand_written_rotation_matches_scipy():
+    from scipy.spatial.transform import Rotation
+
+    for alpha in random_poses(10, seed=5, max_angle=3.0):
+        np.testing.assert_allclose(quat.to_matrix(2.5 * alpha), Rotation.from_quat(alpha, scalar_first=True).as_matrix(), atol=1e-15)
+
+
+def test_metrics_error_vectors_match_scipys_rotation_vectors():
+    from scipy.spatial.transform import Rotation
+
+    from cosim.metrics import error_rotation_vectors
+
+    a, d = np.array(random_poses(20, seed=6, max_angle=3.0)), np.array(random_poses(20, seed=7, max_angle=3.0))
+    expected = (Rotation.from_quat(a, scalar_first=True).inv() * Rotation.from_quat(d, scalar_first=True)).as_rotvec()
+    np.testing.assert_allclose(error_rotation_vectors(a, d), expected, atol=1e-12)
