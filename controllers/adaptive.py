@@ -102,7 +102,7 @@ class AdaptiveDSCCentral(DSCCentral):
         self.tau_F_hat = np.sum(self.theta_jf * phi_jf, axis=-1)
         self.f_F_hat = np.sum(self.theta_mf * phi_mf, axis=-1)
         tau = self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r, R) + self.tau_F_hat
-        phi1 = self.distribution(L, tau) + self.f_F_hat
+        phi1 = np.where(self.disabled, 0.0, self.distribution(L, tau, self.disabled) + self.f_F_hat)
         phi2_ffw = self.feedforward(L, omega, r)
         r_mf = -L @ r
         self.theta_jf += h * (-a.Gamma_JF * phi_jf * r[:, None] - a.Sigma * self.theta_jf)

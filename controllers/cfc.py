@@ -21,9 +21,12 @@ class CFCCentral:
         self.model = RigModel(params)
         self.gains = gains or CFCGains()
         self.distribution = ForceDistribution(params.f_min)
+        #: Muscles known to have failed: they get no force and produce no torque.
+        self.disabled = np.zeros(params.n_muscles, dtype=bool)
 
     def reset(self) -> None:
         self.distribution.fallbacks = 0
+        self.disabled[:] = False
 
     def torque(self, alpha, omega, alpha_d, omega_d, omega_dot_d, R=None) -> np.ndarray:
         """Desired joint torque ``tau_d`` (N m) of eq. 13."""
@@ -34,7 +37,7 @@ class CFCCentral:
     def step(self, alpha, omega, alpha_d, omega_d, omega_dot_d) -> np.ndarray:
         """Desired muscle forces ``f_d`` (N)."""
         R = self.model.rotation(alpha)
-        return self.distribution(self.model.jacobian(alpha, R), self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, R))
+        return self.distribution(self.model.jacobian(alpha, R), self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, R), self.disabled)
 
 
 class ForceController:

@@ -33,10 +33,18 @@ class ForceDistribution:
         self.solver = solver
         self.fallbacks = 0
 
-    def __call__(self, L: np.ndarray, tau: np.ndarray) -> np.ndarray:
-        """Forces (N) for Jacobian ``L`` (m x n) and torque ``tau`` (N m); always finite."""
+    def __call__(self, L: np.ndarray, tau: np.ndarray, disabled: np.ndarray | None = None) -> np.ndarray:
+        """Forces (N) for Jacobian ``L`` (m x n) and torque ``tau`` (N m); always finite.
+
+        Muscles marked in ``disabled`` (a failed tendon) get 0 N and produce no torque.
+        """
         if not (np.all(np.isfinite(L)) and np.all(np.isfinite(tau))):
             raise ValueError("force distribution got a non-finite muscle Jacobian or torque")
+        if disabled is not None and disabled.any():
+            keep = ~disabled
+            f = np.zeros(L.shape[0])
+            f[keep] = self(L[keep], tau)
+            return f
         try:
             f = minimum_norm_forces(L, tau, self.f_min, self.solver)
         except ValueError:  # some solvers raise on inconsistent constraints instead of returning None

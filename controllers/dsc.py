@@ -28,9 +28,12 @@ class DSCCentral:
         self.model = RigModel(params)
         self.gains = gains or DSCGains()
         self.distribution = ForceDistribution(params.f_min)
+        #: Muscles known to have failed: they get no force and produce no torque.
+        self.disabled = np.zeros(params.n_muscles, dtype=bool)
 
     def reset(self) -> None:
         self.distribution.fallbacks = 0
+        self.disabled[:] = False
 
     def errors(self, alpha, omega, alpha_d, omega_d) -> tuple[np.ndarray, np.ndarray]:
         """Orientation error ``dq`` and generalised error ``r`` (eq. 16)."""
@@ -52,7 +55,7 @@ class DSCCentral:
         dq, r = self.errors(alpha, omega, alpha_d, omega_d)
         R = self.model.rotation(alpha)
         L = self.model.jacobian(alpha, R)
-        phi1 = self.distribution(L, self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r, R))
+        phi1 = self.distribution(L, self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r, R), self.disabled)
         return phi1, self.feedforward(L, omega, r)
 
     def feedforward(self, L: np.ndarray, omega: np.ndarray, r: np.ndarray) -> np.ndarray:

@@ -235,7 +235,8 @@ def loop_system(loop: str, layout: str = "distributed") -> SystemDescription:
     central_in = pose + ([] if loop == "cfc" else _indexed("f", M)) + reference_out
     central_out = _indexed("f_d", M) if loop == "cfc" else _indexed("phi1", M) + _indexed("phi2_ffw", M)
     muscle_in = ["f_d", "f", "theta_dot"] if loop == "cfc" else ["phi1", "phi2_ffw", "f", "theta_dot"]
-    plant_out = pose + _indexed("f", M) + _indexed("theta_dot", M)
+    plant_out = _indexed("alpha_m", 4) + _indexed("omega_m", 3) + _indexed("f_m", M) + _indexed("theta_dot_m", M)
+    measured = {n: n.replace("[", "_m[", 1) for n in pose + _indexed("f", M) + _indexed("theta_dot", M)}  # controllers see measurements
 
     def kinds(inputs, outputs):
         return {**{n: "input" for n in inputs}, **{n: "output" for n in outputs}}
@@ -246,12 +247,12 @@ def loop_system(loop: str, layout: str = "distributed") -> SystemDescription:
         ComponentSpec(central_name, f"{central_fmu}.fmu", 5e-3, {}, kinds(central_in, central_out)),
     ]
     connections = [Connection("reference", n, central_name, n) for n in reference_out]
-    connections += [Connection("plant", n, central_name, n) for n in central_in if n not in reference_out]
+    connections += [Connection("plant", measured[n], central_name, n) for n in central_in if n not in reference_out]
     if layout == "bank":
         bank_in = [f"{base}[{i}]" for base in muscle_in for i in range(1, M + 1)]
         components.append(ComponentSpec("muscles", f"{'CFC' if loop == 'cfc' else 'DSC'}Muscles.fmu", 1e-3, {}, kinds(bank_in, _indexed("v", M))))
         connections += [Connection(central_name, n, "muscles", n) for n in central_out]
-        connections += [Connection("plant", f"{base}[{i}]", "muscles", f"{base}[{i}]") for base in ("f", "theta_dot") for i in range(1, M + 1)]
+        connections += [Connection("plant", f"{base}_m[{i}]", "muscles", f"{base}[{i}]") for base in ("f", "theta_dot") for i in range(1, M + 1)]
         connections += [Connection("muscles", f"v[{i}]", "plant", f"v[{i}]") for i in range(1, M + 1)]
         return SystemDescription(f"{loop}_bank", components, connections)
     components += [ComponentSpec(f"muscle{i}", f"{muscle_fmu}.fmu", 1e-3, {"muscle": i}, kinds(muscle_in, ["v"])) for i in range(1, M + 1)]
@@ -261,7 +262,7 @@ def loop_system(loop: str, layout: str = "distributed") -> SystemDescription:
             connections.append(Connection(central_name, f"f_d[{i}]", muscle, "f_d"))
         else:
             connections += [Connection(central_name, f"phi1[{i}]", muscle, "phi1"), Connection(central_name, f"phi2_ffw[{i}]", muscle, "phi2_ffw")]
-        connections += [Connection("plant", f"f[{i}]", muscle, "f"), Connection("plant", f"theta_dot[{i}]", muscle, "theta_dot")]
+        connections += [Connection("plant", f"f_m[{i}]", muscle, "f"), Connection("plant", f"theta_dot_m[{i}]", muscle, "theta_dot")]
         connections.append(Connection(muscle, "v", "plant", f"v[{i}]"))
     return SystemDescription(loop, components, connections)
 

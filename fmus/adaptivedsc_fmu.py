@@ -24,7 +24,7 @@ class AdaptiveDSC(DSC):
     @classmethod
     def variables(cls) -> list[Variable]:
         table = DSC.variables()
-        split = next(k for k, v in enumerate(table) if v.name == CENTRAL_GAINS[-1]) + 1
+        split = next(k for k, v in enumerate(table) if v.name == "fail_time") + 1
         table[split:split] = gain_variables(AdaptiveGains)
         table += array_variables("tau_F_hat", 3, "output", "N.m", "estimated joint friction torque, axis {i}")
         table += array_variables("f_F_hat", M, "output", "N", "estimated tendon friction force of muscle {i}")

@@ -8,7 +8,7 @@ from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.cfc import CFCCentral
 from controllers.gains import CFCGains
-from fmus.controller_io import M, plant_feedback, reference_inputs
+from fmus.controller_io import M, apply_failure, failure_variables, plant_feedback, reference_inputs
 from fmus.slave import TableSlave, Variable, array_variables
 from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_parameters, rig_variables
 
@@ -25,7 +25,7 @@ class CFC(TableSlave):
 
     @classmethod
     def variables(cls) -> list[Variable]:
-        table = rig_variables(CONTROLLER_RIG) + [v for v in gain_variables(CFCGains) if v.name in _GAINS]
+        table = rig_variables(CONTROLLER_RIG) + [v for v in gain_variables(CFCGains) if v.name in _GAINS] + failure_variables()
         table += plant_feedback(with_forces=False) + reference_inputs()
         table += array_variables("f_d", M, "output", "N", "desired force of muscle {i}")
         table.append(Variable("qp_fallbacks", "output", "1", "number of steps that used the relaxed force distribution", integer=True))
@@ -44,10 +44,12 @@ class CFC(TableSlave):
 
     def step(self, t: float, h: float) -> None:
         self.law.gains = self.gains.read()
+        apply_failure(self, self.law, t)
         self._publish(self.law)
 
     def internal_state(self) -> dict:
-        return {"fallbacks": self.law.distribution.fallbacks}
+        return {"fallbacks": self.law.distribution.fallbacks, "disabled": self.law.disabled.tolist()}
 
     def restore_internal_state(self, state: dict) -> None:
         self.law.distribution.fallbacks = state["fallbacks"]
+        self.law.disabled[:] = state["disabled"]

@@ -6,7 +6,7 @@ from plant import RigParameters
 
 from .slave import Variable, array_variables
 
-__all__ = ["plant_feedback", "reference_inputs", "muscle_index", "check_muscle_index", "M"]
+__all__ = ["plant_feedback", "reference_inputs", "muscle_index", "check_muscle_index", "failure_variables", "apply_failure", "M"]
 
 #: Number of muscles of the rig the FMUs are built for.
 M = RigParameters().n_muscles
@@ -38,3 +38,18 @@ def check_muscle_index(slave) -> None:
     """Raise ``ValueError`` unless the slave's ``muscle`` parameter is >= 1."""
     if slave.value("muscle") < 1:
         raise ValueError(f"muscle must be an integer >= 1, got {int(slave.value('muscle'))}")
+
+
+def failure_variables() -> list[Variable]:
+    """Parameters telling a central controller which muscle fails when (the plant's names)."""
+    return [
+        Variable("fail_muscle", "parameter", "1", "muscle known to fail (1-based; 0: none); from fail_time on it gets no force", 0, integer=True),
+        Variable("fail_time", "parameter", "s", "time from which fail_muscle is excluded from the force distribution", 0.0),
+    ]
+
+
+def apply_failure(slave, law, t: float) -> None:
+    """Exclude the failed muscle from ``law``'s force distribution once ``t`` reaches ``fail_time``."""
+    muscle = int(slave.value("fail_muscle"))
+    if muscle > 0 and t >= slave.value("fail_time") - 1e-12:
+        law.disabled[muscle - 1] = True

@@ -8,7 +8,7 @@ from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.dsc import DSCCentral
 from controllers.gains import DSCGains
-from fmus.controller_io import M, plant_feedback, reference_inputs
+from fmus.controller_io import M, apply_failure, failure_variables, plant_feedback, reference_inputs
 from fmus.slave import TableSlave, Variable, array_variables
 from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_parameters, rig_variables
 
@@ -25,7 +25,7 @@ class DSC(TableSlave):
 
     @classmethod
     def variables(cls) -> list[Variable]:
-        table = rig_variables(CONTROLLER_RIG) + [v for v in gain_variables(DSCGains) if v.name in CENTRAL_GAINS]
+        table = rig_variables(CONTROLLER_RIG) + [v for v in gain_variables(DSCGains) if v.name in CENTRAL_GAINS] + failure_variables()
         table += plant_feedback(with_forces=True) + reference_inputs()
         table += array_variables("phi1", M, "output", "N", "virtual control force of muscle {i} (eq. 15)")
         table += array_variables("phi2_ffw", M, "output", "N/s", "feed-forward L r - K l_dot of muscle {i} (eq. 59)")
@@ -48,10 +48,12 @@ class DSC(TableSlave):
 
     def step(self, t: float, h: float) -> None:
         self.law.gains = self.gains.read()
+        apply_failure(self, self.law, t)
         self._publish(self.law, h)
 
     def internal_state(self) -> dict:
-        return {"fallbacks": self.law.distribution.fallbacks}
+        return {"fallbacks": self.law.distribution.fallbacks, "disabled": self.law.disabled.tolist()}
 
     def restore_internal_state(self, state: dict) -> None:
         self.law.distribution.fallbacks = state["fallbacks"]
+        self.law.disabled[:] = state["disabled"]

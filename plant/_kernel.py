@@ -50,8 +50,11 @@ def _friction(w, sc):
 
 
 @njit(cache=True)
-def muscle_state(x, sc, o, p, l_rest, R, f, l, L):
-    """Lengths l (m), forces f (N) and Jacobian rows L (m/rad) of state x, into the given arrays."""
+def muscle_state(x, sc, o, p, l_rest, R, f, l, L, active):
+    """Lengths l (m), forces f (N) and Jacobian rows L (m/rad) of state x, into the given arrays.
+
+    ``active[i]`` is 1.0 for an intact muscle and 0.0 for a snapped tendon.
+    """
     m = o.shape[0]
     _rotation(x, R)
     for i in range(m):
@@ -69,14 +72,14 @@ def muscle_state(x, sc, o, p, l_rest, R, f, l, L):
         L[i, 1] = p[i, 2] * bx - p[i, 0] * bz
         L[i, 2] = p[i, 0] * by - p[i, 1] * bx
         l[i] = li
-        f[i] = _spring(li + sc[R_S] * x[7 + i] - l_rest[i], sc)
+        f[i] = active[i] * _spring(li + sc[R_S] * x[7 + i] - l_rest[i], sc)
 
 
 @njit(cache=True)
-def derivative(x, v, sc, o, p, H, Hinv, c, l_rest, dx, R, f, l, L):
+def derivative(x, v, sc, o, p, H, Hinv, c, l_rest, dx, R, f, l, L, active):
     """State derivative of x under voltages v into dx (see plant.dynamics.state_derivative)."""
     m = o.shape[0]
-    muscle_state(x, sc, o, p, l_rest, R, f, l, L)
+    muscle_state(x, sc, o, p, l_rest, R, f, l, L, active)
     w0, w1, w2 = x[4], x[5], x[6]
     transmission = 1.0 - sc[MU_C]
     # muscle torque -L^T (1 - mu_c) f
@@ -121,7 +124,7 @@ def derivative(x, v, sc, o, p, H, Hinv, c, l_rest, dx, R, f, l, L):
 
 
 @njit(cache=True)
-def rk4_step(x, v_in, h, substeps, sc, o, p, H, Hinv, c, l_rest, work, R, f, l, L):
+def rk4_step(x, v_in, h, substeps, sc, o, p, H, Hinv, c, l_rest, work, R, f, l, L, active):
     """Advance x in place by h seconds with ``substeps`` RK4 steps; voltages saturated and held.
 
     ``work`` is a (6, len(x)) scratch array: the four stages, the stage state and the voltages.
@@ -134,19 +137,19 @@ def rk4_step(x, v_in, h, substeps, sc, o, p, H, Hinv, c, l_rest, work, R, f, l, 
     dt = h / substeps
     k1, k2, k3, k4, xs = work[0], work[1], work[2], work[3], work[4]
     for _ in range(substeps):
-        derivative(x, v, sc, o, p, H, Hinv, c, l_rest, k1, R, f, l, L)
+        derivative(x, v, sc, o, p, H, Hinv, c, l_rest, k1, R, f, l, L, active)
         for j in range(n):
             xs[j] = x[j] + 0.5 * dt * k1[j]
-        derivative(xs, v, sc, o, p, H, Hinv, c, l_rest, k2, R, f, l, L)
+        derivative(xs, v, sc, o, p, H, Hinv, c, l_rest, k2, R, f, l, L, active)
         for j in range(n):
             xs[j] = x[j] + 0.5 * dt * k2[j]
-        derivative(xs, v, sc, o, p, H, Hinv, c, l_rest, k3, R, f, l, L)
+        derivative(xs, v, sc, o, p, H, Hinv, c, l_rest, k3, R, f, l, L, active)
         for j in range(n):
             xs[j] = x[j] + dt * k3[j]
-        derivative(xs, v, sc, o, p, H, Hinv, c, l_rest, k4, R, f, l, L)
+        derivative(xs, v, sc, o, p, H, Hinv, c, l_rest, k4, R, f, l, L, active)
         for j in range(n):
             x[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
         qn = math.sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3])
         for j in range(4):
             x[j] /= qn
-    muscle_state(x, sc, o, p, l_rest, R, f, l, L)
+    muscle_state(x, sc, o, p, l_rest, R, f, l, L, active)

@@ -51,16 +51,22 @@ class PlantState:
         return cls(x[0:4].copy(), x[4:7].copy(), x[7 : 7 + m].copy(), x[7 + m : 7 + 2 * m].copy())
 
 
-def muscle_forces(x: np.ndarray, params: RigParameters, l_rest: np.ndarray, skeleton: SphericalJoint | None = None) -> np.ndarray:
-    """Muscle forces ``f`` (N) of state ``x``: spring of extension ``l + r_s theta - l_rest``."""
+def muscle_forces(x: np.ndarray, params: RigParameters, l_rest: np.ndarray, skeleton: SphericalJoint | None = None, active: np.ndarray | None = None) -> np.ndarray:
+    """Muscle forces ``f`` (N) of state ``x``: spring of extension ``l + r_s theta - l_rest``.
+
+    ``active[i] = 0`` marks a snapped tendon, which carries no force.
+    """
     skeleton = skeleton or SphericalJoint.from_parameters(params)
     m = params.n_muscles
     alpha = quat.normalize(x[0:4])
     delta = muscle_lengths(skeleton, alpha, params) + params.r_s * x[7 : 7 + m] - l_rest
-    return spring_force(delta, params)
+    f = spring_force(delta, params)
+    return f if active is None else f * active
 
 
-def state_derivative(x: np.ndarray, v: np.ndarray, params: RigParameters, l_rest: np.ndarray, skeleton: SphericalJoint | None = None) -> np.ndarray:
+def state_derivative(
+    x: np.ndarray, v: np.ndarray, params: RigParameters, l_rest: np.ndarray, skeleton: SphericalJoint | None = None, active: np.ndarray | None = None
+) -> np.ndarray:
     """Time derivative of the plant state.
 
     Parameters
@@ -85,7 +91,7 @@ def state_derivative(x: np.ndarray, v: np.ndarray, params: RigParameters, l_rest
     theta_dot = x[7 + m : 7 + 2 * m]
     alpha = quat.normalize(q)
     L = muscle_jacobian(skeleton, alpha, params)
-    f = muscle_forces(x, params, l_rest, skeleton)
+    f = muscle_forces(x, params, l_rest, skeleton, active)
     torque = (
         -L.T @ tendon_transmission(f, params)
         - skeleton.coriolis(alpha, omega) @ omega
@@ -97,7 +103,7 @@ def state_derivative(x: np.ndarray, v: np.ndarray, params: RigParameters, l_rest
     return np.concatenate([alpha_dot, omega_dot, theta_dot, spindle_acceleration(theta_dot, f, v, params)])
 
 
-def rk4_step(x: np.ndarray, v: np.ndarray, h: float, substeps: int, params: RigParameters, l_rest: np.ndarray) -> np.ndarray:
+def rk4_step(x: np.ndarray, v: np.ndarray, h: float, substeps: int, params: RigParameters, l_rest: np.ndarray, active: np.ndarray | None = None) -> np.ndarray:
     """Advance the state by ``h`` seconds: ``substeps`` classical RK4 steps, voltage held.
 
     The quaternion is renormalised after every substep.
@@ -107,10 +113,10 @@ def rk4_step(x: np.ndarray, v: np.ndarray, h: float, substeps: int, params: RigP
     dt = h / substeps
     x = np.array(x, dtype=float)
     for _ in range(substeps):
-        k1 = state_derivative(x, v, params, l_rest, skeleton)
-        k2 = state_derivative(x + 0.5 * dt * k1, v, params, l_rest, skeleton)
-        k3 = state_derivative(x + 0.5 * dt * k2, v, params, l_rest, skeleton)
-        k4 = state_derivative(x + dt * k3, v, params, l_rest, skeleton)
+        k1 = state_derivative(x, v, params, l_rest, skeleton, active)
+        k2 = state_derivative(x + 0.5 * dt * k1, v, params, l_rest, skeleton, active)
+        k3 = state_derivative(x + 0.5 * dt * k2, v, params, l_rest, skeleton, active)
+        k4 = state_derivative(x + dt * k3, v, params, l_rest, skeleton, active)
         x = x + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
         x[0:4] /= np.linalg.norm(x[0:4])
     return x

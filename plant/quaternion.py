@@ -7,9 +7,11 @@ call on the hot paths); the tests check them against :mod:`scipy.spatial.transfo
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-__all__ = ["multiply", "conjugate", "to_matrix", "from_rotation_vector", "normalize", "skew", "rate_map", "cross_rows"]
+__all__ = ["multiply", "conjugate", "to_matrix", "from_rotation_vector", "normalize", "skew", "rate_map", "cross_rows", "exp_map"]
 
 
 def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -66,6 +68,14 @@ def from_rotation_vector(rv: np.ndarray) -> np.ndarray:
     from scipy.spatial.transform import Rotation
 
     return Rotation.from_rotvec(np.asarray(rv, dtype=float)).as_quat(scalar_first=True, canonical=False)
+
+
+def exp_map(rv: np.ndarray) -> np.ndarray:
+    """Unit quaternion ``[cos(|rv|/2), sin(|rv|/2) rv/|rv|]`` of a rotation vector (rad), without scipy."""
+    x, y, z = rv
+    angle = math.sqrt(x * x + y * y + z * z)
+    half = 0.5 if angle < 1e-12 else math.sin(angle / 2.0) / angle
+    return np.array([math.cos(angle / 2.0), half * x, half * y, half * z])
 
 
 def skew(v: np.ndarray) -> np.ndarray:

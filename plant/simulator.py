@@ -9,6 +9,7 @@ import numpy as np
 from . import quaternion as quat
 from .compiled import kernel_available, load_kernel, pack
 from .dynamics import PlantState, rk4_step
+from .faults import MuscleFailure
 from .muscles import muscle_jacobian, muscle_lengths, spring_extension
 from .parameters import RigParameters
 from .skeleton import SphericalJoint
@@ -49,9 +50,19 @@ class Plant:
     backend : {"compiled", "numpy"}
         The numba kernel (default; falls back to numpy if numba is missing) or
         the plain numpy reference model.
+    failure : MuscleFailure, optional
+        A tendon that snaps at a given time (a ``"stuck"`` failure concerns
+        the sensors, :class:`plant.faults.Sensors`, not the plant).
     """
 
-    def __init__(self, params: RigParameters | None = None, alpha0=(1.0, 0.0, 0.0, 0.0), substeps: int = 2, backend: str = "compiled") -> None:
+    def __init__(
+        self,
+        params: RigParameters | None = None,
+        alpha0=(1.0, 0.0, 0.0, 0.0),
+        substeps: int = 2,
+        backend: str = "compiled",
+        failure: MuscleFailure | None = None,
+    ) -> None:
         self.params = params if params is not None else RigParameters()
         if isinstance(substeps, bool) or not float(substeps).is_integer() or int(substeps) < 1:
             raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
@@ -76,6 +87,10 @@ class Plant:
         self._l = np.zeros(m)
         self._L = np.zeros((m, 3))
         self._kernel = load_kernel() if self.backend == "compiled" else None
+        self.failure = failure if failure is not None and failure.mode == "snap" and failure.muscle > 0 else None
+        if self.failure is not None and self.failure.muscle > m:
+            raise ValueError(f"fail_muscle must be in [0, {m}], got {self.failure.muscle}")
+        self.active = np.ones(m)
         self._checked_step = math.nan
         self.reset()
 
@@ -85,6 +100,7 @@ class Plant:
         """Return to the initial equilibrium at time 0."""
         m = self.params.n_muscles
         self.time = 0.0
+        self.active = np.ones(m)
         self.x = PlantState(self.alpha0.copy(), np.zeros(3), np.zeros(m), np.zeros(m)).to_vector()
         self._update_outputs()
 
@@ -92,14 +108,16 @@ class Plant:
     def state(self) -> PlantState:
         return PlantState.from_vector(self.x, self.params.n_muscles)
 
-    def set_state(self, x: np.ndarray, time: float | None = None) -> None:
-        """Overwrite the state vector ``[alpha, omega, theta, theta_dot]`` (and the time)."""
+    def set_state(self, x: np.ndarray, time: float | None = None, active=None) -> None:
+        """Overwrite the state vector ``[alpha, omega, theta, theta_dot]`` (and the time, and which tendons are intact)."""
         x = np.asarray(x, dtype=float)
         if x.shape != self.x.shape or not np.all(np.isfinite(x)):
             raise ValueError(f"state must be {self.x.shape[0]} finite numbers, got shape {x.shape}")
         self.x[:] = x
         if time is not None:
             self.time = float(time)
+        if active is not None:
+            self.active[:] = active
         self._update_outputs()
 
     # -- outputs ------------------------------------------------------------------------------
@@ -139,12 +157,12 @@ class Plant:
     def _update_outputs(self) -> None:
         if self._kernel is not None:
             k = self._packed
-            self._kernel.muscle_state(self.x, k.sc, k.o, k.p, k.l_rest, self._R, self._f, self._l, self._L)
+            self._kernel.muscle_state(self.x, k.sc, k.o, k.p, k.l_rest, self._R, self._f, self._l, self._L, self.active)
         else:
             from .dynamics import muscle_forces
 
             self._l[:] = muscle_lengths(self.skeleton, quat.normalize(self.alpha), self.params)
-            self._f[:] = muscle_forces(self.x, self.params, self.l_rest, self.skeleton)
+            self._f[:] = muscle_forces(self.x, self.params, self.l_rest, self.skeleton, self.active)
 
     # -- stepping -----------------------------------------------------------------------------
 
@@ -178,13 +196,15 @@ class Plant:
             bad = ", ".join(f"v[{i + 1}] = {v[i]}" for i in np.flatnonzero(~np.isfinite(v)))
             raise ValueError(f"non-finite voltage input {bad}")
         self.check_step(h)
+        if self.failure is not None and self.active[self.failure.muscle - 1] and self.failure.due(self.time):
+            self.active[self.failure.muscle - 1] = 0.0
         if self._kernel is not None:
             k = self._packed
             x_new = self._x_next
             x_new[:] = self.x
-            self._kernel.rk4_step(x_new, v, h, self.substeps, k.sc, k.o, k.p, k.H, k.Hinv, k.c, k.l_rest, self._work, self._R, self._f, self._l, self._L)
+            self._kernel.rk4_step(x_new, v, h, self.substeps, k.sc, k.o, k.p, k.H, k.Hinv, k.c, k.l_rest, self._work, self._R, self._f, self._l, self._L, self.active)
         else:
-            x_new = rk4_step(self.x, v, h, self.substeps, self.params, self.l_rest)
+            x_new = rk4_step(self.x, v, h, self.substeps, self.params, self.l_rest, self.active)
         if not math.isfinite(x_new.sum()):
             self._update_outputs()
             raise ValueError(f"the plant state became non-finite at t = {self.time + h:g} s (diverged)")
