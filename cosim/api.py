@@ -11,11 +11,12 @@ import numpy as np
 
 from plant.parameters import FRICTION_PRESETS
 
+from .faults import Faults
 from .master import Master, Recording
-from .metrics import error_rotation_vectors, tracking_metrics
+from .metrics import StreamingMetrics, error_rotation_vectors, tracking_metrics
 from .system import LOOPS, SystemDescription, SystemError, loop_path, read_ssd
 
-__all__ = ["run", "load_system", "CosimResult", "friction_overrides"]
+__all__ = ["run", "load_system", "CosimResult", "friction_overrides", "StreamingRecording"]
 
 
 @dataclass
@@ -41,6 +42,7 @@ class CosimResult:
     series: dict[str, np.ndarray]
     metrics: dict[str, float] = field(default_factory=dict)
     settings: dict = field(default_factory=dict)
+    csv_path: Path | None = None
 
     def __getitem__(self, name: str) -> np.ndarray:
         if name == "time":
@@ -86,14 +88,61 @@ class CosimResult:
         return plot_errors(self, path, title)
 
     def save(self, out: str | Path) -> Path:
-        """Write ``results.csv``, ``metrics.json`` and ``errors.png`` into ``out``."""
+        """Write ``results.csv``, ``metrics.json`` and ``errors.png`` into ``out`` (a streamed run has its CSV already)."""
         out = Path(out)
         out.mkdir(parents=True, exist_ok=True)
-        self.to_csv(out / "results.csv")
+        if getattr(self, "csv_path", None) is None:
+            self.to_csv(out / "results.csv")
         (out / "metrics.json").write_text(json.dumps({**self.metrics, "settings": self.settings}, indent=2) + "\n")
         if len(self.time) > 1 and "plant.alpha[1]" in self.series:
             self.plot(out / "errors.png")
         return out
+
+
+class StreamingRecording:
+    """Receives recorded rows in chunks: writes them to CSV and folds them into the metrics, keeping neither.
+
+    Used by the master through ``Master.run(..., sink=...)`` for long runs.
+    """
+
+    def __init__(self, path: str | Path, names: list[str], effort: list[str]) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.names = list(names)
+        self._file = open(self.path, "w")
+        self._file.write(",".join(f'"{n}"' for n in ["time"] + self.names) + "\n")
+        col = {n: k for k, n in enumerate(self.names)}
+        self._columns = {
+            "alpha": [col.get(f"plant.alpha[{k}]") for k in range(1, 5)],
+            "omega": [col.get(f"plant.omega[{k}]") for k in range(1, 4)],
+            "alpha_d": [col.get(f"reference.alpha_d[{k}]") for k in range(1, 5)],
+            "omega_d": [col.get(f"reference.omega_d[{k}]") for k in range(1, 4)],
+            "v": [col.get(n) for n in effort],
+        }
+        self._fallbacks = [k for k, n in enumerate(self.names) if n.endswith(".qp_fallbacks")]
+        self.metrics = StreamingMetrics() if all(None not in c for c in self._columns.values()) else None
+        self.last_time = None
+        self._last_row = None
+
+    def write(self, times: np.ndarray, rows: np.ndarray) -> None:
+        if not len(times):
+            return
+        np.savetxt(self._file, np.column_stack([times, rows]), fmt="%.17g", delimiter=",")
+        if self.metrics is not None:
+            c = self._columns
+            self.metrics.update(rows[:, c["alpha"]], rows[:, c["omega"]], rows[:, c["alpha_d"]], rows[:, c["omega_d"]], rows[:, c["v"]])
+        self.last_time, self._last_row = float(times[-1]), rows[-1].copy()
+
+    def close(self) -> None:
+        if not self._file.closed:
+            self._file.close()
+
+    def result(self, name: str, settings: dict) -> CosimResult:
+        metrics = self.metrics.result() if self.metrics is not None and self.metrics.n else {}
+        if self._fallbacks and self._last_row is not None:
+            metrics["qp_fallbacks"] = int(sum(self._last_row[k] for k in self._fallbacks))
+        series = {}
+        return CosimResult(name, np.array([] if self.last_time is None else [self.last_time]), series, metrics, settings, self.path)
 
 
 def write_series_csv(path: str | Path, time: np.ndarray, series: dict[str, np.ndarray]) -> Path:
@@ -164,6 +213,8 @@ def run(
     checkpoint_every: float | None = None,
     resume: str | Path | None = None,
     layout: str = "distributed",
+    faults: "Faults | None" = None,
+    stream_to: str | Path | None = None,
 ) -> CosimResult:
     """Run a closed loop through its FMUs with the multi-rate master.
 
@@ -187,6 +238,11 @@ def run(
         simulated seconds; or continue from the checkpoint file ``resume``.
     layout : {"distributed", "bank"}
         For a built-in loop: one muscle-controller FMU instance per muscle, or one for all.
+    faults : Faults, optional
+        Sensor noise, a failing muscle, a lower voltage limit, model mismatch (:mod:`cosim.faults`).
+    stream_to : path, optional
+        Write the series to this CSV file as they are recorded instead of keeping them: memory
+        stays bounded for long runs; the result then carries the metrics and ``csv_path``.
 
     Raises
     ------
@@ -200,14 +256,25 @@ def run(
     system = loop if isinstance(loop, SystemDescription) else load_system(loop, layout)
     settings = {"loop": system.name, "friction": friction, "overrides": dict(overrides or {}), "algorithm": algorithm, "stop_time": stop_time}
     preset = friction_overrides(friction) if any(c.name == "plant" for c in system.components) else {}
-    parameters = split_overrides({**preset, **(overrides or {})})
+    scenario = {}
+    if faults is not None:
+        scenario = faults.overrides(system, friction)
+        settings["faults"] = faults.describe()
+    parameters = split_overrides({**preset, **scenario, **(overrides or {})})
     fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir()
     with Master(system, fmu_dir, algorithm) as master:
         record = [f"{i.name}.{v.name}" for i in master.instances for v in i.fmu.md.modelVariables if v.causality == "output"]
+        sink = StreamingRecording(stream_to, record, effort_sources(system)) if stream_to is not None else None
         try:
-            recording = master.run(stop_time, record, record_interval, parameters, progress, checkpoint, checkpoint_every, resume)
+            recording = master.run(stop_time, record, record_interval, parameters, progress, checkpoint, checkpoint_every, resume, sink)
         except CosimError as error:
-            if error.result is not None:
+            if sink is not None:
+                sink.close()
+                error.result = sink.result(system.name, settings)
+            elif error.result is not None:
                 error.result = result_from(system, error.result, settings)
             raise
+    if sink is not None:
+        sink.close()
+        return sink.result(system.name, settings)
     return result_from(system, recording, settings)

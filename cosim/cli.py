@@ -53,6 +53,30 @@ class Progress:
         self.stream.flush()
 
 
+def faults_from(args):
+    """The :class:`~cosim.faults.Faults` of ``cosim run``'s fault options, or None."""
+    from plant.faults import MuscleFailure, SensorNoise
+
+    from .faults import Faults
+
+    noise = None
+    stds = {k: getattr(args, f"noise_{k}") for k in ("force", "omega", "orientation", "spindle")}
+    if args.noise or any(v is not None for v in stds.values()):
+        base = SensorNoise.realistic(args.seed) if args.noise else SensorNoise(seed=args.seed)
+        noise = SensorNoise(**{k: (v if v is not None else getattr(base, k)) for k, v in stds.items()}, seed=args.seed)
+    mismatch = {}
+    for item in (args.mismatch or "").split(","):
+        if item:
+            kind, sep, value = item.partition("=")
+            if not sep:
+                raise ValueError(f"--mismatch {item!r} must read KIND=FACTOR, e.g. mass=1.2")
+            mismatch[kind.strip()] = float(value)
+    failure = MuscleFailure(args.fail_muscle, args.fail_time, args.fail_mode) if args.fail_muscle else None
+    if noise is None and failure is None and args.voltage_limit is None and not mismatch:
+        return None
+    return Faults(noise, failure, args.voltage_limit, mismatch)
+
+
 def _run(args) -> int:
     from .api import run
     from .fmi import CosimError
@@ -60,15 +84,18 @@ def _run(args) -> int:
     out = Path(args.out or f"results/{Path(args.loop).stem}-{args.friction}")
     try:
         overrides = parse_set(args.set)
+        faults = faults_from(args)
         result = run(
             args.loop, args.friction, overrides, args.stop_time, args.algorithm, args.fmu_dir,
             progress=Progress(f"{Path(args.loop).stem} {args.friction}"),
             checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every, resume=args.resume, layout=args.layout,
+            faults=faults, stream_to=(out / "results.csv") if args.stream else None,
         )
     except CosimError as error:
         print(f"\nerror: {error}", file=sys.stderr)
         if error.result is not None and len(error.result.time):
-            error.result.save(out)
+            if getattr(error.result, "csv_path", None) is None:
+                error.result.save(out)
             print(f"wrote what was recorded up to t = {error.result.time[-1]:g} s to {out}", file=sys.stderr)
         return 1
     except ValueError as error:
@@ -76,6 +103,8 @@ def _run(args) -> int:
         return 2
     result.save(out)
     m = result.metrics
+    if "qp_fallbacks" in m and m["qp_fallbacks"]:
+        print(f"the force distribution fell back to the relaxed problem {m['qp_fallbacks']} times")
     print(f"mean error {m['mean_error']:.5f} rad, RMS {m['rms_error']:.5f} rad, max {m['max_error']:.5f} rad; mean |v| {m['mean_effort']:.3f} V, max |v| {m['max_effort']:.2f} V")
     print(f"wrote {out / 'results.csv'}, {out / 'metrics.json'} and {out / 'errors.png'}")
     return 0
@@ -117,6 +146,17 @@ def main(argv=None) -> int:
     run.add_argument("--checkpoint", default=None, metavar="FILE", help="write the whole co-simulation to FILE as it runs")
     run.add_argument("--checkpoint-every", type=float, default=None, metavar="S", help="checkpoint interval in simulated seconds (default: half the stop time)")
     run.add_argument("--resume", default=None, metavar="FILE", help="continue from a checkpoint FILE to --stop-time")
+    run.add_argument("--stream", action="store_true", help="write results.csv as the run goes instead of keeping it (long runs; no errors.png)")
+    faults = run.add_argument_group("faults (seeded; recorded in metrics.json)")
+    faults.add_argument("--noise", action="store_true", help="realistic sensor noise: forces 0.1 N, body rate 0.005 rad/s, orientation 0.001 rad, spindle rate 0.05 rad/s")
+    for name, unit in (("force", "N"), ("omega", "rad/s"), ("orientation", "rad"), ("spindle", "rad/s")):
+        faults.add_argument(f"--noise-{name}", type=float, default=None, metavar="STD", help=f"standard deviation of the {name} measurement noise ({unit})")
+    faults.add_argument("--seed", type=int, default=0, help="seed of the noise (default 0)")
+    faults.add_argument("--fail-muscle", type=int, default=0, metavar="I", help="muscle that fails (1-based)")
+    faults.add_argument("--fail-time", type=float, default=0.0, metavar="T", help="time of the failure (s)")
+    faults.add_argument("--fail-mode", choices=("snap", "stuck"), default="snap", help="the tendon snaps, or its force sensor sticks")
+    faults.add_argument("--voltage-limit", type=float, default=None, metavar="V", help="a lower supply voltage: the plant's V_max (V)")
+    faults.add_argument("--mismatch", default=None, metavar="KIND=FACTOR,...", help="controllers' model off by factors: mass, stiffness; or the plant's friction")
 
     reproduce = commands.add_parser("reproduce", help="the paper's five scenarios: table, figures, REPORT.md")
     reproduce.add_argument("--out", default="results", help="output folder (default: results)")

@@ -79,12 +79,28 @@ class CosimError(RuntimeError):
         self.result = None
 
 
+def check_archive(path: Path) -> None:
+    """Refuse an FMU archive with a member that would land outside its folder (``..``, absolute, drive, link)."""
+    import stat
+    import zipfile
+    from pathlib import PurePosixPath
+
+    with zipfile.ZipFile(path) as archive:
+        for info in archive.infolist():
+            name = info.filename
+            parts = PurePosixPath(name).parts
+            link = stat.S_ISLNK(info.external_attr >> 16)
+            if name.startswith(("/", "\\")) or "\\" in name or ":" in name or ".." in parts or link:
+                raise CosimError(f"{path.name}: archive member {name!r} would be extracted outside the FMU's folder; refusing to extract it")
+
+
 class FMUFile:
     """An FMU on disk, its model description and its extracted folder (extracted once, shared by instances)."""
 
     def __init__(self, path: Path, unzip_root: Path) -> None:
         self.path = Path(path)
         self.md = read_model_description(str(self.path))
+        check_archive(self.path)
         self.unzip_dir = extract(str(self.path), unzipdir=str(unzip_root / self.path.stem))
         self.variables = {v.name: v for v in self.md.modelVariables}
         outputs = self.md.outputs

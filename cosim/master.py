@@ -61,6 +61,33 @@ class Recording:
             raise KeyError(f"{name!r} was not recorded") from None
 
 
+class _Recorder:
+    """Recorded samples: kept in memory, or handed to a sink in chunks (constant memory for long runs)."""
+
+    CHUNK = 2000
+
+    def __init__(self, n_columns: int, sink=None) -> None:
+        self.times: list[float] = []
+        self.rows: list[np.ndarray] = []
+        self.n_columns = n_columns
+        self.sink = sink
+
+    def add(self, t: float, row: np.ndarray) -> None:
+        self.times.append(t)
+        self.rows.append(row)
+        if self.sink is not None and len(self.times) >= self.CHUNK:
+            self.flush()
+
+    def flush(self) -> None:
+        if self.sink is not None:
+            self.sink.write(np.array(self.times), self.values())
+            self.times.clear()
+            self.rows.clear()
+
+    def values(self) -> np.ndarray:
+        return np.array(self.rows) if self.rows else np.zeros((0, self.n_columns))
+
+
 def _ticks(step: float, what: str) -> int:
     if not (isinstance(step, (int, float)) and math.isfinite(step) and step > 0):
         raise CosimError(f"{what} must be a positive number of seconds, got {step!r}")
@@ -228,6 +255,7 @@ class Master:
         checkpoint: str | Path | None = None,
         checkpoint_every: float | None = None,
         resume: str | Path | None = None,
+        sink=None,
     ) -> Recording:
         """Initialise every component and run from 0 to ``stop_time`` seconds.
 
@@ -235,7 +263,9 @@ class Master:
         system description's. With ``checkpoint``, the whole co-simulation (every
         FMU's serialised state, the master's position and the recording so far)
         is written to that file every ``checkpoint_every`` seconds of simulated
-        time; ``resume`` continues from such a file to ``stop_time``. Raises
+        time; ``resume`` continues from such a file to ``stop_time``. With a
+        ``sink`` (an object with ``write(times, rows)``), rows go to it in chunks
+        instead of being kept, and the returned recording is empty. Raises
         :class:`CosimError`; its ``result`` then holds the recording up to the failure.
         """
         stop_ticks = _ticks(stop_time, "stop time")
@@ -249,8 +279,9 @@ class Master:
         every //= self.tick_ns
         self._record_names = list(record)
         self._bind(record)
-        times: list[float] = []
-        rows: list[np.ndarray] = []
+        if sink is not None and (checkpoint is not None or resume is not None):
+            raise CosimError("streaming the recording to a file cannot be combined with checkpoints: the checkpoint keeps the recording")
+        recorder = _Recorder(len(record), sink)
         self._checkpoint = None
         if checkpoint is not None:
             interval = _ticks(checkpoint_every or stop_time / 2, "checkpoint interval")
@@ -259,18 +290,19 @@ class Master:
             self._checkpoint = (Path(checkpoint), interval // self.tick_ns, list(record))
 
         def recording() -> Recording:
-            values = np.array(rows) if rows else np.zeros((0, len(record)))
-            return Recording(np.array(times), list(record), values)
+            return Recording(np.array(recorder.times), list(record), recorder.values())
 
         try:
             self._initialize(stop_time, parameters or {})
-            start = self._resume(Path(resume), list(record), times, rows) if resume is not None else 0
+            start = self._resume(Path(resume), list(record), recorder) if resume is not None else 0
             if start > n_ticks:
                 raise CosimError(f"the checkpoint {resume} is at t = {start * self.tick:g} s, after the stop time {stop_time:g} s")
-            self._loop(start, n_ticks, every, times, rows, progress)
+            self._loop(start, n_ticks, every, recorder, progress)
         except CosimError as error:
+            recorder.flush()
             error.result = recording()
             raise
+        recorder.flush()
         return recording()
 
     # -- checkpoints ---------------------------------------------------------------------------
@@ -278,21 +310,21 @@ class Master:
     def _fingerprint(self) -> list:
         return [[i.name, i.fmu.md.guid, self.period[i.name]] for i in self.instances] + [self.algorithm, self.tick_ns]
 
-    def _maybe_checkpoint(self, k: int, start: int, n_ticks: int, times: list, rows: list) -> None:
+    def _maybe_checkpoint(self, k: int, start: int, n_ticks: int, recorder: _Recorder) -> None:
         if self._checkpoint is None or k == start or k >= n_ticks or k % self._checkpoint[1]:
             return
         path, _, record = self._checkpoint
         meta = {"tick": k, "fingerprint": self._fingerprint(), "record": record}
         arrays = {f"state_{n}": np.frombuffer(i.save_state(), dtype=np.uint8) for n, i in enumerate(self.instances)}
         arrays.update({f"inputs_{n}": i.inputs for n, i in enumerate(self.instances)})
-        arrays["times"] = np.array(times)
-        arrays["rows"] = np.array(rows) if rows else np.zeros((0, len(record)))
+        arrays["times"] = np.array(recorder.times)
+        arrays["rows"] = recorder.values()
         tmp = path.with_name(path.name + ".tmp")
         with open(tmp, "wb") as f:
             np.savez(f, meta=np.array(json.dumps(meta)), **arrays)
         os.replace(tmp, path)
 
-    def _resume(self, path: Path, record: list, times: list, rows: list) -> int:
+    def _resume(self, path: Path, record: list, recorder: _Recorder) -> int:
         if not path.is_file():
             raise CosimError(f"checkpoint {path} does not exist")
         with np.load(path) as data:
@@ -302,8 +334,8 @@ class Master:
             for n, instance in enumerate(self.instances):
                 instance.restore_state(data[f"state_{n}"].tobytes())
                 instance.inputs[:] = data[f"inputs_{n}"]
-            times.extend(data["times"].tolist())
-            rows.extend(list(data["rows"]))
+            recorder.times.extend(data["times"].tolist())
+            recorder.rows.extend(list(data["rows"]))
         return int(meta["tick"])
 
     def _initialize(self, stop_time: float, overrides: dict) -> None:
@@ -321,13 +353,13 @@ class Master:
             instance.write_inputs()
             instance.exit_initialization()
 
-    def _loop(self, start: int, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
+    def _loop(self, start: int, n_ticks: int, every: int, recorder: _Recorder, progress) -> None:
         if self.algorithm == "gauss-seidel":
-            self._loop_gauss_seidel(start, n_ticks, every, times, rows, progress)
+            self._loop_gauss_seidel(start, n_ticks, every, recorder, progress)
         else:
-            self._loop_jacobi(start, n_ticks, every, times, rows, progress)
+            self._loop_jacobi(start, n_ticks, every, recorder, progress)
 
-    def _loop_gauss_seidel(self, start: int, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
+    def _loop_gauss_seidel(self, start: int, n_ticks: int, every: int, recorder: _Recorder, progress) -> None:
         n, bus = self.n_out, self.bus
         live, snapshot = bus[:n], bus[n:]
         feeds = {i.name: i.fmu.feedthrough for i in self.instances}
@@ -342,7 +374,7 @@ class Master:
         report = max(1, n_ticks // 100)
         for k in range(start, n_ticks + 1):
             t = k * self.tick
-            self._maybe_checkpoint(k, start, n_ticks, times, rows)
+            self._maybe_checkpoint(k, start, n_ticks, recorder)
             snapshot[:] = live
             if k < n_ticks:
                 for instance, period, index in controllers:
@@ -350,8 +382,7 @@ class Master:
                         np.take(bus, index, out=instance.inputs)
                         instance.do_step(t)
             if k % every == 0 or k == n_ticks:
-                times.append(t)
-                rows.append(bus[recorded])
+                recorder.add(t, bus[recorded])
             if k < n_ticks:
                 for instance, period, index in state_only:
                     if k % period == 0:
@@ -360,7 +391,7 @@ class Master:
             if progress and (k % report == 0 or k == n_ticks):
                 progress(k / n_ticks if n_ticks else 1.0)
 
-    def _loop_jacobi(self, start: int, n_ticks: int, every: int, times: list, rows: list, progress) -> None:
+    def _loop_jacobi(self, start: int, n_ticks: int, every: int, recorder: _Recorder, progress) -> None:
         live, inbus = self.bus[: self.n_out], self.inbus
         by_lcm: dict[int, tuple[list, list]] = {}  # transfers grouped by the lcm of the two periods
         for instance in self.instances:
@@ -379,10 +410,9 @@ class Master:
         report = max(1, n_ticks // 100)
         for k in range(start, n_ticks + 1):
             t = k * self.tick
-            self._maybe_checkpoint(k, start, n_ticks, times, rows)
+            self._maybe_checkpoint(k, start, n_ticks, recorder)
             if k % every == 0 or k == n_ticks:
-                times.append(t)
-                rows.append(live[recorded])
+                recorder.add(t, live[recorded])
             if k == n_ticks:
                 break
             for instance, period in plan:

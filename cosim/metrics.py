@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["error_rotation_vectors", "tracking_metrics", "METRIC_UNITS"]
+__all__ = ["error_rotation_vectors", "tracking_metrics", "StreamingMetrics", "METRIC_UNITS"]
 
 #: Units of every metric, as written into metrics.json's companion text.
 METRIC_UNITS = {
@@ -48,3 +48,37 @@ def tracking_metrics(alpha, omega, alpha_d, omega_d, v) -> dict[str, float]:
         "mean_effort": float(np.mean(v)),
         "max_effort": float(np.max(v)),
     }
+
+
+class StreamingMetrics:
+    """:func:`tracking_metrics` folded over chunks of samples, in constant memory."""
+
+    def __init__(self) -> None:
+        self.n = 0
+        self.n_v = 0
+        self.sum_e = self.sum_e2 = self.max_e = 0.0
+        self.sum_w = 0.0
+        self.sum_v = self.max_v = 0.0
+
+    def update(self, alpha, omega, alpha_d, omega_d, v) -> None:
+        e = np.linalg.norm(error_rotation_vectors(alpha, alpha_d), axis=1)
+        w = np.linalg.norm(np.asarray(omega) - np.asarray(omega_d), axis=1)
+        v = np.abs(np.asarray(v))
+        self.n += len(e)
+        self.n_v += v.size
+        self.sum_e += float(e.sum())
+        self.sum_e2 += float((e * e).sum())
+        self.max_e = max(self.max_e, float(e.max()))
+        self.sum_w += float(w.sum())
+        self.sum_v += float(v.sum())
+        self.max_v = max(self.max_v, float(v.max()))
+
+    def result(self) -> dict[str, float]:
+        return {
+            "mean_error": self.sum_e / self.n,
+            "rms_error": float(np.sqrt(self.sum_e2 / self.n)),
+            "max_error": self.max_e,
+            "mean_velocity_error": self.sum_w / self.n,
+            "mean_effort": self.sum_v / self.n_v,
+            "max_effort": self.max_v,
+        }
