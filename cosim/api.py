@@ -16,7 +16,7 @@ from .master import Master, Recording
 from .metrics import StreamingMetrics, error_rotation_vectors, tracking_metrics
 from .system import LOOPS, SystemDescription, SystemError, loop_path, read_ssd
 
-__all__ = ["run", "load_system", "CosimResult", "friction_overrides", "StreamingRecording"]
+__all__ = ["run", "run_on", "load_system", "CosimResult", "friction_overrides", "StreamingRecording", "metric_outputs"]
 
 
 @dataclass
@@ -250,31 +250,64 @@ def run(
         With the component, variable and time of the failure; its ``result``
         holds the series recorded up to the failure.
     """
-    from .fmi import CosimError
     from .fmucache import project_fmu_dir
 
     system = loop if isinstance(loop, SystemDescription) else load_system(loop, layout)
-    settings = {"loop": system.name, "friction": friction, "overrides": dict(overrides or {}), "algorithm": algorithm, "stop_time": stop_time}
+    fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir()
+    with Master(system, fmu_dir, algorithm) as master:
+        return run_on(master, friction, overrides, stop_time, record_interval, progress, checkpoint, checkpoint_every, resume, faults, stream_to)
+
+
+def run_on(
+    master: Master,
+    friction: str = "low",
+    overrides: dict[str, float] | None = None,
+    stop_time: float = 15.0,
+    record_interval: float = 5e-3,
+    progress: Callable[[float], None] | None = None,
+    checkpoint: str | Path | None = None,
+    checkpoint_every: float | None = None,
+    resume: str | Path | None = None,
+    faults: "Faults | None" = None,
+    stream_to: str | Path | None = None,
+    record: list[str] | None = None,
+) -> CosimResult:
+    """:func:`run` on a master that is already loaded (a sweep worker reuses one, :meth:`Master.reset` between runs).
+
+    ``record`` limits the recorded outputs (default: every output of every component).
+    """
+    from .fmi import CosimError
+
+    system = master.system
+    settings = {"loop": system.name, "friction": friction, "overrides": dict(overrides or {}), "algorithm": master.algorithm, "stop_time": stop_time}
     preset = friction_overrides(friction) if any(c.name == "plant" for c in system.components) else {}
     scenario = {}
     if faults is not None:
         scenario = faults.overrides(system, friction)
         settings["faults"] = faults.describe()
     parameters = split_overrides({**preset, **scenario, **(overrides or {})})
-    fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir()
-    with Master(system, fmu_dir, algorithm) as master:
+    if record is None:
         record = [f"{i.name}.{v.name}" for i in master.instances for v in i.fmu.md.modelVariables if v.causality == "output"]
-        sink = StreamingRecording(stream_to, record, effort_sources(system)) if stream_to is not None else None
-        try:
-            recording = master.run(stop_time, record, record_interval, parameters, progress, checkpoint, checkpoint_every, resume, sink)
-        except CosimError as error:
-            if sink is not None:
-                sink.close()
-                error.result = sink.result(system.name, settings)
-            elif error.result is not None:
-                error.result = result_from(system, error.result, settings)
-            raise
+    sink = StreamingRecording(stream_to, record, effort_sources(system)) if stream_to is not None else None
+    try:
+        recording = master.run(stop_time, record, record_interval, parameters, progress, checkpoint, checkpoint_every, resume, sink)
+    except CosimError as error:
+        if sink is not None:
+            sink.close()
+            error.result = sink.result(system.name, settings)
+        elif error.result is not None:
+            error.result = result_from(system, error.result, settings)
+        raise
     if sink is not None:
         sink.close()
         return sink.result(system.name, settings)
     return result_from(system, recording, settings)
+
+
+def metric_outputs(system: SystemDescription) -> list[str]:
+    """The outputs the metrics need: pose, reference, effort and QP fallbacks (what a sweep records)."""
+    names = [f"plant.alpha[{k}]" for k in range(1, 5)] + [f"plant.omega[{k}]" for k in range(1, 4)]
+    names += [f"reference.alpha_d[{k}]" for k in range(1, 5)] + [f"reference.omega_d[{k}]" for k in range(1, 4)]
+    names += effort_sources(system)
+    names += [f"{c.name}.qp_fallbacks" for c in system.components if c.name in ("cfc", "dsc", "adsc")]
+    return names

@@ -161,6 +161,7 @@ def main(argv=None) -> int:
     reproduce = commands.add_parser("reproduce", help="the paper's five scenarios: table, figures, REPORT.md")
     reproduce.add_argument("--out", default="results", help="output folder (default: results)")
     reproduce.add_argument("--stop-time", type=float, default=15.0, help="simulated time per run in s (default: 15)")
+    reproduce.add_argument("--study", action="store_true", help="also the friction study (90 runs on Dask), in the report")
 
     export = commands.add_parser("export-osp", help="write a loop as an OSP system structure for libcosim")
     export.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
@@ -168,6 +169,27 @@ def main(argv=None) -> int:
     export.add_argument("--friction", choices=("low", "high"), default="low", help="friction preset of the plant (default: low)")
     export.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
     export.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's, built on demand)")
+
+    sweep = commands.add_parser("sweep", help="many independent runs on Dask: a grid or Monte Carlo samples")
+    sweep.add_argument("loop", help="cfc, dsc or adsc")
+    sweep.add_argument("--grid", action="append", metavar="COMPONENT.PARAM=V1,V2,...", help="values of one parameter (repeatable: every combination runs)")
+    sweep.add_argument("--samples", type=int, default=0, metavar="N", help="number of Monte Carlo samples (with --vary)")
+    sweep.add_argument("--vary", action="append", metavar="COMPONENT.PARAM=DIST(...)", help="uniform(a,b), loguniform(a,b), normal(m,s) or choice(v1,...) (repeatable)")
+    sweep.add_argument("--seed", type=int, default=0, help="seed of the samples (default 0)")
+    sweep.add_argument("--friction", choices=("low", "high"), default="low")
+    sweep.add_argument("--stop-time", type=float, default=15.0)
+    sweep.add_argument("--layout", choices=("distributed", "bank"), default="bank", help="muscle-controller layout of every run (default: bank, the faster)")
+    sweep.add_argument("--scheduler", default=None, metavar="ADDRESS", help="an existing Dask scheduler (default: a local cluster)")
+    sweep.add_argument("--workers", type=int, default=2, help="worker processes of the local cluster (default 2)")
+    sweep.add_argument("--out", default="results/sweep", help="output folder (default: results/sweep)")
+
+    study = commands.add_parser("study", help="studies of many runs on Dask")
+    study.add_argument("name", choices=("friction",), help="friction: mean error over tendon friction and joint stiction")
+    study.add_argument("--out", default="results/friction", help="output folder (default: results/friction)")
+    study.add_argument("--scheduler", default=None, metavar="ADDRESS")
+    study.add_argument("--workers", type=int, default=2)
+    study.add_argument("--stop-time", type=float, default=15.0)
+    study.add_argument("--quick", action="store_true", help="a 3 x 3 grid instead of 6 x 5")
 
     draw = commands.add_parser("draw", help="draw the reference rig (3D and top view) as PNG")
     draw.add_argument("--out", default="rig.png", help="PNG file (default: rig.png)")
@@ -188,9 +210,22 @@ def main(argv=None) -> int:
     if args.command == "reproduce":
         from .reproduce import main as reproduce_main
 
-        return reproduce_main(args.out, args.stop_time)
+        return reproduce_main(args.out, args.stop_time, args.study)
     if args.command == "export-osp":
         return _export(args)
+    if args.command == "sweep":
+        from .sweep import main_sweep
+
+        try:
+            return main_sweep(args)
+        except ValueError as error:
+            print(f"error: {error}", file=sys.stderr)
+            return 2
+    if args.command == "study":
+        from .sweep import friction_study
+
+        friction_study(args.out, args.scheduler, args.workers, args.stop_time, args.quick, log=lambda s: print(s, end="" if s.startswith("\r") else "\n", file=sys.stderr, flush=True))
+        return 0
     if args.command == "draw":
         from .draw import draw_rig
 

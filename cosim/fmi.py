@@ -250,6 +250,10 @@ class Instance:
         else:
             self.read_outputs(time)
 
+    def reset(self) -> None:
+        """``fmi2Reset``: back to the instantiated state, ready for another initialisation."""
+        self._call("fmi2Reset", self.slave.reset)
+
     # -- FMU state -------------------------------------------------------------------------------
 
     def save_state(self) -> bytes:

@@ -425,6 +425,11 @@ class Master:
             if progress and (k % report == 0 or k == n_ticks - 1):
                 progress((k + 1) / n_ticks)
 
+    def reset(self) -> None:
+        """Put every instance back to its state after instantiation (``fmi2Reset``), for another run."""
+        for instance in self.instances:
+            instance.reset()
+
     # -- tear-down -----------------------------------------------------------------------------
 
     def close(self) -> None:

@@ -62,8 +62,12 @@ def _run_one(scenario: Scenario, out: str, fmu_dir: str, stop_time: float):
     return scenario, result, time.perf_counter() - start
 
 
-def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int = 2, log=print) -> dict:
-    """Run every scenario, write the runs, ``summary.json``, ``fig3.png``, ``rig.png`` and ``REPORT.md``; return the summary."""
+def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int = 2, log=print, study: bool = False) -> dict:
+    """Run every scenario, write the runs, ``summary.json``, ``fig3.png``, ``rig.png`` and ``REPORT.md``; return the summary.
+
+    With ``study``, also the friction study (:func:`cosim.sweep.friction_study`) into ``out/friction``,
+    its figure and tables appended to the report.
+    """
     from .draw import draw_rig
     from .fmucache import project_fmu_dir
     from .plots import plot_scenarios
@@ -89,6 +93,12 @@ def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int
     draw_rig(out / "rig.png")
     tensions = {s.key: tension(results[s.key]) for s in SCENARIOS}
     report = _report(summary, {s.key: results[s.key].metrics for s in ATTRIBUTION}, stop_time, wall, tensions)
+    if study:
+        from .sweep import friction_study
+
+        friction_study(out / "friction", workers=workers, stop_time=stop_time, log=log)
+        body = (out / "friction" / "REPORT.md").read_text().replace("](friction.png)", "](friction/friction.png)").replace("# Friction study", "## Friction study", 1)
+        report += "\n" + body.replace("\n## ", "\n### ")
     (out / "REPORT.md").write_text(report)
     log("")
     log(table(summary))
@@ -224,6 +234,6 @@ def _tension_text(tensions: dict) -> str:
     )
 
 
-def main(out: str, stop_time: float) -> int:
-    reproduce(out, stop_time, log=lambda s: print(s, file=sys.stdout, flush=True))
+def main(out: str, stop_time: float, study: bool = False) -> int:
+    reproduce(out, stop_time, log=lambda s: print(s, file=sys.stdout, flush=True), study=study)
     return 0

@@ -8,7 +8,7 @@ from pythonfmu.default_experiment import DefaultExperiment
 from controllers.adaptive import AdaptiveDSCCentral
 from controllers.gains import AdaptiveGains
 from fmus.controller_io import M
-from fmus.dsc_fmu import CENTRAL_GAINS, DSC
+from fmus.dsc_fmu import DSC
 from fmus.slave import Variable, array_variables
 from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_parameters
 

@@ -1,0 +1,327 @@
+"""Parameter sweeps and Monte Carlo studies on Dask: ``cosim sweep`` and ``cosim study friction``.
+
+Every point is an independent co-simulation. Each Dask worker extracts the FMUs
+once and keeps its loaded master, resetting the instances (``fmi2Reset``)
+between runs. A run that fails is a row with its error, not a failed sweep.
+By default a local cluster of worker processes runs the points; ``scheduler``
+names an existing Dask scheduler instead.
+"""
+
+from __future__ import annotations
+
+import csv
+import itertools
+import json
+import math
+import re
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+
+from plant.parameters import FRICTION_PRESETS
+
+__all__ = ["Point", "grid_points", "sample_points", "parse_distribution", "sweep", "run_point", "friction_study", "as_table", "METRICS"]
+
+METRICS = ("mean_error", "rms_error", "max_error", "mean_velocity_error", "mean_effort", "max_effort", "qp_fallbacks")
+
+
+@dataclass(frozen=True)
+class Point:
+    """One run of a sweep: a loop and the parameter values it overrides."""
+
+    index: int
+    loop: str
+    friction: str
+    overrides: dict = field(default_factory=dict)
+    stop_time: float = 15.0
+    layout: str = "bank"
+
+
+def grid_points(loop: str, grid: dict[str, Sequence[float]], friction: str = "low", stop_time: float = 15.0, layout: str = "bank") -> list[Point]:
+    """Every combination of the grid's values (``{"dsc.Lambda1": [5, 10, 20], ...}``)."""
+    names = list(grid)
+    combos = itertools.product(*(list(grid[n]) for n in names)) if names else [()]
+    return [Point(k, loop, friction, dict(zip(names, values)), stop_time, layout) for k, values in enumerate(combos)]
+
+
+_DISTRIBUTION = re.compile(r"^\s*(uniform|loguniform|normal|choice)\s*\((.*)\)\s*$")
+
+
+def parse_distribution(text: str) -> Callable[[np.random.Generator], float]:
+    """``uniform(a, b)``, ``loguniform(a, b)``, ``normal(mean, std)`` or ``choice(v1, v2, ...)`` as a sampler."""
+    match = _DISTRIBUTION.match(text)
+    if not match:
+        raise ValueError(f"distribution {text!r} must read uniform(a, b), loguniform(a, b), normal(mean, std) or choice(v1, v2, ...)")
+    kind, args = match.group(1), [float(a) for a in match.group(2).split(",") if a.strip()]
+    if kind == "choice":
+        if not args:
+            raise ValueError(f"{text!r}: choice needs at least one value")
+        return lambda rng: float(args[rng.integers(len(args))])
+    if len(args) != 2:
+        raise ValueError(f"{text!r}: {kind} takes two numbers")
+    a, b = args
+    if kind == "uniform":
+        return lambda rng: float(rng.uniform(a, b))
+    if kind == "loguniform":
+        if a <= 0 or b <= 0:
+            raise ValueError(f"{text!r}: loguniform bounds must be > 0")
+        return lambda rng: float(math.exp(rng.uniform(math.log(a), math.log(b))))
+    return lambda rng: float(rng.normal(a, b))
+
+
+def sample_points(loop: str, samples: int, vary: dict[str, str], seed: int = 0, friction: str = "low", stop_time: float = 15.0, layout: str = "bank") -> list[Point]:
+    """``samples`` random points, each parameter drawn from its distribution with one seeded generator."""
+    if samples < 1:
+        raise ValueError(f"samples must be >= 1, got {samples}")
+    rng = np.random.default_rng(seed)
+    samplers = {name: parse_distribution(text) for name, text in vary.items()}
+    return [Point(k, loop, friction, {name: draw(rng) for name, draw in samplers.items()}, stop_time, layout) for k in range(samples)]
+
+
+# one loaded master per worker process and system, reused between runs (reset in between)
+_MASTERS: dict = {}
+
+
+def run_point(point: Point, fmu_dir: str) -> dict:
+    """Run one point (on a worker); a failure becomes a row with status ``"error"``."""
+    from .api import load_system, metric_outputs, run_on
+    from .master import Master
+
+    key = (point.loop, point.layout, fmu_dir)
+    row = {"run": point.index, "loop": point.loop, "friction": point.friction, **point.overrides}
+    start = time.perf_counter()
+    try:
+        master = _MASTERS.get(key)
+        if master is None:
+            master = _MASTERS[key] = Master(load_system(point.loop, point.layout), fmu_dir)
+        else:
+            master.reset()
+        result = run_on(master, point.friction, point.overrides, point.stop_time, record=metric_outputs(master.system))
+        row.update({m: result.metrics.get(m, float("nan")) for m in METRICS}, status="ok", error="")
+    except Exception as error:  # a failed run is a row, and its master is not reused
+        broken = _MASTERS.pop(key, None)
+        if broken is not None:
+            broken.close()
+        row.update({m: float("nan") for m in METRICS}, status="error", error=f"{type(error).__name__}: {error}".replace("\n", " ")[:2000])
+    row["seconds"] = time.perf_counter() - start
+    return row
+
+
+def _client(scheduler: str | None, workers: int):
+    from dask.distributed import Client, LocalCluster
+
+    if scheduler:
+        return Client(scheduler), None
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    return Client(cluster), cluster
+
+
+def sweep(
+    points: Sequence[Point],
+    out: str | Path | None = None,
+    scheduler: str | None = None,
+    workers: int = 2,
+    fmu_dir: str | Path | None = None,
+    log: Callable[[str], None] | None = print,
+) -> list[dict]:
+    """Run every point on Dask; return the rows (one per point, in point order) and write ``sweep.csv`` and a figure.
+
+    Parameters
+    ----------
+    points : sequence of Point
+    out : path, optional
+        Folder for ``sweep.csv``, ``sweep.json`` and ``sweep.png``.
+    scheduler : str, optional
+        Address of an existing Dask scheduler; default: a local cluster of ``workers`` processes.
+    """
+    from dask.distributed import as_completed
+
+    from .fmucache import project_fmu_dir
+
+    fmu_dir = str(fmu_dir or project_fmu_dir(progress=log))
+    client, cluster = _client(scheduler, workers)
+    rows: dict[int, dict] = {}
+    start = time.perf_counter()
+    try:
+        futures = [client.submit(run_point, p, fmu_dir, pure=False) for p in points]
+        for n, future in enumerate(as_completed(futures), start=1):
+            row = future.result()
+            rows[row["run"]] = row
+            if log:
+                bar = "#" * int(25 * n / len(points))
+                log(f"\r[{bar:<25}] {n}/{len(points)} runs, {time.perf_counter() - start:.0f} s" + ("\n" if n == len(points) else ""))
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    ordered = [rows[p.index] for p in points]
+    if out is not None:
+        write_sweep(ordered, Path(out))
+    return ordered
+
+
+def write_sweep(rows: list[dict], out: Path) -> None:
+    """``sweep.csv`` (one row per run), ``sweep.json`` and ``sweep.png``."""
+    out.mkdir(parents=True, exist_ok=True)
+    columns = list(dict.fromkeys(k for row in rows for k in row))
+    with open(out / "sweep.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, columns)
+        writer.writeheader()
+        writer.writerows(rows)
+    (out / "sweep.json").write_text(json.dumps(rows, indent=1) + "\n")
+    plot_sweep(rows, out / "sweep.png")
+
+
+def plot_sweep(rows: list[dict], path: Path) -> None:
+    """Mean error against each varied parameter (a heat map for a two-parameter grid)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fixed = {"run", "loop", "friction", "status", "error", "seconds", *METRICS}
+    params = [k for k in rows[0] if k not in fixed] if rows else []
+    ok = [r for r in rows if r["status"] == "ok"]
+    fig, axes = plt.subplots(1, max(1, len(params)), figsize=(4.5 * max(1, len(params)), 3.8), squeeze=False)
+    for ax, name in zip(axes[0], params or ["run"]):
+        x = [r[name] for r in ok]
+        ax.scatter(x, [r["mean_error"] for r in ok], s=18)
+        ax.set_xlabel(name)
+        ax.set_ylabel("mean error (rad)")
+        ax.set_yscale("log")
+        ax.grid(alpha=0.3)
+    failed = len(rows) - len(ok)
+    fig.suptitle(f"{len(rows)} runs" + (f", {failed} failed" if failed else ""))
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def as_table(rows: list[dict]):
+    """The rows as a pandas DataFrame if pandas is installed, else the list of records itself."""
+    try:
+        import pandas
+    except ImportError:
+        return rows
+    return pandas.DataFrame(rows)
+
+
+# -- the friction study ------------------------------------------------------------------------
+
+MU_C = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
+TAU_S = (0.005, 0.01, 0.02, 0.05, 0.08)  # includes both of the paper's presets (0.01 and 0.05)
+TAU_C_RATIO = FRICTION_PRESETS["high"]["tau_c"] / FRICTION_PRESETS["high"]["tau_s"]  # 0.8 in both of the paper's presets
+
+
+def friction_study(out: str | Path = "results/friction", scheduler: str | None = None, workers: int = 2, stop_time: float = 15.0, quick: bool = False, log=print) -> list[dict]:
+    """Mean error of CFC, DSC and adaptive DSC over tendon friction ``mu_c`` and stiction ``tau_s``.
+
+    ``tau_c = 0.8 tau_s`` as in both of the paper's presets. Writes ``friction.csv``,
+    ``friction.png`` and ``REPORT.md`` into ``out``.
+    """
+    from plant import RigParameters
+
+    mu_c, tau_s = (MU_C[::2], TAU_S[::2]) if quick else (MU_C, TAU_S)
+    points = []
+    for loop in ("cfc", "dsc", "adsc"):
+        for m, t in itertools.product(mu_c, tau_s):
+            # high stiction needs more RK4 substeps (SPEC section 1): the smallest stable count, at least the default 2
+            substeps = max(2, RigParameters(tau_s=t, tau_c=TAU_C_RATIO * t).min_substeps(1e-3))
+            overrides = {"plant.mu_c": m, "plant.tau_s": t, "plant.tau_c": TAU_C_RATIO * t, "plant.substeps": substeps}
+            points.append(Point(len(points), loop, "low", overrides, stop_time, "bank"))
+    rows = sweep(points, None, scheduler, workers, log=log)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    write_sweep(rows, out)
+    (out / "sweep.csv").rename(out / "friction.csv")
+    (out / "sweep.json").rename(out / "friction.json")
+    (out / "sweep.png").unlink()
+    _plot_friction(rows, mu_c, tau_s, out / "friction.png")
+    (out / "REPORT.md").write_text(_friction_report(rows, mu_c, tau_s, stop_time))
+    if log:
+        log(f"wrote {out / 'REPORT.md'}, {out / 'friction.png'} and {out / 'friction.csv'}")
+    return rows
+
+
+def _error(rows, loop, m, t) -> float:
+    for r in rows:
+        if r["loop"] == loop and r["plant.mu_c"] == m and r["plant.tau_s"] == t:
+            return r["mean_error"]
+    return float("nan")
+
+
+def _plot_friction(rows, mu_c, tau_s, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    labels = {"cfc": "CFC", "dsc": "DSC", "adsc": "adaptive DSC"}
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), sharey=True)
+    for ax, loop in zip(axes, labels):
+        for t in tau_s:
+            ax.plot(mu_c, [_error(rows, loop, m, t) for m in mu_c], marker="o", label=f"tau_s = {t:g} N m")
+        for preset, marker in (("low", "*"), ("high", "X")):
+            p = FRICTION_PRESETS[preset]
+            if p["mu_c"] in mu_c and p["tau_s"] in tau_s:
+                ax.plot([p["mu_c"]], [_error(rows, loop, p["mu_c"], p["tau_s"])], marker, color="k", ms=13, label=f"paper's {preset} preset")
+        ax.set_yscale("log")
+        ax.set_title(labels[loop])
+        ax.set_xlabel("tendon friction mu_c")
+        ax.grid(alpha=0.3, which="both")
+    axes[0].set_ylabel("mean error (rad)")
+    axes[-1].legend(fontsize=8, loc="lower right")
+    fig.suptitle("Mean tracking error over the paper's trajectory, by tendon friction and joint stiction (tau_c = 0.8 tau_s)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _friction_report(rows, mu_c, tau_s, stop_time) -> str:
+    lines = [
+        "# Friction study",
+        "",
+        f"Mean position error (rad) over the paper's {stop_time:g} s trajectory, default gains, bank layout; `tau_c = 0.8 tau_s`;",
+        "the plant takes the smallest stable number of RK4 substeps (3 at `tau_s = 0.08`, 2 elsewhere).",
+        "The paper's Section VI shows two points of this surface: `mu_c = 0, tau_s = 0.01` (low) and `mu_c = 0.4, tau_s = 0.05` (high).",
+        "",
+        "![friction study](friction.png)",
+        "",
+    ]
+    for loop, label in (("cfc", "CFC"), ("dsc", "DSC"), ("adsc", "adaptive DSC")):
+        lines += [f"## {label}", "", "| mu_c \\\\ tau_s (N m) | " + " | ".join(f"{t:g}" for t in tau_s) + " |", "| --- | " + " | ".join("---" for _ in tau_s) + " |"]
+        lines += [f"| {m:g} | " + " | ".join(f"{_error(rows, loop, m, t):.4f}" for t in tau_s) + " |" for m in mu_c]
+        lines.append("")
+    failed = [r for r in rows if r["status"] != "ok"]
+    if failed:
+        lines += ["Failed runs:", ""] + [f"- run {r['run']} ({r['loop']}): {r['error']}" for r in failed] + [""]
+    return "\n".join(lines)
+
+
+def main_sweep(args) -> int:
+    grid = {}
+    for item in args.grid or []:
+        key, sep, values = item.partition("=")
+        if not sep or "." not in key:
+            raise ValueError(f"--grid {item!r} must read COMPONENT.PARAM=V1,V2,...")
+        grid[key] = [float(v) for v in values.split(",") if v]
+    vary = {}
+    for item in args.vary or []:
+        key, sep, dist = item.partition("=")
+        if not sep or "." not in key:
+            raise ValueError(f"--vary {item!r} must read COMPONENT.PARAM=DIST(...)")
+        vary[key] = dist
+    if bool(grid) == bool(args.samples):
+        raise ValueError("give either --grid (one or more) or --samples N with --vary")
+    if grid:
+        points = grid_points(args.loop, grid, args.friction, args.stop_time, args.layout)
+    else:
+        points = sample_points(args.loop, args.samples, vary, args.seed, args.friction, args.stop_time, args.layout)
+    rows = sweep(points, args.out, args.scheduler, args.workers, log=lambda s: print(s, end="", file=sys.stderr, flush=True))
+    failed = sum(r["status"] != "ok" for r in rows)
+    print(f"{len(rows)} runs, {failed} failed; wrote {Path(args.out) / 'sweep.csv'} and {Path(args.out) / 'sweep.png'}")
+    return 0
