@@ -102,6 +102,10 @@ def _run(args) -> int:
         print(f"error: {error}", file=sys.stderr)
         return 2
     result.save(out)
+    if args.save_reference:
+        from .testing import save_reference
+
+        print(f"wrote the reference {save_reference(result, args.save_reference)}")
     m = result.metrics
     if "qp_fallbacks" in m and m["qp_fallbacks"]:
         print(f"the force distribution fell back to the relaxed problem {m['qp_fallbacks']} times")
@@ -147,6 +151,7 @@ def main(argv=None) -> int:
     run.add_argument("--checkpoint-every", type=float, default=None, metavar="S", help="checkpoint interval in simulated seconds (default: half the stop time)")
     run.add_argument("--resume", default=None, metavar="FILE", help="continue from a checkpoint FILE to --stop-time")
     run.add_argument("--stream", action="store_true", help="write results.csv as the run goes instead of keeping it (long runs; no errors.png)")
+    run.add_argument("--save-reference", default=None, metavar="FILE", help="also write the pose and voltages as a reference CSV (FMPy cross-check format)")
     faults = run.add_argument_group("faults (seeded; recorded in metrics.json)")
     faults.add_argument("--noise", action="store_true", help="realistic sensor noise: forces 0.1 N, body rate 0.005 rad/s, orientation 0.001 rad, spindle rate 0.05 rad/s")
     for name, unit in (("force", "N"), ("omega", "rad/s"), ("orientation", "rad"), ("spindle", "rad/s")):

@@ -1,4 +1,5 @@
-"""Shared fixtures: the FMUs built once per test session, and an FMPy slave that records its log."""
+"""Shared fixtures: an FMPy slave that records its log. ``fmu_dir`` and ``cosim_system`` come from the
+project's own pytest plugin (``cosim.pytest_plugin``, installed with the package)."""
 
 from __future__ import annotations
 
@@ -9,14 +10,8 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 from cosim.fmi import logging_callbacks, release_log
-from fmus.build import build_all
 
-
-@pytest.fixture(scope="session")
-def fmu_dir(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("fmus")
-    build_all(out)
-    return out
+pytest_plugins = ["pytester"]
 
 
 class LoggedSlave:
