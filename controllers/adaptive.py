@@ -105,8 +105,11 @@ class AdaptiveDSCCentral(DSCCentral):
         phi1 = np.where(self.disabled, 0.0, self.distribution(L, tau, self.disabled) + self.f_F_hat)
         phi2_ffw = self.feedforward(L, omega, r)
         r_mf = -L @ r
-        self.theta_jf += h * (-a.Gamma_JF * phi_jf * r[:, None] - a.Sigma * self.theta_jf)
-        self.theta_mf += h * (-a.Gamma_MF * phi_mf * r_mf[:, None] - a.Sigma * self.theta_mf)
+        # dead zone (Peterson and Narendra): inside it the error is noise, and adapting to it makes
+        # the weights drift; outside it the gradient laws of eq. 50 run unchanged
+        learn = 1.0 if float(np.linalg.norm(r)) > a.r_dead else 0.0
+        self.theta_jf += h * (-learn * a.Gamma_JF * phi_jf * r[:, None] - a.Sigma * self.theta_jf)
+        self.theta_mf += h * (-learn * a.Gamma_MF * phi_mf * r_mf[:, None] - a.Sigma * self.theta_mf)
         np.clip(self.theta_jf, -a.Theta_max_JF, a.Theta_max_JF, out=self.theta_jf)
         np.clip(self.theta_mf, -a.Theta_max_MF, a.Theta_max_MF, out=self.theta_mf)
         return phi1, phi2_ffw

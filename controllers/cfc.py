@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from plant import RigParameters
@@ -23,10 +25,12 @@ class CFCCentral:
         self.distribution = ForceDistribution(params.f_min)
         #: Muscles known to have failed: they get no force and produce no torque.
         self.disabled = np.zeros(params.n_muscles, dtype=bool)
+        self.omega_filtered = None
 
     def reset(self) -> None:
         self.distribution.fallbacks = 0
         self.disabled[:] = False
+        self.omega_filtered = None
 
     def torque(self, alpha, omega, alpha_d, omega_d, omega_dot_d, R=None) -> np.ndarray:
         """Desired joint torque ``tau_d`` (N m) of eq. 13."""
@@ -34,10 +38,22 @@ class CFCCentral:
         dq = orientation_error(alpha, alpha_d)
         return m.H @ (omega_dot_d + g.D * (omega_d - omega) + g.P * dq) + m.coriolis(omega) @ omega + m.gravity(alpha, R)
 
-    def step(self, alpha, omega, alpha_d, omega_d, omega_dot_d) -> np.ndarray:
-        """Desired muscle forces ``f_d`` (N)."""
+    def step(self, alpha, omega, alpha_d, omega_d, omega_dot_d, h: float = 5e-3) -> np.ndarray:
+        """Desired muscle forces ``f_d`` (N); ``h`` (s) discretises the body-rate filter exactly."""
+        omega = self._filter(np.asarray(omega, dtype=float), h)
         R = self.model.rotation(alpha)
         return self.distribution(self.model.jacobian(alpha, R), self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, R), self.disabled)
+
+
+    def _filter(self, omega: np.ndarray, h: float) -> np.ndarray:
+        """First-order filter on the measured body rate (``T_omega``; none when 0)."""
+        T = self.gains.T_omega
+        if T <= 0.0:
+            return omega
+        if self.omega_filtered is None:
+            self.omega_filtered = omega.copy()
+        self.omega_filtered += (1.0 - math.exp(-h / T)) * (omega - self.omega_filtered)
+        return self.omega_filtered
 
 
 class ForceController:
@@ -63,20 +79,26 @@ class ForceController:
 
     def reset(self) -> None:
         self.integral = [0.0] * self.n
+        self.filtered = [math.nan] * self.n  # the force filter's state (T_f), nan until the first step
 
     @property
     def state(self) -> np.ndarray:
-        return np.array(self.integral)
+        return np.array(self.integral + self.filtered)
 
     def set_state(self, state) -> None:
-        self.integral = [float(x) for x in state]
+        state = [float(x) for x in state]
+        self.integral, self.filtered = state[: self.n], state[self.n :] if len(state) > self.n else [math.nan] * self.n
 
     def step(self, f_d, f, h: float) -> np.ndarray:
         """Voltages (V) for desired forces ``f_d`` and measured forces ``f`` (N); ``h`` is the step (s)."""
-        kp, ki, v_max, ff = self.gains.kp, self.gains.ki, self.params.V_max, self._feedforward
-        out, integral = self._v, self.integral
+        kp, ki, v_max, ff, T = self.gains.kp, self.gains.ki, self.params.V_max, self._feedforward, self.gains.T_f
+        out, integral, filtered = self._v, self.integral, self.filtered
+        a = 1.0 - math.exp(-h / T) if T > 0.0 else 1.0
         rows = (x.tolist() if isinstance(x, np.ndarray) else list(np.atleast_1d(x)) for x in (f_d, f))
         for i, (fd, fi) in enumerate(zip(*rows)):
+            if T > 0.0:
+                filtered[i] = fi if math.isnan(filtered[i]) else filtered[i] + a * (fi - filtered[i])
+                fi = filtered[i]
             e = fd - fi
             v = ff * fd + kp * e + ki * integral[i]
             if not (abs(v) >= v_max and (e > 0.0) == (v > 0.0) and e != 0.0):

@@ -49,6 +49,8 @@ class CFCGains(_Validated):
     D: float = _gain(2.0 * BANDWIDTH, "1/s", "velocity gain of eq. 13 (2 w)")
     kp: float = _gain(1.0, "V/N", "proportional gain of the force controller")
     ki: float = _gain(10.0, "V/(N.s)", "integral gain of the force controller", NON_NEGATIVE)
+    T_omega: float = _gain(0.0, "s", "time constant of the first-order filter on the measured body rate (0: none)", NON_NEGATIVE)
+    T_f: float = _gain(0.0, "s", "time constant of the first-order filter on the measured force (0: none)", NON_NEGATIVE)
 
 
 @dataclass(frozen=True)
@@ -72,3 +74,4 @@ class AdaptiveGains(_Validated):
     Sigma: float = _gain(0.01, "1/s", "sigma-modification (weight leakage)", NON_NEGATIVE)
     Theta_max_JF: float = _gain(1.0, "N.m", "bound on each joint-friction weight")
     Theta_max_MF: float = _gain(200.0, "N", "bound on each tendon-friction weight")
+    r_dead: float = _gain(0.02, "rad/s", "dead zone: no adaptation while |r| is below it (robustness to sensor noise)", NON_NEGATIVE)

@@ -141,6 +141,8 @@ class StreamingRecording:
         metrics = self.metrics.result() if self.metrics is not None and self.metrics.n else {}
         if self._fallbacks and self._last_row is not None:
             metrics["qp_fallbacks"] = int(sum(self._last_row[k] for k in self._fallbacks))
+        if "plant.voltage_noise" in self.names and self._last_row is not None:
+            metrics["voltage_noise"] = float(self._last_row[self.names.index("plant.voltage_noise")])
         series = {}
         return CosimResult(name, np.array([] if self.last_time is None else [self.last_time]), series, metrics, settings, self.path)
 
@@ -197,6 +199,8 @@ def result_from(system: SystemDescription, recording: Recording, settings: dict)
         fallbacks = [series[n][-1] for n in series if n.endswith(".qp_fallbacks")]
         if fallbacks:
             result.metrics["qp_fallbacks"] = int(sum(fallbacks))
+        if "plant.voltage_noise" in series:
+            result.metrics["voltage_noise"] = float(series["plant.voltage_noise"][-1])
     return result
 
 
@@ -310,4 +314,4 @@ def metric_outputs(system: SystemDescription) -> list[str]:
     names += [f"reference.alpha_d[{k}]" for k in range(1, 5)] + [f"reference.omega_d[{k}]" for k in range(1, 4)]
     names += effort_sources(system)
     names += [f"{c.name}.qp_fallbacks" for c in system.components if c.name in ("cfc", "dsc", "adsc")]
-    return names
+    return names + ["plant.voltage_noise"]

@@ -14,6 +14,7 @@ METRIC_UNITS = {
     "mean_velocity_error": "rad/s",
     "mean_effort": "V",
     "max_effort": "V",
+    "voltage_noise": "V",
 }
 
 

@@ -26,7 +26,7 @@ from plant.parameters import FRICTION_PRESETS
 
 __all__ = ["Point", "grid_points", "sample_points", "parse_distribution", "sweep", "run_point", "friction_study", "as_table", "METRICS"]
 
-METRICS = ("mean_error", "rms_error", "max_error", "mean_velocity_error", "mean_effort", "max_effort", "qp_fallbacks")
+METRICS = ("mean_error", "rms_error", "max_error", "mean_velocity_error", "mean_effort", "max_effort", "voltage_noise", "qp_fallbacks")
 
 
 @dataclass(frozen=True)

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import copy
 
+import numpy as np
+
 from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.cfc import CFCCentral
@@ -13,7 +15,7 @@ from fmus.slave import TableSlave, Variable, array_variables
 from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_parameters, rig_variables
 
 STEP = 5e-3
-_GAINS = ("P", "D")
+_GAINS = ("P", "D", "T_omega")
 
 
 class CFC(TableSlave):
@@ -38,18 +40,20 @@ class CFC(TableSlave):
         self._f_d, self._fallbacks = self.group("f_d"), self.group("qp_fallbacks")
         self._publish(copy.deepcopy(self.law))
 
-    def _publish(self, law: CFCCentral) -> None:
-        self._f_d[:] = law.step(*self._inputs)
+    def _publish(self, law: CFCCentral, h: float = STEP) -> None:
+        self._f_d[:] = law.step(*self._inputs, h)
         self._fallbacks[:] = law.distribution.fallbacks
 
     def step(self, t: float, h: float) -> None:
         self.law.gains = self.gains.read()
         apply_failure(self, self.law, t)
-        self._publish(self.law)
+        self._publish(self.law, h)
 
     def internal_state(self) -> dict:
-        return {"fallbacks": self.law.distribution.fallbacks, "disabled": self.law.disabled.tolist()}
+        law = self.law
+        return {"fallbacks": law.distribution.fallbacks, "disabled": law.disabled.tolist(), "omega_filtered": None if law.omega_filtered is None else law.omega_filtered.tolist()}
 
     def restore_internal_state(self, state: dict) -> None:
         self.law.distribution.fallbacks = state["fallbacks"]
         self.law.disabled[:] = state["disabled"]
+        self.law.omega_filtered = None if state["omega_filtered"] is None else np.array(state["omega_filtered"])

@@ -11,7 +11,7 @@ from fmus.slave import TableSlave, Variable, array_variables
 from fmus.tables import MUSCLE_RIG, GainReader, gain_variables, rig_parameters, rig_variables
 
 STEP = 1e-3
-_GAINS = ("kp", "ki")
+_GAINS = ("kp", "ki", "T_f")
 
 
 class CFCMuscles(TableSlave):

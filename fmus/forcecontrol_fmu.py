@@ -13,7 +13,7 @@ from fmus.slave import TableSlave, Variable
 from fmus.tables import MUSCLE_RIG, GainReader, gain_variables, rig_parameters, rig_variables
 
 STEP = 1e-3
-_GAINS = ("kp", "ki")
+_GAINS = ("kp", "ki", "T_f")
 
 
 class ForceControl(TableSlave):

@@ -52,6 +52,7 @@ class Plant(TableSlave):
         table += array_variables("omega_m", 3, "output", "rad/s", "measured body-frame angular velocity, axis {i}")
         table += array_variables("f_m", m, "output", "N", "measured force of muscle {i}")
         table += array_variables("theta_dot_m", m, "output", "rad/s", "measured spindle velocity of muscle {i}")
+        table.append(Variable("voltage_noise", "output", "V", "rms over muscles and steps of the step-to-step change of the applied voltages so far"))
         return table
 
     def initialize(self) -> None:
@@ -66,6 +67,7 @@ class Plant(TableSlave):
         self._v = self.group("v")
         self._outputs = [(self.group(name), name) for name in ("alpha", "omega", "f", "theta_dot", "theta", "l")]
         self._measured = [self.group(name) for name in ("alpha_m", "omega_m", "f_m", "theta_dot_m")]
+        self._voltage_noise = self.group("voltage_noise")
         self._publish()
 
     def _publish(self) -> None:
@@ -74,14 +76,17 @@ class Plant(TableSlave):
             view[:] = getattr(model, name)
         for view, value in zip(self._measured, self.sensors.measure(model.time, model.alpha, model.omega, model.f, model.theta_dot)):
             view[:] = value
+        self._voltage_noise[:] = model.voltage_noise
 
     def step(self, t: float, h: float) -> None:
         self.model.step(self._v, h)
         self._publish()
 
     def internal_state(self) -> dict:
-        return {"x": self.model.x.tolist(), "time": self.model.time, "active": self.model.active.tolist(), "sensors": self.sensors.state}
+        model = self.model
+        return {"x": model.x.tolist(), "time": model.time, "active": model.active.tolist(), "sensors": self.sensors.state, "dv": model.voltage_statistics}
 
     def restore_internal_state(self, state: dict) -> None:
         self.model.set_state(state["x"], state["time"], state["active"])
+        self.model.set_voltage_statistics(state["dv"])
         self.sensors.set_state(state["sensors"])

@@ -101,6 +101,7 @@ class Plant:
         m = self.params.n_muscles
         self.time = 0.0
         self.active = np.ones(m)
+        self._dv2, self._dv_n, self._v_prev = 0.0, 0, None
         self.x = PlantState(self.alpha0.copy(), np.zeros(3), np.zeros(m), np.zeros(m)).to_vector()
         self._update_outputs()
 
@@ -164,6 +165,19 @@ class Plant:
             self._l[:] = muscle_lengths(self.skeleton, quat.normalize(self.alpha), self.params)
             self._f[:] = muscle_forces(self.x, self.params, self.l_rest, self.skeleton, self.active)
 
+    @property
+    def voltage_noise(self) -> float:
+        """RMS over muscles and steps of the change of the applied voltage from step to step (V)."""
+        return math.sqrt(self._dv2 / self._dv_n) if self._dv_n else 0.0
+
+    @property
+    def voltage_statistics(self) -> list:
+        return [self._dv2, self._dv_n, None if self._v_prev is None else self._v_prev.tolist()]
+
+    def set_voltage_statistics(self, stats) -> None:
+        self._dv2, self._dv_n = float(stats[0]), int(stats[1])
+        self._v_prev = None if stats[2] is None else np.array(stats[2])
+
     # -- stepping -----------------------------------------------------------------------------
 
     def check_step(self, h: float) -> None:
@@ -196,6 +210,12 @@ class Plant:
             bad = ", ".join(f"v[{i + 1}] = {v[i]}" for i in np.flatnonzero(~np.isfinite(v)))
             raise ValueError(f"non-finite voltage input {bad}")
         self.check_step(h)
+        applied = np.clip(v, -self.params.V_max, self.params.V_max)
+        if self._v_prev is not None:
+            d = applied - self._v_prev
+            self._dv2 += float(d @ d)
+            self._dv_n += d.size
+        self._v_prev = applied
         if self.failure is not None and self.active[self.failure.muscle - 1] and self.failure.due(self.time):
             self.active[self.failure.muscle - 1] = 0.0
         if self._kernel is not None:
