@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from pathlib import Path
@@ -53,6 +54,20 @@ class Progress:
         self.stream.flush()
 
 
+def load_gains(path: str, layout: str) -> dict:
+    """A gain file of ``cosim tune`` as overrides; ``muscles.X`` becomes ``muscle1.X`` ... in the distributed layout."""
+    gains = json.loads(Path(path).read_text())
+    if layout == "distributed":
+        expanded = {}
+        for key, value in gains.items():
+            if key.startswith("muscles."):
+                expanded.update({f"muscle{i}.{key.partition('.')[2]}": value for i in range(1, 6)})
+            else:
+                expanded[key] = value
+        return expanded
+    return gains
+
+
 def faults_from(args):
     """The :class:`~cosim.faults.Faults` of ``cosim run``'s fault options, or None."""
     from plant.faults import MuscleFailure, SensorNoise
@@ -83,7 +98,7 @@ def _run(args) -> int:
 
     out = Path(args.out or f"results/{Path(args.loop).stem}-{args.friction}")
     try:
-        overrides = parse_set(args.set)
+        overrides = {**load_gains(args.gains, args.layout), **parse_set(args.set)} if args.gains else parse_set(args.set)
         faults = faults_from(args)
         result = run(
             args.loop, args.friction, overrides, args.stop_time, args.algorithm, args.fmu_dir,
@@ -151,6 +166,7 @@ def main(argv=None) -> int:
     run.add_argument("--checkpoint-every", type=float, default=None, metavar="S", help="checkpoint interval in simulated seconds (default: half the stop time)")
     run.add_argument("--resume", default=None, metavar="FILE", help="continue from a checkpoint FILE to --stop-time")
     run.add_argument("--stream", action="store_true", help="write results.csv as the run goes instead of keeping it (long runs; no errors.png)")
+    run.add_argument("--gains", default=None, metavar="FILE", help="a gain set from cosim tune (best_gains.json), applied before --set")
     run.add_argument("--save-reference", default=None, metavar="FILE", help="also write the pose and voltages as a reference CSV (FMPy cross-check format)")
     faults = run.add_argument_group("faults (seeded; recorded in metrics.json)")
     faults.add_argument("--noise", action="store_true", help="realistic sensor noise: forces 0.1 N, body rate 0.005 rad/s, orientation 0.001 rad, spindle rate 0.05 rad/s")
@@ -188,13 +204,22 @@ def main(argv=None) -> int:
     sweep.add_argument("--workers", type=int, default=2, help="worker processes of the local cluster (default 2)")
     sweep.add_argument("--out", default="results/sweep", help="output folder (default: results/sweep)")
 
+    tune = commands.add_parser("tune", help="best gains under sensor noise within a voltage-noise budget (on Dask)")
+    tune.add_argument("loop", choices=("cfc", "dsc", "adsc"))
+    tune.add_argument("--friction", choices=("low", "high"), default="low")
+    tune.add_argument("--budget", type=float, required=True, metavar="V", help="largest admissible voltage noise (V)")
+    tune.add_argument("--scheduler", default=None, metavar="ADDRESS")
+    tune.add_argument("--workers", type=int, default=2)
+    tune.add_argument("--stop-time", type=float, default=15.0)
+    tune.add_argument("--out", default="results/tune", help="output folder: tune_runs.json and best_gains.json (for cosim run --gains)")
+
     study = commands.add_parser("study", help="studies of many runs on Dask")
-    study.add_argument("name", choices=("friction",), help="friction: mean error over tendon friction and joint stiction")
-    study.add_argument("--out", default="results/friction", help="output folder (default: results/friction)")
+    study.add_argument("name", choices=("friction", "fairness"), help="friction: error over tendon friction and stiction; fairness: each controller at its best under noise, by budget")
+    study.add_argument("--out", default=None, help="output folder (default: results/friction or docs/fairness)")
     study.add_argument("--scheduler", default=None, metavar="ADDRESS")
     study.add_argument("--workers", type=int, default=2)
     study.add_argument("--stop-time", type=float, default=15.0)
-    study.add_argument("--quick", action="store_true", help="a 3 x 3 grid instead of 6 x 5")
+    study.add_argument("--quick", action="store_true", help="a small, short version (friction: a 3 x 3 grid; fairness: few candidates, 2 s runs)")
 
     draw = commands.add_parser("draw", help="draw the reference rig (3D and top view) as PNG")
     draw.add_argument("--out", default="rig.png", help="PNG file (default: rig.png)")
@@ -227,10 +252,21 @@ def main(argv=None) -> int:
             print(f"error: {error}", file=sys.stderr)
             return 2
     if args.command == "study":
+        if args.name == "fairness":
+            from .tune import fairness_study
+
+            fairness_study(args.out or "docs/fairness", args.quick, args.scheduler, args.workers, log=lambda s: print(s, file=sys.stderr, flush=True))
+            return 0
         from .sweep import friction_study
 
-        friction_study(args.out, args.scheduler, args.workers, args.stop_time, args.quick, log=lambda s: print(s, end="" if s.startswith("\r") else "\n", file=sys.stderr, flush=True))
+        friction_study(args.out or "results/friction", args.scheduler, args.workers, args.stop_time, args.quick, log=lambda s: print(s, end="" if s.startswith("\r") else "\n", file=sys.stderr, flush=True))
         return 0
+    if args.command == "tune":
+        from .tune import tune
+
+        best = tune(args.loop, args.friction, args.budget, args.out, args.scheduler, args.workers, args.stop_time, log=None)
+        print(json.dumps(best, indent=2))
+        return 0 if best["gains"] else 1
     if args.command == "draw":
         from .draw import draw_rig
 

@@ -127,6 +127,7 @@ def sweep(
     workers: int = 2,
     fmu_dir: str | Path | None = None,
     log: Callable[[str], None] | None = print,
+    client=None,
 ) -> list[dict]:
     """Run every point on Dask; return the rows (one per point, in point order) and write ``sweep.csv`` and a figure.
 
@@ -137,13 +138,16 @@ def sweep(
         Folder for ``sweep.csv``, ``sweep.json`` and ``sweep.png``.
     scheduler : str, optional
         Address of an existing Dask scheduler; default: a local cluster of ``workers`` processes.
+    client : dask.distributed.Client, optional
+        A client to reuse (it is left open), instead of making one for this sweep.
     """
     from dask.distributed import as_completed
 
     from .fmucache import project_fmu_dir
 
     fmu_dir = str(fmu_dir or project_fmu_dir(progress=log))
-    client, cluster = _client(scheduler, workers)
+    own = client is None
+    client, cluster = _client(scheduler, workers) if own else (client, None)
     rows: dict[int, dict] = {}
     start = time.perf_counter()
     try:
@@ -155,9 +159,10 @@ def sweep(
                 bar = "#" * int(25 * n / len(points))
                 log(f"\r[{bar:<25}] {n}/{len(points)} runs, {time.perf_counter() - start:.0f} s" + ("\n" if n == len(points) else ""))
     finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        if own:
+            client.close()
+            if cluster is not None:
+                cluster.close()
     ordered = [rows[p.index] for p in points]
     if out is not None:
         write_sweep(ordered, Path(out))

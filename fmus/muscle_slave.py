@@ -1,0 +1,54 @@
+"""The muscle-level FMUs' shared body: one library law over one muscle or a bank, gains re-read when set."""
+
+from __future__ import annotations
+
+import copy
+from typing import ClassVar, Sequence
+
+from fmus.controller_io import check_muscle_index, muscle_index
+from fmus.slave import TableSlave, Variable
+from fmus.tables import MUSCLE_RIG, GainReader, gain_variables, rig_parameters, rig_variables
+
+__all__ = ["MuscleLevelSlave"]
+
+
+class MuscleLevelSlave(TableSlave):
+    """Subclasses name the law (``law_class(params, gains, n)`` with ``step(*inputs, h)``), its gains and inputs.
+
+    ``per_muscle`` FMUs (one instance per muscle) carry the Integer parameter ``muscle``.
+    """
+
+    law_class: ClassVar[type]
+    gain_class: ClassVar[type]
+    gain_names: ClassVar[Sequence[str]]
+    input_names: ClassVar[Sequence[str]]
+    muscles: ClassVar[int] = 1
+    per_muscle: ClassVar[bool] = True
+    requirements = ("numpy", "scipy", "qpsolvers", "quadprog")
+
+    @classmethod
+    def parameter_variables(cls) -> list[Variable]:
+        table = [muscle_index()] if cls.per_muscle else []
+        return table + rig_variables(MUSCLE_RIG) + [v for v in gain_variables(cls.gain_class) if v.name in cls.gain_names]
+
+    def initialize(self) -> None:
+        if self.per_muscle:
+            check_muscle_index(self)
+        self.gains = GainReader(self, self.gain_class)
+        self.law = self.law_class(rig_parameters(self, MUSCLE_RIG), self.gains.read(), n=self.muscles)
+        self._inputs = [self.group(n) for n in self.input_names]
+        self._v = self.group("v")
+        self._publish(copy.deepcopy(self.law), type(self).default_experiment.step_size)
+
+    def _publish(self, law, h: float) -> None:
+        self._v[:] = law.step(*self._inputs, h)
+
+    def step(self, t: float, h: float) -> None:
+        self.law.gains = self.gains.read()
+        self._publish(self.law, h)
+
+    def internal_state(self) -> dict:
+        return {"law": self.law.state.tolist()}
+
+    def restore_internal_state(self, state: dict) -> None:
+        self.law.set_state(state["law"])

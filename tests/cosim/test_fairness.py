@@ -1,0 +1,55 @@
+"""The tuner on a synthetic problem, noise and the adaptive law's robustness, the fairness study's quick run."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import cosim
+from cosim.faults import Faults
+from cosim.tune import search
+from plant.faults import SensorNoise
+
+
+def synthetic(gain_sets):
+    """Error |log(x / 3)| + 0.01, voltage noise x / 10, peak 1 V: the best admissible x is min(3, 10 budget)."""
+    out = []
+    for g in gain_sets:
+        x = g["x"]
+        m = {"status": "ok", "mean_error": abs(math.log(x / 3.0)) + 0.01, "voltage_noise": x / 10.0, "max_effort": 1.0}
+        out.append([m, dict(m)])
+    return out
+
+
+def test_tuner_finds_the_known_optimum_and_never_an_inadmissible_set():
+    best, tried = search(synthetic, {"x": (0.1, 100.0)}, [0.2, 0.5], {"x": 1.0}, samples=40, rounds=3, per_round=8)
+    assert best[0.2].gains["x"] == pytest.approx(2.0, rel=0.1)  # on the budget's boundary
+    assert best[0.5].gains["x"] == pytest.approx(3.0, rel=0.1)  # the unconstrained optimum fits the budget
+    for budget, candidate in best.items():
+        assert candidate.admissible(budget) and candidate.voltage_noise <= budget
+    none, _ = search(synthetic, {"x": (5.0, 100.0)}, [0.2], {"x": 10.0}, samples=5, rounds=1)
+    assert none[0.2] is None  # nothing admissible: none returned, not the least bad
+
+
+def test_noise_off_reproduces_the_noise_free_run_exactly(fmu_dir):
+    plain = cosim.run("dsc", stop_time=1.0, fmu_dir=fmu_dir, layout="bank")
+    silent = cosim.run("dsc", stop_time=1.0, fmu_dir=fmu_dir, layout="bank", faults=Faults(noise=SensorNoise()))
+    assert np.array_equal(plain.alpha, silent.alpha)
+
+
+def test_adaptive_dsc_at_its_defaults_stays_out_of_saturation_under_noise_at_low_friction(fmu_dir):
+    result = cosim.run("adsc", "low", stop_time=15.0, fmu_dir=fmu_dir, layout="bank", faults=Faults(noise=SensorNoise.realistic(seed=1)))
+    assert result.metrics["max_effort"] < 12.0 and result.metrics["mean_effort"] < 2.0  # without the dead zone: 24 V, 7.2 V mean
+    assert result.metrics["mean_error"] < 0.005
+
+
+def test_fairness_study_quick_writes_its_table_json_and_figure(tmp_path):
+    from cosim.cli import main as cli
+
+    assert cli(["study", "fairness", "--quick", "--out", str(tmp_path)]) == 0
+    study = json.loads((tmp_path / "fairness.json").read_text())
+    assert set(study["low"]) == {"cfc", "dsc"} and set(study["high"]) == {"dsc", "adsc"}
+    assert len(study["ratios"]["dsc_over_cfc_low"]) == len(study["ratios"]["budgets"]) == 3
+    assert "| budget (V) |" in (tmp_path / "REPORT.md").read_text()
+    assert (tmp_path / "fairness.png").stat().st_size > 10_000
