@@ -212,6 +212,8 @@ def main(argv=None) -> int:
     tune.add_argument("--workers", type=int, default=2)
     tune.add_argument("--stop-time", type=float, default=15.0)
     tune.add_argument("--out", default="results/tune", help="output folder: tune_runs.json and best_gains.json (for cosim run --gains)")
+    tune.add_argument("--samples", type=int, default=24, help="random gain sets besides the defaults (default 24)")
+    tune.add_argument("--rounds", type=int, default=2, help="rounds of local refinement (default 2)")
 
     study = commands.add_parser("study", help="studies of many runs on Dask")
     study.add_argument("name", choices=("friction", "fairness"), help="friction: error over tendon friction and stiction; fairness: each controller at its best under noise, by budget")
@@ -264,7 +266,7 @@ def main(argv=None) -> int:
     if args.command == "tune":
         from .tune import tune
 
-        best = tune(args.loop, args.friction, args.budget, args.out, args.scheduler, args.workers, args.stop_time, log=None)
+        best = tune(args.loop, args.friction, args.budget, args.out, args.scheduler, args.workers, args.stop_time, args.samples, args.rounds, log=None)
         print(json.dumps(best, indent=2))
         return 0 if best["gains"] else 1
     if args.command == "draw":

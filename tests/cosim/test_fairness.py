@@ -53,3 +53,19 @@ def test_fairness_study_quick_writes_its_table_json_and_figure(tmp_path):
     assert len(study["ratios"]["dsc_over_cfc_low"]) == len(study["ratios"]["budgets"]) == 3
     assert "| budget (V) |" in (tmp_path / "REPORT.md").read_text()
     assert (tmp_path / "fairness.png").stat().st_size > 10_000
+
+
+def test_cosim_tune_writes_every_run_and_gains_that_cosim_run_loads(tmp_path, capsys):
+    from cosim.cli import main as cli
+
+    out = tmp_path / "tune"
+    code = cli(["tune", "cfc", "--budget", "1.0", "--stop-time", "0.5", "--samples", "2", "--rounds", "1", "--out", str(out)])
+    best = json.loads(capsys.readouterr().out)
+    assert code == 0 and best["voltage_noise"] <= 1.0
+    runs = json.loads((out / "tune_runs.json").read_text())
+    assert len(runs) >= 3 and all(len(r["runs"]) == 2 for r in runs)  # two noise seeds per candidate
+    gains = json.loads((out / "best_gains.json").read_text())
+    assert gains == best["gains"]
+    assert cli(["run", "cfc", "--gains", str(out / "best_gains.json"), "--stop-time", "0.2", "--out", str(tmp_path / "run")]) == 0
+    settings = json.loads((tmp_path / "run" / "metrics.json").read_text())["settings"]
+    assert settings["overrides"]["cfc.P"] == gains["cfc.P"] and settings["overrides"]["muscle3.kp"] == gains["muscles.kp"]
