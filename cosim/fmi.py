@@ -106,8 +106,6 @@ class FMUFile:
         outputs = self.md.outputs
         # no direct feedthrough when every output declares an empty dependency list
         self.feedthrough = not (outputs and all(u.dependencies == [] for u in outputs))
-        step = self.md.defaultExperiment.stepSize if self.md.defaultExperiment else None
-        self.default_step = float(step) if step else None
 
     def variable(self, name: str, component: str, causality: str | None = None):
         """The model variable ``name``, or a :class:`CosimError` naming the component and the close matches."""

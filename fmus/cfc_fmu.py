@@ -10,21 +10,20 @@ from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.cfc import CFCCentral
 from controllers.gains import CFCGains
-from fmus.controller_io import M, apply_failure, failure_variables, plant_feedback, reference_inputs
-from fmus.slave import TableSlave, Variable, array_variables
+from fmus.central_slave import CentralSlave
+from fmus.controller_io import M, failure_variables, plant_feedback, reference_inputs
+from fmus.slave import Variable, array_variables
 from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_parameters, rig_variables
 
 STEP = 5e-3
 _GAINS = ("P", "D", "T_omega")
 
 
-class CFC(TableSlave):
+class CFC(CentralSlave):
     """Computed Force Control: desired muscle forces from the joint-space law and the force distribution QP."""
 
     description = "Central Computed Force Control (eq. 13) with minimum-norm force distribution (eq. 14)"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=STEP)
-    requirements = ("numpy", "scipy", "qpsolvers", "quadprog")
-
     @classmethod
     def variables(cls) -> list[Variable]:
         table = rig_variables(CONTROLLER_RIG) + [v for v in gain_variables(CFCGains) if v.name in _GAINS] + failure_variables()
@@ -44,16 +43,10 @@ class CFC(TableSlave):
         self._f_d[:] = law.step(*self._inputs, h)
         self._fallbacks[:] = law.distribution.fallbacks
 
-    def step(self, t: float, h: float) -> None:
-        self.law.gains = self.gains.read()
-        apply_failure(self, self.law, t)
-        self._publish(self.law, h)
-
     def internal_state(self) -> dict:
-        law = self.law
-        return {"fallbacks": law.distribution.fallbacks, "disabled": law.disabled.tolist(), "omega_filtered": None if law.omega_filtered is None else law.omega_filtered.tolist()}
+        omega = self.law.omega_filtered
+        return {**super().internal_state(), "omega_filtered": None if omega is None else omega.tolist()}
 
     def restore_internal_state(self, state: dict) -> None:
-        self.law.distribution.fallbacks = state["fallbacks"]
-        self.law.disabled[:] = state["disabled"]
+        super().restore_internal_state(state)
         self.law.omega_filtered = None if state["omega_filtered"] is None else np.array(state["omega_filtered"])

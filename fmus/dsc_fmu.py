@@ -8,21 +8,20 @@ from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.dsc import DSCCentral
 from controllers.gains import DSCGains
-from fmus.controller_io import M, apply_failure, failure_variables, plant_feedback, reference_inputs
-from fmus.slave import TableSlave, Variable, array_variables
+from fmus.central_slave import CentralSlave
+from fmus.controller_io import M, failure_variables, plant_feedback, reference_inputs
+from fmus.slave import Variable, array_variables
 from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_parameters, rig_variables
 
 STEP = 5e-3
 CENTRAL_GAINS = ("Lambda1", "K_d")
 
 
-class DSC(TableSlave):
+class DSC(CentralSlave):
     """Central DSC: virtual muscle forces phi1 and the feed-forward phi2_ffw of each muscle."""
 
     description = "Central Dynamic Surface Control (eqs. 15, 16, 59)"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=STEP)
-    requirements = ("numpy", "scipy", "qpsolvers", "quadprog")
-
     @classmethod
     def variables(cls) -> list[Variable]:
         table = rig_variables(CONTROLLER_RIG) + [v for v in gain_variables(DSCGains) if v.name in CENTRAL_GAINS] + failure_variables()
@@ -46,14 +45,3 @@ class DSC(TableSlave):
         self._phi1[:], self._phi2_ffw[:] = law.step(*self._inputs, h)
         self._fallbacks[:] = law.distribution.fallbacks
 
-    def step(self, t: float, h: float) -> None:
-        self.law.gains = self.gains.read()
-        apply_failure(self, self.law, t)
-        self._publish(self.law, h)
-
-    def internal_state(self) -> dict:
-        return {"fallbacks": self.law.distribution.fallbacks, "disabled": self.law.disabled.tolist()}
-
-    def restore_internal_state(self, state: dict) -> None:
-        self.law.distribution.fallbacks = state["fallbacks"]
-        self.law.disabled[:] = state["disabled"]
