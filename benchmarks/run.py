@@ -109,7 +109,7 @@ def latencies(number: int, repeats: int, fmu_dir: Path) -> dict:
     alpha = quat.multiply(a_d, quat.from_rotation_vector([0.01, -0.02, 0.005]))
     omega, f = w_d + 0.01, np.full(5, 10.0)
     cfc, dsc, adsc = CFCCentral(p), DSCCentral(p), AdaptiveDSCCentral(p)
-    L, qp = dsc.model.jacobian(alpha), ForceDistribution(p.f_min)
+    L, qp = dsc.model.terms(alpha).L, ForceDistribution(p.f_min)
     one = [np.array([12.0]), np.array([0.1]), np.array([10.0]), np.array([0.2])]
     five = [np.full(5, x[0]) for x in one]
     dsc1, dsc5, pi1 = DSCMuscle(p), DSCMuscle(p, n=5), ForceController(p)
@@ -126,7 +126,31 @@ def latencies(number: int, repeats: int, fmu_dir: Path) -> dict:
         "plant step (1 ms, 2 RK4 substeps)": _latency_us(lambda: plant.step(hold, 1e-3), number, repeats),
     }
     out["no-op pythonfmu FMU cycle (set + doStep + get)"] = _noop_cycle(number, repeats)
+    out.update(arm_latencies(number, repeats))
     return out
+
+
+def arm_latencies(number: int, repeats: int) -> dict:
+    """The plant step and the central steps on the shipped two-joint arm (4 dofs, 9 muscles)."""
+    from controllers import RigTrajectory
+    from controllers.adaptive import AdaptiveDSCCentral
+    from controllers.cfc import CFCCentral
+    from controllers.dsc import DSCCentral
+    from plant import Plant, load_rig
+
+    rig = load_rig("arm")
+    a_d, w_d, wd_d = RigTrajectory(rig).at(3.0)
+    alpha, omega, f = a_d + np.array([0.0, 0.01, -0.01, 0.0, 0.02]), w_d + 0.01, np.full(rig.n_muscles, 10.0)
+    alpha[:4] /= np.linalg.norm(alpha[:4])
+    cfc, dsc, adsc = CFCCentral(rig), DSCCentral(rig), AdaptiveDSCCentral(rig)
+    plant = Plant(rig)
+    hold = plant.holding_voltage
+    return {
+        "arm: plant step (1 ms, 2 RK4 substeps)": _latency_us(lambda: plant.step(hold, 1e-3), number, repeats),
+        "arm: CFC central step": _latency_us(lambda: cfc.step(alpha, omega, a_d, w_d, wd_d), number, repeats),
+        "arm: DSC central step": _latency_us(lambda: dsc.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3), number, repeats),
+        "arm: adaptive DSC central step": _latency_us(lambda: adsc.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3), number, repeats),
+    }
 
 
 def _noop_cycle(number: int, repeats: int) -> dict:

@@ -1,5 +1,5 @@
-"""Controllers of the paper (CFC, DSC, adaptive DSC) and their reference trajectory. No FMI."""
+"""Controllers of the paper (CFC, DSC, adaptive DSC) for any rig, and their reference trajectories. No FMI."""
 
-from .trajectory import ReferenceTrajectory
+from .trajectory import JointMotion, ReferenceTrajectory, RigTrajectory
 
-__all__ = ["ReferenceTrajectory"]
+__all__ = ["JointMotion", "ReferenceTrajectory", "RigTrajectory"]

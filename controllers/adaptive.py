@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from plant import RigParameters
-
 from .dsc import DSCCentral
 from .gains import AdaptiveGains, DSCGains
 
@@ -56,14 +54,15 @@ class AdaptiveDSCCentral(DSCCentral):
     """Central DSC with friction compensation (eq. 46), weights adapted at the central rate.
 
     ``phi1 = QP(... + tau_F_hat) + f_F_hat`` with ``tau_F_hat,j = Theta_JF,j^T Phi(omega_j)`` and
-    ``f_F_hat,i = Theta_MF,i^T Phi(f_i)`` (eq. 48). Each step the weights follow
+    ``f_F_hat,i = Theta_MF,i^T Phi(f_i)`` (eq. 48): one joint network per degree of freedom,
+    one tendon network per muscle. Each step the weights follow
     ``Theta_dot = -Gamma Phi r_i - Sigma Theta`` with ``r_JF = r``, ``r_MF = -L r``
     (eqs. 50, 51), integrated by explicit Euler over the step and clipped to
     ``+-Theta_max`` (bounded weights). Weights start at 0.
     """
 
-    def __init__(self, params: RigParameters, gains: DSCGains | None = None, adaptive: AdaptiveGains | None = None) -> None:
-        super().__init__(params, gains)
+    def __init__(self, rig, gains: DSCGains | None = None, adaptive: AdaptiveGains | None = None) -> None:
+        super().__init__(rig, gains)
         self.adaptive = adaptive or AdaptiveGains()
         self.joint_net = joint_friction_network()
         self.tendon_net = tendon_friction_network()
@@ -71,10 +70,10 @@ class AdaptiveDSCCentral(DSCCentral):
 
     def reset(self) -> None:
         super().reset()
-        self.theta_jf = np.zeros((3, self.joint_net.size))
-        self.theta_mf = np.zeros((self.model.params.n_muscles, self.tendon_net.size))
-        self.tau_F_hat = np.zeros(3)
-        self.f_F_hat = np.zeros(self.model.params.n_muscles)
+        self.theta_jf = np.zeros((self.model.n_dof, self.joint_net.size))
+        self.theta_mf = np.zeros((self.model.n_muscles, self.tendon_net.size))
+        self.tau_F_hat = np.zeros(self.model.n_dof)
+        self.f_F_hat = np.zeros(self.model.n_muscles)
 
     @property
     def state(self) -> np.ndarray:
@@ -96,12 +95,12 @@ class AdaptiveDSCCentral(DSCCentral):
     def step(self, alpha, omega, f, alpha_d, omega_d, omega_dot_d, h: float) -> tuple[np.ndarray, np.ndarray]:
         a = self.adaptive
         dq, r = self.errors(alpha, omega, alpha_d, omega_d)
-        R = self.model.rotation(alpha)
-        L = self.model.jacobian(alpha, R)
+        terms = self.model.terms(alpha)
+        L = terms.L
         phi_jf, phi_mf = self.joint_net(omega), self.tendon_net(f)
         self.tau_F_hat = np.sum(self.theta_jf * phi_jf, axis=-1)
         self.f_F_hat = np.sum(self.theta_mf * phi_mf, axis=-1)
-        tau = self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r, R) + self.tau_F_hat
+        tau = self.torque(omega, omega_d, omega_dot_d, dq, r, terms) + self.tau_F_hat
         phi1 = np.where(self.disabled, 0.0, self.distribution(L, tau, self.disabled) + self.f_F_hat)
         phi2_ffw = self.feedforward(L, omega, r)
         r_mf = -L @ r

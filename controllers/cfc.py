@@ -6,25 +6,31 @@ import math
 
 import numpy as np
 
-from plant import RigParameters
-
 from .distribution import ForceDistribution
 from .gains import CFCGains
 from .model import RigModel
-from .orientation import orientation_error
 
 __all__ = ["CFCCentral", "ForceController"]
 
 
 class CFCCentral:
-    """Central CFC law, 200 Hz: ``tau_d = H (omega_dot_d + D (omega_d - omega) + P dq) + C omega + tau_G``, ``f_d = QP(tau_d)``."""
+    """Central CFC law, 200 Hz: ``tau_d = H (omega_dot_d + D (omega_d - omega) + P dq) + C omega + tau_G``, ``f_d = QP(tau_d)``.
 
-    def __init__(self, params: RigParameters, gains: CFCGains | None = None) -> None:
-        self.model = RigModel(params)
+    For any rig: ``omega`` is the velocity ``q_dot`` (nv), ``dq`` the pose error per joint.
+
+    Parameters
+    ----------
+    rig : Rig, str, path or RigParameters
+        The controller's model of the rig (see :class:`~controllers.model.RigModel`).
+    gains : CFCGains, optional
+    """
+
+    def __init__(self, rig, gains: CFCGains | None = None) -> None:
+        self.model = RigModel(rig)
         self.gains = gains or CFCGains()
-        self.distribution = ForceDistribution(params.f_min)
+        self.distribution = ForceDistribution(self.model.f_min)
         #: Muscles known to have failed: they get no force and produce no torque.
-        self.disabled = np.zeros(params.n_muscles, dtype=bool)
+        self.disabled = np.zeros(self.model.n_muscles, dtype=bool)
         self.omega_filtered = None
 
     def reset(self) -> None:
@@ -32,18 +38,18 @@ class CFCCentral:
         self.disabled[:] = False
         self.omega_filtered = None
 
-    def torque(self, alpha, omega, alpha_d, omega_d, omega_dot_d, R=None) -> np.ndarray:
-        """Desired joint torque ``tau_d`` (N m) of eq. 13."""
+    def torque(self, alpha, omega, alpha_d, omega_d, omega_dot_d, terms=None) -> np.ndarray:
+        """Desired joint torque ``tau_d`` (N m) of eq. 13 (``terms``: the model at ``alpha``, if already evaluated)."""
         g, m = self.gains, self.model
-        dq = orientation_error(alpha, alpha_d)
-        return m.H @ (omega_dot_d + g.D * (omega_d - omega) + g.P * dq) + m.coriolis(omega) @ omega + m.gravity(alpha, R)
+        terms = terms or m.terms(alpha)
+        dq = m.pose_error(alpha, alpha_d)
+        return terms.H @ (omega_dot_d + g.D * (omega_d - omega) + g.P * dq) + m.coriolis(terms, omega) @ omega + terms.tau_G
 
     def step(self, alpha, omega, alpha_d, omega_d, omega_dot_d, h: float = 5e-3) -> np.ndarray:
         """Desired muscle forces ``f_d`` (N); ``h`` (s) discretises the body-rate filter exactly."""
         omega = self._filter(np.asarray(omega, dtype=float), h)
-        R = self.model.rotation(alpha)
-        return self.distribution(self.model.jacobian(alpha, R), self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, R), self.disabled)
-
+        terms = self.model.terms(alpha)
+        return self.distribution(terms.L, self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, terms), self.disabled)
 
     def _filter(self, omega: np.ndarray, h: float) -> np.ndarray:
         """First-order filter on the measured body rate (``T_omega``; none when 0)."""
@@ -64,12 +70,14 @@ class ForceController:
     ``I`` of the force error stops while the output is saturated in the
     direction the error pushes (conditional integration).
 
+    ``params`` holds the muscles' drive (:class:`~plant.RigParameters` or one muscle's
+    :class:`~plant.MuscleParameters`: ``R_A``, ``r_s``, ``N``, ``eta_G``, ``c_M``, ``V_max``).
     Arrays are per muscle; one instance per muscle uses arrays of length 1. The
     law runs as scalar code per muscle: at five muscles that is faster than
     numpy, and one muscle computes the same numbers alone or in a bank.
     """
 
-    def __init__(self, params: RigParameters, gains: CFCGains | None = None, n: int = 1) -> None:
+    def __init__(self, params, gains: CFCGains | None = None, n: int = 1) -> None:
         self.params = params
         self.gains = gains or CFCGains()
         self.n = n

@@ -19,8 +19,8 @@ class ForceDistribution:
 
     Parameters
     ----------
-    f_min : float
-        Lower force bound (N).
+    f_min : float or array_like (m,)
+        Lower force bound (N), for every muscle or per muscle.
     solver : str
         qpsolvers solver name; the reference is ``"quadprog"``.
     """
@@ -29,7 +29,7 @@ class ForceDistribution:
     RELAXATION = 1e-6
 
     def __init__(self, f_min: float, solver: str = "quadprog") -> None:
-        self.f_min = float(f_min)
+        self.f_min = np.array(f_min, dtype=float) if np.ndim(f_min) else float(f_min)
         self.solver = solver
         self.fallbacks = 0
 
@@ -40,27 +40,32 @@ class ForceDistribution:
         """
         if not (np.all(np.isfinite(L)) and np.all(np.isfinite(tau))):
             raise ValueError("force distribution got a non-finite muscle Jacobian or torque")
+        f_min = self.f_min
         if disabled is not None and disabled.any():
             keep = ~disabled
             f = np.zeros(L.shape[0])
-            f[keep] = self(L[keep], tau)
+            f[keep] = self._solve(L[keep], tau, f_min[keep] if np.ndim(f_min) else f_min)
             return f
+        return self._solve(L, tau, f_min)
+
+    def _solve(self, L: np.ndarray, tau: np.ndarray, f_min) -> np.ndarray:
         try:
-            f = minimum_norm_forces(L, tau, self.f_min, self.solver)
+            f = minimum_norm_forces(L, tau, f_min, self.solver)
         except ValueError:  # some solvers raise on inconsistent constraints instead of returning None
             f = None
         if f is not None and np.all(np.isfinite(f)):
             return f
         self.fallbacks += 1
-        return self.relaxed(L, tau)
+        return self.relaxed(L, tau, f_min)
 
-    def relaxed(self, L: np.ndarray, tau: np.ndarray) -> np.ndarray:
+    def relaxed(self, L: np.ndarray, tau: np.ndarray, f_min=None) -> np.ndarray:
         """Least-squares torque error subject to ``f >= f_min`` (never infeasible)."""
         import qpsolvers
 
         m = L.shape[0]
+        lower = np.broadcast_to(np.asarray(self.f_min if f_min is None else f_min, dtype=float), (m,)).copy()
         eps = self.RELAXATION * max(float(np.sum(L * L)), 1e-12)
-        f = qpsolvers.solve_qp(P=L @ L.T + eps * np.eye(m), q=L @ tau, lb=np.full(m, self.f_min), solver=self.solver)
+        f = qpsolvers.solve_qp(P=L @ L.T + eps * np.eye(m), q=L @ tau, lb=lower, solver=self.solver)
         if f is None or not np.all(np.isfinite(f)):
-            return np.full(m, self.f_min)
+            return lower
         return f

@@ -6,12 +6,9 @@ import math
 
 import numpy as np
 
-from plant import RigParameters
-
 from .distribution import ForceDistribution
 from .gains import DSCGains
 from .model import RigModel
-from .orientation import orientation_error
 
 __all__ = ["DSCCentral", "DSCMuscle"]
 
@@ -22,14 +19,24 @@ class DSCCentral:
     ``r = omega - omega_d - Lambda1 dq`` (eq. 16);
     ``phi1 = QP(H (omega_dot_d + Lambda1 (omega_d - omega)) + C (omega_d + Lambda1 dq) + tau_G - K_d H r)`` (eq. 15);
     ``phi2_ffw = L r - K L omega`` (eq. 59).
+
+    For any rig: ``omega`` is the velocity ``q_dot`` (nv), ``dq`` the pose error per joint, ``C``
+    the Coriolis matrix of :meth:`plant.MuJoCoSkeleton.coriolis` (eq. 15 multiplies it with
+    ``omega_d + Lambda1 dq``).
+
+    Parameters
+    ----------
+    rig : Rig, str, path or RigParameters
+        The controller's model of the rig (see :class:`~controllers.model.RigModel`).
+    gains : DSCGains, optional
     """
 
-    def __init__(self, params: RigParameters, gains: DSCGains | None = None) -> None:
-        self.model = RigModel(params)
+    def __init__(self, rig, gains: DSCGains | None = None) -> None:
+        self.model = RigModel(rig)
         self.gains = gains or DSCGains()
-        self.distribution = ForceDistribution(params.f_min)
+        self.distribution = ForceDistribution(self.model.f_min)
         #: Muscles known to have failed: they get no force and produce no torque.
-        self.disabled = np.zeros(params.n_muscles, dtype=bool)
+        self.disabled = np.zeros(self.model.n_muscles, dtype=bool)
 
     def reset(self) -> None:
         self.distribution.fallbacks = 0
@@ -37,30 +44,30 @@ class DSCCentral:
 
     def errors(self, alpha, omega, alpha_d, omega_d) -> tuple[np.ndarray, np.ndarray]:
         """Orientation error ``dq`` and generalised error ``r`` (eq. 16)."""
-        dq = orientation_error(alpha, alpha_d)
+        dq = self.model.pose_error(alpha, alpha_d)
         return dq, omega - omega_d - self.gains.Lambda1 * dq
 
-    def torque(self, alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r, R=None) -> np.ndarray:
-        """The joint torque of eq. 15 that ``phi1`` must produce (N m)."""
-        g, m = self.gains, self.model
+    def torque(self, omega, omega_d, omega_dot_d, dq, r, terms) -> np.ndarray:
+        """The joint torque of eq. 15 that ``phi1`` must produce (N m), with the model ``terms`` at the pose."""
+        g = self.gains
+        H = terms.H
         return (
-            m.H @ (omega_dot_d + g.Lambda1 * (omega_d - omega))
-            + m.coriolis(omega) @ (omega_d + g.Lambda1 * dq)
-            + m.gravity(alpha, R)
-            - g.K_d * (m.H @ r)
+            H @ (omega_dot_d + g.Lambda1 * (omega_d - omega))
+            + self.model.coriolis(terms, omega) @ (omega_d + g.Lambda1 * dq)
+            + terms.tau_G
+            - g.K_d * (H @ r)
         )
 
     def step(self, alpha, omega, f, alpha_d, omega_d, omega_dot_d, h: float) -> tuple[np.ndarray, np.ndarray]:
         """``phi1`` (N) and ``phi2_ffw`` (N/s) for every muscle; ``h`` is the central step (s)."""
         dq, r = self.errors(alpha, omega, alpha_d, omega_d)
-        R = self.model.rotation(alpha)
-        L = self.model.jacobian(alpha, R)
-        phi1 = self.distribution(L, self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, dq, r, R), self.disabled)
-        return phi1, self.feedforward(L, omega, r)
+        terms = self.model.terms(alpha)
+        phi1 = self.distribution(terms.L, self.torque(omega, omega_d, omega_dot_d, dq, r, terms), self.disabled)
+        return phi1, self.feedforward(terms.L, omega, r)
 
     def feedforward(self, L: np.ndarray, omega: np.ndarray, r: np.ndarray) -> np.ndarray:
-        """``phi2_ffw = L r - f1`` with ``f1 = K l_dot = K L omega`` (eq. 59)."""
-        return L @ r - self.model.params.K * (L @ omega)
+        """``phi2_ffw = L r - f1`` with ``f1 = K l_dot = K L omega`` (eq. 59), ``K`` per muscle."""
+        return L @ r - self.model.K * (L @ omega)
 
 
 class DSCMuscle:
@@ -72,12 +79,14 @@ class DSCMuscle:
     ``s_dot = (phi - s) / mu`` (eq. 25) before ``s += (1 - exp(-h/mu)) (phi - s)``.
     On the first step the filters start at their inputs (``s1 = phi1``, ``s2 = phi2``).
 
+    ``params`` holds the muscles' drive (:class:`~plant.RigParameters` or one muscle's
+    :class:`~plant.MuscleParameters`: ``g1``, ``g2``, ``motor_damping``, ``r_s``, ``J_T``, ``V_max``).
     The law runs as scalar code per muscle: at five muscles that is faster than
     numpy, and one muscle computes the same numbers alone or in a bank.
     """
 
-    def __init__(self, params: RigParameters, gains: DSCGains | None = None, n: int = 1) -> None:
-        self.model = RigModel(params)
+    def __init__(self, params, gains: DSCGains | None = None, n: int = 1) -> None:
+        self.params = params
         self.gains = gains or DSCGains()
         self.n = n
         self._v = np.zeros(n)
@@ -106,7 +115,7 @@ class DSCMuscle:
 
     def step(self, phi1, phi2_ffw, f, theta_dot, h: float) -> np.ndarray:
         """Voltages (V) from the central outputs and the measured force (N) and spindle velocity (rad/s)."""
-        g, p = self.gains, self.model.params
+        g, p = self.gains, self.params
         g1, g2, damping, load, v_max = p.g1, p.g2, p.motor_damping, p.r_s / p.J_T, p.V_max
         mu1, mu2, lambda2, lambda3 = g.mu1, g.mu2, g.Lambda2, g.Lambda3
         a1, a2 = self._factors(h)

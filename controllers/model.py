@@ -1,43 +1,52 @@
-"""What a controller knows of the rig: its own copy of the parameters, evaluated at a pose."""
+"""What a controller knows of the rig: its own copy of the rig, evaluated at a pose."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from plant import RigParameters, SphericalJoint, muscle_jacobian
-from plant import quaternion as quat
+from plant import MuJoCoSkeleton, Rig, RigParameters, SkeletonTerms, load_rig
 
-__all__ = ["RigModel"]
+from .orientation import pose_error
+
+__all__ = ["RigModel", "controller_rig"]
+
+
+def controller_rig(rig) -> Rig:
+    """A :class:`~plant.rig.Rig` from a rig, a rig name or path, or the paper rig's :class:`~plant.RigParameters`."""
+    if rig is None:
+        rig = RigParameters()
+    return Rig.from_parameters(rig) if isinstance(rig, RigParameters) else load_rig(rig)
 
 
 class RigModel:
-    """The controller's model of the rig (its own :class:`~plant.RigParameters`, possibly wrong on purpose).
+    """The controller's model of the rig (its own rig, possibly wrong on purpose), for any n and m.
 
     Friction is not part of it: CFC and DSC ignore friction, the adaptive DSC learns it.
+    Evaluate it once per step with :meth:`terms` (``H``, ``dH/dq``, ``tau_G``, ``l``, ``L``).
     """
 
-    def __init__(self, params: RigParameters) -> None:
-        self.params = params
-        self.joint = SphericalJoint.from_parameters(params)
-        self.H = np.array(params.H)
+    def __init__(self, rig) -> None:
+        self.rig = controller_rig(rig)
+        self.skeleton = MuJoCoSkeleton(self.rig)
+        self.K = np.array(self.rig.muscle["K"])
+        self.f_min = np.array(self.rig.muscle["f_min"])
 
-    def rotation(self, alpha: np.ndarray) -> np.ndarray:
-        """``R(alpha)``, computed once per step and passed to :meth:`jacobian` and :meth:`gravity`."""
-        return quat.to_matrix(alpha)
+    @property
+    def n_dof(self) -> int:
+        return self.rig.nv
 
-    def jacobian(self, alpha: np.ndarray, R: np.ndarray | None = None) -> np.ndarray:
-        """Muscle Jacobian ``L`` (m/rad) at pose ``alpha``."""
-        return muscle_jacobian(self.joint, alpha, self.params, R)
+    @property
+    def n_muscles(self) -> int:
+        return self.rig.n_muscles
 
-    def coriolis(self, omega: np.ndarray) -> np.ndarray:
-        """``C(omega) = -S(H omega)``."""
-        return self.joint.coriolis(None, omega)
+    def terms(self, alpha: np.ndarray) -> SkeletonTerms:
+        """``H``, ``dH/dq``, ``tau_G``, muscle lengths and the muscle Jacobian ``L`` at pose ``alpha``."""
+        return self.skeleton.terms(alpha)
 
-    def gravity(self, alpha: np.ndarray, R: np.ndarray | None = None) -> np.ndarray:
-        """``tau_G(alpha)`` (N m)."""
-        return self.joint.gravity_torque(alpha, R)
+    def coriolis(self, terms: SkeletonTerms, q_dot: np.ndarray) -> np.ndarray:
+        """``C(alpha, q_dot)`` (nv, nv) with ``H_dot - 2C`` skew-symmetric, at the pose of ``terms``."""
+        return self.skeleton.coriolis(None, q_dot, terms)
 
-    def f2(self, theta_dot: np.ndarray, f: np.ndarray) -> np.ndarray:
-        """Drift of the spindle dynamics (rad/s^2), eq. 22: ``-(N^2 eta_G c_M^2/(R_A J_T)) theta_dot - (r_s/J_T) f``."""
-        p = self.params
-        return -p.motor_damping * theta_dot - (p.r_s / p.J_T) * f
+    def pose_error(self, alpha: np.ndarray, alpha_d: np.ndarray) -> np.ndarray:
+        """``dq`` (nv): eq. 27 per ball joint (body frame, SPEC section 3), ``q_d - q`` per hinge."""
+        return pose_error(self.rig.joints, alpha, alpha_d)

@@ -2,9 +2,9 @@
 
 ``mu1 <= k_e / (c1 lambda_max(L L^T) + 1)`` (28), ``mu2 <= k_e / (c2 g1^2 + 1)`` (29),
 ``K_d H >= 1 / (4 c1)`` (30), ``Lambda2 >= 1 / (4 c2)`` (31), ``Lambda3 >= 0`` (32),
-for design constants ``c1, c2, k_e > 0``. ``L L^T`` is taken at its worst over
-the poses of the reference trajectory. Run ``python -m controllers.stability``
-to print the check for the default gains.
+for design constants ``c1, c2, k_e > 0``. ``L L^T`` and ``H`` are taken at their worst over
+the poses of the reference trajectory, ``g1 = K r_s`` at its largest over the muscles. Run
+``python -m controllers.stability [--rig R]`` to print the check for the default gains.
 
 The conditions can always be met by a large enough ``k_e``: (30) and (31) fix
 the largest admissible ``c1, c2``, and (28)-(29) then give the smallest ``k_e``.
@@ -22,7 +22,7 @@ from plant import RigParameters
 
 from .gains import DSCGains
 from .model import RigModel
-from .trajectory import ReferenceTrajectory
+from .trajectory import RigTrajectory
 
 __all__ = ["StabilityCheck", "check_stability", "main"]
 
@@ -54,17 +54,22 @@ def check_stability(
     c1: float | None = None,
     c2: float | None = None,
     k_e: float | None = None,
-    trajectory: ReferenceTrajectory | None = None,
+    trajectory=None,
+    rig=None,
 ) -> StabilityCheck:
-    """Check (28)-(32); by default with the largest ``c1, c2`` that (30), (31) admit and the smallest ``k_e``."""
-    gains, params = gains or DSCGains(), params or RigParameters()
-    model = RigModel(params)
-    trajectory = trajectory or ReferenceTrajectory()
-    max_llt = max(np.linalg.eigvalsh(L @ L.T)[-1] for L in (model.jacobian(trajectory.at(t)[0]) for t in np.linspace(0, trajectory.duration, 61)))
-    kd_min = float(np.linalg.eigvalsh(gains.K_d * model.H)[0])
+    """Check (28)-(32); by default with the largest ``c1, c2`` that (30), (31) admit and the smallest ``k_e``.
+
+    ``rig`` (a rig, name or path) or ``params`` (the paper rig's parameters) is the rig; default the paper rig.
+    """
+    gains = gains or DSCGains()
+    model = RigModel(rig if rig is not None else (params or RigParameters()))
+    trajectory = trajectory or RigTrajectory(model.rig)
+    terms = [model.terms(trajectory.at(t)[0]) for t in np.linspace(0, trajectory.duration, 61)]
+    max_llt = max(np.linalg.eigvalsh(t.L @ t.L.T)[-1] for t in terms)
+    kd_min = min(float(np.linalg.eigvalsh(gains.K_d * t.H)[0]) for t in terms)
     c1 = 1.0 / (4.0 * kd_min) if c1 is None else c1
     c2 = 1.0 / (4.0 * gains.Lambda2) if c2 is None else c2
-    g1 = params.g1
+    g1 = float(np.max(model.rig.drive.g1))
     k_e_min = max(gains.mu1 * (c1 * max_llt + 1.0), gains.mu2 * (c2 * g1 * g1 + 1.0))
     k_e = k_e_min if k_e is None else k_e
     tol = 1e-12
@@ -78,9 +83,20 @@ def check_stability(
     return StabilityCheck(c1, c2, k_e, float(max_llt), conditions, float(k_e_min))
 
 
-def main() -> int:
-    print("DSC default gains on the reference rig:", DSCGains())
-    print(check_stability().report())
+def main(argv=None) -> int:
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m controllers.stability", description="Check the DSC stability conditions (28)-(32) for the default gains on a rig.")
+    parser.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
+    args = parser.parse_args(argv)
+    from plant import RigFileError
+
+    try:
+        check = check_stability(rig=args.rig)
+    except RigFileError as error:
+        parser.error(str(error))
+    print(f"DSC default gains on the rig {args.rig!r}:", DSCGains())
+    print(check.report())
     return 0
 
 

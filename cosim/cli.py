@@ -223,8 +223,9 @@ def main(argv=None) -> int:
     study.add_argument("--stop-time", type=float, default=15.0)
     study.add_argument("--quick", action="store_true", help="a small, short version (friction: a 3 x 3 grid; fairness: few candidates, 2 s runs)")
 
-    draw = commands.add_parser("draw", help="draw the reference rig (3D and top view) as PNG")
+    draw = commands.add_parser("draw", help="draw a rig at its home pose (3D, front and top view) as PNG")
     draw.add_argument("--out", default="rig.png", help="PNG file (default: rig.png)")
+    draw.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
 
     demo = commands.add_parser("demo", help="run the Plant FMU alone under a voltage profile and plot it")
     demo.add_argument("--out", default="results/demo", help="output folder (default: results/demo)")
@@ -270,9 +271,14 @@ def main(argv=None) -> int:
         print(json.dumps(best, indent=2))
         return 0 if best["gains"] else 1
     if args.command == "draw":
+        from plant import RigFileError
+
         from .draw import draw_rig
 
-        print(draw_rig(args.out))
+        try:
+            print(draw_rig(args.out, args.rig))
+        except RigFileError as error:
+            parser.error(str(error))
         return 0
     if args.command == "demo":
         from .demo import plant_demo

@@ -10,18 +10,19 @@ every 5 ms and at the stop time, where nothing steps, as :mod:`cosim.master`.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
-from controllers import ReferenceTrajectory
+from controllers import ReferenceTrajectory, RigTrajectory
 from controllers.adaptive import AdaptiveDSCCentral
 from controllers.cfc import CFCCentral, ForceController
 from controllers.dsc import DSCCentral, DSCMuscle
 from controllers.gains import AdaptiveGains, CFCGains, DSCGains
-from controllers.orientation import rotation_angle
-from plant import Plant, RigParameters
+from controllers.orientation import joint_errors
+from plant import Plant, Rig, RigParameters, load_rig
 
-__all__ = ["DirectResult", "run_direct", "LOOPS"]
+__all__ = ["DirectResult", "run_direct", "run_table", "LOOPS", "main"]
 
 LOOPS = ("cfc", "dsc", "adsc")
 PLANT_STEP = 1e-3
@@ -30,7 +31,11 @@ CENTRAL_EVERY = 5  # central controller and reference at 5 ms
 
 @dataclass
 class DirectResult:
-    """Time series sampled at the central rate (200 Hz) and the controller objects at the end."""
+    """Time series sampled at the central rate (200 Hz), the rig, and the controller objects at the end.
+
+    ``alpha`` and ``alpha_d`` are poses (samples, nq), ``omega`` and ``omega_d`` velocities
+    (samples, nv), ``v`` and ``f`` per muscle.
+    """
 
     time: np.ndarray
     alpha: np.ndarray
@@ -39,39 +44,76 @@ class DirectResult:
     omega_d: np.ndarray
     v: np.ndarray
     f: np.ndarray
+    rig: Rig | None = None
     controllers: dict = field(default_factory=dict)
 
     @property
+    def joint_errors(self) -> np.ndarray:
+        """Per-joint errors (rad), shape (samples, joints): rotation angle of a ball joint, ``|q - q_d|`` of a hinge."""
+        return joint_errors(self.rig.joints, self.alpha, self.alpha_d)
+
+    @property
     def angle_error(self) -> np.ndarray:
-        """Rotation angle between actual and desired orientation (rad)."""
-        return np.array([rotation_angle(a, d) for a, d in zip(self.alpha, self.alpha_d)])
+        """``e = sqrt(sum_j e_j^2)`` (rad) per sample; on the paper rig the rotation angle between actual and desired orientation."""
+        return np.sqrt(np.sum(self.joint_errors**2, axis=1))
+
+    def metrics(self) -> dict[str, float]:
+        """Mean, RMS and max of :attr:`angle_error` (rad), the mean and max of each joint's error, mean and peak ``|v|`` (V)."""
+        e, v = self.angle_error, np.abs(self.v)
+        out = {"mean_error": float(e.mean()), "rms_error": float(np.sqrt(np.mean(e * e))), "max_error": float(e.max()), "mean_effort": float(v.mean()), "max_effort": float(v.max())}
+        for j, column in zip(self.rig.joints, self.joint_errors.T):
+            out[f"mean_error_{j.name}"] = float(column.mean())
+            out[f"max_error_{j.name}"] = float(column.max())
+        return out
 
 
 def run_direct(
     loop: str,
-    friction: str = "low",
+    friction: str | None = "low",
     stop_time: float = 15.0,
-    trajectory: ReferenceTrajectory | None = None,
+    trajectory: ReferenceTrajectory | RigTrajectory | None = None,
     plant_params: RigParameters | None = None,
     controller_params: RigParameters | None = None,
     cfc: CFCGains | None = None,
     dsc: DSCGains | None = None,
     adaptive: AdaptiveGains | None = None,
+    *,
+    rig: "str | Rig" = "paper",
 ) -> DirectResult:
-    """Run one closed loop (``"cfc"``, ``"dsc"`` or ``"adsc"``) from rest for ``stop_time`` seconds."""
+    """Run one closed loop (``"cfc"``, ``"dsc"`` or ``"adsc"``) on a rig from rest for ``stop_time`` seconds.
+
+    Parameters
+    ----------
+    loop : {"cfc", "dsc", "adsc"}
+    friction : {"low", "high"} or None
+        The plant's friction preset; ``None`` keeps the rig file's values. The controllers'
+        models are friction-free.
+    trajectory : optional
+        Default: :class:`~controllers.RigTrajectory` of the rig (the paper's profile on every joint).
+    plant_params, controller_params : RigParameters, optional
+        The paper rig's parameter sets for the plant and the controllers' model (model mismatch);
+        they replace ``rig`` and ``friction``.
+    rig : str, path or Rig
+        ``"paper"`` (default), ``"arm"`` or an MJCF file (:func:`plant.load_rig`).
+    """
     if loop not in LOOPS:
         raise ValueError(f"loop must be one of {LOOPS}, got {loop!r}")
-    plant_params = plant_params or RigParameters.reference(friction)
-    controller_params = controller_params or RigParameters()
-    trajectory = trajectory or ReferenceTrajectory()
-    plant = Plant(plant_params, alpha0=trajectory.at(0.0)[0])
-    m = plant_params.n_muscles
-    if loop == "cfc":
-        central = CFCCentral(controller_params, cfc)
-        muscles = [ForceController(controller_params, cfc) for _ in range(m)]
+    if plant_params is not None or controller_params is not None:
+        plant_rig = Rig.from_parameters(plant_params or RigParameters.reference(friction or "low"))
+        model_rig = Rig.from_parameters(controller_params or RigParameters())
     else:
-        central = DSCCentral(controller_params, dsc) if loop == "dsc" else AdaptiveDSCCentral(controller_params, dsc, adaptive)
-        muscles = [DSCMuscle(controller_params, dsc) for _ in range(m)]
+        model_rig = load_rig(rig)
+        plant_rig = model_rig.with_friction(friction)
+    trajectory = trajectory or RigTrajectory(model_rig)
+    plant = Plant(plant_rig, alpha0=trajectory.at(0.0)[0])
+    m = plant_rig.n_muscles
+    drives = [model_rig.muscle_parameters(i) for i in range(m)]
+    if loop == "cfc":
+        central = CFCCentral(model_rig, cfc)
+        muscles = [ForceController(drive, cfc) for drive in drives]
+    else:
+        central = DSCCentral(model_rig, dsc) if loop == "dsc" else AdaptiveDSCCentral(model_rig, dsc, adaptive)
+        muscles = [DSCMuscle(drive, dsc) for drive in drives]
     n_ticks = int(round(stop_time / PLANT_STEP))
     rows = {k: [] for k in ("time", "alpha", "omega", "alpha_d", "omega_d", "v", "f")}
     v = np.zeros(m)
@@ -97,4 +139,60 @@ def run_direct(
         plant.step(v, PLANT_STEP)
     alpha_d, omega_d, _ = trajectory.at(n_ticks * PLANT_STEP)
     record(n_ticks * PLANT_STEP)  # the stop time: recorded, nothing steps
-    return DirectResult(**{k: np.array(val) for k, val in rows.items()}, controllers={"central": central, "muscles": muscles})
+    return DirectResult(**{k: np.array(val) for k, val in rows.items()}, rig=plant_rig, controllers={"central": central, "muscles": muscles})
+
+
+#: The runs of :func:`run_table`: each loop with default gains at both friction presets.
+TABLE_RUNS = (("cfc", "low"), ("dsc", "low"), ("adsc", "low"), ("cfc", "high"), ("dsc", "high"), ("adsc", "high"))
+LOOP_NAMES = {"cfc": "CFC", "dsc": "DSC", "adsc": "adaptive DSC"}
+
+
+def run_table(rig: "str | Rig", out: str | Path, stop_time: float = 15.0) -> Path:
+    """Run the three loops at both presets on a rig with default gains; write ``direct.json``,
+    ``direct.md`` (mean and max error, mean and peak ``|v|``, per joint) and ``joint_errors.png`` into ``out``."""
+    import json
+
+    from .plots import plot_joint_errors
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    runs, rows = {}, []
+    for loop, friction in TABLE_RUNS:
+        print(f"  {loop} ({friction} friction), {stop_time:g} s", flush=True)
+        result = run_direct(loop, friction, stop_time, rig=rig)
+        runs[f"{LOOP_NAMES[loop]}, {friction} friction"] = result
+        rows.append({"loop": loop, "friction": friction, "max_force": float(result.f.max()), "qp_fallbacks": result.controllers["central"].distribution.fallbacks, **result.metrics()})
+    joints = [j.name for j in result.rig.joints]
+    (out / "direct.json").write_text(json.dumps({"rig": result.rig.name, "stop_time": stop_time, "runs": rows}, indent=2) + "\n")
+    columns = ["friction", "controller", "mean error (rad)", "max error (rad)"] + [f"mean {j} (rad)" for j in joints] + ["mean \\|v\\| (V)", "max \\|v\\| (V)", "max f (N)"]
+    lines = ["| " + " | ".join(columns) + " |", "|" + " --- |" * len(columns)]
+    for r in rows:
+        per_joint = " | ".join(f"{r[f'mean_error_{j}']:.3g}" for j in joints)
+        lines.append(f"| {r['friction']} | {LOOP_NAMES[r['loop']]} | {r['mean_error']:.3g} | {r['max_error']:.3g} | {per_joint} | {r['mean_effort']:.2f} | {r['max_effort']:.2f} | {r['max_force']:.1f} |")
+    (out / "direct.md").write_text("\n".join(lines) + "\n")
+    plot_joint_errors(runs, out / "joint_errors.png", f"rig '{result.rig.name}': per-joint errors, default gains, direct runs")
+    return out
+
+
+def main(argv=None) -> int:
+    """``python -m cosim.direct --rig arm --out DIR``: the table and figure of :func:`run_table`."""
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m cosim.direct", description="The three loops at both friction presets on a rig, called directly (no FMI).")
+    parser.add_argument("--rig", default="paper", help="paper, arm or an MJCF file (default: paper)")
+    parser.add_argument("--out", required=True, help="output folder")
+    parser.add_argument("--stop-time", type=float, default=15.0)
+    args = parser.parse_args(argv)
+    from plant import RigFileError
+
+    try:
+        out = run_table(args.rig, args.out, args.stop_time)
+    except (RigFileError, ValueError) as error:
+        parser.error(str(error))
+    print((out / "direct.md").read_text())
+    print(f"wrote {out / 'direct.json'}, {out / 'direct.md'}, {out / 'joint_errors.png'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,7 +1,8 @@
-"""The reference rig drawn like the paper's Fig. 2: ``cosim draw``.
+"""Any rig drawn at its home pose, like the paper's Fig. 2: ``cosim draw [--rig R]``.
 
-The geometry comes from the Plant FMU's parameters (start values of ``o[i,k]``,
-``p[i,k]``, ``c[k]``, ``H[3,3]``, ``m``): what a master sees, not the model's internals.
+Everything comes from the rig file through MuJoCo: the links (the segments from each body's
+joint to its children's, and the body's geoms), the joints, and each muscle's path through its
+origin, via points and insertion (MuJoCo's tendon path, so wrapping shows too).
 """
 
 from __future__ import annotations
@@ -10,76 +11,94 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["draw_rig", "rig_geometry"]
+__all__ = ["draw_rig", "rig_drawing"]
 
 
-def rig_geometry(fmu: str | Path | None = None) -> dict[str, np.ndarray | float]:
-    """Origins (world), insertions (body), link length and radius from the Plant FMU's parameter start values."""
-    from fmpy import read_model_description
+def rig_drawing(rig) -> dict:
+    """The home pose's geometry (world frame, m): joint positions, link segments, muscle paths, and names."""
+    import mujoco
 
-    from .fmucache import project_fmu_dir
+    model = rig.model
+    data = mujoco.MjData(model)
+    data.qpos[:] = rig.home
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_comPos(model, data)
+    mujoco.mj_tendon(model, data)
+    segments = []
+    for b in range(1, model.nbody):
+        parent = int(model.body_parentid[b])
+        start = data.xanchor[model.body_jntadr[parent]] if parent > 0 and model.body_jntnum[parent] else data.xpos[parent]
+        end = data.xanchor[model.body_jntadr[b]] if model.body_jntnum[b] else data.xpos[b]
+        if parent > 0:
+            segments.append(np.array([start, end]))
+    for g in range(model.ngeom):
+        if model.geom_bodyid[g] > 0 and int(model.geom_type[g]) in (int(mujoco.mjtGeom.mjGEOM_CAPSULE), int(mujoco.mjtGeom.mjGEOM_CYLINDER)):
+            half = model.geom_size[g, 1] * data.geom_xmat[g].reshape(3, 3)[:, 2]
+            segments.append(np.array([data.geom_xpos[g] - half, data.geom_xpos[g] + half]))
+    # the path points MuJoCo computed: one per site, two per wrapping geom
+    paths = [np.array(data.wrap_xpos.reshape(-1, 3)[data.ten_wrapadr[t] : data.ten_wrapadr[t] + data.ten_wrapnum[t]]) for t in range(model.ntendon)]
+    joints = np.array([data.xanchor[j] for j in range(model.njnt)])
+    return {"segments": segments, "paths": paths, "joints": joints, "joint_names": [j.name for j in rig.joints], "muscle_names": list(rig.muscle_names), "name": rig.name}
 
-    fmu = Path(fmu) if fmu else project_fmu_dir() / "Plant.fmu"
-    start = {v.name: float(v.start) for v in read_model_description(str(fmu)).modelVariables if v.causality == "parameter"}
-    m = sum(1 for n in start if n.startswith("o[") and n.endswith(",1]"))
-    origins = np.array([[start[f"o[{i},{k}]"] for k in range(1, 4)] for i in range(1, m + 1)])
-    insertions = np.array([[start[f"p[{i},{k}]"] for k in range(1, 4)] for i in range(1, m + 1)])
-    # a solid cylinder standing on the joint: length 2 c_z, radius from Izz = m r^2 / 2
-    return {"origins": origins, "insertions": insertions, "length": 2.0 * start["c[3]"], "radius": float(np.sqrt(2.0 * start["H[3,3]"] / start["m"]))}
+
+def _view(ax, g, axes, colours, label_muscles: bool) -> None:
+    for s in g["segments"]:
+        ax.plot(s[:, axes[0]], s[:, axes[1]], color="tab:blue", lw=7, alpha=0.3, solid_capstyle="round")
+    for i, (path, c) in enumerate(zip(g["paths"], colours), start=1):
+        ax.plot(path[:, axes[0]], path[:, axes[1]], color=c, lw=2, marker="o", ms=3)
+        if label_muscles:
+            ax.text(path[0, axes[0]], path[0, axes[1]], f" {i}", color=c, fontsize=9, weight="bold")
+    ax.plot(g["joints"][:, axes[0]], g["joints"][:, axes[1]], "ko", ms=6)
+    ax.set_aspect("equal")
+    ax.grid(alpha=0.3)
 
 
-def _cylinder(ax, radius: float, z0: float, z1: float, **style) -> None:
-    a = np.linspace(0, 2 * np.pi, 40)
-    z = np.array([z0, z1])
-    A, Z = np.meshgrid(a, z)
-    ax.plot_surface(radius * np.cos(A), radius * np.sin(A), Z, **style)
-
-
-def draw_rig(path: str | Path = "rig.png", fmu: str | Path | None = None) -> Path:
-    """A 3D view and a top view of the rig at rest: base, link, and the numbered muscles (1 and 2 eccentric)."""
+def draw_rig(path: str | Path = "rig.png", rig="paper") -> Path:
+    """A 3D view, a front view (x-z) and a top view (x-y) of a rig at its home pose, muscles numbered in file order, as PNG."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    g = rig_geometry(fmu)
-    o, p = g["origins"], g["insertions"]
-    colours = plt.cm.tab10(np.arange(len(o)))
-    fig = plt.figure(figsize=(11, 5))
-    ax = fig.add_subplot(1, 2, 1, projection="3d")
-    base_r = 1.15 * np.max(np.hypot(o[:, 0], o[:, 1]))
-    _cylinder(ax, base_r, o[0, 2] - 0.01, o[0, 2], color="0.8", alpha=0.5)
-    _cylinder(ax, g["radius"], 0.0, g["length"], color="tab:blue", alpha=0.25)
-    ax.scatter([0], [0], [0], color="k", s=40)
-    for i, (oi, pi, c) in enumerate(zip(o, p, colours), start=1):
-        ax.plot(*np.column_stack([oi, pi]), color=c, lw=2.5)
-        ax.text(*(oi + [0, 0, -0.02]), str(i), color=c, fontsize=11, weight="bold")
-    ax.set_title("3D view (link at rest, joint at the origin)")
+    from plant import load_rig
+
+    rig = load_rig(rig)
+    g = rig_drawing(rig)
+    colours = plt.cm.tab10(np.arange(len(g["paths"])) % 10)
+    fig = plt.figure(figsize=(14, 5))
+    ax = fig.add_subplot(1, 3, 1, projection="3d")
+    for s in g["segments"]:
+        ax.plot(*s.T, color="tab:blue", lw=6, alpha=0.3)
+    for i, (p, c) in enumerate(zip(g["paths"], colours), start=1):
+        ax.plot(*p.T, color=c, lw=2, marker="o", ms=3)
+        ax.text(*p[0], f" {i}", color=c, fontsize=10, weight="bold")
+    ax.scatter(*g["joints"].T, color="k", s=30)
+    points = np.vstack([np.vstack(g["paths"])] + g["segments"])
+    centre, span = (points.max(axis=0) + points.min(axis=0)) / 2, float(np.ptp(points, axis=0).max()) / 2 + 0.02
+    ax.set_xlim(centre[0] - span, centre[0] + span)
+    ax.set_ylim(centre[1] - span, centre[1] + span)
+    ax.set_zlim(centre[2] - span, centre[2] + span)
+    ax.set_box_aspect((1, 1, 1))
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m)")
-    ax.set_box_aspect((1, 1, 1.2))
-    ax.set_xlim(-base_r, base_r)
-    ax.set_ylim(-base_r, base_r)
-    ax.set_zlim(-0.05, g["length"] + 0.02)
-
-    top = fig.add_subplot(1, 2, 2)
-    top.add_patch(plt.Circle((0, 0), base_r, color="0.85"))
-    top.add_patch(plt.Circle((0, 0), g["radius"], color="tab:blue", alpha=0.3))
-    for i, (oi, pi, c) in enumerate(zip(o, p, colours), start=1):
-        top.annotate("", xy=pi[:2], xytext=oi[:2], arrowprops=dict(arrowstyle="-|>", color=c, lw=2))
-        top.plot(*oi[:2], "o", color=c)
-        top.text(*(1.12 * oi[:2]), str(i), color=c, fontsize=12, weight="bold", ha="center", va="center")
-    axis = np.array([np.cos(np.pi / 6), np.sin(np.pi / 6)])
-    top.plot(*np.column_stack([-0.9 * base_r * axis, 0.9 * base_r * axis]), "k--", lw=1)
-    top.text(*(0.45 * base_r * axis + [0.0, -0.012]), "rotation axis", fontsize=8, rotation=30, ha="center")
-    top.set_aspect("equal")
-    top.set_xlim(-1.25 * base_r, 1.25 * base_r)
-    top.set_ylim(-1.25 * base_r, 1.25 * base_r)
-    top.set_title("top view: origins (dots) to insertions (arrows);\nmuscles 1 and 2 pull tangentially and twist the link about z")
+    ax.set_title(f"rig '{g['name']}' at its home pose")
+    front = fig.add_subplot(1, 3, 2)
+    _view(front, g, (0, 2), colours, True)
+    front.set_xlabel("x (m)")
+    front.set_ylabel("z (m)")
+    front.set_title("front view (x-z): joints (black), links, muscle paths")
+    top = fig.add_subplot(1, 3, 3)
+    _view(top, g, (0, 1), colours, True)
     top.set_xlabel("x (m)")
     top.set_ylabel("y (m)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    top.set_title("top view (x-y)")
+    handles = [plt.Line2D([], [], color=c, lw=2) for c in colours]
+    labels = [f"{i} {name}" for i, name in enumerate(g["muscle_names"], start=1)]
+    fig.legend(handles, labels, loc="center right", fontsize=8, title="muscles")
+    fig.tight_layout(rect=(0, 0, 0.9, 1))
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
     plt.close(fig)
-    return Path(path)
+    return path

@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import Sequence
 
 
-__all__ = ["plot_errors", "plot_scenarios"]
+__all__ = ["plot_errors", "plot_scenarios", "plot_joint_errors"]
 
 AXES = ("X", "Y", "Z")
 
@@ -63,3 +63,32 @@ def plot_scenarios(results: Sequence[tuple[str, object]], path: str | Path) -> P
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return Path(path)
+
+
+def plot_joint_errors(runs: dict, path: str | Path, title: str = "") -> Path:
+    """Per-joint position errors (rad) of several direct runs (``{label: DirectResult}``), one panel per run, as PNG."""
+    plt = _pyplot()
+    labels = list(runs)
+    columns = 2
+    rows = (len(labels) + columns - 1) // columns
+    fig, axes = plt.subplots(rows, columns, figsize=(11, 2.6 * rows), sharex=True, squeeze=False)
+    for ax, label in zip(axes.flat, labels):
+        result = runs[label]
+        for joint, column in zip(result.rig.joints, result.joint_errors.T):
+            ax.plot(result.time, column, lw=1, label=f"{joint.name} ({joint.kind})")
+        ax.set_title(label, fontsize=10)
+        ax.set_ylabel("error (rad)")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    for ax in axes.flat[len(labels):]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("time (s)")
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

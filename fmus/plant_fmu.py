@@ -22,7 +22,7 @@ class Plant(TableSlave):
     description = "Musculoskeletal plant: spherical joint, five series-elastic muscles, Stribeck joint and Coulomb tendon friction"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=STEP)
     feedthrough = False
-    requirements = ("numpy", "scipy", "qpsolvers", "quadprog", "numba")
+    requirements = ("numpy", "scipy", "qpsolvers", "quadprog", "numba", "mujoco")
 
     @classmethod
     def variables(cls) -> list[Variable]:

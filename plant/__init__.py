@@ -1,28 +1,44 @@
-"""Musculoskeletal plant: a rigid link on a spherical joint driven by series-elastic muscles.
+"""Musculoskeletal plant for any rig: a skeleton of ball and hinge joints (MuJoCo) driven by
+series-elastic muscles (spatial tendons), with DC motors, gearheads, spindles and friction.
 
-Plain numpy/scipy (plus an optional numba kernel); no FMI. See SPEC section 1.
+Plain numpy/scipy/MuJoCo plus one numba kernel; no FMI. See SPEC section 1. A rig is an MJCF
+file (:func:`load_rig`); the paper's test bench is the shipped rig ``"paper"``, and
+:mod:`plant.dynamics` keeps its analytic model as the test oracle.
 """
 
 from .dynamics import PlantState, muscle_forces, rk4_step, state_derivative, total_energy
 from .friction import joint_friction, tendon_transmission
+from .mjskeleton import MuJoCoSkeleton, SkeletonTerms
 from .muscles import muscle_jacobian, muscle_lengths, spindle_acceleration, spring_extension, spring_force
-from .parameters import FRICTION_PRESETS, RigParameters
+from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, MuscleParameters, RigParameters
+from .rig import RIGS, Joint, Rig, RigFileError, load_rig
 from .simulator import Plant
 from .skeleton import Skeleton, SphericalJoint
-from .statics import minimum_norm_forces, static_pretension
+from .statics import minimum_norm_forces, rig_pretension, static_pretension
 
 __all__ = [
     "FRICTION_PRESETS",
+    "JOINT_FRICTION_FIELDS",
+    "MUSCLE_FIELDS",
+    "Joint",
+    "MuJoCoSkeleton",
+    "MuscleParameters",
     "Plant",
     "PlantState",
+    "RIGS",
+    "Rig",
+    "RigFileError",
     "RigParameters",
     "Skeleton",
+    "SkeletonTerms",
     "SphericalJoint",
     "joint_friction",
+    "load_rig",
     "minimum_norm_forces",
     "muscle_forces",
     "muscle_jacobian",
     "muscle_lengths",
+    "rig_pretension",
     "rk4_step",
     "spindle_acceleration",
     "spring_extension",

@@ -1,4 +1,4 @@
-"""Loading the compiled plant kernel and packing parameters for it.
+"""Loading the compiled plant kernel (:mod:`plant._mjkernel`).
 
 numba's on-disk cache is keyed by the path of the source file. An FMU unpacks
 its copy of this package into a fresh temporary folder each time it is
@@ -21,15 +21,10 @@ import sys
 import tempfile
 from pathlib import Path
 from types import ModuleType
-from typing import NamedTuple
 
-import numpy as np
+__all__ = ["load_mj_kernel", "mujoco_library", "cache_root"]
 
-from .parameters import RigParameters
-
-__all__ = ["load_kernel", "kernel_available", "KernelParameters", "pack", "cache_root"]
-
-_SOURCE = Path(__file__).with_name("_kernel.py")
+_MJ_SOURCE = Path(__file__).with_name("_mjkernel.py")
 
 
 def cache_root() -> Path:
@@ -53,13 +48,13 @@ def _writable_dir(candidates: list[Path]) -> Path:
     raise OSError(f"no writable cache directory among {[str(d) for d in candidates]}")
 
 
-def _stable_copy() -> Path:
-    source = _SOURCE.read_bytes()
-    digest = hashlib.sha256(source).hexdigest()[:16]
+def _stable_copy(path: Path, prefix: str, salt: str = "") -> Path:
+    source = path.read_bytes()
+    digest = hashlib.sha256(source + salt.encode()).hexdigest()[:16]
     root = _writable_dir([cache_root(), Path(tempfile.gettempdir()) / f"msk-cosim-{os.getuid() if hasattr(os, 'getuid') else 'user'}"])
     folder = root / f"kernel-{digest}"
     folder.mkdir(parents=True, exist_ok=True)
-    target = folder / f"msk_plant_kernel_{digest}.py"
+    target = folder / f"{prefix}_{digest}.py"
     if not target.exists() or target.read_bytes() != source:
         tmp = folder / f".{target.name}.{os.getpid()}.tmp"
         tmp.write_bytes(source)
@@ -67,15 +62,33 @@ def _stable_copy() -> Path:
     return target
 
 
+def mujoco_library() -> Path:
+    """Path of the MuJoCo shared library that the ``mujoco`` package loaded."""
+    import mujoco
+
+    folder = Path(mujoco.__file__).parent
+    candidates = sorted(folder.glob(f"libmujoco.so.{mujoco.__version__}")) + sorted(folder.glob("libmujoco*.so*")) + sorted(folder.glob("*mujoco*.dylib")) + sorted(folder.glob("mujoco*.dll"))
+    if not candidates:
+        raise ImportError(f"no MuJoCo shared library found beside {mujoco.__file__}")
+    return candidates[0]
+
+
 @functools.lru_cache(maxsize=None)
-def load_kernel() -> ModuleType:
-    """Import the numba kernel from its stable location (compiled once per machine).
+def load_mj_kernel() -> ModuleType:
+    """Import the generic plant kernel (:mod:`plant._mjkernel`), which calls MuJoCo's C functions by name.
 
-    Raises ``ImportError`` when numba is not installed.
+    The MuJoCo library is loaded into the process first, so that numba resolves the symbols
+    when it links the (cached) code. The cache is keyed by the kernel source and the MuJoCo version.
     """
-    import numba  # noqa: F401  (fail early with a clear ImportError)
+    import mujoco
+    import numba  # noqa: F401
+    from llvmlite import binding
 
-    path = _stable_copy()
+    binding.load_library_permanently(str(mujoco_library()))
+    return _import(_stable_copy(_MJ_SOURCE, "msk_mj_kernel", mujoco.__version__))
+
+
+def _import(path: Path) -> ModuleType:
     name = path.stem
     if name in sys.modules:
         return sys.modules[name]
@@ -84,51 +97,3 @@ def load_kernel() -> ModuleType:
     sys.modules[name] = module
     spec.loader.exec_module(module)
     return module
-
-
-def kernel_available() -> bool:
-    """Whether numba is installed, so that the compiled kernel can be used."""
-    return importlib.util.find_spec("numba") is not None
-
-
-class KernelParameters(NamedTuple):
-    """Parameters packed as contiguous float64 arrays for the kernel (see :mod:`plant._kernel`)."""
-
-    sc: np.ndarray
-    o: np.ndarray
-    p: np.ndarray
-    H: np.ndarray
-    Hinv: np.ndarray
-    c: np.ndarray
-    l_rest: np.ndarray
-
-
-def pack(params: RigParameters, l_rest: np.ndarray) -> KernelParameters:
-    """Pack ``params`` and the spring rest lengths once, at initialisation."""
-    sc = np.array(
-        [
-            params.m,
-            params.g,
-            params.K,
-            params.K_nl,
-            params.r_s,
-            params.mu_c,
-            params.tau_s,
-            params.tau_c,
-            params.omega_s,
-            params.delta_s,
-            params.mu_v,
-            params.omega_eps,
-            params.motor_damping,
-            params.r_s / params.J_T,
-            params.g2,
-            params.V_max,
-        ]
-    )
-
-    def arr(a) -> np.ndarray:
-        return np.ascontiguousarray(a, dtype=np.float64)
-
-    return KernelParameters(
-        sc, arr(params.origins), arr(params.insertions), arr(params.H), arr(np.linalg.inv(params.H)), arr(params.c), arr(l_rest)
-    )

@@ -1,9 +1,10 @@
-"""Plant dynamics (eqs. 2-5, 43, 57, 58) in plain numpy: the reference model.
+"""The paper rig's plant dynamics (eqs. 2-5, 43, 57, 58) in plain numpy: the analytic test oracle.
 
+One link on a spherical joint (:class:`~plant.skeleton.SphericalJoint`), written out by hand.
 The state vector is ``x = [alpha (4), omega (3), theta (m), theta_dot (m)]``
-(:class:`PlantState` gives it names). :func:`state_derivative` composes the
-documented model functions; the compiled kernel in :mod:`plant._kernel` fuses
-the same equations for speed and is tested against this module.
+(:class:`PlantState` gives it names). The plant of every rig, :class:`plant.Plant`, runs
+MuJoCo's skeleton in the compiled kernel :mod:`plant._mjkernel`; the tests check it against
+this module on the paper rig.
 """
 
 from __future__ import annotations

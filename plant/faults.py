@@ -86,17 +86,27 @@ class MuscleFailure:
 class Sensors:
     """Measurements of the plant's outputs: noise, and a force sensor that may stick.
 
+    Each plant step draws, in this order: the pose noise (a small body-frame rotation of each
+    ball joint, an angle for each hinge: nv numbers, std ``orientation``), the velocity noise
+    (nv, std ``omega``), the force noise (m) and the spindle-velocity noise (m).
+
     Parameters
     ----------
     noise : SensorNoise
     n_muscles : int
     failure : MuscleFailure, optional
         Only a ``"stuck"`` failure concerns the sensors.
+    joints : sequence of plant.rig.Joint, optional
+        The rig's joints; default one ball joint (the paper rig).
     """
 
-    def __init__(self, noise: SensorNoise, n_muscles: int, failure: MuscleFailure | None = None) -> None:
+    def __init__(self, noise: SensorNoise, n_muscles: int, failure: MuscleFailure | None = None, joints=None) -> None:
+        from .rig import Joint
+
         self.noise = noise
         self.n = n_muscles
+        self.joints = tuple(joints) if joints is not None else (Joint("shoulder", "ball", 0, 0, "link"),)
+        self.nv = sum(j.nv for j in self.joints)
         self.failure = failure if failure is not None and failure.mode == "stuck" else None
         self.reset()
 
@@ -113,18 +123,24 @@ class Sensors:
         self.stuck_value = state["stuck"]
 
     def measure(self, t: float, alpha, omega, f, theta_dot) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Measured ``alpha``, ``omega``, ``f``, ``theta_dot`` at time ``t`` (s); no noise when all deviations are 0."""
+        """Measured pose ``alpha``, velocity ``omega``, ``f``, ``theta_dot`` at time ``t`` (s); no noise when all deviations are 0."""
         noise = self.noise
         f_m = np.array(f, dtype=float)
         if noise.off:
             alpha_m, omega_m, theta_dot_m = np.array(alpha, dtype=float), np.array(omega, dtype=float), np.array(theta_dot, dtype=float)
         else:
-            draw = self.rng.standard_normal(6 + 2 * self.n)
-            rotation = noise.orientation * draw[0:3]
-            alpha_m = quat.multiply(alpha, quat.exp_map(rotation)) if noise.orientation else np.array(alpha, dtype=float)
-            omega_m = np.asarray(omega, dtype=float) + noise.omega * draw[3:6]
-            f_m += noise.force * draw[6 : 6 + self.n]
-            theta_dot_m = np.asarray(theta_dot, dtype=float) + noise.spindle * draw[6 + self.n :]
+            nv, n = self.nv, self.n
+            draw = self.rng.standard_normal(2 * nv + 2 * n)
+            alpha_m = np.array(alpha, dtype=float)
+            if noise.orientation:
+                for j in self.joints:
+                    if j.kind == "ball":
+                        alpha_m[j.qpos : j.qpos + 4] = quat.multiply(alpha_m[j.qpos : j.qpos + 4], quat.exp_map(noise.orientation * draw[j.dof : j.dof + 3]))
+                    else:
+                        alpha_m[j.qpos] += noise.orientation * draw[j.dof]
+            omega_m = np.asarray(omega, dtype=float) + noise.omega * draw[nv : 2 * nv]
+            f_m += noise.force * draw[2 * nv : 2 * nv + n]
+            theta_dot_m = np.asarray(theta_dot, dtype=float) + noise.spindle * draw[2 * nv + n :]
         if self.failure is not None and self.failure.due(t):
             i = self.failure.muscle - 1
             if self.stuck_value is None:

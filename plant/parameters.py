@@ -17,6 +17,10 @@ import numpy as np
 
 __all__ = [
     "RigParameters",
+    "MuscleParameters",
+    "MotorDrive",
+    "MUSCLE_FIELDS",
+    "JOINT_FRICTION_FIELDS",
     "FRICTION_PRESETS",
     "Range",
     "reference_origins",
@@ -108,8 +112,40 @@ FRICTION_PRESETS: dict[str, dict[str, float]] = {
 }
 
 
+class MotorDrive:
+    """Derived quantities of the drive of eq. 4 (motor, gearhead, spindle, spring), for any object with
+    the fields ``K, r_s, N, eta_G, R_A, c_M, J_m``."""
+
+    @property
+    def J_T(self) -> float:
+        """Rotor inertia reflected to the spindle, ``N^2 J_m`` (kg m^2)."""
+        return self.N**2 * self.J_m
+
+    @property
+    def motor_damping(self) -> float:
+        """``N^2 eta_G c_M^2 / (R_A J_T)`` (1/s): the back-EMF term of f2 (eq. 4)."""
+        return self.N**2 * self.eta_G * self.c_M**2 / (self.R_A * self.J_T)
+
+    @property
+    def g1(self) -> float:
+        """Input gain of the force dynamics, ``K r_s`` (N/rad), eq. 11 (linear spring)."""
+        return self.K * self.r_s
+
+    @property
+    def g2(self) -> float:
+        """Input gain of the spindle dynamics, ``N eta_G c_M / (R_A J_T)`` (rad/(V s^2)), eq. 12."""
+        return self.N * self.eta_G * self.c_M / (self.R_A * self.J_T)
+
+    def holding_voltage(self, f) -> np.ndarray:
+        """Voltage (V) that holds the spindles still against muscle forces ``f`` (N).
+
+        From eq. 4 with ``theta_dot = theta_ddot = 0``: ``v = R_A r_s f / (N eta_G c_M)``.
+        """
+        return self.R_A * self.r_s * np.asarray(f, dtype=float) / (self.N * self.eta_G * self.c_M)
+
+
 @dataclass(frozen=True)
-class RigParameters:
+class RigParameters(MotorDrive):
     """Parameters of a musculoskeletal rig: one link on a spherical joint, m muscles.
 
     All quantities are SI. Arrays are stored read-only as ``numpy.ndarray``.
@@ -241,33 +277,6 @@ class RigParameters:
     def n_muscles(self) -> int:
         return int(self.origins.shape[0])
 
-    @property
-    def J_T(self) -> float:
-        """Rotor inertia reflected to the spindle, ``N^2 J_m`` (kg m^2)."""
-        return self.N**2 * self.J_m
-
-    @property
-    def motor_damping(self) -> float:
-        """``N^2 eta_G c_M^2 / (R_A J_T)`` (1/s): the back-EMF term of f2 (eq. 4)."""
-        return self.N**2 * self.eta_G * self.c_M**2 / (self.R_A * self.J_T)
-
-    @property
-    def g1(self) -> float:
-        """Input gain of the force dynamics, ``K r_s`` (N/rad), eq. 11 (linear spring)."""
-        return self.K * self.r_s
-
-    @property
-    def g2(self) -> float:
-        """Input gain of the spindle dynamics, ``N eta_G c_M / (R_A J_T)`` (rad/(V s^2)), eq. 12."""
-        return self.N * self.eta_G * self.c_M / (self.R_A * self.J_T)
-
-    def holding_voltage(self, f) -> np.ndarray:
-        """Voltage (V) that holds the spindles still against muscle forces ``f`` (N).
-
-        From eq. 4 with ``theta_dot = theta_ddot = 0``: ``v = R_A r_s f / (N eta_G c_M)``.
-        """
-        return self.R_A * self.r_s * np.asarray(f, dtype=float) / (self.N * self.eta_G * self.c_M)
-
     def max_stable_substep(self) -> float:
         """Largest RK4 substep (s) for which the regularised joint friction is stable.
 
@@ -287,3 +296,40 @@ class RigParameters:
 
 #: Real-axis extent of the RK4 stability region, rounded down (exact: 2.785...).
 RK4_STABILITY_LIMIT = 2.78
+
+
+#: Muscle, motor, spring and tendon-friction parameters: one value per muscle on a rig (SPEC section 2).
+MUSCLE_FIELDS = ("K", "K_nl", "r_s", "N", "eta_G", "R_A", "c_M", "J_m", "V_max", "f_min", "mu_c")
+#: Joint-friction parameters: one value per degree of freedom on a rig (eq. 57).
+JOINT_FRICTION_FIELDS = ("tau_s", "tau_c", "mu_v", "omega_s", "delta_s", "omega_eps")
+
+
+@dataclass(frozen=True)
+class MuscleParameters(MotorDrive):
+    """One muscle's drive: motor, gearhead, spindle, series spring and tendon friction (SI).
+
+    The fields, units and allowed ranges are those of :class:`RigParameters` of the same
+    names; the defaults are the reference rig's.
+    """
+
+    K: float = 5000.0
+    K_nl: float = 0.0
+    r_s: float = 0.006
+    N: float = 53.0
+    eta_G: float = 0.75
+    R_A: float = 2.32
+    c_M: float = 0.0234
+    J_m: float = 1.03e-6
+    V_max: float = 24.0
+    f_min: float = 5.0
+    mu_c: float = 0.0
+
+    def __post_init__(self) -> None:
+        info = RigParameters.field_info()
+        for name in MUSCLE_FIELDS:
+            object.__setattr__(self, name, check_range(name, getattr(self, name), info[name]["range"], info[name]["unit"]))
+
+    @classmethod
+    def of(cls, params: "RigParameters") -> "MuscleParameters":
+        """The muscle fields of a :class:`RigParameters` (every muscle of that rig)."""
+        return cls(**{name: getattr(params, name) for name in MUSCLE_FIELDS})

@@ -1,4 +1,9 @@
-"""The plant as a stepped simulator: initial equilibrium, validated fixed-step RK4."""
+"""The plant of any rig as a stepped simulator: initial equilibrium, validated fixed-step RK4.
+
+One implementation for every rig: MuJoCo's skeleton and the muscle, motor and friction laws in
+one compiled kernel (:mod:`plant._mjkernel`). The paper rig's analytic model
+(:mod:`plant.dynamics`) is kept as the test oracle.
+"""
 
 from __future__ import annotations
 
@@ -6,18 +11,18 @@ import math
 
 import numpy as np
 
-from . import quaternion as quat
-from .compiled import kernel_available, load_kernel, pack
-from .dynamics import PlantState, rk4_step
+from .compiled import load_mj_kernel
 from .faults import MuscleFailure
-from .muscles import muscle_jacobian, muscle_lengths, spring_extension
+from .mjskeleton import joint_table
+from .muscles import spring_energy, spring_extension
 from .parameters import RigParameters
-from .skeleton import SphericalJoint
-from .statics import static_pretension
+from .rig import Rig, load_rig
+from .statics import rig_pretension
 
-__all__ = ["Plant", "check_alpha"]
+__all__ = ["Plant", "check_alpha", "check_pose", "DEFAULT_STEP"]
 
-BACKENDS = ("compiled", "numpy")
+#: The communication step (s) the default number of substeps is chosen for: the plant's 1 kHz.
+DEFAULT_STEP = 1e-3
 
 
 def check_alpha(alpha, name: str = "alpha0") -> np.ndarray:
@@ -31,86 +36,122 @@ def check_alpha(alpha, name: str = "alpha0") -> np.ndarray:
     return a / norm
 
 
-class Plant:
-    """Musculoskeletal plant of SPEC section 1, stepped at fixed communication steps.
+def check_pose(rig: Rig, pose, name: str = "alpha0") -> np.ndarray:
+    """Return a rig's pose vector (``nq``), every ball quaternion normalised, or raise ``ValueError``."""
+    a = np.asarray(pose, dtype=float)
+    if a.shape != (rig.nq,) or not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be {rig.nq} finite numbers (the pose {', '.join(rig.pose_names)}), got {a.tolist()}")
+    a = a.copy()
+    for j in rig.joints:
+        if j.kind == "ball":
+            a[j.qpos : j.qpos + 4] = check_alpha(a[j.qpos : j.qpos + 4], f"{name} of joint '{j.name}'" if rig.nq > 4 else name)
+    return a
 
-    At construction the plant is put in static equilibrium at ``alpha0``: muscle
-    forces equal the minimum-norm pretension ``f_0`` (spring rest lengths are
-    chosen so), spindles at rest at ``theta = 0``, and :attr:`holding_voltage`
-    keeps it there.
+
+def _as_rig(rig) -> tuple[Rig, RigParameters | None]:
+    if rig is None:
+        rig = RigParameters()
+    if isinstance(rig, RigParameters):
+        return Rig.from_parameters(rig), rig
+    return load_rig(rig), None
+
+
+class Plant:
+    """Musculoskeletal plant of SPEC section 1 for any rig, stepped at fixed communication steps.
+
+    State ``x = [alpha (nq), q_dot (nv), theta (m), theta_dot (m)]``. At construction the plant is
+    put in static equilibrium at ``alpha0``: muscle forces equal the minimum-norm pretension
+    ``f_0`` (spring rest lengths are chosen so), spindles at rest at ``theta = 0``, and
+    :attr:`holding_voltage` keeps it there.
 
     Parameters
     ----------
-    params : RigParameters
-        The rig; default the reference rig at low friction.
-    alpha0 : array_like (4,)
-        Initial orientation (unit quaternion, world <- body).
-    substeps : int
-        RK4 substeps per communication step, >= 1.
-    backend : {"compiled", "numpy"}
-        The numba kernel (default; falls back to numpy if numba is missing) or
-        the plain numpy reference model.
+    rig : Rig, str, path or RigParameters
+        The rig: a :class:`~plant.rig.Rig`, a shipped rig's name (``"paper"``, ``"arm"``), an
+        MJCF path, or the paper rig's :class:`~plant.RigParameters` (default: the reference rig
+        at low friction).
+    alpha0 : array_like (nq,), optional
+        Initial pose (ball quaternions world <- body, hinge angles); default the rig's home pose.
+    substeps : int, optional
+        RK4 substeps per communication step, >= 1. Default: the smallest number that the
+        stability bound allows at a 1 ms step, and at least 2.
     failure : MuscleFailure, optional
         A tendon that snaps at a given time (a ``"stuck"`` failure concerns
         the sensors, :class:`plant.faults.Sensors`, not the plant).
     """
 
-    def __init__(
-        self,
-        params: RigParameters | None = None,
-        alpha0=(1.0, 0.0, 0.0, 0.0),
-        substeps: int = 2,
-        backend: str = "compiled",
-        failure: MuscleFailure | None = None,
-    ) -> None:
-        self.params = params if params is not None else RigParameters()
+    def __init__(self, rig=None, alpha0=None, substeps: int | None = None, failure: MuscleFailure | None = None) -> None:
+        import mujoco
+
+        self.rig, self.params = _as_rig(rig)
+        rig = self.rig
+        if substeps is None:
+            substeps = max(2, rig.min_substeps(DEFAULT_STEP))
         if isinstance(substeps, bool) or not float(substeps).is_integer() or int(substeps) < 1:
             raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
-        if backend not in BACKENDS:
-            raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
         self.substeps = int(substeps)
-        self.backend = backend if (backend == "numpy" or kernel_available()) else "numpy"
-        self.alpha0 = check_alpha(alpha0)
-        self.skeleton = SphericalJoint.from_parameters(self.params)
-        self.f0 = static_pretension(self.skeleton, self.alpha0, self.params)
-        self.l_rest = muscle_lengths(self.skeleton, self.alpha0, self.params) - spring_extension(self.f0, self.params)
-        if np.any(self.l_rest <= 0.0):
-            raise ValueError(f"the pretension stretches a muscle beyond its length (rest length <= 0 m): {self.l_rest.tolist()}")
-        self.holding_voltage = self.params.holding_voltage(self.f0)
-        m = self.params.n_muscles
-        n = 7 + 2 * m
-        self._packed = pack(self.params, self.l_rest)
-        self._work = np.zeros((6, n))
-        self._x_next = np.zeros(n)
-        self._R = np.zeros((3, 3))
+        self.alpha0 = check_pose(rig, rig.home if alpha0 is None else alpha0)
+        self.f0 = rig_pretension(rig, self.alpha0)
+        drive = rig.drive
+        self._data = mujoco.MjData(rig.model)
+        self._kernel = load_mj_kernel()
+        self._joints = joint_table(rig)
+        self._mj = np.array([rig.model._address, self._data._address], dtype=np.uint64)
+        self._structure = (np.array(rig.model.ten_J_rownnz), np.array(rig.model.ten_J_rowadr), np.array(rig.model.ten_J_colind))
+        k = self._kernel
+        mus = np.zeros((k.N_MUSCLE_ROWS, rig.n_muscles))
+        for row, value in ((k.K, drive.K), (k.K_NL, drive.K_nl), (k.R_S, drive.r_s), (k.MU_C, drive.mu_c), (k.MOTOR_DAMPING, drive.motor_damping), (k.R_S_OVER_JT, drive.r_s / drive.J_T), (k.G2, drive.g2), (k.V_MAX, drive.V_max)):
+            mus[row] = value
+        fr = np.zeros((k.N_FRICTION_ROWS, rig.nv))
+        friction = rig.joint_friction
+        for row, name in ((k.TAU_S, "tau_s"), (k.TAU_C, "tau_c"), (k.OMEGA_S, "omega_s"), (k.DELTA_S, "delta_s"), (k.MU_V, "mu_v"), (k.OMEGA_EPS, "omega_eps")):
+            fr[row] = friction[name]
+        self._mus, self._fr = mus, fr
+        m, nq, nv = rig.n_muscles, rig.nq, rig.nv
+        n = nq + nv + 2 * m
         self._f = np.zeros(m)
         self._l = np.zeros(m)
-        self._L = np.zeros((m, 3))
-        self._kernel = load_kernel() if self.backend == "compiled" else None
+        self._L = np.zeros((m, nv))
+        self._torque = np.zeros(nv)
+        self._acc = np.zeros(nv)
+        self._work = np.zeros((6, n))
+        self._v_prev = np.zeros(m)
+        self._stats = np.zeros(3)
+        self._x_next = np.zeros(n)
+        self.l_rest = np.zeros(m)
+        self.active = np.ones(m)
+        x0 = np.concatenate([self.alpha0, np.zeros(nv + 2 * m)])
+        self._muscle_state(x0)
+        self.l_rest = self._l - np.array([spring_extension(f, rig.muscle_parameters(i)) for i, f in enumerate(self.f0)])
+        if np.any(self.l_rest <= 0.0):
+            raise ValueError(f"the pretension stretches a muscle beyond its length (rest length <= 0 m): {self.l_rest.tolist()}")
+        self.holding_voltage = drive.holding_voltage(self.f0)
         self.failure = failure if failure is not None and failure.mode == "snap" and failure.muscle > 0 else None
         if self.failure is not None and self.failure.muscle > m:
             raise ValueError(f"fail_muscle must be in [0, {m}], got {self.failure.muscle}")
-        self.active = np.ones(m)
         self._checked_step = math.nan
+        d = self._data
+        self._model_args = (self._mj, self._joints, d.qpos, d.qvel, d.ten_length, d.ten_J, *self._structure, self._mus, self._fr, self.l_rest)
+        self._buffers = (self._work, self._f, self._l, self._L, self.active, self._torque, self._acc)
         self.reset()
+
+    def _muscle_state(self, x: np.ndarray) -> None:
+        d = self._data
+        self._kernel.muscle_state(x, self._mj, self._joints, d.qpos, d.ten_length, d.ten_J, *self._structure, self._mus, self.l_rest, self._f, self._l, self._L, self.active)
 
     # -- state ------------------------------------------------------------------------------
 
     def reset(self) -> None:
         """Return to the initial equilibrium at time 0."""
-        m = self.params.n_muscles
+        rig = self.rig
         self.time = 0.0
-        self.active = np.ones(m)
-        self._dv2, self._dv_n, self._v_prev = 0.0, 0, None
-        self.x = PlantState(self.alpha0.copy(), np.zeros(3), np.zeros(m), np.zeros(m)).to_vector()
-        self._update_outputs()
-
-    @property
-    def state(self) -> PlantState:
-        return PlantState.from_vector(self.x, self.params.n_muscles)
+        self.active[:] = 1.0  # in place: the kernel's buffers hold this array
+        self._stats[:] = 0.0  # voltage statistics: sum of squared changes, count, has a previous voltage
+        self.x = np.concatenate([self.alpha0, np.zeros(rig.nv + 2 * rig.n_muscles)])
+        self._muscle_state(self.x)
 
     def set_state(self, x: np.ndarray, time: float | None = None, active=None) -> None:
-        """Overwrite the state vector ``[alpha, omega, theta, theta_dot]`` (and the time, and which tendons are intact)."""
+        """Overwrite the state vector ``[alpha, q_dot, theta, theta_dot]`` (and the time, and which tendons are intact)."""
         x = np.asarray(x, dtype=float)
         if x.shape != self.x.shape or not np.all(np.isfinite(x)):
             raise ValueError(f"state must be {self.x.shape[0]} finite numbers, got shape {x.shape}")
@@ -119,27 +160,32 @@ class Plant:
             self.time = float(time)
         if active is not None:
             self.active[:] = active
-        self._update_outputs()
+        self._muscle_state(self.x)
 
     # -- outputs ------------------------------------------------------------------------------
 
     @property
+    def n_muscles(self) -> int:
+        return self.rig.n_muscles
+
+    @property
     def alpha(self) -> np.ndarray:
-        return self.x[0:4]
+        """Pose (nq): ball quaternions (world <- body) and hinge angles (rad)."""
+        return self.x[: self.rig.nq]
 
     @property
     def omega(self) -> np.ndarray:
-        return self.x[4:7]
+        """Velocity ``q_dot`` (nv): ball body-frame rates and hinge rates (rad/s)."""
+        return self.x[self.rig.nq : self.rig.nq + self.rig.nv]
 
     @property
     def theta(self) -> np.ndarray:
-        m = self.params.n_muscles
-        return self.x[7 : 7 + m]
+        a = self.rig.nq + self.rig.nv
+        return self.x[a : a + self.rig.n_muscles]
 
     @property
     def theta_dot(self) -> np.ndarray:
-        m = self.params.n_muscles
-        return self.x[7 + m :]
+        return self.x[self.rig.nq + self.rig.nv + self.rig.n_muscles :]
 
     @property
     def f(self) -> np.ndarray:
@@ -152,31 +198,35 @@ class Plant:
         return self._l
 
     def muscle_jacobian(self) -> np.ndarray:
-        """``L`` (m/rad) at the current pose."""
-        return muscle_jacobian(self.skeleton, self.alpha, self.params)
+        """``L`` (m/rad) at the current pose, shape (m, nv)."""
+        return self._L.copy()
 
-    def _update_outputs(self) -> None:
-        if self._kernel is not None:
-            k = self._packed
-            self._kernel.muscle_state(self.x, k.sc, k.o, k.p, k.l_rest, self._R, self._f, self._l, self._L, self.active)
-        else:
-            from .dynamics import muscle_forces
+    def energy(self) -> float:
+        """Mechanical energy (J): skeleton kinetic + gravity + springs + spindles (``1/2 J_T theta_dot^2``)."""
+        from .mjskeleton import MuJoCoSkeleton
 
-            self._l[:] = muscle_lengths(self.skeleton, quat.normalize(self.alpha), self.params)
-            self._f[:] = muscle_forces(self.x, self.params, self.l_rest, self.skeleton, self.active)
+        rig = self.rig
+        skeleton = MuJoCoSkeleton(rig)
+        delta = self._l + rig.muscle["r_s"] * self.theta - self.l_rest
+        springs = sum(spring_energy(delta[i : i + 1] * self.active[i], rig.muscle_parameters(i)) for i in range(rig.n_muscles))
+        return skeleton.kinetic_energy(self.alpha, self.omega) + skeleton.potential_energy(self.alpha) + springs + 0.5 * float(rig.drive.J_T @ self.theta_dot**2)
 
     @property
     def voltage_noise(self) -> float:
         """RMS over muscles and steps of the change of the applied voltage from step to step (V)."""
-        return math.sqrt(self._dv2 / self._dv_n) if self._dv_n else 0.0
+        total, count = self._stats[0], self._stats[1]
+        return math.sqrt(total / count) if count else 0.0
 
     @property
     def voltage_statistics(self) -> list:
-        return [self._dv2, self._dv_n, None if self._v_prev is None else self._v_prev.tolist()]
+        """``[sum of squared changes (V^2), count, previous applied voltages or None]``, for saving the state."""
+        return [float(self._stats[0]), int(self._stats[1]), self._v_prev.tolist() if self._stats[2] else None]
 
     def set_voltage_statistics(self, stats) -> None:
-        self._dv2, self._dv_n = float(stats[0]), int(stats[1])
-        self._v_prev = None if stats[2] is None else np.array(stats[2])
+        self._stats[0], self._stats[1] = float(stats[0]), int(stats[1])
+        self._stats[2] = 0.0 if stats[2] is None else 1.0
+        if stats[2] is not None:
+            self._v_prev[:] = stats[2]
 
     # -- stepping -----------------------------------------------------------------------------
 
@@ -187,13 +237,12 @@ class Plant:
         if h == self._checked_step:
             return
         dt = h / self.substeps
-        if dt >= self.params.max_stable_substep():
-            p = self.params
-            ratio = dt * (p.tau_s / p.omega_eps + p.mu_v) / float(np.linalg.eigvalsh(p.H)[0])
+        rig = self.rig
+        if dt >= rig.max_stable_substep():
             raise ValueError(
                 f"step {h:g} s with substeps = {self.substeps} is unstable for RK4 under the joint friction "
-                f"(dt tau_s / (omega_eps I_min) = {ratio:.3g}, must be < 2.78); "
-                f"use substeps >= {p.min_substeps(h)} or a larger omega_eps"
+                f"(dt lambda_max(H^-1 B) = {dt * rig.friction_rate():.3g} with B = diag(tau_s / omega_eps + mu_v), must be < 2.78; "
+                f"on one body, dt tau_s / (omega_eps I_min)); use substeps >= {rig.min_substeps(h)} or a larger omega_eps"
             )
         self._checked_step = h
 
@@ -204,31 +253,15 @@ class Plant:
         state is then unchanged.
         """
         v = np.asarray(v, dtype=float)
-        if v.shape != (self.params.n_muscles,):
-            raise ValueError(f"v must have {self.params.n_muscles} entries, got shape {v.shape}")
-        if not math.isfinite(v.sum()):  # one cheap test; the message below names the culprits
-            bad = ", ".join(f"v[{i + 1}] = {v[i]}" for i in np.flatnonzero(~np.isfinite(v)))
-            raise ValueError(f"non-finite voltage input {bad}")
+        if v.shape != self._v_prev.shape:
+            raise ValueError(f"v must have {self.rig.n_muscles} entries, got shape {v.shape}")
         self.check_step(h)
-        applied = np.clip(v, -self.params.V_max, self.params.V_max)
-        if self._v_prev is not None:
-            d = applied - self._v_prev
-            self._dv2 += float(d @ d)
-            self._dv_n += d.size
-        self._v_prev = applied
         if self.failure is not None and self.active[self.failure.muscle - 1] and self.failure.due(self.time):
             self.active[self.failure.muscle - 1] = 0.0
-        if self._kernel is not None:
-            k = self._packed
-            x_new = self._x_next
-            x_new[:] = self.x
-            self._kernel.rk4_step(x_new, v, h, self.substeps, k.sc, k.o, k.p, k.H, k.Hinv, k.c, k.l_rest, self._work, self._R, self._f, self._l, self._L, self.active)
-        else:
-            x_new = rk4_step(self.x, v, h, self.substeps, self.params, self.l_rest, self.active)
-        if not math.isfinite(x_new.sum()):
-            self._update_outputs()
+        status = self._kernel.plant_step(self.x, self._x_next, v, h, self.substeps, *self._model_args, *self._buffers, self._v_prev, self._stats)
+        if status == 1:
+            bad = ", ".join(f"v[{i + 1}] = {v[i]}" for i in np.flatnonzero(~np.isfinite(v)))
+            raise ValueError(f"non-finite voltage input {bad}")
+        if status == 2:
             raise ValueError(f"the plant state became non-finite at t = {self.time + h:g} s (diverged)")
-        self.x[:] = x_new
         self.time += h
-        if self._kernel is None:
-            self._update_outputs()

@@ -10,11 +10,11 @@ from .muscles import muscle_jacobian
 from .parameters import RigParameters
 from .skeleton import Skeleton
 
-__all__ = ["minimum_norm_forces", "static_pretension"]
+__all__ = ["minimum_norm_forces", "static_pretension", "rig_pretension", "check_pose_holdable"]
 
 
 def _quadprog(L: np.ndarray, tau: np.ndarray, f_min: float) -> np.ndarray | None:
-    """Eq. 14 with quadprog itself: ``min 1/2 f^T f`` s.t. ``C^T f >= b``, the first three as equalities.
+    """Eq. 14 with quadprog itself: ``min 1/2 f^T f`` s.t. ``C^T f >= b``, the first n (torques) as equalities.
 
     Skips qpsolvers' conversions and checks (~30 us a call here); the tests
     check it against qpsolvers' daqp.
@@ -25,14 +25,14 @@ def _quadprog(L: np.ndarray, tau: np.ndarray, f_min: float) -> np.ndarray | None
     C[:, n:] = np.eye(m)
     b = np.empty(n + m)
     b[:n] = tau
-    b[n:] = f_min
+    b[n:] = f_min  # a number, or one bound per muscle
     try:
         return quadprog.solve_qp(np.eye(m), np.zeros(m), C, b, n)[0]
     except ValueError:  # "constraints are inconsistent, no solution"
         return None
 
 
-def minimum_norm_forces(L: np.ndarray, tau: np.ndarray, f_min: float, solver: str = "quadprog") -> np.ndarray | None:
+def minimum_norm_forces(L: np.ndarray, tau: np.ndarray, f_min, solver: str = "quadprog") -> np.ndarray | None:
     """Solve eq. 14: ``min |f|^2`` s.t. ``-L^T f = tau``, ``f >= f_min``.
 
     Parameters
@@ -41,8 +41,8 @@ def minimum_norm_forces(L: np.ndarray, tau: np.ndarray, f_min: float, solver: st
         Muscle Jacobian (m/rad).
     tau : ndarray, shape (n,)
         Joint torque to produce (N m).
-    f_min : float
-        Lower bound on every force (N).
+    f_min : float or ndarray (m,)
+        Lower bound on every force, or on each (N).
     solver : str
         A :mod:`qpsolvers` solver name.
 
@@ -52,7 +52,7 @@ def minimum_norm_forces(L: np.ndarray, tau: np.ndarray, f_min: float, solver: st
         The forces (N), or ``None`` when the problem is infeasible.
     """
     if solver == "quadprog":
-        return _quadprog(L, np.asarray(tau, dtype=float), float(f_min))
+        return _quadprog(L, np.asarray(tau, dtype=float), f_min)
     import qpsolvers  # only for other solvers: it imports scipy.sparse (~0.2 s)
 
     m = L.shape[0]
@@ -61,7 +61,7 @@ def minimum_norm_forces(L: np.ndarray, tau: np.ndarray, f_min: float, solver: st
         q=np.zeros(m),
         A=-L.T,
         b=np.asarray(tau, dtype=float),
-        lb=np.full(m, float(f_min)),
+        lb=np.broadcast_to(np.asarray(f_min, dtype=float), (m,)).copy(),
         solver=solver,
     )
 
@@ -86,3 +86,35 @@ def static_pretension(skeleton: Skeleton, alpha: np.ndarray, params: RigParamete
             "the muscles cannot balance gravity there"
         )
     return f_link / (1.0 - params.mu_c)
+
+
+def rig_pretension(rig, pose) -> np.ndarray:
+    """Muscle forces ``f_0`` (N) that hold a :class:`~plant.rig.Rig` at rest at ``pose``.
+
+    The minimum-norm solution of eq. 14 for the gravity torque with each muscle's tendon loss
+    (eq. 58): ``-L^T ((1 - mu_c) f_0) = tau_G``, ``f_0 >= f_min``.
+
+    Raises
+    ------
+    ValueError
+        Naming the pose and the joint torques it needs, when no admissible forces hold it.
+    """
+    from .mjskeleton import MuJoCoSkeleton
+
+    skeleton = MuJoCoSkeleton(rig)
+    terms = skeleton.terms(pose)
+    transmission = 1.0 - rig.muscle["mu_c"]
+    # with f_link = (1 - mu_c) f: -L^T f_link = tau_G, f_link >= (1 - mu_c) f_min
+    f_link = minimum_norm_forces(terms.L, terms.tau_G, transmission * rig.muscle["f_min"])
+    if f_link is None:
+        torques = ", ".join(f"{n} {t:.4g}" for n, t in zip(rig.dof_names, terms.tau_G))
+        raise ValueError(
+            f"the muscles cannot hold the pose {np.round(np.asarray(pose, dtype=float), 6).tolist()}: it needs the joint torques "
+            f"[{torques}] N m against gravity, and no muscle forces >= f_min produce them (check the muscle paths' moment arms)"
+        )
+    return f_link / transmission
+
+
+def check_pose_holdable(rig, pose) -> None:
+    """Raise ``ValueError`` (naming the pose and its torques) if the muscles cannot hold ``pose`` at rest."""
+    rig_pretension(rig, pose)

@@ -69,6 +69,7 @@ def test_stability_conditions_hold_for_the_defaults_and_fail_for_a_violating_set
 def test_stability_command_prints_every_condition(capsys):
     from controllers.stability import main
 
-    assert main() == 0
-    out = capsys.readouterr().out
-    assert all(f"({n}) holds" in out for n in range(28, 33))
+    for rig in ("paper", "arm"):
+        assert main(["--rig", rig]) == 0
+        out = capsys.readouterr().out
+        assert f"rig '{rig}'" in out and all(f"({n}) holds" in out for n in range(28, 33))

@@ -1,12 +1,10 @@
-"""Physics invariants of the plant, and the compiled kernel against the numpy reference."""
+"""Physics invariants of the plant on the paper rig, and the generic plant against the analytic oracle."""
 
 import numpy as np
 import pytest
 
-from plant import Plant, RigParameters, state_derivative, total_energy
+from plant import Plant, RigParameters, SphericalJoint, rk4_step, state_derivative, total_energy
 from plant import quaternion as quat
-from plant.compiled import pack
-from plant._kernel import N_SCALARS
 
 FRICTIONLESS = dict(tau_s=0.0, tau_c=0.0, mu_v=0.0, mu_c=0.0)
 
@@ -15,10 +13,6 @@ def rotation_angle(a, b):
     """Angle (rad) of the rotation between two unit quaternions."""
     d = quat.multiply(quat.conjugate(a), b)
     return 2 * np.arctan2(np.linalg.norm(d[1:]), abs(d[0]))
-
-
-def test_packed_scalars_match_the_kernel_layout():
-    assert pack(RigParameters(), np.ones(5)).sc.shape == (N_SCALARS,)
 
 
 def test_energy_never_rises_with_shorted_motors_and_no_friction():
@@ -53,7 +47,7 @@ def test_initial_state_is_a_static_equilibrium_at_a_gravity_loaded_pose():
     dx = state_derivative(plant.x, plant.holding_voltage, params, plant.l_rest)
     assert np.max(np.abs(dx)) < 1e-10
     assert np.all(plant.f0 >= params.f_min - 1e-9)
-    assert np.linalg.norm(plant.skeleton.gravity_torque(alpha0)) > 0.1  # gravity really loads this pose
+    assert np.linalg.norm(SphericalJoint.from_parameters(params).gravity_torque(alpha0)) > 0.1  # gravity really loads this pose
 
 
 def test_a_muscle_lengthened_past_its_rest_length_carries_exactly_zero_force():
@@ -70,17 +64,16 @@ def test_a_muscle_lengthened_past_its_rest_length_carries_exactly_zero_force():
 
 
 @pytest.mark.parametrize("friction", ["low", "high"])
-def test_compiled_kernel_equals_the_numpy_reference(friction):
+def test_generic_plant_equals_the_analytic_oracle(friction):
     params = RigParameters.reference(friction, K_nl=2e5)
-    fast, reference = Plant(params), Plant(params, backend="numpy")
-    assert fast.backend == "compiled"
+    plant = Plant(params)  # MuJoCo's skeleton in the compiled kernel
+    x = plant.x.copy()
     for k in range(300):
-        v = fast.holding_voltage + 2.0 * np.sin(0.02 * k + np.arange(5))
-        fast.step(v, 1e-3)
-        reference.step(v, 1e-3)
-    np.testing.assert_allclose(fast.x, reference.x, rtol=0, atol=1e-12)
-    np.testing.assert_allclose(fast.f, reference.f, rtol=0, atol=1e-9)
-    assert rotation_angle(fast.alpha0, fast.alpha) > 1e-3  # it really moved
+        v = plant.holding_voltage + 2.0 * np.sin(0.02 * k + np.arange(5))
+        plant.step(v, 1e-3)
+        x = rk4_step(x, v, 1e-3, 2, params, plant.l_rest)  # the hand-written single-link model
+    np.testing.assert_allclose(plant.x, x, rtol=0, atol=1e-12)
+    assert rotation_angle(plant.alpha0, plant.alpha) > 1e-3  # it really moved
 
 
 def test_rk4_error_falls_with_the_fourth_power_of_the_step():

@@ -1,0 +1,395 @@
+"""A musculoskeletal rig described in MJCF and read with MuJoCo: skeleton, muscles, parameters.
+
+A rig file is an ordinary MJCF model:
+
+- **Skeleton**: bodies with ``<inertial>`` (or geom-derived inertia) and joints of type ``ball``
+  (pose: quaternion, velocity: body-frame angular velocity, as SPEC) or ``hinge``. Geoms are for
+  drawing only: the plant computes no contacts.
+- **Muscles**: every ``<spatial>`` tendon is one muscle, in file order, from its origin site via
+  any via-point sites (and wrapping geoms) to its insertion site. Its length is MuJoCo's
+  ``ten_length`` and its row of the muscle Jacobian ``L = dl/dq`` MuJoCo's tendon Jacobian.
+- **Parameters** (SPEC section 2) default to the reference rig's. Override them in ``<custom>``:
+  ``<numeric name="msk:K" data="4000"/>`` for the whole rig, ``<numeric name="msk:K:flexor"
+  data="6000"/>`` for the muscle (tendon) named ``flexor``. Muscle parameters are
+  :data:`~plant.parameters.MUSCLE_FIELDS` (one value per muscle); joint-friction parameters are
+  :data:`~plant.parameters.JOINT_FRICTION_FIELDS`, set for the whole rig or per joint
+  (``msk:tau_s:elbow``; a ball joint's value holds for its three body axes). Every value is
+  validated with the range of the :class:`~plant.RigParameters` field of the same name.
+- **Initial pose**: the keyframe named ``home`` if there is one, else ``qpos0``.
+
+Refused, with an error naming the file and the element: free and slide joints, joint limits,
+equality constraints, actuators, fixed tendons, tendon limits, and MuJoCo's own passive elements
+that would count twice (joint ``damping``, ``frictionloss``, ``armature``, ``stiffness``;
+tendon ``stiffness``, ``damping``, ``frictionloss``, ``armature``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+
+from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, RK4_STABILITY_LIMIT, MotorDrive, MuscleParameters, RigParameters, check_range
+
+__all__ = ["Rig", "Joint", "load_rig", "RIGS", "RigFileError"]
+
+#: The rigs shipped with the package, by name.
+RIGS = {"paper": Path(__file__).with_name("rigs") / "paper.xml", "arm": Path(__file__).with_name("rigs") / "arm.xml"}
+
+_PREFIX = "msk:"
+_BALL, _HINGE = 1, 3
+_JOINT_TYPES = {0: "free", 1: "ball", 2: "slide", 3: "hinge"}
+_WRAP_JOINT = 1  # mjWRAP_JOINT: a fixed tendon's element
+
+
+class RigFileError(ValueError):
+    """A rig file that cannot be used; the message names the file and the element."""
+
+
+@dataclass(frozen=True)
+class Joint:
+    """One joint of a rig: ``kind`` ``"ball"`` (4 pose entries, 3 body-frame rates) or ``"hinge"`` (1, 1).
+
+    ``qpos`` and ``dof`` are the first indices of the joint in the pose and velocity vectors.
+    """
+
+    name: str
+    kind: str
+    qpos: int
+    dof: int
+    body: str
+
+    @property
+    def nq(self) -> int:
+        return 4 if self.kind == "ball" else 1
+
+    @property
+    def nv(self) -> int:
+        return 3 if self.kind == "ball" else 1
+
+
+class Rig:
+    """A validated musculoskeletal rig: the MuJoCo model, its muscles, joints and parameters.
+
+    Build one with :func:`load_rig`. It is immutable: :meth:`replace` and :meth:`with_friction`
+    return new rigs that share the (never modified) MuJoCo model. Everything that simulates or
+    controls the rig (the plant, the controllers' models, the trajectory) builds its own
+    ``MjData`` from :attr:`model`.
+
+    Attributes
+    ----------
+    name : str
+        The model's name (``<mujoco model="...">``) or the file's stem.
+    path : Path or None
+        The file it was read from.
+    model : mujoco.MjModel
+    joints : tuple of Joint
+        In MuJoCo's order (the order of ``qpos`` and ``qvel``).
+    muscle_names : tuple of str
+        Tendon names in file order (unnamed tendons are ``muscle<i>``).
+    muscle : dict of str to ndarray (m,)
+        Per-muscle values of :data:`~plant.parameters.MUSCLE_FIELDS`.
+    joint_friction : dict of str to ndarray (nv,)
+        Per-degree-of-freedom values of :data:`~plant.parameters.JOINT_FRICTION_FIELDS`.
+    home : ndarray (nq,)
+        Initial pose.
+    digest : str
+        SHA-256 of the rig file's text.
+    """
+
+    def __init__(self, model, *, name: str, path: Path | None, text: str, muscle: Mapping[str, np.ndarray], joint_friction: Mapping[str, np.ndarray], home: np.ndarray) -> None:
+        self.model = model
+        self.name = name
+        self.path = path
+        self.text = text
+        self.digest = hashlib.sha256(text.encode()).hexdigest()
+        self.joints = _joints(model)
+        self.muscle_names = tuple(model.tendon(i).name or f"muscle{i + 1}" for i in range(model.ntendon))
+        self.muscle = {k: _frozen(muscle[k]) for k in MUSCLE_FIELDS}
+        self.joint_friction = {k: _frozen(joint_friction[k]) for k in JOINT_FRICTION_FIELDS}
+        self.home = _frozen(home)
+
+    def __deepcopy__(self, memo) -> "Rig":
+        return self  # immutable, and its MuJoCo model is never modified
+
+    # -- sizes and names ------------------------------------------------------------------------
+
+    @property
+    def nq(self) -> int:
+        """Size of the pose vector ``alpha``."""
+        return int(self.model.nq)
+
+    @property
+    def nv(self) -> int:
+        """Number of skeletal degrees of freedom ``n`` (size of ``q_dot``)."""
+        return int(self.model.nv)
+
+    @property
+    def n_muscles(self) -> int:
+        return int(self.model.ntendon)
+
+    @property
+    def gravity(self) -> np.ndarray:
+        """Gravity (m/s^2, world frame)."""
+        return np.array(self.model.opt.gravity)
+
+    @property
+    def dof_names(self) -> tuple[str, ...]:
+        """One name per degree of freedom: ``shoulder_x``, ``shoulder_y``, ``shoulder_z`` for a ball (body axes), the name for a hinge."""
+        names: list[str] = []
+        for j in self.joints:
+            names += [f"{j.name}_{a}" for a in "xyz"] if j.kind == "ball" else [j.name]
+        return tuple(names)
+
+    @property
+    def pose_names(self) -> tuple[str, ...]:
+        """One name per pose entry: ``shoulder_eta``, ``shoulder_ex``, ... for a ball, the name for a hinge."""
+        names: list[str] = []
+        for j in self.joints:
+            names += [f"{j.name}_{a}" for a in ("eta", "ex", "ey", "ez")] if j.kind == "ball" else [j.name]
+        return tuple(names)
+
+    @property
+    def drive(self) -> "MotorDrive":
+        """The muscles' drive quantities as arrays over muscles (``drive.g2[i]`` is muscle i's ``g2``)."""
+        return _Drive(self.muscle)
+
+    def muscle_parameters(self, i: int) -> MuscleParameters:
+        """Muscle ``i``'s (0-based) drive parameters as one object."""
+        return MuscleParameters(**{k: float(v[i]) for k, v in self.muscle.items()})
+
+    def __repr__(self) -> str:
+        joints = ", ".join(f"{j.name} ({j.kind})" for j in self.joints)
+        return f"Rig({self.name!r}: {joints}; {self.n_muscles} muscles)"
+
+    # -- variants -------------------------------------------------------------------------------
+
+    def replace(self, **values: Any) -> "Rig":
+        """A copy with parameters changed for the whole rig (a scalar) or per muscle / per dof (an array)."""
+        muscle = dict(self.muscle)
+        friction = dict(self.joint_friction)
+        for name, value in values.items():
+            if name in MUSCLE_FIELDS:
+                muscle[name] = _broadcast(name, value, self.n_muscles, self.muscle_names, "muscle")
+            elif name in JOINT_FRICTION_FIELDS:
+                friction[name] = _broadcast(name, value, self.nv, self.dof_names, "degree of freedom")
+            else:
+                raise ValueError(f"unknown rig parameter {name!r}; known: {sorted(MUSCLE_FIELDS + JOINT_FRICTION_FIELDS)}")
+        return Rig(self.model, name=self.name, path=self.path, text=self.text, muscle=muscle, joint_friction=friction, home=self.home)
+
+    def with_friction(self, friction: str | None) -> "Rig":
+        """The rig at a friction preset (``"low"`` or ``"high"``: ``tau_s``, ``tau_c`` for every dof and ``mu_c`` for every muscle); ``None`` keeps the file's values."""
+        if friction is None:
+            return self
+        if friction not in FRICTION_PRESETS:
+            raise ValueError(f"friction must be one of {sorted(FRICTION_PRESETS)}, got {friction!r}")
+        return self.replace(**FRICTION_PRESETS[friction])
+
+    @classmethod
+    def from_parameters(cls, params: RigParameters) -> "Rig":
+        """The paper rig with the parameters of a :class:`~plant.RigParameters` (geometry, inertia, every scalar)."""
+        import mujoco
+
+        from .mjcf import paper_mjcf
+
+        text = paper_mjcf(params)
+        model = mujoco.MjModel.from_xml_string(text)
+        muscle = {k: np.full(params.n_muscles, float(getattr(params, k))) for k in MUSCLE_FIELDS}
+        friction = {k: np.full(model.nv, float(getattr(params, k))) for k in JOINT_FRICTION_FIELDS}
+        return cls(model, name="paper", path=None, text=text, muscle=muscle, joint_friction=friction, home=np.array(model.qpos0))
+
+    # -- the RK4 stability bound (SPEC section 1, generalised) ------------------------------------
+
+    def friction_slopes(self) -> np.ndarray:
+        """Slope ``b_j = tau_s / omega_eps + mu_v`` (N m s/rad) of each dof's friction near rest."""
+        f = self.joint_friction
+        return f["tau_s"] / f["omega_eps"] + f["mu_v"]
+
+    def friction_rate(self, pose: np.ndarray | None = None) -> float:
+        """Largest eigenvalue (1/s) of ``H^-1 B`` at ``pose`` (default the home pose), ``B = diag(b_j)``.
+
+        Near rest the joint friction acts as the damper ``B`` on the skeleton; explicit RK4 is
+        stable while ``dt`` times this rate stays below 2.78. On one body on a ball joint it is
+        ``b / I_min``, the bound of SPEC section 1.
+        """
+        from scipy.linalg import eigh
+
+        from .mjskeleton import MuJoCoSkeleton
+
+        b = self.friction_slopes()
+        if not np.any(b > 0.0):
+            return 0.0
+        H = MuJoCoSkeleton(self).mass_matrix(self.home if pose is None else pose)
+        return float(eigh(np.diag(b), H, eigvals_only=True)[-1])
+
+    def max_stable_substep(self) -> float:
+        """Largest stable RK4 substep (s) under the regularised joint friction."""
+        rate = self.friction_rate()
+        return math.inf if rate == 0.0 else RK4_STABILITY_LIMIT / rate
+
+    def min_substeps(self, step: float) -> int:
+        """Smallest number of RK4 substeps that keeps a communication step ``step`` (s) stable."""
+        return int(math.floor(step / self.max_stable_substep())) + 1
+
+
+class _Drive(MotorDrive):
+    """Per-muscle arrays with the formulas of :class:`~plant.parameters.MotorDrive`, evaluated elementwise."""
+
+    def __init__(self, muscle: Mapping[str, np.ndarray]) -> None:
+        self.__dict__.update(muscle)
+
+
+def _frozen(a) -> np.ndarray:
+    a = np.array(a, dtype=float)
+    a.setflags(write=False)
+    return a
+
+
+def _broadcast(name: str, value, n: int, labels, what: str) -> np.ndarray:
+    info = RigParameters.field_info()[name]
+    values = np.broadcast_to(np.asarray(value, dtype=float), (n,)) if np.ndim(value) == 0 else np.asarray(value, dtype=float)
+    if values.shape != (n,):
+        raise ValueError(f"{name} must be one number or {n} (one per {what}), got shape {values.shape}")
+    return np.array([check_range(f"{name} of {label}", v, info["range"], info["unit"]) for label, v in zip(labels, values)])
+
+
+def _joints(model) -> tuple[Joint, ...]:
+    return tuple(
+        Joint(model.joint(j).name or f"joint{j + 1}", _JOINT_TYPES[int(model.jnt_type[j])], int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j]), model.body(int(model.jnt_bodyid[j])).name)
+        for j in range(model.njnt)
+    )
+
+
+def _refuse(source: str, message: str) -> RigFileError:
+    return RigFileError(f"{source}: {message}")
+
+
+def _validate_model(model, source: str) -> None:
+    """Refuse what the plant does not model, or would model twice."""
+    for j in range(model.njnt):
+        name = model.joint(j).name or f"#{j + 1}"
+        kind = _JOINT_TYPES[int(model.jnt_type[j])]
+        if kind not in ("ball", "hinge"):
+            raise _refuse(source, f"joint '{name}' is a {kind} joint; a rig has ball and hinge joints only")
+        if model.jnt_limited[j]:
+            raise _refuse(source, f"joint '{name}' has a range (limit); joint limits are not modelled, remove range/limited")
+        if model.jnt_stiffness[j] != 0.0:
+            raise _refuse(source, f"joint '{name}' has stiffness = {model.jnt_stiffness[j]:g}; MuJoCo's passive joint springs are not part of the plant")
+        dofs = range(int(model.jnt_dofadr[j]), int(model.jnt_dofadr[j]) + (3 if kind == "ball" else 1))
+        for attribute, field in (("damping", model.dof_damping), ("frictionloss", model.dof_frictionloss), ("armature", model.dof_armature)):
+            if any(field[d] != 0.0 for d in dofs):
+                raise _refuse(source, f"joint '{name}' has {attribute} = {field[dofs[0]]:g}; the plant models joint friction itself (msk:tau_s, msk:tau_c, msk:mu_v ...), so MuJoCo's would count twice")
+    for b in range(1, model.nbody):
+        if model.body_dofnum[b] > 0 and model.body_mass[b] <= 0.0:
+            raise _refuse(source, f"body '{model.body(b).name}' moves but has no mass; give it an <inertial> or a geom with mass")
+    if model.neq:
+        raise _refuse(source, f"equality constraint '{model.eq(0).name or '#1'}' found; a rig has no equality constraints")
+    if model.nu:
+        raise _refuse(source, f"actuator '{model.actuator(0).name or '#1'}' found; the muscles are the rig's only actuators (spatial tendons)")
+    if model.ntendon == 0:
+        raise _refuse(source, "no spatial tendons; every muscle is a <spatial> tendon from an origin site to an insertion site")
+    for t in range(model.ntendon):
+        name = model.tendon(t).name or f"#{t + 1}"
+        if model.wrap_type[model.tendon_adr[t]] == _WRAP_JOINT:
+            raise _refuse(source, f"tendon '{name}' is a fixed tendon; muscles are <spatial> tendons")
+        if model.tendon_limited[t]:
+            raise _refuse(source, f"tendon '{name}' has a range (limit); tendon limits are not modelled")
+        for attribute, field in (("stiffness", model.tendon_stiffness), ("damping", model.tendon_damping), ("frictionloss", model.tendon_frictionloss), ("armature", model.tendon_armature)):
+            if field[t] != 0.0:
+                raise _refuse(source, f"tendon '{name}' has {attribute} = {field[t]:g}; the plant models the muscle's spring and tendon friction itself (msk:K, msk:mu_c ...)")
+
+
+def _overrides(model, source: str, muscle_names, joints) -> tuple[dict, dict]:
+    """Parameters of the file: reference defaults, then ``msk:NAME``, then ``msk:NAME:ELEMENT``."""
+    info = RigParameters.field_info()
+    default = RigParameters()
+    m, nv = model.ntendon, model.nv
+    muscle = {k: np.full(m, float(getattr(default, k))) for k in MUSCLE_FIELDS}
+    friction = {k: np.full(nv, float(getattr(default, k))) for k in JOINT_FRICTION_FIELDS}
+    joint_dofs = {j.name: range(j.dof, j.dof + j.nv) for j in joints}
+    entries = []
+    for k in range(model.nnumeric):
+        name = model.numeric(k).name
+        if not name.startswith(_PREFIX):
+            continue
+        parts = name[len(_PREFIX):].split(":")
+        field = parts[0]
+        if field not in MUSCLE_FIELDS + JOINT_FRICTION_FIELDS or len(parts) > 2:
+            raise _refuse(source, f"unknown parameter <numeric name=\"{name}\">; known: msk:NAME or msk:NAME:ELEMENT with NAME one of {', '.join(MUSCLE_FIELDS + JOINT_FRICTION_FIELDS)}")
+        data = model.numeric_data[model.numeric_adr[k] : model.numeric_adr[k] + model.numeric_size[k]]
+        if data.size != 1:
+            raise _refuse(source, f"<numeric name=\"{name}\"> must hold one number, got {data.size}")
+        try:
+            value = check_range(name, data[0], info[field]["range"], info[field]["unit"])
+        except ValueError as error:
+            raise _refuse(source, str(error)) from None
+        entries.append((len(parts), field, parts[1] if len(parts) == 2 else None, value, name))
+    for _, field, element, value, name in sorted(entries, key=lambda e: e[0]):  # rig-wide first, then per element
+        if field in MUSCLE_FIELDS:
+            target = muscle[field]
+            if element is None:
+                target[:] = value
+            elif element in muscle_names:
+                target[muscle_names.index(element)] = value
+            else:
+                raise _refuse(source, f"<numeric name=\"{name}\"> names muscle '{element}', which is not a tendon of the rig; tendons: {', '.join(muscle_names)}")
+        else:
+            target = friction[field]
+            if element is None:
+                target[:] = value
+            elif element in joint_dofs:
+                target[list(joint_dofs[element])] = value
+            else:
+                raise _refuse(source, f"<numeric name=\"{name}\"> names joint '{element}', which is not a joint of the rig; joints: {', '.join(joint_dofs)}")
+    return muscle, friction
+
+
+def load_rig(rig: "str | Path | Rig") -> Rig:
+    """Load a rig: ``"paper"`` or ``"arm"`` (shipped with the package), or the path of an MJCF file.
+
+    Raises
+    ------
+    RigFileError
+        For a file that is missing, not valid MJCF, or describes something the plant does not
+        model; the message names the file and the element.
+    """
+    if isinstance(rig, Rig):
+        return rig
+    import mujoco
+
+    if isinstance(rig, str) and rig in RIGS:
+        path = RIGS[rig]
+    else:
+        path = Path(rig)
+        if not path.is_file():
+            raise RigFileError(f"rig {str(rig)!r} is neither a shipped rig ({', '.join(RIGS)}) nor an existing MJCF file")
+    source = str(path)
+    try:
+        model = mujoco.MjModel.from_xml_path(source)
+    except ValueError as error:
+        raise _refuse(source, f"not a valid MJCF model: {error}") from None
+    _validate_model(model, source)
+    joints = _joints(model)
+    muscle_names = tuple(model.tendon(i).name or f"muscle{i + 1}" for i in range(model.ntendon))
+    muscle, friction = _overrides(model, source, muscle_names, joints)
+    key = next((k for k in range(model.nkey) if model.key(k).name == "home"), None)
+    home = np.array(model.key_qpos[key]) if key is not None else np.array(model.qpos0)
+    name = _model_name(model)
+    loaded = Rig(model, name=path.stem if name in ("", "MuJoCo Model") else name, path=path, text=path.read_text(), muscle=muscle, joint_friction=friction, home=home)
+    from .statics import check_pose_holdable
+
+    try:
+        check_pose_holdable(loaded, loaded.home)
+    except ValueError as error:
+        raise _refuse(source, f"home pose: {error}") from None
+    return loaded
+
+
+def _model_name(model) -> str:
+    """The ``model`` attribute of ``<mujoco>`` (MuJoCo stores it first in ``names``)."""
+    raw = bytes(model.names)
+    return raw[: raw.index(b"\0")].decode() if raw else ""
