@@ -69,6 +69,7 @@ class MuJoCoSkeleton:
         self._kernel = load_mj_kernel()
         self._joints = joint_table(rig)
         self.balls = tuple(j.dof for j in rig.joints if j.kind == "ball")
+        self.n_pose, self.n_dof = rig.nq, rig.nv
         nv, m = rig.nv, rig.n_muscles
         self._mj = np.array([rig.model._address, self.data._address], dtype=np.uint64)
         self._structure = (np.array(rig.model.ten_J_rownnz), np.array(rig.model.ten_J_rowadr), np.array(rig.model.ten_J_colind))
@@ -153,6 +154,21 @@ class MuJoCoSkeleton:
         """Gravitational potential energy ``-sum_b m_b g . x_b`` (J) of the bodies' centres of mass."""
         self._forward(pose)
         return float(-np.sum(self.model.body_mass[:, None] * self.data.xipos * self.model.opt.gravity))
+
+    def point_positions(self, pose, body: str, points) -> np.ndarray:
+        """World positions (m) of points given in the frame of ``body`` (rows), at ``pose``."""
+        self._forward(pose)
+        b = self.model.body(body).id
+        return np.asarray(points, dtype=float) @ self.data.xmat[b].reshape(3, 3).T + self.data.xpos[b]
+
+    def point_jacobians(self, pose, body: str, points) -> np.ndarray:
+        """World velocity Jacobians (k, 3, nv) of points fixed in ``body`` (rows, body frame): ``x_dot = J q_dot``."""
+        world = self.point_positions(pose, body, points)
+        b = self.model.body(body).id
+        out = np.zeros((len(world), 3, self.rig.nv))
+        for k, x in enumerate(world):
+            self._mujoco.mj_jac(self.model, self.data, out[k], None, x, b)
+        return out
 
     def site_positions(self, pose) -> np.ndarray:
         """World positions (m) of every site, shape (nsite, 3)."""

@@ -1,4 +1,5 @@
-"""Muscles: straight-line kinematics (eqs. 6-9), series elasticity (eq. 5), motor (eq. 4).
+"""Muscles: series elasticity (eq. 5) and motor (eq. 4) for every rig; straight-line kinematics (eqs. 6-9)
+of the paper rig's analytic model (any rig's muscle paths come from MuJoCo's tendons).
 
 Vectorised over muscles: the i-th row of every array belongs to muscle i.
 """
@@ -8,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from .parameters import RigParameters
-from .skeleton import Skeleton
+from .skeleton import SphericalJoint
 
 __all__ = [
     "muscle_vectors",
@@ -22,17 +23,17 @@ __all__ = [
 ]
 
 
-def muscle_vectors(skeleton: Skeleton, alpha: np.ndarray, params: RigParameters) -> np.ndarray:
+def muscle_vectors(skeleton: SphericalJoint, alpha: np.ndarray, params: RigParameters) -> np.ndarray:
     """Vectors ``R p_i - o_i`` (m, world frame) from each origin to its insertion, shape (m, 3)."""
     return skeleton.point_positions(alpha, params.insertions) - params.origins
 
 
-def muscle_lengths(skeleton: Skeleton, alpha: np.ndarray, params: RigParameters) -> np.ndarray:
+def muscle_lengths(skeleton: SphericalJoint, alpha: np.ndarray, params: RigParameters) -> np.ndarray:
     """Straight-line muscle lengths ``l_i = |R p_i - o_i|`` (m), shape (m,)."""
     return np.linalg.norm(muscle_vectors(skeleton, alpha, params), axis=1)
 
 
-def muscle_jacobian(skeleton: Skeleton, alpha: np.ndarray, params: RigParameters, R: np.ndarray | None = None) -> np.ndarray:
+def muscle_jacobian(skeleton: SphericalJoint, alpha: np.ndarray, params: RigParameters, R: np.ndarray | None = None) -> np.ndarray:
     """Muscle Jacobian ``L = dl/dq`` (m/rad), shape (m, n_dof), eq. 9.
 
     Row i is ``u_i^T J_i`` with the unit direction ``u_i`` from origin to

@@ -304,6 +304,9 @@ MUSCLE_FIELDS = ("K", "K_nl", "r_s", "N", "eta_G", "R_A", "c_M", "J_m", "V_max",
 JOINT_FRICTION_FIELDS = ("tau_s", "tau_c", "mu_v", "omega_s", "delta_s", "omega_eps")
 
 
+_RIG_FIELDS = {f.name: f for f in dataclasses.fields(RigParameters)}
+
+
 @dataclass(frozen=True)
 class MuscleParameters(MotorDrive):
     """One muscle's drive: motor, gearhead, spindle, series spring and tendon friction (SI).
@@ -312,17 +315,17 @@ class MuscleParameters(MotorDrive):
     names; the defaults are the reference rig's.
     """
 
-    K: float = 5000.0
-    K_nl: float = 0.0
-    r_s: float = 0.006
-    N: float = 53.0
-    eta_G: float = 0.75
-    R_A: float = 2.32
-    c_M: float = 0.0234
-    J_m: float = 1.03e-6
-    V_max: float = 24.0
-    f_min: float = 5.0
-    mu_c: float = 0.0
+    K: float = _RIG_FIELDS["K"].default
+    K_nl: float = _RIG_FIELDS["K_nl"].default
+    r_s: float = _RIG_FIELDS["r_s"].default
+    N: float = _RIG_FIELDS["N"].default
+    eta_G: float = _RIG_FIELDS["eta_G"].default
+    R_A: float = _RIG_FIELDS["R_A"].default
+    c_M: float = _RIG_FIELDS["c_M"].default
+    J_m: float = _RIG_FIELDS["J_m"].default
+    V_max: float = _RIG_FIELDS["V_max"].default
+    f_min: float = _RIG_FIELDS["f_min"].default
+    mu_c: float = _RIG_FIELDS["mu_c"].default
 
     def __post_init__(self) -> None:
         info = RigParameters.field_info()

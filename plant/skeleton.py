@@ -1,9 +1,9 @@
-"""Skeletal dynamics (eqs. 1-3) behind a small interface.
+"""Skeletal dynamics (eqs. 1-3) behind a small interface, and the paper rig's analytic skeleton.
 
-The muscle code needs only where a body point is and how it moves
-(:meth:`Skeleton.point_positions`, :meth:`Skeleton.point_jacobians`); the
-joint-space dynamics need ``H``, ``C``, ``tau_G`` and the pose map ``A``. A
-skeleton with more joints implements the same methods.
+The joint-space dynamics need ``H``, ``C``, ``tau_G`` and the pose map ``A``; muscle paths need
+where body points are and how they move. :class:`plant.mjskeleton.MuJoCoSkeleton` implements
+the interface for any rig (points named by their body); :class:`SphericalJoint`, one link on a
+ball joint written out by hand, is the paper rig's and the test oracle's.
 """
 
 from __future__ import annotations
@@ -18,10 +18,10 @@ __all__ = ["Skeleton", "SphericalJoint"]
 
 
 class Skeleton(Protocol):
-    """What the muscle and dynamics code needs from a skeleton.
+    """What the dynamics and the controllers need from a skeleton.
 
-    ``n_pose`` is the size of the pose vector ``alpha``, ``n_dof`` of the
-    velocity ``q_dot``.
+    ``n_pose`` is the size of the pose vector ``alpha``, ``n_dof`` of the velocity ``q_dot``.
+    ``coriolis`` returns the matrix ``C(alpha, q_dot)`` with ``H_dot - 2C`` skew-symmetric.
     """
 
     n_pose: int
@@ -34,12 +34,6 @@ class Skeleton(Protocol):
     def gravity_torque(self, alpha: np.ndarray) -> np.ndarray: ...
 
     def pose_map(self, alpha: np.ndarray) -> np.ndarray: ...
-
-    def point_positions(self, alpha: np.ndarray, points: np.ndarray) -> np.ndarray: ...
-
-    def point_jacobians(self, alpha: np.ndarray, points: np.ndarray) -> np.ndarray: ...
-
-    def projected_point_jacobians(self, alpha: np.ndarray, points: np.ndarray, directions: np.ndarray) -> np.ndarray: ...
 
 
 class SphericalJoint:

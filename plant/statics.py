@@ -8,7 +8,7 @@ import quadprog
 from .friction import tendon_transmission
 from .muscles import muscle_jacobian
 from .parameters import RigParameters
-from .skeleton import Skeleton
+from .skeleton import SphericalJoint
 
 __all__ = ["minimum_norm_forces", "static_pretension", "rig_pretension", "check_pose_holdable"]
 
@@ -66,8 +66,8 @@ def minimum_norm_forces(L: np.ndarray, tau: np.ndarray, f_min, solver: str = "qu
     )
 
 
-def static_pretension(skeleton: Skeleton, alpha: np.ndarray, params: RigParameters) -> np.ndarray:
-    """Muscle forces ``f_0`` (N) that hold the link at rest at pose ``alpha``.
+def static_pretension(skeleton: SphericalJoint, alpha: np.ndarray, params: RigParameters) -> np.ndarray:
+    """Muscle forces ``f_0`` (N) that hold the paper rig's link at rest at pose ``alpha`` (the analytic oracle; any rig: :func:`rig_pretension`).
 
     The minimum-norm solution of eq. 14 for the gravity torque, with the tendon
     loss of eq. 58: ``-L^T (1 - mu_c) f_0 = tau_G``, ``f_0 >= f_min``.

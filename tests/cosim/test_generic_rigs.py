@@ -66,3 +66,29 @@ def test_metrics_of_several_joints_combine_the_per_joint_errors():
     metrics = result.metrics()
     assert metrics["mean_error"] == pytest.approx(result.angle_error.mean())
     assert metrics["max_error_elbow"] == pytest.approx(e[:, 1].max())
+
+
+def test_the_drawing_follows_each_muscle_through_its_via_points():
+    from cosim.draw import rig_drawing
+
+    rig = load_rig("arm")
+    drawing = rig_drawing(rig)
+    paths = dict(zip(drawing["muscle_names"], drawing["paths"]))
+    assert len(paths["biceps"]) == 3 and len(paths["flexor"]) == 2
+    np.testing.assert_allclose(paths["biceps"][0], rig.model.site("o_biceps").pos)  # origin on the torso (world)
+    np.testing.assert_allclose(paths["biceps"][2], [0.025, 0.0, -0.34])  # insertion on the forearm, home pose
+    assert len(drawing["joints"]) == 2 and len(drawing["segments"]) >= 2
+
+
+def test_cosim_draw_and_the_direct_table_take_a_rig(tmp_path):
+    from cosim.cli import main
+    from cosim.direct import run_table
+
+    assert main(["draw", "--rig", "arm", "--out", str(tmp_path / "arm.png")]) == 0
+    assert (tmp_path / "arm.png").stat().st_size > 10_000
+    out = run_table("arm", tmp_path / "table", stop_time=0.5)
+    rows = (out / "direct.md").read_text().splitlines()
+    assert len(rows) == 2 + 6 and "mean elbow (rad)" in rows[0]
+    assert (out / "joint_errors.png").exists()
+    with pytest.raises(SystemExit):
+        main(["draw", "--rig", str(tmp_path / "missing.xml")])

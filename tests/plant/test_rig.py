@@ -231,3 +231,13 @@ def test_sensor_noise_perturbs_every_joint_of_a_rig():
     assert np.linalg.norm(alpha_m[:4]) == pytest.approx(1.0)
     assert 0.0 < abs(alpha_m[4] - plant.alpha[4]) < 0.01  # the elbow angle is measured with noise
     assert np.all(omega_m != plant.omega)
+
+
+def test_point_jacobians_of_the_forearm_match_finite_differences():
+    skeleton = MuJoCoSkeleton(ARM)
+    points = np.array([[0.0, 0.0, -0.25], [0.03, 0.01, -0.1]])
+    eps = 1e-6
+    for pose in random_poses(ARM, 5, seed=8):
+        J = skeleton.point_jacobians(pose, "forearm", points)
+        fd = np.stack([(skeleton.point_positions(moved(ARM, pose, k, eps), "forearm", points) - skeleton.point_positions(moved(ARM, pose, k, -eps), "forearm", points)) / (2 * eps) for k in range(ARM.nv)], axis=-1)
+        np.testing.assert_allclose(J, fd, atol=1e-8)
