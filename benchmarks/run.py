@@ -47,20 +47,20 @@ def _latency_us(fn, number: int, repeats: int) -> dict:
     return _stats([t / number * 1e6 for t in timeit.repeat(fn, number=number, repeat=repeats)])
 
 
-def loops(stop_time: float, repeats: int, fmu_dir: Path) -> list[dict]:
+def loops(stop_time: float, repeats: int, fmu_dir: Path, rig: str = "paper") -> list[dict]:
     import cosim
     from cosim.direct import run_direct
 
     rows = []
     for loop in ("cfc", "dsc", "adsc"):
         friction = "low" if loop != "adsc" else "high"
-        direct = _timed(lambda: run_direct(loop, friction, stop_time), repeats)
+        direct = _timed(lambda: run_direct(loop, friction, stop_time, rig=rig), repeats)
         for layout in ("distributed", "bank"):
-            cosim.run(loop, friction, stop_time=min(stop_time, 0.2), fmu_dir=fmu_dir, layout=layout)  # warm
-            fmi = _timed(lambda: cosim.run(loop, friction, stop_time=stop_time, fmu_dir=fmu_dir, layout=layout), repeats)
+            cosim.run(loop, friction, stop_time=min(stop_time, 0.2), fmu_dir=fmu_dir, layout=layout, rig=rig)  # warm
+            fmi = _timed(lambda: cosim.run(loop, friction, stop_time=stop_time, fmu_dir=fmu_dir, layout=layout, rig=rig), repeats)
             rows.append(
                 {
-                    "loop": loop, "friction": friction, "layout": layout, "stop_time": stop_time, "wall": fmi,
+                    "rig": rig, "loop": loop, "friction": friction, "layout": layout, "stop_time": stop_time, "wall": fmi,
                     "real_time_factor": stop_time / fmi["median"], "direct": direct, "overhead_ratio": fmi["median"] / direct["median"],
                 }
             )
@@ -193,7 +193,7 @@ def measure(quick: bool = False) -> dict:
     return {
         "machine": {"python": platform.python_version(), "processor": platform.processor() or platform.machine(), "cores": __import__("os").cpu_count()},
         "quick": quick,
-        "loops": loops(stop, repeats, fmu_dir),
+        "loops": loops(stop, repeats, fmu_dir) + loops(stop, repeats, project_fmu_dir(rig="arm"), "arm"),
         "libcosim": libcosim(stop, repeats, fmu_dir),
         "processes": processes(stop, 1 if quick else repeats),
         "latency_us": latencies(number, 3 if not quick else 1, fmu_dir),
@@ -205,11 +205,11 @@ def table(r: dict) -> str:
     def spread(s):
         return f"{s['median']:.3g} ({s['min']:.3g}-{s['max']:.3g})"
 
-    lines = ["| loop | layout | wall (s), median (min-max) | real-time factor | direct, no FMI (s) | master / direct |", "| --- | --- | --- | --- | --- | --- |"]
+    lines = ["| rig | loop | layout | wall (s), median (min-max) | real-time factor | direct, no FMI (s) | master / direct |", "| --- | --- | --- | --- | --- | --- | --- |"]
     for row in r["loops"]:
-        lines.append(f"| {row['loop']} ({row['friction']}) | {row['layout']} | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | {spread(row['direct'])} | {row['overhead_ratio']:.2f} |")
+        lines.append(f"| {row.get('rig', 'paper')} | {row['loop']} ({row['friction']}) | {row['layout']} | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | {spread(row['direct'])} | {row['overhead_ratio']:.2f} |")
     for row in r["libcosim"]:
-        lines.append(f"| {row['loop']} ({row['friction']}) | libcosim, distributed | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | | |")
+        lines.append(f"| paper | {row['loop']} ({row['friction']}) | libcosim, distributed | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | | |")
     lines += ["", "| whole process | wall (s) | real-time factor |", "| --- | --- | --- |"]
     lines += [f"| `{row['command']}` ({row['stop_time']:g} s) | {spread(row['wall'])} | {row['real_time_factor']:.1f}x |" for row in r["processes"]]
     lines += ["", "| call | latency (us), median (min-max) |", "| --- | --- |"]

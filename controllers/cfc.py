@@ -10,7 +10,16 @@ from .distribution import ForceDistribution
 from .gains import CFCGains
 from .model import RigModel
 
-__all__ = ["CFCCentral", "ForceController"]
+__all__ = ["CFCCentral", "ForceController", "per_muscle"]
+
+
+def per_muscle(params, n: int) -> list:
+    """``n`` drives: ``params`` repeated when it is one drive, else the sequence itself (checked to have ``n``)."""
+    if isinstance(params, (list, tuple)):
+        if len(params) != n:
+            raise ValueError(f"expected {n} muscle drives, got {len(params)}")
+        return list(params)
+    return [params] * n
 
 
 class CFCCentral:
@@ -70,8 +79,9 @@ class ForceController:
     ``I`` of the force error stops while the output is saturated in the
     direction the error pushes (conditional integration).
 
-    ``params`` holds the muscles' drive (:class:`~plant.RigParameters` or one muscle's
-    :class:`~plant.MuscleParameters`: ``R_A``, ``r_s``, ``N``, ``eta_G``, ``c_M``, ``V_max``).
+    ``params`` is the muscles' drive (:class:`~plant.RigParameters` or a
+    :class:`~plant.MuscleParameters`: ``R_A``, ``r_s``, ``N``, ``eta_G``, ``c_M``, ``V_max``), the
+    same for all ``n`` muscles, or a sequence of ``n`` drives, one per muscle.
     Arrays are per muscle; one instance per muscle uses arrays of length 1. The
     law runs as scalar code per muscle: at five muscles that is faster than
     numpy, and one muscle computes the same numbers alone or in a bank.
@@ -81,7 +91,9 @@ class ForceController:
         self.params = params
         self.gains = gains or CFCGains()
         self.n = n
-        self._feedforward = params.R_A * params.r_s / (params.N * params.eta_G * params.c_M)
+        drives = per_muscle(params, n)
+        self._feedforward = [p.R_A * p.r_s / (p.N * p.eta_G * p.c_M) for p in drives]
+        self._v_max = [p.V_max for p in drives]
         self._v = np.zeros(n)
         self.reset()
 
@@ -99,8 +111,8 @@ class ForceController:
 
     def step(self, f_d, f, h: float) -> np.ndarray:
         """Voltages (V) for desired forces ``f_d`` and measured forces ``f`` (N); ``h`` is the step (s)."""
-        kp, ki, v_max, ff, T = self.gains.kp, self.gains.ki, self.params.V_max, self._feedforward, self.gains.T_f
-        out, integral, filtered = self._v, self.integral, self.filtered
+        kp, ki, T = self.gains.kp, self.gains.ki, self.gains.T_f
+        out, integral, filtered, feedforward, limits = self._v, self.integral, self.filtered, self._feedforward, self._v_max
         a = 1.0 - math.exp(-h / T) if T > 0.0 else 1.0
         rows = (x.tolist() if isinstance(x, np.ndarray) else list(np.atleast_1d(x)) for x in (f_d, f))
         for i, (fd, fi) in enumerate(zip(*rows)):
@@ -108,7 +120,8 @@ class ForceController:
                 filtered[i] = fi if math.isnan(filtered[i]) else filtered[i] + a * (fi - filtered[i])
                 fi = filtered[i]
             e = fd - fi
-            v = ff * fd + kp * e + ki * integral[i]
+            v_max = limits[i]
+            v = feedforward[i] * fd + kp * e + ki * integral[i]
             if not (abs(v) >= v_max and (e > 0.0) == (v > 0.0) and e != 0.0):
                 integral[i] += e * h
             out[i] = min(max(v, -v_max), v_max)

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from .cfc import per_muscle
 from .distribution import ForceDistribution
 from .gains import DSCGains
 from .model import RigModel
@@ -79,8 +80,9 @@ class DSCMuscle:
     ``s_dot = (phi - s) / mu`` (eq. 25) before ``s += (1 - exp(-h/mu)) (phi - s)``.
     On the first step the filters start at their inputs (``s1 = phi1``, ``s2 = phi2``).
 
-    ``params`` holds the muscles' drive (:class:`~plant.RigParameters` or one muscle's
-    :class:`~plant.MuscleParameters`: ``g1``, ``g2``, ``motor_damping``, ``r_s``, ``J_T``, ``V_max``).
+    ``params`` is the muscles' drive (:class:`~plant.RigParameters` or a
+    :class:`~plant.MuscleParameters`: ``g1``, ``g2``, ``motor_damping``, ``r_s``, ``J_T``, ``V_max``),
+    the same for all ``n`` muscles, or a sequence of ``n`` drives, one per muscle.
     The law runs as scalar code per muscle: at five muscles that is faster than
     numpy, and one muscle computes the same numbers alone or in a bank.
     """
@@ -89,6 +91,7 @@ class DSCMuscle:
         self.params = params
         self.gains = gains or DSCGains()
         self.n = n
+        self._drive = [(p.g1, p.g2, p.motor_damping, p.r_s / p.J_T, p.V_max) for p in per_muscle(params, n)]
         self._v = np.zeros(n)
         self._decay = (None, None, 0.0, 0.0)  # (h, gains) -> filter factors 1 - exp(-h/mu)
         self.reset()
@@ -115,13 +118,13 @@ class DSCMuscle:
 
     def step(self, phi1, phi2_ffw, f, theta_dot, h: float) -> np.ndarray:
         """Voltages (V) from the central outputs and the measured force (N) and spindle velocity (rad/s)."""
-        g, p = self.gains, self.params
-        g1, g2, damping, load, v_max = p.g1, p.g2, p.motor_damping, p.r_s / p.J_T, p.V_max
+        g, drive = self.gains, self._drive
         mu1, mu2, lambda2, lambda3 = g.mu1, g.mu2, g.Lambda2, g.Lambda3
         a1, a2 = self._factors(h)
         s1, s2, out = self.s1, self.s2, self._v
         columns = (x.tolist() if isinstance(x, np.ndarray) else list(np.atleast_1d(x)) for x in (phi1, phi2_ffw, f, theta_dot))
         for i, (p1, ffw, fi, td) in enumerate(zip(*columns)):
+            g1, g2, damping, load, v_max = drive[i]
             if not self.started:
                 s1[i] = p1
             s1_dot = (p1 - s1[i]) / mu1

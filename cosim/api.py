@@ -13,10 +13,10 @@ from plant.parameters import FRICTION_PRESETS
 
 from .faults import Faults
 from .master import Master, Recording
-from .metrics import StreamingMetrics, error_rotation_vectors, tracking_metrics
-from .system import LOOPS, SystemDescription, SystemError, loop_path, read_ssd
+from .metrics import StreamingMetrics, error_vectors, joint_errors, tracking_metrics
+from .system import LOOPS, SystemDescription, SystemError, read_ssd, rig_system
 
-__all__ = ["run", "run_on", "load_system", "CosimResult", "friction_overrides", "StreamingRecording", "metric_outputs"]
+__all__ = ["run", "run_on", "load_system", "CosimResult", "friction_overrides", "plant_overrides", "StreamingRecording", "metric_outputs"]
 
 
 @dataclass
@@ -34,7 +34,9 @@ class CosimResult:
     metrics : dict[str, float]
         SPEC section 5 (rad, rad/s, V), plus ``qp_fallbacks`` when the central controller reports them.
     settings : dict
-        How the run was made (loop, friction, overrides, algorithm, stop time).
+        How the run was made (loop, friction, overrides, algorithm, stop time, rig).
+    rig : Rig or None
+        The rig the FMUs were built for (None: FMUs that name no rig, taken as the paper rig).
     """
 
     name: str
@@ -43,39 +45,60 @@ class CosimResult:
     metrics: dict[str, float] = field(default_factory=dict)
     settings: dict = field(default_factory=dict)
     csv_path: Path | None = None
+    rig: object = None
 
     def __getitem__(self, name: str) -> np.ndarray:
         if name == "time":
             return self.time
         return self.series[name]
 
-    def _stack(self, component: str, base: str, n: int) -> np.ndarray:
-        return np.column_stack([self.series[f"{component}.{base}[{k}]"] for k in range(1, n + 1)])
+    def _stack(self, component: str, base: str) -> np.ndarray:
+        columns, k = [], 1
+        while f"{component}.{base}[{k}]" in self.series:
+            columns.append(self.series[f"{component}.{base}[{k}]"])
+            k += 1
+        return np.column_stack(columns)
+
+    @property
+    def joints(self):
+        """The rig's joints (the paper rig's one ball joint when the FMUs name no rig)."""
+        from .metrics import PAPER_JOINTS
+
+        return self.rig.joints if self.rig is not None else PAPER_JOINTS
 
     @property
     def alpha(self) -> np.ndarray:
-        return self._stack("plant", "alpha", 4)
+        """Pose (samples, nq)."""
+        return self._stack("plant", "alpha")
 
     @property
     def omega(self) -> np.ndarray:
-        return self._stack("plant", "omega", 3)
+        """Velocity (samples, nv)."""
+        return self._stack("plant", "omega")
 
     @property
     def alpha_d(self) -> np.ndarray:
-        return self._stack("reference", "alpha_d", 4)
+        return self._stack("reference", "alpha_d")
 
     @property
     def omega_d(self) -> np.ndarray:
-        return self._stack("reference", "omega_d", 3)
+        return self._stack("reference", "omega_d")
 
     @property
     def error_vectors(self) -> np.ndarray:
-        """Body-frame rotation vectors from actual to desired orientation (rad), per sample."""
-        return error_rotation_vectors(self.alpha, self.alpha_d)
+        """Per-dof errors (rad), per sample: a ball joint's body-frame rotation vector from actual to desired, a hinge's ``q_d - q``."""
+        return error_vectors(self.alpha, self.alpha_d, self.joints)
+
+    @property
+    def joint_errors(self) -> np.ndarray:
+        """Per-joint position errors (rad), shape (samples, joints)."""
+        return joint_errors(self.alpha, self.alpha_d, self.joints)
 
     @property
     def angle_error(self) -> np.ndarray:
-        return np.linalg.norm(self.error_vectors, axis=1)
+        """``e = sqrt(sum_j e_j^2)`` (rad) per sample; on the paper rig the rotation angle."""
+        e = self.joint_errors
+        return e[:, 0] if e.shape[1] == 1 else np.sqrt(np.sum(e * e, axis=1))
 
     def to_csv(self, path: str | Path) -> Path:
         """Write every series as CSV in FMI cross-check form (``fmpy.util.read_csv`` reads it)."""
@@ -105,22 +128,26 @@ class StreamingRecording:
     Used by the master through ``Master.run(..., sink=...)`` for long runs.
     """
 
-    def __init__(self, path: str | Path, names: list[str], effort: list[str]) -> None:
+    def __init__(self, path: str | Path, names: list[str], effort: list[str], joints=None) -> None:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.names = list(names)
         self._file = open(self.path, "w")
         self._file.write(",".join(f'"{n}"' for n in ["time"] + self.names) + "\n")
+        from .metrics import PAPER_JOINTS
+
+        joints = joints or PAPER_JOINTS
+        nq, nv = sum(j.nq for j in joints), sum(j.nv for j in joints)
         col = {n: k for k, n in enumerate(self.names)}
         self._columns = {
-            "alpha": [col.get(f"plant.alpha[{k}]") for k in range(1, 5)],
-            "omega": [col.get(f"plant.omega[{k}]") for k in range(1, 4)],
-            "alpha_d": [col.get(f"reference.alpha_d[{k}]") for k in range(1, 5)],
-            "omega_d": [col.get(f"reference.omega_d[{k}]") for k in range(1, 4)],
+            "alpha": [col.get(f"plant.alpha[{k}]") for k in range(1, nq + 1)],
+            "omega": [col.get(f"plant.omega[{k}]") for k in range(1, nv + 1)],
+            "alpha_d": [col.get(f"reference.alpha_d[{k}]") for k in range(1, nq + 1)],
+            "omega_d": [col.get(f"reference.omega_d[{k}]") for k in range(1, nv + 1)],
             "v": [col.get(n) for n in effort],
         }
         self._fallbacks = [k for k, n in enumerate(self.names) if n.endswith(".qp_fallbacks")]
-        self.metrics = StreamingMetrics() if all(None not in c for c in self._columns.values()) else None
+        self.metrics = StreamingMetrics(joints) if all(None not in c for c in self._columns.values()) else None
         self.last_time = None
         self._last_row = None
 
@@ -157,21 +184,31 @@ def write_series_csv(path: str | Path, time: np.ndarray, series: dict[str, np.nd
     return path
 
 
-def load_system(loop: str | Path, layout: str = "distributed") -> SystemDescription:
-    """A built-in loop (``"cfc"``, ``"dsc"``, ``"adsc"``) in a layout, or an ``.ssd`` file (its own layout)."""
+def load_system(loop: str | Path, layout: str = "distributed", rig="paper") -> SystemDescription:
+    """A built-in loop (``"cfc"``, ``"dsc"``, ``"adsc"``) in a layout for a rig, or an ``.ssd`` file (its own layout and rig)."""
     if str(loop) in LOOPS:
-        return read_ssd(loop_path(str(loop), layout))
+        return rig_system(str(loop), layout, rig)
     path = Path(loop)
     if path.suffix != ".ssd":
         raise SystemError(f"loop must be one of {', '.join(LOOPS)} or a path to an .ssd file, got {str(loop)!r}")
     return read_ssd(path)
 
 
-def friction_overrides(friction: str) -> dict[str, float]:
-    """The plant parameters of a friction preset, as ``{"plant.tau_s": ...}``."""
+def friction_overrides(friction: str, rig=None) -> dict[str, float]:
+    """The plant parameters of a friction preset, as ``{"plant.tau_s": ...}`` (per muscle or dof where the rig's FMUs have them so)."""
     if friction not in FRICTION_PRESETS:
         raise SystemError(f"friction must be one of {', '.join(FRICTION_PRESETS)}, got {friction!r}")
-    return {f"plant.{k}": v for k, v in FRICTION_PRESETS[friction].items()}
+    return plant_overrides(FRICTION_PRESETS[friction], rig)
+
+
+def plant_overrides(values: dict[str, float], rig=None, component: str = "plant") -> dict[str, float]:
+    """``{"tau_s": 0.05}`` as overrides of a component's rig parameters: ``{"plant.tau_s": 0.05}``, or one per
+    muscle or dof (``plant.tau_s[1]`` ...) where the rig's FMUs declare that parameter so."""
+    if rig is None:
+        return {f"{component}.{k}": v for k, v in values.items()}
+    from fmus.tables import rig_variables
+
+    return {f"{component}.{v.name}": value for k, value in values.items() for v in rig_variables(rig, (k,))}
 
 
 def split_overrides(overrides: dict[str, float]) -> dict[str, dict[str, float]]:
@@ -190,12 +227,12 @@ def effort_sources(system: SystemDescription) -> list[str]:
     return [f"{c.start_element}.{c.start_connector}" for c in system.connections if c.end_element == "plant" and c.end_connector.startswith("v[")]
 
 
-def result_from(system: SystemDescription, recording: Recording, settings: dict) -> CosimResult:
+def result_from(system: SystemDescription, recording: Recording, settings: dict, rig=None) -> CosimResult:
     series = {name: recording.values[:, k].copy() for k, name in enumerate(recording.names)}
-    result = CosimResult(system.name, recording.time.copy(), series, {}, settings)
+    result = CosimResult(system.name, recording.time.copy(), series, {}, settings, rig=rig)
     if len(result.time) and "plant.alpha[1]" in series and "reference.alpha_d[1]" in series:
         v = np.column_stack([series[s] for s in effort_sources(system)])
-        result.metrics = tracking_metrics(result.alpha, result.omega, result.alpha_d, result.omega_d, v)
+        result.metrics = tracking_metrics(result.alpha, result.omega, result.alpha_d, result.omega_d, v, result.joints)
         fallbacks = [series[n][-1] for n in series if n.endswith(".qp_fallbacks")]
         if fallbacks:
             result.metrics["qp_fallbacks"] = int(sum(fallbacks))
@@ -219,6 +256,7 @@ def run(
     layout: str = "distributed",
     faults: "Faults | None" = None,
     stream_to: str | Path | None = None,
+    rig="paper",
 ) -> CosimResult:
     """Run a closed loop through its FMUs with the multi-rate master.
 
@@ -247,6 +285,9 @@ def run(
     stream_to : path, optional
         Write the series to this CSV file as they are recorded instead of keeping them: memory
         stays bounded for long runs; the result then carries the metrics and ``csv_path``.
+    rig : str, path or Rig
+        For a built-in loop: the rig (``"paper"``, ``"arm"`` or an MJCF file); its loop is
+        generated and its FMUs built on first use (cached by the rig file's hash).
 
     Raises
     ------
@@ -256,8 +297,8 @@ def run(
     """
     from .fmucache import project_fmu_dir
 
-    system = loop if isinstance(loop, SystemDescription) else load_system(loop, layout)
-    fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir()
+    system = loop if isinstance(loop, SystemDescription) else load_system(loop, layout, rig)
+    fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir(rig=rig)
     with Master(system, fmu_dir, algorithm) as master:
         return run_on(master, friction, overrides, stop_time, record_interval, progress, checkpoint, checkpoint_every, resume, faults, stream_to)
 
@@ -284,15 +325,18 @@ def run_on(
 
     system = master.system
     settings = {"loop": system.name, "friction": friction, "overrides": dict(overrides or {}), "algorithm": master.algorithm, "stop_time": stop_time}
-    preset = friction_overrides(friction) if any(c.name == "plant" for c in system.components) else {}
+    rig = master.rig_model
+    if rig is not None:
+        settings["rig"] = rig.name
+    preset = friction_overrides(friction, rig) if any(c.name == "plant" for c in system.components) else {}
     scenario = {}
     if faults is not None:
-        scenario = faults.overrides(system, friction)
+        scenario = faults.overrides(system, friction, rig if rig is not None else "paper")
         settings["faults"] = faults.describe()
     parameters = split_overrides({**preset, **scenario, **(overrides or {})})
     if record is None:
         record = [f"{i.name}.{v.name}" for i in master.instances for v in i.fmu.md.modelVariables if v.causality == "output"]
-    sink = StreamingRecording(stream_to, record, effort_sources(system)) if stream_to is not None else None
+    sink = StreamingRecording(stream_to, record, effort_sources(system), rig.joints if rig is not None else None) if stream_to is not None else None
     try:
         recording = master.run(stop_time, record, record_interval, parameters, progress, checkpoint, checkpoint_every, resume, sink)
     except CosimError as error:
@@ -300,18 +344,19 @@ def run_on(
             sink.close()
             error.result = sink.result(system.name, settings)
         elif error.result is not None:
-            error.result = result_from(system, error.result, settings)
+            error.result = result_from(system, error.result, settings, rig)
         raise
     if sink is not None:
         sink.close()
         return sink.result(system.name, settings)
-    return result_from(system, recording, settings)
+    return result_from(system, recording, settings, rig)
 
 
-def metric_outputs(system: SystemDescription) -> list[str]:
+def metric_outputs(system: SystemDescription, rig=None) -> list[str]:
     """The outputs the metrics need: pose, reference, effort and QP fallbacks (what a sweep records)."""
-    names = [f"plant.alpha[{k}]" for k in range(1, 5)] + [f"plant.omega[{k}]" for k in range(1, 4)]
-    names += [f"reference.alpha_d[{k}]" for k in range(1, 5)] + [f"reference.omega_d[{k}]" for k in range(1, 4)]
+    nq, nv = (rig.nq, rig.nv) if rig is not None else (4, 3)
+    names = [f"plant.alpha[{k}]" for k in range(1, nq + 1)] + [f"plant.omega[{k}]" for k in range(1, nv + 1)]
+    names += [f"reference.alpha_d[{k}]" for k in range(1, nq + 1)] + [f"reference.omega_d[{k}]" for k in range(1, nv + 1)]
     names += effort_sources(system)
     names += [f"{c.name}.qp_fallbacks" for c in system.components if c.name in ("cfc", "dsc", "adsc")]
     return names + ["plant.voltage_noise"]

@@ -54,14 +54,14 @@ class Progress:
         self.stream.flush()
 
 
-def load_gains(path: str, layout: str) -> dict:
-    """A gain file of ``cosim tune`` as overrides; ``muscles.X`` becomes ``muscle1.X`` ... in the distributed layout."""
+def load_gains(path: str, layout: str, n_muscles: int = 5) -> dict:
+    """A gain file of ``cosim tune`` as overrides; ``muscles.X`` becomes ``muscle1.X`` ... ``muscle<n>.X`` in the distributed layout."""
     gains = json.loads(Path(path).read_text())
     if layout == "distributed":
         expanded = {}
         for key, value in gains.items():
             if key.startswith("muscles."):
-                expanded.update({f"muscle{i}.{key.partition('.')[2]}": value for i in range(1, 6)})
+                expanded.update({f"muscle{i}.{key.partition('.')[2]}": value for i in range(1, n_muscles + 1)})
             else:
                 expanded[key] = value
         return expanded
@@ -96,15 +96,23 @@ def _run(args) -> int:
     from .api import run
     from .fmi import CosimError
 
-    out = Path(args.out or f"results/{Path(args.loop).stem}-{args.friction}")
+    from plant import load_rig
+
     try:
-        overrides = {**load_gains(args.gains, args.layout), **parse_set(args.set)} if args.gains else parse_set(args.set)
+        rig = load_rig(args.rig)  # a bad rig file: its error, before anything is built or written
+    except ValueError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    suffix = "" if args.rig == "paper" else f"-{rig.name}"
+    out = Path(args.out or f"results/{Path(args.loop).stem}-{args.friction}{suffix}")
+    try:
+        overrides = {**load_gains(args.gains, args.layout, rig.n_muscles), **parse_set(args.set)} if args.gains else parse_set(args.set)
         faults = faults_from(args)
         result = run(
             args.loop, args.friction, overrides, args.stop_time, args.algorithm, args.fmu_dir,
             progress=Progress(f"{Path(args.loop).stem} {args.friction}"),
             checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every, resume=args.resume, layout=args.layout,
-            faults=faults, stream_to=(out / "results.csv") if args.stream else None,
+            faults=faults, stream_to=(out / "results.csv") if args.stream else None, rig=rig,
         )
     except CosimError as error:
         print(f"\nerror: {error}", file=sys.stderr)
@@ -135,10 +143,13 @@ def _export(args) -> int:
     from .fmucache import project_fmu_dir
     from .osp import export_osp
 
+    from plant import load_rig
+
     try:
-        system = load_system(args.loop)
-        preset = friction_overrides(args.friction) if any(c.name == "plant" for c in system.components) else {}
-        path = export_osp(system, args.dir, args.fmu_dir or project_fmu_dir(), split_overrides({**preset, **parse_set(args.set)}))
+        rig = load_rig(args.rig)
+        system = load_system(args.loop, rig=rig)
+        preset = friction_overrides(args.friction, rig) if any(c.name == "plant" for c in system.components) else {}
+        path = export_osp(system, args.dir, args.fmu_dir or project_fmu_dir(rig=rig), split_overrides({**preset, **parse_set(args.set)}))
     except (CosimError, ValueError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 1
@@ -152,6 +163,7 @@ def main(argv=None) -> int:
 
     build = commands.add_parser("build", help="build all FMUs (same as python -m fmus)")
     build.add_argument("--out", default="build/fmus", help="destination folder (default: build/fmus)")
+    build.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
 
     run = commands.add_parser("run", help="run a closed loop through its FMUs")
     run.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
@@ -160,6 +172,7 @@ def main(argv=None) -> int:
     run.add_argument("--stop-time", type=float, default=15.0, help="simulated time in s (default: 15)")
     run.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"), default="gauss-seidel", help="master algorithm (default: gauss-seidel)")
     run.add_argument("--layout", choices=("distributed", "bank"), default="distributed", help="muscle controllers: one FMU per muscle (default) or one for all")
+    run.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
     run.add_argument("--fmu-dir", default=None, help="folder of FMUs for sources not found beside the .ssd (default: the project's, built on demand)")
     run.add_argument("--out", default=None, help="output folder (default: results/LOOP-FRICTION)")
     run.add_argument("--checkpoint", default=None, metavar="FILE", help="write the whole co-simulation to FILE as it runs")
@@ -183,6 +196,7 @@ def main(argv=None) -> int:
     reproduce.add_argument("--out", default="results", help="output folder (default: results)")
     reproduce.add_argument("--stop-time", type=float, default=15.0, help="simulated time per run in s (default: 15)")
     reproduce.add_argument("--study", action="store_true", help="also the friction study (90 runs on Dask), in the report")
+    reproduce.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
 
     export = commands.add_parser("export-osp", help="write a loop as an OSP system structure for libcosim")
     export.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
@@ -190,6 +204,7 @@ def main(argv=None) -> int:
     export.add_argument("--friction", choices=("low", "high"), default="low", help="friction preset of the plant (default: low)")
     export.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
     export.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's, built on demand)")
+    export.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
 
     sweep = commands.add_parser("sweep", help="many independent runs on Dask: a grid or Monte Carlo samples")
     sweep.add_argument("loop", help="cfc, dsc or adsc")
@@ -203,6 +218,7 @@ def main(argv=None) -> int:
     sweep.add_argument("--scheduler", default=None, metavar="ADDRESS", help="an existing Dask scheduler (default: a local cluster)")
     sweep.add_argument("--workers", type=int, default=2, help="worker processes of the local cluster (default 2)")
     sweep.add_argument("--out", default="results/sweep", help="output folder (default: results/sweep)")
+    sweep.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
 
     tune = commands.add_parser("tune", help="best gains under sensor noise within a voltage-noise budget (on Dask)")
     tune.add_argument("loop", choices=("cfc", "dsc", "adsc"))
@@ -214,6 +230,7 @@ def main(argv=None) -> int:
     tune.add_argument("--out", default="results/tune", help="output folder: tune_runs.json and best_gains.json (for cosim run --gains)")
     tune.add_argument("--samples", type=int, default=24, help="random gain sets besides the defaults (default 24)")
     tune.add_argument("--rounds", type=int, default=2, help="rounds of local refinement (default 2)")
+    tune.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
 
     study = commands.add_parser("study", help="studies of many runs on Dask")
     study.add_argument("name", choices=("friction", "fairness"), help="friction: error over tendon friction and stiction; fairness: each controller at its best under noise, by budget")
@@ -222,6 +239,7 @@ def main(argv=None) -> int:
     study.add_argument("--workers", type=int, default=2)
     study.add_argument("--stop-time", type=float, default=15.0)
     study.add_argument("--quick", action="store_true", help="a small, short version (friction: a 3 x 3 grid; fairness: few candidates, 2 s runs)")
+    study.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
 
     draw = commands.add_parser("draw", help="draw a rig at its home pose (3D, front and top view) as PNG")
     draw.add_argument("--out", default="rig.png", help="PNG file (default: rig.png)")
@@ -235,15 +253,19 @@ def main(argv=None) -> int:
     if args.command == "build":
         from fmus.build import build_all
 
-        for path in build_all(Path(args.out)):
-            print(path)
+        try:
+            for path in build_all(Path(args.out), rig=args.rig):
+                print(path)
+        except ValueError as error:
+            print(f"error: {error}", file=sys.stderr)
+            return 2
         return 0
     if args.command == "run":
         return _run(args)
     if args.command == "reproduce":
         from .reproduce import main as reproduce_main
 
-        return reproduce_main(args.out, args.stop_time, args.study)
+        return reproduce_main(args.out, args.stop_time, args.study, args.rig)
     if args.command == "export-osp":
         return _export(args)
     if args.command == "sweep":
@@ -255,19 +277,30 @@ def main(argv=None) -> int:
             print(f"error: {error}", file=sys.stderr)
             return 2
     if args.command == "study":
+        from plant import load_rig
+
+        try:
+            load_rig(args.rig)
+        except ValueError as error:
+            print(f"error: {error}", file=sys.stderr)
+            return 2
         if args.name == "fairness":
             from .tune import fairness_study
 
-            fairness_study(args.out or "docs/fairness", args.quick, args.scheduler, args.workers, log=lambda s: print(s, file=sys.stderr, flush=True))
+            fairness_study(args.out or "docs/fairness", args.quick, args.scheduler, args.workers, log=lambda s: print(s, file=sys.stderr, flush=True), rig=args.rig)
             return 0
         from .sweep import friction_study
 
-        friction_study(args.out or "results/friction", args.scheduler, args.workers, args.stop_time, args.quick, log=lambda s: print(s, end="" if s.startswith("\r") else "\n", file=sys.stderr, flush=True))
+        friction_study(args.out or "results/friction", args.scheduler, args.workers, args.stop_time, args.quick, log=lambda s: print(s, end="" if s.startswith("\r") else "\n", file=sys.stderr, flush=True), rig=args.rig)
         return 0
     if args.command == "tune":
         from .tune import tune
 
-        best = tune(args.loop, args.friction, args.budget, args.out, args.scheduler, args.workers, args.stop_time, args.samples, args.rounds, log=None)
+        try:
+            best = tune(args.loop, args.friction, args.budget, args.out, args.scheduler, args.workers, args.stop_time, args.samples, args.rounds, log=None, rig=args.rig)
+        except ValueError as error:
+            print(f"error: {error}", file=sys.stderr)
+            return 2
         print(json.dumps(best, indent=2))
         return 0 if best["gains"] else 1
     if args.command == "draw":

@@ -13,7 +13,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from plant import RigParameters
 from plant.faults import FAILURE_MODES, MuscleFailure, SensorNoise
 from plant.parameters import FRICTION_PRESETS, POSITIVE, check_range
 
@@ -66,8 +65,16 @@ class Faults:
             "mismatch": dict(self.mismatch),
         }
 
-    def overrides(self, system: SystemDescription, friction: str) -> dict[str, float | int]:
-        """``{"component.parameter": value}`` that put this scenario into ``system``."""
+    def overrides(self, system: SystemDescription, friction: str, rig="paper") -> dict[str, float | int]:
+        """``{"component.parameter": value}`` that put this scenario into ``system`` of ``rig`` (its FMU parameter names)."""
+        from fmus.tables import rig_variables
+        from plant import load_rig
+
+        rig = load_rig(rig, check_home=False)
+
+        def nominal(group: str) -> dict[str, float]:
+            return {v.name: v.start for v in rig_variables(rig, (group,))}
+
         names = {c.name for c in system.components}
         if "plant" not in names:
             raise SystemError("fault scenarios need a component named 'plant'")
@@ -85,18 +92,14 @@ class Faults:
                     out.update({f"{c}.fail_muscle": self.failure.muscle, f"{c}.fail_time": self.failure.time})
         if self.voltage_limit is not None:  # the supply: the drivers saturate there too
             for c in ["plant"] + [n for n in names if n.startswith("muscle")]:
-                out[f"{c}.V_max"] = self.voltage_limit
-        nominal = RigParameters()
+                out.update({f"{c}.{name}": self.voltage_limit for name in nominal("V_max")})
         if "mass" in self.mismatch:
             factor = self.mismatch["mass"]
             for c in central:
-                out[f"{c}.m"] = nominal.m * factor
-                for j in range(3):
-                    for k in range(3):
-                        out[f"{c}.H[{j + 1},{k + 1}]"] = float(nominal.H[j, k] * factor)
+                out.update({f"{c}.{name}": value * factor for group in ("m", "H") for name, value in nominal(group).items()})
         if "stiffness" in self.mismatch:
             for c in controllers:
-                out[f"{c}.K"] = nominal.K * self.mismatch["stiffness"]
+                out.update({f"{c}.{name}": value * self.mismatch["stiffness"] for name, value in nominal("K").items()})
         if "friction" in self.mismatch:
             for k, v in FRICTION_PRESETS[friction].items():
                 out[f"plant.{k}"] = float(np.clip(v * self.mismatch["friction"], 0.0, 0.95 if k == "mu_c" else np.inf))

@@ -1,4 +1,4 @@
-"""The project's FMUs, built on demand into a cache folder keyed by a hash of their sources."""
+"""The project's FMUs for a rig, built on demand into a cache folder keyed by a hash of their sources and of the rig file."""
 
 from __future__ import annotations
 
@@ -29,18 +29,23 @@ def source_hash() -> str:
 
     digest = hashlib.sha256(pythonfmu.__version__.encode())
     for package in PACKAGES:
-        for path in sorted((ROOT / package).rglob("*.py")):
+        for path in sorted(p for p in (ROOT / package).rglob("*") if p.suffix in (".py", ".xml")):
             digest.update(str(path.relative_to(ROOT)).encode())
             digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
 
 
-def project_fmu_dir(progress=None) -> Path:
-    """A folder holding every project FMU built from the current sources (built once, then reused)."""
+def project_fmu_dir(progress=None, rig="paper") -> Path:
+    """A folder holding every project FMU built for ``rig`` from the current sources (built once, then reused).
+
+    ``rig`` is a rig, its name or an MJCF path; a bad rig file raises its error before anything is built.
+    """
     from fmus.build import build_all
+    from plant import load_rig
     from plant.compiled import cache_root
 
-    target = cache_root() / f"fmus-{source_hash()}"
+    rig = load_rig(rig)
+    target = cache_root() / f"fmus-{source_hash()}-{rig.digest[:12]}"
     if all((target / f"{name}.fmu").is_file() for name in PROJECT_FMUS):
         return target
     if progress:
@@ -48,7 +53,7 @@ def project_fmu_dir(progress=None) -> Path:
     target.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=".fmus-", dir=target.parent))
     try:
-        build_all(staging)
+        build_all(staging, rig=rig)
         try:
             os.replace(staging, target)
         except OSError:  # another process built them first

@@ -160,6 +160,37 @@ class Master:
             instance = Instance(spec.name, files[path], spec.step)
             self.instances.append(instance)
         self.by_name = {i.name: i for i in self.instances}
+        self.rig = self._common_rig(files)
+
+    def _common_rig(self, files: dict) -> dict | None:
+        """The rig every FMU was built for (``{"name", "sha256", ...}``); refuse FMUs of two rigs."""
+        from fmus.build import fmu_rig_info
+
+        seen: dict[str, tuple[str, dict]] = {}
+        for instance in self.instances:
+            info = fmu_rig_info(instance.fmu.path)
+            if info is not None:
+                seen.setdefault(info["sha256"], (instance.name, info))
+        if len(seen) > 1:
+            (a, ra), (b, rb) = list(seen.values())[:2]
+            raise CosimError(
+                f"components {a!r} and {b!r} were built for different rigs: {a!r} for rig '{ra['name']}' (sha256 {ra['sha256'][:12]}), "
+                f"{b!r} for rig '{rb['name']}' (sha256 {rb['sha256'][:12]}); build every FMU of a loop for one rig (cosim build --rig R)"
+            )
+        return next(iter(seen.values()))[1] if seen else None
+
+    @property
+    def rig_model(self):
+        """The :class:`~plant.rig.Rig` the FMUs were built for (read from one FMU's resources), or None."""
+        if self.rig is None:
+            return None
+        if not hasattr(self, "_rig_model"):
+            from fmus.build import fmu_rig_info
+            from fmus.tables import fmu_rig
+
+            instance = next(i for i in self.instances if fmu_rig_info(i.fmu.path) is not None)
+            self._rig_model = fmu_rig(Path(instance.fmu.unzip_dir) / "resources")
+        return self._rig_model
 
     def _wire(self) -> None:
         system = self.system

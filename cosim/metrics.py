@@ -1,10 +1,16 @@
-"""Metrics of a closed-loop run (SPEC section 5), sampled at the recording rate (200 Hz)."""
+"""Metrics of a closed-loop run (SPEC section 5), sampled at the recording rate (200 Hz), for any rig.
+
+Per sample the position error is ``e = sqrt(sum_j e_j^2)`` over the joints (a ball joint's
+rotation angle between actual and desired, a hinge's ``|q - q_d|``); on the paper rig (one ball
+joint) it is the rotation angle of SPEC section 5. ``joints`` are the rig's
+:class:`~plant.rig.Joint` rows; ``None`` means one ball joint (the paper rig).
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["error_rotation_vectors", "tracking_metrics", "StreamingMetrics", "METRIC_UNITS"]
+__all__ = ["error_rotation_vectors", "error_vectors", "joint_errors", "tracking_metrics", "StreamingMetrics", "METRIC_UNITS", "PAPER_JOINTS"]
 
 #: Units of every metric, as written into metrics.json's companion text.
 METRIC_UNITS = {
@@ -35,13 +41,50 @@ def error_rotation_vectors(alpha: np.ndarray, alpha_d: np.ndarray) -> np.ndarray
     return np.divide(angle * vec, s, out=np.zeros_like(vec), where=s > 0.0)
 
 
-def tracking_metrics(alpha, omega, alpha_d, omega_d, v) -> dict[str, float]:
-    """Position error ``e = 2 atan2(|vec q_e|, |eta_e|)`` (mean, RMS, max, rad), mean velocity error
-    ``|omega - omega_d|`` (rad/s) and control effort (mean and max ``|v|`` over muscles and samples, V).
+def _paper_joints():
+    from plant.rig import Joint
+
+    return (Joint("shoulder", "ball", 0, 0, "link"),)
+
+
+#: The paper rig's one ball joint.
+PAPER_JOINTS = _paper_joints()
+
+
+def error_vectors(alpha, alpha_d, joints=None) -> np.ndarray:
+    """Per-dof errors (samples, nv): a ball joint's body-frame rotation vector from actual to desired (rad), a hinge's ``q_d - q``."""
+    joints = joints or PAPER_JOINTS
+    a, d = np.atleast_2d(np.asarray(alpha, dtype=float)), np.atleast_2d(np.asarray(alpha_d, dtype=float))
+    out = np.empty((a.shape[0], sum(j.nv for j in joints)))
+    for j in joints:
+        if j.kind == "ball":
+            out[:, j.dof : j.dof + 3] = error_rotation_vectors(a[:, j.qpos : j.qpos + 4], d[:, j.qpos : j.qpos + 4])
+        else:
+            out[:, j.dof] = d[:, j.qpos] - a[:, j.qpos]
+    return out
+
+
+def joint_errors(alpha, alpha_d, joints=None) -> np.ndarray:
+    """Per-joint position errors (samples, joints) in rad: the norms of each joint's :func:`error_vectors`."""
+    joints = joints or PAPER_JOINTS
+    vectors = error_vectors(alpha, alpha_d, joints)
+    return np.column_stack([np.linalg.norm(vectors[:, j.dof : j.dof + j.nv], axis=1) for j in joints])
+
+
+def _combined(per_joint: np.ndarray) -> np.ndarray:
+    """``e = sqrt(sum_j e_j^2)``; with one joint exactly ``e_1``."""
+    return per_joint[:, 0] if per_joint.shape[1] == 1 else np.sqrt(np.sum(per_joint**2, axis=1))
+
+
+def tracking_metrics(alpha, omega, alpha_d, omega_d, v, joints=None) -> dict[str, float]:
+    """Position error ``e`` (mean, RMS, max, rad) and per joint (``mean_error_<joint>``, ``max_error_<joint>``),
+    mean velocity error ``|omega - omega_d|`` (rad/s) and control effort (mean and max ``|v|`` over muscles and samples, V).
     """
-    e = np.linalg.norm(error_rotation_vectors(alpha, alpha_d), axis=1)
+    joints = joints or PAPER_JOINTS
+    per_joint = joint_errors(alpha, alpha_d, joints)
+    e = _combined(per_joint)
     v = np.abs(np.asarray(v))
-    return {
+    out = {
         "mean_error": float(np.mean(e)),
         "rms_error": float(np.sqrt(np.mean(e * e))),
         "max_error": float(np.max(e)),
@@ -49,20 +92,28 @@ def tracking_metrics(alpha, omega, alpha_d, omega_d, v) -> dict[str, float]:
         "mean_effort": float(np.mean(v)),
         "max_effort": float(np.max(v)),
     }
+    for j, column in zip(joints, per_joint.T):
+        out[f"mean_error_{j.name}"] = float(np.mean(column))
+        out[f"max_error_{j.name}"] = float(np.max(column))
+    return out
 
 
 class StreamingMetrics:
     """:func:`tracking_metrics` folded over chunks of samples, in constant memory."""
 
-    def __init__(self) -> None:
+    def __init__(self, joints=None) -> None:
+        self.joints = joints or PAPER_JOINTS
         self.n = 0
         self.n_v = 0
         self.sum_e = self.sum_e2 = self.max_e = 0.0
         self.sum_w = 0.0
         self.sum_v = self.max_v = 0.0
+        self.sum_j = np.zeros(len(self.joints))
+        self.max_j = np.zeros(len(self.joints))
 
     def update(self, alpha, omega, alpha_d, omega_d, v) -> None:
-        e = np.linalg.norm(error_rotation_vectors(alpha, alpha_d), axis=1)
+        per_joint = joint_errors(alpha, alpha_d, self.joints)
+        e = _combined(per_joint)
         w = np.linalg.norm(np.asarray(omega) - np.asarray(omega_d), axis=1)
         v = np.abs(np.asarray(v))
         self.n += len(e)
@@ -73,9 +124,11 @@ class StreamingMetrics:
         self.sum_w += float(w.sum())
         self.sum_v += float(v.sum())
         self.max_v = max(self.max_v, float(v.max()))
+        self.sum_j += per_joint.sum(axis=0)
+        self.max_j = np.maximum(self.max_j, per_joint.max(axis=0))
 
     def result(self) -> dict[str, float]:
-        return {
+        out = {
             "mean_error": self.sum_e / self.n,
             "rms_error": float(np.sqrt(self.sum_e2 / self.n)),
             "max_error": self.max_e,
@@ -83,3 +136,7 @@ class StreamingMetrics:
             "mean_effort": self.sum_v / self.n_v,
             "max_effort": self.max_v,
         }
+        for j, total, peak in zip(self.joints, self.sum_j, self.max_j):
+            out[f"mean_error_{j.name}"] = float(total / self.n)
+            out[f"max_error_{j.name}"] = float(peak)
+        return out

@@ -20,11 +20,19 @@ def _pyplot():
     return plt
 
 
+def _labels(result, n: int) -> list[str]:
+    """Per-dof labels: X, Y, Z for the paper rig's one ball joint, else the rig's dof names."""
+    rig = getattr(result, "rig", None)
+    if rig is None or (len(rig.joints) == 1 and rig.joints[0].kind == "ball"):
+        return list(AXES)[:n]
+    return list(rig.dof_names)
+
+
 def _draw(ax_velocity, ax_angle, result, title: str) -> None:
     t = result.time
     dw = result.omega_d - result.omega
     de = result.error_vectors
-    for k, axis in enumerate(AXES):
+    for k, axis in enumerate(_labels(result, de.shape[1])):
         ax_velocity.plot(t, dw[:, k], lw=1, label=axis)
         ax_angle.plot(t, de[:, k], lw=1, label=axis)
     ax_velocity.set_title(title, fontsize=10)
@@ -37,7 +45,10 @@ def _draw(ax_velocity, ax_angle, result, title: str) -> None:
 
 
 def plot_errors(result, path: str | Path, title: str | None = None) -> Path:
-    """Velocity and angle errors over time per body axis, as in Fig. 3; written as PNG."""
+    """Velocity and angle errors over time per degree of freedom (per body axis on the paper rig), as in Fig. 3; written as PNG.
+
+    A ball joint's angle errors are the body-frame rotation vector's components, a hinge's ``q_d - q``.
+    """
     plt = _pyplot()
     fig, (a, b) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     m = result.metrics

@@ -1,8 +1,12 @@
-"""pytest plugin installed with the package (entry point ``pytest11``): fixtures ``fmu_dir`` and ``cosim_system``.
+"""pytest plugin installed with the package (entry point ``pytest11``): fixtures ``fmu_dir``, ``rig_fmu_dir`` and ``cosim_system``.
 
     def test_dsc_tracks(cosim_system):
         system = cosim_system("dsc", friction="high", overrides={"dsc.Lambda1": 8})
         assert_metrics(system.run(stop_time=2.0), mean_error=0.2)
+
+    def test_my_arm(cosim_system):
+        system = cosim_system("dsc", rig="path/to/my_arm.xml")   # FMUs built once per rig file content
+        assert_metrics(system.run(stop_time=2.0), mean_error=0.05)
 """
 
 from __future__ import annotations
@@ -11,18 +15,18 @@ from pathlib import Path
 
 import pytest
 
-__all__ = ["ReadySystem", "fmu_dir", "cosim_system"]
+__all__ = ["ReadySystem", "fmu_dir", "rig_fmu_dir", "cosim_system"]
 
 
 class ReadySystem:
     """A loaded co-simulation: FMUs extracted and instantiated once; :meth:`run` as often as needed."""
 
-    def __init__(self, loop, fmu_dir: Path, friction: str = "low", overrides: dict | None = None, layout: str = "distributed", algorithm: str = "gauss-seidel", faults=None) -> None:
+    def __init__(self, loop, fmu_dir: Path, friction: str = "low", overrides: dict | None = None, layout: str = "distributed", algorithm: str = "gauss-seidel", faults=None, rig="paper") -> None:
         from cosim.api import load_system
         from cosim.master import Master
         from cosim.system import SystemDescription
 
-        system = loop if isinstance(loop, SystemDescription) else load_system(loop, layout)
+        system = loop if isinstance(loop, SystemDescription) else load_system(loop, layout, rig)
         self.friction, self.overrides, self.faults = friction, dict(overrides or {}), faults
         self.master = Master(system, fmu_dir, algorithm)
         self._runs = 0
@@ -42,22 +46,32 @@ class ReadySystem:
 
 @pytest.fixture(scope="session")
 def fmu_dir() -> Path:
-    """This project's FMUs, built once and cached by a hash of their sources (a second session reuses them)."""
+    """This project's FMUs for the paper rig, built once and cached by a hash of their sources (a second session reuses them)."""
     from cosim.fmucache import project_fmu_dir
 
     return project_fmu_dir()
 
 
+@pytest.fixture(scope="session")
+def rig_fmu_dir():
+    """Factory: ``rig_fmu_dir("arm")`` or ``rig_fmu_dir("path/to/mine.xml")``: the FMUs of a rig, built once
+    per session and cached by the hash of the sources and of the rig file's content."""
+    from cosim.fmucache import project_fmu_dir
+
+    return lambda rig="paper": project_fmu_dir(rig=rig)
+
+
 @pytest.fixture
-def cosim_system(fmu_dir):
-    """Factory: ``cosim_system("dsc", friction="low", overrides={...})`` or ``cosim_system("path/to/loop.ssd")``.
+def cosim_system(fmu_dir, rig_fmu_dir):
+    """Factory: ``cosim_system("dsc", friction="low", overrides={...}, rig="arm")`` or ``cosim_system("path/to/loop.ssd")``.
 
     Every system it made is freed at teardown, also when the test fails.
     """
     made: list[ReadySystem] = []
 
-    def factory(loop, friction: str = "low", overrides: dict | None = None, layout: str = "distributed", algorithm: str = "gauss-seidel", faults=None, fmus=None):
-        system = ReadySystem(loop, Path(fmus) if fmus else fmu_dir, friction, overrides, layout, algorithm, faults)
+    def factory(loop, friction: str = "low", overrides: dict | None = None, layout: str = "distributed", algorithm: str = "gauss-seidel", faults=None, fmus=None, rig="paper"):
+        folder = Path(fmus) if fmus else (fmu_dir if str(rig) == "paper" else rig_fmu_dir(rig))
+        system = ReadySystem(loop, folder, friction, overrides, layout, algorithm, faults, rig)
         made.append(system)
         return system
 

@@ -52,34 +52,39 @@ ATTRIBUTION = [
 ]
 
 
-def _run_one(scenario: Scenario, out: str, fmu_dir: str, stop_time: float):
+def _run_one(scenario: Scenario, out: str, fmu_dir: str, stop_time: float, rig: str = "paper"):
     from .api import run
 
     start = time.perf_counter()
-    result = run(scenario.loop, scenario.friction, dict(scenario.overrides), stop_time=stop_time, fmu_dir=fmu_dir)
+    result = run(scenario.loop, scenario.friction, dict(scenario.overrides), stop_time=stop_time, fmu_dir=fmu_dir, rig=rig)
     folder = Path(out) / "runs" / scenario.key
     result.save(folder)
     return scenario, result, time.perf_counter() - start
 
 
-def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int = 2, log=print, study: bool = False) -> dict:
-    """Run every scenario, write the runs, ``summary.json``, ``fig3.png``, ``rig.png`` and ``REPORT.md``; return the summary.
+def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int = 2, log=print, study: bool = False, rig: str = "paper") -> dict:
+    """Run every scenario on a rig, write the runs, ``summary.json``, ``fig3.png``, ``rig.png`` and ``REPORT.md``; return the summary.
 
-    With ``study``, also the friction study (:func:`cosim.sweep.friction_study`) into ``out/friction``,
-    its figure and tables appended to the report.
+    ``rig`` is ``"paper"`` (default), ``"arm"`` or an MJCF path. With ``study``, also the friction
+    study (:func:`cosim.sweep.friction_study`) into ``out/friction``, its figure and tables
+    appended to the report.
     """
+    from plant import load_rig
+
     from .draw import draw_rig
     from .fmucache import project_fmu_dir
     from .plots import plot_scenarios
 
+    rig_model = load_rig(rig)  # a bad rig file fails here, before anything is written
+    rig = str(rig)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    fmu_dir = str(project_fmu_dir(progress=log))
+    fmu_dir = str(project_fmu_dir(progress=log, rig=rig_model))
     scenarios = SCENARIOS + ATTRIBUTION
     results = {}
     start = time.perf_counter()
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        futures = [pool.submit(_run_one, s, str(out), fmu_dir, stop_time) for s in scenarios]
+        futures = [pool.submit(_run_one, s, str(out), fmu_dir, stop_time, rig) for s in scenarios]
         for n, future in enumerate(futures, start=1):
             scenario, result, seconds = future.result()
             results[scenario.key] = result
@@ -90,13 +95,13 @@ def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int
         summary[s.friction][s.loop] = results[s.key].metrics
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     plot_scenarios([(s.label, results[s.key]) for s in SCENARIOS], out / "fig3.png")
-    draw_rig(out / "rig.png")
+    draw_rig(out / "rig.png", rig_model)
     tensions = {s.key: tension(results[s.key]) for s in SCENARIOS}
-    report = _report(summary, {s.key: results[s.key].metrics for s in ATTRIBUTION}, stop_time, wall, tensions)
+    report = _report(summary, {s.key: results[s.key].metrics for s in ATTRIBUTION}, stop_time, wall, tensions, None if rig == "paper" else rig_model)
     if study:
         from .sweep import friction_study
 
-        friction_study(out / "friction", workers=workers, stop_time=stop_time, log=log)
+        friction_study(out / "friction", workers=workers, stop_time=stop_time, log=log, rig=rig)
         body = (out / "friction" / "REPORT.md").read_text().replace("](friction.png)", "](friction/friction.png)").replace("# Friction study", "## Friction study", 1)
         report += "\n" + body.replace("\n## ", "\n### ")
     (out / "REPORT.md").write_text(report)
@@ -141,10 +146,12 @@ def tension(result, slack_below: float = 0.5) -> dict:
     velocity error (rad/s) and the dominant frequency (Hz) of the velocity error's fast part."""
     dt = float(np.median(np.diff(result.time)))
     slack = {}
-    for i in range(1, 6):
+    i = 1
+    while f"plant.f[{i}]" in result.series:
         f = result[f"plant.f[{i}]"]
+        i += 1
         if np.any(f < slack_below):
-            slack[i] = {"time": float(np.sum(f < slack_below) * dt), "from": float(result.time[np.argmax(f < slack_below)])}
+            slack[i - 1] = {"time": float(np.sum(f < slack_below) * dt), "from": float(result.time[np.argmax(f < slack_below)])}
     dw = result.omega_d - result.omega
     fast = dw[:, 0] - np.convolve(dw[:, 0], np.ones(40) / 40, mode="same")  # above ~5 Hz smoothing
     spectrum = np.abs(np.fft.rfft(fast))
@@ -152,16 +159,29 @@ def tension(result, slack_below: float = 0.5) -> dict:
     return {"slack": slack, "peak_velocity_error": float(np.max(np.abs(dw))), "dominant_frequency": frequency}
 
 
-def _report(summary: dict, attribution: dict, stop_time: float, wall: float, tensions: dict) -> str:
+def _report(summary: dict, attribution: dict, stop_time: float, wall: float, tensions: dict, rig=None) -> str:
+    """REPORT.md; ``rig`` is the rig when it is not the paper's (the text then says so)."""
     e = {f: {k: v["mean_error"] for k, v in summary[f].items()} for f in summary}
     a = {k: m["mean_error"] for k, m in attribution.items()}
     ae = {k: m["mean_effort"] for k, m in attribution.items()}
     hv = {k: m["mean_effort"] for k, m in summary["high"].items()}
+    if rig is None:
+        setting = [
+            f"`cosim reproduce`: the reference rig (SPEC section 2), the {stop_time:g} s trajectory (45 deg up and back about",
+            "an axis at 30 deg in the X-Y plane), plant and muscle controllers at 1 ms, reference and central",
+        ]
+    else:
+        joints = ", ".join(f"{j.name} ({j.kind})" for j in rig.joints)
+        setting = [
+            f"`cosim reproduce --rig`: the rig '{rig.name}' ({joints}; {rig.n_muscles} muscles), the {stop_time:g} s trajectory",
+            "(every joint 45 deg up and back from its home pose; a ball about an axis at 30 deg in its parent's X-Y plane).",
+            "The paper's numbers are for its own rig (one ball joint, five muscles): they are shown for orientation, and the",
+            "text below compares this rig's runs with them as the paper rig's report does. Plant and muscle controllers at 1 ms, reference and central",
+        ]
     lines = [
-        "# The paper's Section VI, reproduced through the FMUs",
+        "# The paper's Section VI, reproduced through the FMUs" + ("" if rig is None else f" on the rig '{rig.name}'"),
         "",
-        f"`cosim reproduce`: the reference rig (SPEC section 2), the {stop_time:g} s trajectory (45 deg up and back about",
-        "an axis at 30 deg in the X-Y plane), plant and muscle controllers at 1 ms, reference and central",
+        *setting,
         "controllers at 5 ms, Gauss-Seidel master, default gains by the bandwidth protocol of the README",
         f"(the same for every scenario). {len(SCENARIOS) + len(ATTRIBUTION)} runs, {wall:.0f} s wall time on two worker processes.",
         "",
@@ -211,7 +231,7 @@ def _report(summary: dict, attribution: dict, stop_time: float, wall: float, ten
         "",
         "## The rig",
         "",
-        "![The reference rig](rig.png)",
+        "![The rig](rig.png)",
         "",
         "Every run's series (`results.csv`), metrics (`metrics.json`) and errors figure (`errors.png`) is under `runs/`.",
         "",
@@ -234,6 +254,10 @@ def _tension_text(tensions: dict) -> str:
     )
 
 
-def main(out: str, stop_time: float, study: bool = False) -> int:
-    reproduce(out, stop_time, log=lambda s: print(s, file=sys.stdout, flush=True), study=study)
+def main(out: str, stop_time: float, study: bool = False, rig: str = "paper") -> int:
+    try:
+        reproduce(out, stop_time, log=lambda s: print(s, file=sys.stdout, flush=True), study=study, rig=rig)
+    except ValueError as error:  # a bad rig file: its error, nothing written
+        print(f"error: {error}", file=sys.stderr)
+        return 2
     return 0

@@ -39,13 +39,14 @@ class Point:
     overrides: dict = field(default_factory=dict)
     stop_time: float = 15.0
     layout: str = "bank"
+    rig: str = "paper"
 
 
-def grid_points(loop: str, grid: dict[str, Sequence[float]], friction: str = "low", stop_time: float = 15.0, layout: str = "bank") -> list[Point]:
+def grid_points(loop: str, grid: dict[str, Sequence[float]], friction: str = "low", stop_time: float = 15.0, layout: str = "bank", rig: str = "paper") -> list[Point]:
     """Every combination of the grid's values (``{"dsc.Lambda1": [5, 10, 20], ...}``)."""
     names = list(grid)
     combos = itertools.product(*(list(grid[n]) for n in names)) if names else [()]
-    return [Point(k, loop, friction, dict(zip(names, values)), stop_time, layout) for k, values in enumerate(combos)]
+    return [Point(k, loop, friction, dict(zip(names, values)), stop_time, layout, str(rig)) for k, values in enumerate(combos)]
 
 
 _DISTRIBUTION = re.compile(r"^\s*(uniform|loguniform|normal|choice)\s*\((.*)\)\s*$")
@@ -73,13 +74,13 @@ def parse_distribution(text: str) -> Callable[[np.random.Generator], float]:
     return lambda rng: float(rng.normal(a, b))
 
 
-def sample_points(loop: str, samples: int, vary: dict[str, str], seed: int = 0, friction: str = "low", stop_time: float = 15.0, layout: str = "bank") -> list[Point]:
+def sample_points(loop: str, samples: int, vary: dict[str, str], seed: int = 0, friction: str = "low", stop_time: float = 15.0, layout: str = "bank", rig: str = "paper") -> list[Point]:
     """``samples`` random points, each parameter drawn from its distribution with one seeded generator."""
     if samples < 1:
         raise ValueError(f"samples must be >= 1, got {samples}")
     rng = np.random.default_rng(seed)
     samplers = {name: parse_distribution(text) for name, text in vary.items()}
-    return [Point(k, loop, friction, {name: draw(rng) for name, draw in samplers.items()}, stop_time, layout) for k in range(samples)]
+    return [Point(k, loop, friction, {name: draw(rng) for name, draw in samplers.items()}, stop_time, layout, str(rig)) for k in range(samples)]
 
 
 # one loaded master per worker process and system, reused between runs (reset in between)
@@ -91,17 +92,18 @@ def run_point(point: Point, fmu_dir: str) -> dict:
     from .api import load_system, metric_outputs, run_on
     from .master import Master
 
-    key = (point.loop, point.layout, fmu_dir)
+    key = (point.loop, point.layout, point.rig, fmu_dir)
     row = {"run": point.index, "loop": point.loop, "friction": point.friction, **point.overrides}
     start = time.perf_counter()
     try:
         master = _MASTERS.get(key)
         if master is None:
-            master = _MASTERS[key] = Master(load_system(point.loop, point.layout), fmu_dir)
+            master = _MASTERS[key] = Master(load_system(point.loop, point.layout, point.rig), fmu_dir)
         else:
             master.reset()
-        result = run_on(master, point.friction, point.overrides, point.stop_time, record=metric_outputs(master.system))
+        result = run_on(master, point.friction, point.overrides, point.stop_time, record=metric_outputs(master.system, master.rig_model))
         row.update({m: result.metrics.get(m, float("nan")) for m in METRICS}, status="ok", error="")
+        row.update({m: v for m, v in result.metrics.items() if m not in row})  # the per-joint errors
     except Exception as error:  # a failed run is a row, and its master is not reused
         broken = _MASTERS.pop(key, None)
         if broken is not None:
@@ -145,13 +147,16 @@ def sweep(
 
     from .fmucache import project_fmu_dir
 
-    fmu_dir = str(fmu_dir or project_fmu_dir(progress=log))
+    rigs = {p.rig for p in points}
+    if fmu_dir is not None and len(rigs) > 1:
+        raise ValueError(f"one fmu_dir holds the FMUs of one rig; these points use the rigs {sorted(rigs)}")
+    fmu_dirs = {rig: str(fmu_dir or project_fmu_dir(progress=log, rig=rig)) for rig in rigs}
     own = client is None
     client, cluster = _client(scheduler, workers) if own else (client, None)
     rows: dict[int, dict] = {}
     start = time.perf_counter()
     try:
-        futures = [client.submit(run_point, p, fmu_dir, pure=False) for p in points]
+        futures = [client.submit(run_point, p, fmu_dirs[p.rig], pure=False) for p in points]
         for n, future in enumerate(as_completed(futures), start=1):
             row = future.result()
             rows[row["run"]] = row
@@ -189,7 +194,7 @@ def plot_sweep(rows: list[dict], path: Path) -> None:
     import matplotlib.pyplot as plt
 
     fixed = {"run", "loop", "friction", "status", "error", "seconds", *METRICS}
-    params = [k for k in rows[0] if k not in fixed] if rows else []
+    params = [k for k in rows[0] if k not in fixed and not k.startswith(("mean_error_", "max_error_"))] if rows else []
     ok = [r for r in rows if r["status"] == "ok"]
     fig, axes = plt.subplots(1, max(1, len(params)), figsize=(4.5 * max(1, len(params)), 3.8), squeeze=False)
     for ax, name in zip(axes[0], params or ["run"]):
@@ -222,22 +227,26 @@ TAU_S = (0.005, 0.01, 0.02, 0.05, 0.08)  # includes both of the paper's presets 
 TAU_C_RATIO = FRICTION_PRESETS["high"]["tau_c"] / FRICTION_PRESETS["high"]["tau_s"]  # 0.8 in both of the paper's presets
 
 
-def friction_study(out: str | Path = "results/friction", scheduler: str | None = None, workers: int = 2, stop_time: float = 15.0, quick: bool = False, log=print) -> list[dict]:
-    """Mean error of CFC, DSC and adaptive DSC over tendon friction ``mu_c`` and stiction ``tau_s``.
+def friction_study(out: str | Path = "results/friction", scheduler: str | None = None, workers: int = 2, stop_time: float = 15.0, quick: bool = False, log=print, rig: str = "paper") -> list[dict]:
+    """Mean error of CFC, DSC and adaptive DSC over tendon friction ``mu_c`` and stiction ``tau_s`` on a rig.
 
     ``tau_c = 0.8 tau_s`` as in both of the paper's presets. Writes ``friction.csv``,
     ``friction.png`` and ``REPORT.md`` into ``out``.
     """
-    from plant import RigParameters
+    from plant import load_rig
 
+    from .api import plant_overrides
+
+    model = load_rig(rig)
     mu_c, tau_s = (MU_C[::2], TAU_S[::2]) if quick else (MU_C, TAU_S)
     points = []
     for loop in ("cfc", "dsc", "adsc"):
         for m, t in itertools.product(mu_c, tau_s):
+            values = {"mu_c": m, "tau_s": t, "tau_c": TAU_C_RATIO * t}
             # high stiction needs more RK4 substeps (SPEC section 1): the smallest stable count, at least the default 2
-            substeps = max(2, RigParameters(tau_s=t, tau_c=TAU_C_RATIO * t).min_substeps(1e-3))
-            overrides = {"plant.mu_c": m, "plant.tau_s": t, "plant.tau_c": TAU_C_RATIO * t, "plant.substeps": substeps}
-            points.append(Point(len(points), loop, "low", overrides, stop_time, "bank"))
+            substeps = max(2, model.replace(**values).min_substeps(1e-3))
+            overrides = {**plant_overrides(values, model), "plant.substeps": substeps}
+            points.append(Point(len(points), loop, "low", overrides, stop_time, "bank", str(rig)))
     rows = sweep(points, None, scheduler, workers, log=log)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -252,9 +261,14 @@ def friction_study(out: str | Path = "results/friction", scheduler: str | None =
     return rows
 
 
+def _value(row: dict, name: str) -> float:
+    """A rig parameter's value in a row: ``plant.NAME``, or ``plant.NAME[1]`` where the rig has one per muscle or dof."""
+    return row[f"plant.{name}"] if f"plant.{name}" in row else row[f"plant.{name}[1]"]
+
+
 def _error(rows, loop, m, t) -> float:
     for r in rows:
-        if r["loop"] == loop and r["plant.mu_c"] == m and r["plant.tau_s"] == t:
+        if r["loop"] == loop and _value(r, "mu_c") == m and _value(r, "tau_s") == t:
             return r["mean_error"]
     return float("nan")
 
@@ -322,10 +336,13 @@ def main_sweep(args) -> int:
         vary[key] = dist
     if bool(grid) == bool(args.samples):
         raise ValueError("give either --grid (one or more) or --samples N with --vary")
+    from plant import load_rig
+
+    load_rig(args.rig)  # a bad rig file: its error, before any run
     if grid:
-        points = grid_points(args.loop, grid, args.friction, args.stop_time, args.layout)
+        points = grid_points(args.loop, grid, args.friction, args.stop_time, args.layout, args.rig)
     else:
-        points = sample_points(args.loop, args.samples, vary, args.seed, args.friction, args.stop_time, args.layout)
+        points = sample_points(args.loop, args.samples, vary, args.seed, args.friction, args.stop_time, args.layout, args.rig)
     rows = sweep(points, args.out, args.scheduler, args.workers, log=lambda s: print(s, end="", file=sys.stderr, flush=True))
     failed = sum(r["status"] != "ok" for r in rows)
     print(f"{len(rows)} runs, {failed} failed; wrote {Path(args.out) / 'sweep.csv'} and {Path(args.out) / 'sweep.png'}")

@@ -30,6 +30,7 @@ __all__ = [
     "write_ssd",
     "loop_system",
     "loop_path",
+    "rig_system",
     "LOOPS",
     "LAYOUTS",
     "SYSTEMS_DIR",
@@ -38,7 +39,6 @@ __all__ = [
 SYSTEMS_DIR = Path(__file__).resolve().parent / "systems"
 LOOPS = ("cfc", "dsc", "adsc")
 LAYOUTS = ("distributed", "bank")
-M = 5  # muscles of the reference rig
 
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -216,13 +216,19 @@ def _indexed(base: str, n: int) -> list[str]:
     return [f"{base}[{k}]" for k in range(1, n + 1)]
 
 
-def loop_system(loop: str, layout: str = "distributed") -> SystemDescription:
-    """The closed loop ``"cfc"``, ``"dsc"`` or ``"adsc"`` with the paper's rates (plant and muscles 1 ms, reference and central 5 ms).
+def loop_system(loop: str, layout: str = "distributed", rig="paper") -> SystemDescription:
+    """The closed loop ``"cfc"``, ``"dsc"`` or ``"adsc"`` of a rig with the paper's rates (plant and muscles 1 ms, reference and central 5 ms).
 
-    ``layout="distributed"``: one muscle-controller instance per muscle (``muscle1`` ... ``muscle5``),
+    ``layout="distributed"``: one muscle-controller instance per muscle (``muscle1`` ... ``muscle<m>``),
     the paper's distributed architecture; ``"bank"``: all muscle controllers in one FMU
     instance ``muscles`` (CFCMuscles or DSCMuscles), the same laws with fewer FMI calls.
+    ``rig`` (a rig, its name or an MJCF path) sets the sizes: ``nq`` pose entries, ``nv``
+    velocities, ``m`` muscles.
     """
+    from plant import load_rig
+
+    rig = load_rig(rig)
+    M, NQ, NV = rig.n_muscles, rig.nq, rig.nv
     if loop not in LOOPS:
         raise SystemError(f"loop must be one of {', '.join(LOOPS)} or a path to an .ssd file, got {loop!r}")
     if layout not in LAYOUTS:
@@ -230,12 +236,12 @@ def loop_system(loop: str, layout: str = "distributed") -> SystemDescription:
     central_name = loop
     central_fmu = {"cfc": "CFC", "dsc": "DSC", "adsc": "AdaptiveDSC"}[loop]
     muscle_fmu = "ForceControl" if loop == "cfc" else "DSCMuscle"
-    pose = _indexed("alpha", 4) + _indexed("omega", 3)
-    reference_out = _indexed("alpha_d", 4) + _indexed("omega_d", 3) + _indexed("omega_dot_d", 3)
+    pose = _indexed("alpha", NQ) + _indexed("omega", NV)
+    reference_out = _indexed("alpha_d", NQ) + _indexed("omega_d", NV) + _indexed("omega_dot_d", NV)
     central_in = pose + ([] if loop == "cfc" else _indexed("f", M)) + reference_out
     central_out = _indexed("f_d", M) if loop == "cfc" else _indexed("phi1", M) + _indexed("phi2_ffw", M)
     muscle_in = ["f_d", "f", "theta_dot"] if loop == "cfc" else ["phi1", "phi2_ffw", "f", "theta_dot"]
-    plant_out = _indexed("alpha_m", 4) + _indexed("omega_m", 3) + _indexed("f_m", M) + _indexed("theta_dot_m", M)
+    plant_out = _indexed("alpha_m", NQ) + _indexed("omega_m", NV) + _indexed("f_m", M) + _indexed("theta_dot_m", M)
     measured = {n: n.replace("[", "_m[", 1) for n in pose + _indexed("f", M) + _indexed("theta_dot", M)}  # controllers see measurements
 
     def kinds(inputs, outputs):
@@ -274,6 +280,16 @@ def loop_path(loop: str, layout: str = "distributed") -> Path:
     if layout not in LAYOUTS:
         raise SystemError(f"layout must be one of {', '.join(LAYOUTS)}, got {layout!r}")
     return SYSTEMS_DIR / (f"{loop}.ssd" if layout == "distributed" else f"{loop}_bank.ssd")
+
+
+def rig_system(loop: str, layout: str = "distributed", rig="paper") -> SystemDescription:
+    """A built-in loop for a rig: the stored ``.ssd`` for the paper rig, else :func:`loop_system` for that rig."""
+    from plant import load_rig
+
+    rig = load_rig(rig)
+    if rig.digest == load_rig("paper", check_home=False).digest:
+        return read_ssd(loop_path(loop, layout))
+    return loop_system(loop, layout, rig)
 
 
 def main() -> int:

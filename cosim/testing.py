@@ -84,7 +84,7 @@ def assert_metrics(result, **bounds: float) -> None:
 
 #: What a regression reference holds: the true pose and the voltages.
 def REFERENCE_VARIABLES(result) -> list[str]:
-    pose = [f"plant.alpha[{k}]" for k in range(1, 5)] + [f"plant.omega[{k}]" for k in range(1, 4)]
+    pose = [n for n in result.series if n.startswith(("plant.alpha[", "plant.omega["))]
     voltages = [n for n in result.series if n.endswith(".v") or (n.startswith("muscles.v["))]
     return pose + voltages
 

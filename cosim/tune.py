@@ -97,7 +97,7 @@ def search(
     return {b: best(b) for b in budgets}, tried
 
 
-def _dask_evaluator(loop: str, friction: str, stop_time: float, client, log) -> Callable:
+def _dask_evaluator(loop: str, friction: str, stop_time: float, client, log, rig: str = "paper") -> Callable:
     from .sweep import Point, sweep
 
     def evaluate(gain_sets: list[dict]) -> list[list[dict]]:
@@ -105,7 +105,7 @@ def _dask_evaluator(loop: str, friction: str, stop_time: float, client, log) -> 
         for gains in gain_sets:
             for s in SEEDS:
                 noise = {"plant.noise_force": 0.1, "plant.noise_omega": 0.005, "plant.noise_orientation": 0.001, "plant.noise_spindle": 0.05, "plant.noise_seed": s}
-                points.append(Point(len(points), loop, friction, {**gains, **noise}, stop_time, "bank"))
+                points.append(Point(len(points), loop, friction, {**gains, **noise}, stop_time, "bank", str(rig)))
         rows = sweep(points, None, log=log, client=client)
         return [rows[k : k + len(SEEDS)] for k in range(0, len(rows), len(SEEDS))]
 
@@ -126,13 +126,16 @@ def _defaults(loop: str) -> dict:
     return out
 
 
-def tune(loop: str, friction: str, budget: float, out: str | Path | None = None, scheduler=None, workers: int = 2, stop_time: float = 15.0, samples: int = 24, rounds: int = 2, log=print) -> dict:
-    """The best admissible gains of ``loop`` at one voltage-noise budget (V); writes ``tune_runs.json`` and ``best_gains.json``."""
+def tune(loop: str, friction: str, budget: float, out: str | Path | None = None, scheduler=None, workers: int = 2, stop_time: float = 15.0, samples: int = 24, rounds: int = 2, log=print, rig: str = "paper") -> dict:
+    """The best admissible gains of ``loop`` on ``rig`` at one voltage-noise budget (V); writes ``tune_runs.json`` and ``best_gains.json``."""
+    from plant import load_rig
+
     from .sweep import _client
 
+    load_rig(rig)  # a bad rig file: its error, before the cluster starts
     client, cluster = _client(scheduler, workers)
     try:
-        best, tried = search(_dask_evaluator(loop, friction, stop_time, client, log), SPACES[loop], [budget], _defaults(loop), samples, rounds)
+        best, tried = search(_dask_evaluator(loop, friction, stop_time, client, log, rig), SPACES[loop], [budget], _defaults(loop), samples, rounds)
     finally:
         client.close()
         if cluster is not None:
@@ -146,9 +149,13 @@ def tune(loop: str, friction: str, budget: float, out: str | Path | None = None,
     return {"budget": budget, "gains": result.gains if result else None, "mean_error": result.error if result else None, "voltage_noise": result.voltage_noise if result else None}
 
 
-def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, scheduler=None, workers: int = 2, log=print) -> dict:
-    """Best error at each budget for CFC, DSC (low friction) and DSC, adaptive DSC (high friction); figure, table, JSON, report."""
+def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, scheduler=None, workers: int = 2, log=print, rig: str = "paper") -> dict:
+    """Best error at each budget for CFC, DSC (low friction) and DSC, adaptive DSC (high friction) on ``rig``; figure, table, JSON, report."""
+    from plant import load_rig
+
     from .sweep import _client
+
+    load_rig(rig)
 
     stop_time, samples, rounds, per_round = (2.0, 4, 1, 2) if quick else (15.0, 24, 2, 6)
     budgets = BUDGETS[1::2] if quick else BUDGETS
@@ -158,7 +165,7 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
     try:
         for friction, loops in (("low", ("cfc", "dsc")), ("high", ("dsc", "adsc"))):
             for loop in loops:
-                best, _ = search(_dask_evaluator(loop, friction, stop_time, client, None), SPACES[loop], budgets, _defaults(loop), samples, rounds, per_round)
+                best, _ = search(_dask_evaluator(loop, friction, stop_time, client, None, rig), SPACES[loop], budgets, _defaults(loop), samples, rounds, per_round)
                 study[friction][loop] = [
                     {"budget": b, "mean_error": c.error if c else None, "voltage_noise": c.voltage_noise if c else None, "gains": c.gains if c else None} for b, c in best.items()
                 ]

@@ -7,10 +7,9 @@ from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.adaptive import AdaptiveDSCCentral
 from controllers.gains import AdaptiveGains
-from fmus.controller_io import M
 from fmus.dsc_fmu import DSC
-from fmus.slave import Variable, array_variables
-from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_parameters
+from fmus.slave import Variable
+from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_from_slave, signal_variables
 
 STEP = 5e-3
 
@@ -22,17 +21,17 @@ class AdaptiveDSC(DSC):
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=STEP)
 
     @classmethod
-    def variables(cls) -> list[Variable]:
-        table = DSC.variables()
+    def variables(cls, rig) -> list[Variable]:
+        table = DSC.variables(rig)
         split = next(k for k, v in enumerate(table) if v.name == "fail_time") + 1
         table[split:split] = gain_variables(AdaptiveGains)
-        table += array_variables("tau_F_hat", 3, "output", "N.m", "estimated joint friction torque, axis {i}")
-        table += array_variables("f_F_hat", M, "output", "N", "estimated tendon friction force of muscle {i}")
+        table += signal_variables(rig, "tau_F_hat", "dof", "output", "N.m", "estimated joint friction torque")
+        table += signal_variables(rig, "f_F_hat", "muscle", "output", "N", "estimated tendon friction force")
         return table
 
     def make_law(self):
         self.adaptive = GainReader(self, AdaptiveGains)
-        return AdaptiveDSCCentral(rig_parameters(self, CONTROLLER_RIG), self.gains.read(), self.adaptive.read())
+        return AdaptiveDSCCentral(rig_from_slave(self, self.rig, CONTROLLER_RIG), self.gains.read(), self.adaptive.read())
 
     def initialize(self) -> None:
         self._tau_F_hat, self._f_F_hat = self.group("tau_F_hat"), self.group("f_F_hat")

@@ -1,9 +1,13 @@
-"""Build every FMU of the project into a folder: ``python -m fmus --out DIR``.
+"""Build every FMU of the project for a rig into a folder: ``python -m fmus [--rig R] --out DIR``.
 
 Each FMU is built by pythonfmu from its slave script, carrying copies of the
-packages it needs (``plant``, ``controllers``, ``fmus``) and a
-``resources/requirements.txt`` listing the wheels it needs at run time. The
-model description is then completed where pythonfmu 0.7.0 leaves gaps:
+packages it needs (``plant``, ``controllers``, ``fmus``), the rig file
+(``resources/rig/<name>.xml``) and a ``resources/requirements.txt`` listing the
+wheels it needs at run time. The model description names the rig and the
+SHA-256 of its file (``VendorAnnotations/Tool[@name="msk-cosim"]/Rig``), and its
+GUID is derived from the FMU, the rig's hash and the sources, so FMUs of two
+rigs never share a GUID. The model description is then completed where
+pythonfmu 0.7.0 leaves gaps:
 
 - ``unit`` attributes on every Real and the matching ``UnitDefinitions``;
 - ``ModelStructure/InitialUnknowns`` listing the outputs (they are
@@ -26,7 +30,10 @@ from xml.etree import ElementTree as ET
 
 from . import FMUS
 
-__all__ = ["build_fmu", "build_script", "build_all", "UNITS", "main"]
+__all__ = ["build_fmu", "build_script", "build_all", "fmu_rig_info", "UNITS", "TOOL", "main"]
+
+#: The VendorAnnotations tool name under which an FMU names its rig.
+TOOL = "msk-cosim"
 
 ROOT = Path(__file__).resolve().parent.parent
 PACKAGES = ("plant", "controllers", "fmus")
@@ -66,8 +73,15 @@ def _load_slave_class(script: Path, name: str):
     return getattr(module, name)
 
 
-def _complete_model_description(xml: bytes, table, feedthrough: bool) -> bytes:
+def _complete_model_description(xml: bytes, table, feedthrough: bool, rig=None, name: str = "") -> bytes:
     root = ET.fromstring(xml)
+    if rig is not None:
+        import uuid
+
+        from cosim.fmucache import source_hash
+
+        root.set("guid", "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"msk-cosim:{name}:{rig.digest}:{source_hash()}")) + "}")
+        root.set("description", f"{root.get('description', '')} (rig '{rig.name}')")
     for element in root.iter():
         element.text = element.text.strip() or None if element.text else None
         element.tail = None
@@ -102,24 +116,44 @@ def _complete_model_description(xml: bytes, table, feedthrough: bool) -> bytes:
         initial = ET.SubElement(structure, "InitialUnknowns")
         for index in output_indices:
             ET.SubElement(initial, "Unknown", index=str(index))
+    if rig is not None:
+        # VendorAnnotations follow UnitDefinitions/TypeDefinitions/LogCategories/DefaultExperiment, precede ModelVariables
+        annotations = ET.Element("VendorAnnotations")
+        tool = ET.SubElement(annotations, "Tool", name=TOOL)
+        ET.SubElement(tool, "Rig", name=rig.name, sha256=rig.digest, joints=str(len(rig.joints)), muscles=str(rig.n_muscles))
+        root.insert(list(root).index(root.find("ModelVariables")), annotations)
     return minidom.parseString(ET.tostring(root, encoding="UTF-8")).toprettyxml(indent="  ", encoding="UTF-8")
 
 
-def build_fmu(name: str, out: Path) -> Path:
-    """Build the FMU ``name`` (a key of :data:`fmus.FMUS`) into ``out/<name>.fmu``."""
+def fmu_rig_info(fmu: str | Path) -> dict | None:
+    """The rig an FMU was built for, from its model description: ``{"name", "sha256", ...}``, or None."""
+    with zipfile.ZipFile(fmu) as archive:
+        root = ET.fromstring(archive.read("modelDescription.xml"))
+    rig = root.find(f"VendorAnnotations/Tool[@name='{TOOL}']/Rig")
+    return None if rig is None else dict(rig.attrib)
+
+
+def build_fmu(name: str, out: Path, rig="paper") -> Path:
+    """Build the FMU ``name`` (a key of :data:`fmus.FMUS`) for ``rig`` into ``out/<name>.fmu``."""
     if name not in FMUS:
         raise ValueError(f"unknown FMU {name!r}; known: {sorted(FMUS)}")
-    return build_script(ROOT / "fmus" / FMUS[name], name, out)
+    return build_script(ROOT / "fmus" / FMUS[name], name, out, rig)
 
 
-def build_script(script: Path, name: str, out: Path) -> Path:
+def build_script(script: Path, name: str, out: Path, rig="paper") -> Path:
     """Build the slave class ``name`` of ``script`` (a :class:`~fmus.slave.TableSlave`) into ``out/<name>.fmu``.
 
     The script's file name is its module name inside the FMU: it must be unique
-    among all FMUs loaded into one process.
+    among all FMUs loaded into one process. A slave that ``uses_rig`` is built for
+    ``rig`` (a rig, its name or an MJCF path), which it then carries in its resources.
     """
     from pythonfmu.builder import FmuBuilder
 
+    from plant import load_rig
+
+    from .tables import RIG_FILE
+
+    rig = load_rig(rig)
     script = Path(script)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -130,13 +164,15 @@ def build_script(script: Path, name: str, out: Path) -> Path:
             shutil.copytree(ROOT / package, staging / package, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
         staged_script = staging / script.name
         shutil.copy2(script, staged_script)
+        (staging / RIG_FILE).mkdir()
+        (staging / RIG_FILE / f"{_file_name(rig)}.xml").write_text(rig.text)
         if str(staging) not in sys.path:
             sys.path.insert(0, str(staging))
         try:
             built = FmuBuilder.build_FMU(
                 staged_script,
                 dest=staging / "fmu",
-                project_files=[staging / p for p in PACKAGES],
+                project_files=[staging / p for p in PACKAGES] + [staging / RIG_FILE],
                 canGetAndSetFMUstate=True,
                 canSerializeFMUstate=True,
             )
@@ -144,21 +180,29 @@ def build_script(script: Path, name: str, out: Path) -> Path:
             sys.path.remove(str(staging))
             sys.modules.pop(script.stem, None)
         slave = _load_slave_class(script, name)
-        table = slave.variables()
+        table = slave.variables(rig) if getattr(slave, "uses_rig", False) else slave.variables()
         requirements = "\n".join(slave.requirements) + "\n"
         with zipfile.ZipFile(built) as source, zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as sink:
             for item in source.infolist():
                 data = source.read(item.filename)
                 if item.filename == "modelDescription.xml":
-                    data = _complete_model_description(data, table, slave.feedthrough)
+                    data = _complete_model_description(data, table, slave.feedthrough, rig if getattr(slave, "uses_rig", False) else None, name)
                 sink.writestr(item, data)
             sink.writestr("resources/requirements.txt", requirements)
     return target
 
 
-def build_all(out: Path, names=None) -> list[Path]:
-    """Build the FMUs ``names`` (default: all of :data:`fmus.FMUS`) into ``out``."""
-    return [build_fmu(name, out) for name in (names or FMUS)]
+def _file_name(rig) -> str:
+    """A file-system-safe form of the rig's name."""
+    return "".join(c if c.isalnum() or c in "-_" else "_" for c in rig.name) or "rig"
+
+
+def build_all(out: Path, names=None, rig="paper") -> list[Path]:
+    """Build the FMUs ``names`` (default: all of :data:`fmus.FMUS`) for ``rig`` into ``out``."""
+    from plant import load_rig
+
+    rig = load_rig(rig)  # a bad rig file fails here, before anything is built
+    return [build_fmu(name, out, rig) for name in (names or FMUS)]
 
 
 def main(argv=None) -> int:
@@ -166,10 +210,11 @@ def main(argv=None) -> int:
 
     parser = argparse.ArgumentParser(prog="python -m fmus", description="Build the project's FMUs.")
     parser.add_argument("--out", default="build/fmus", help="destination folder (default: build/fmus)")
+    parser.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
     parser.add_argument("names", nargs="*", help=f"FMUs to build (default: all of {', '.join(FMUS)})")
     args = parser.parse_args(argv)
     try:
-        for path in build_all(Path(args.out), args.names or None):
+        for path in build_all(Path(args.out), args.names or None, args.rig):
             print(path)
     except ValueError as error:
         parser.error(str(error))

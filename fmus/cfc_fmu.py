@@ -11,9 +11,9 @@ from pythonfmu.default_experiment import DefaultExperiment
 from controllers.cfc import CFCCentral
 from controllers.gains import CFCGains
 from fmus.central_slave import CentralSlave
-from fmus.controller_io import M, failure_variables, plant_feedback, reference_inputs
-from fmus.slave import Variable, array_variables
-from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_parameters, rig_variables
+from fmus.controller_io import failure_variables, plant_feedback, reference_inputs
+from fmus.slave import Variable
+from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_from_slave, rig_variables, signal_variables
 
 STEP = 5e-3
 _GAINS = ("P", "D", "T_omega")
@@ -24,17 +24,19 @@ class CFC(CentralSlave):
 
     description = "Central Computed Force Control (eq. 13) with minimum-norm force distribution (eq. 14)"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=STEP)
+    uses_rig = True
+
     @classmethod
-    def variables(cls) -> list[Variable]:
-        table = rig_variables(CONTROLLER_RIG) + [v for v in gain_variables(CFCGains) if v.name in _GAINS] + failure_variables()
-        table += plant_feedback(with_forces=False) + reference_inputs()
-        table += array_variables("f_d", M, "output", "N", "desired force of muscle {i}")
+    def variables(cls, rig) -> list[Variable]:
+        table = rig_variables(rig, CONTROLLER_RIG) + [v for v in gain_variables(CFCGains) if v.name in _GAINS] + failure_variables()
+        table += plant_feedback(rig, with_forces=False) + reference_inputs(rig)
+        table += signal_variables(rig, "f_d", "muscle", "output", "N", "desired force")
         table.append(Variable("qp_fallbacks", "output", "1", "number of steps that used the relaxed force distribution", integer=True))
         return table
 
     def initialize(self) -> None:
         self.gains = GainReader(self, CFCGains)
-        self.law = CFCCentral(rig_parameters(self, CONTROLLER_RIG), self.gains.read())
+        self.law = CFCCentral(rig_from_slave(self, self.rig, CONTROLLER_RIG), self.gains.read())
         self._inputs = [self.group(n) for n in ("alpha", "omega", "alpha_d", "omega_d", "omega_dot_d")]
         self._f_d, self._fallbacks = self.group("f_d"), self.group("qp_fallbacks")
         self._publish(copy.deepcopy(self.law))

@@ -6,23 +6,23 @@ from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.cfc import ForceController
 from controllers.gains import CFCGains
-from fmus.controller_io import M
 from fmus.muscle_slave import MuscleLevelSlave
-from fmus.slave import Variable, array_variables
+from fmus.slave import Variable
+from fmus.tables import signal_variables
 
 
 class CFCMuscles(MuscleLevelSlave):
-    """PI force control of every muscle, with static feed-forward and anti-windup: ForceControl times five."""
+    """PI force control of every muscle, with static feed-forward and anti-windup: ForceControl once per muscle."""
 
     description = "Low-level PI force controllers of all muscles (CFC), one FMU"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=1e-3)
     law_class, gain_class, gain_names, input_names = ForceController, CFCGains, ("kp", "ki", "T_f"), ("f_d", "f")
-    muscles, per_muscle = M, False
+    per_muscle = False
 
     @classmethod
-    def variables(cls) -> list[Variable]:
-        table = cls.parameter_variables()
-        table += array_variables("f_d", M, "input", "N", "desired force of muscle {i}")
-        table += array_variables("f", M, "input", "N", "measured force of muscle {i}")
-        table += array_variables("theta_dot", M, "input", "rad/s", "measured spindle velocity of muscle {i} (not used by the PI law)")
-        return table + array_variables("v", M, "output", "V", "armature voltage of muscle {i}")
+    def variables(cls, rig) -> list[Variable]:
+        table = cls.parameter_variables(rig)
+        table += signal_variables(rig, "f_d", "muscle", "input", "N", "desired force")
+        table += signal_variables(rig, "f", "muscle", "input", "N", "measured force")
+        table += signal_variables(rig, "theta_dot", "muscle", "input", "rad/s", "measured spindle velocity (not used by the PI law)")
+        return table + signal_variables(rig, "v", "muscle", "output", "V", "armature voltage")

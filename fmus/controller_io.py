@@ -1,31 +1,27 @@
-"""Input and output declarations shared by the controller FMUs (SPEC section 4)."""
+"""Input and output declarations shared by the controller FMUs (SPEC section 4), for the FMU's rig."""
 
 from __future__ import annotations
 
-from plant import RigParameters
+from .slave import Variable
+from .tables import signal_variables
 
-from .slave import Variable, array_variables
-
-__all__ = ["plant_feedback", "reference_inputs", "muscle_index", "check_muscle_index", "failure_variables", "apply_failure", "M"]
-
-#: Number of muscles of the rig the FMUs are built for.
-M = RigParameters().n_muscles
+__all__ = ["plant_feedback", "reference_inputs", "muscle_index", "check_muscle_index", "failure_variables", "apply_failure"]
 
 
-def plant_feedback(with_forces: bool) -> list[Variable]:
-    """Inputs from the plant: orientation, body rate (and muscle forces)."""
-    table = array_variables("alpha", 4, "input", "1", "measured link orientation quaternion [eta, ex, ey, ez], component {i}", [1.0, 0.0, 0.0, 0.0])
-    table += array_variables("omega", 3, "input", "rad/s", "measured body-frame angular velocity, axis {i}")
+def plant_feedback(rig, with_forces: bool) -> list[Variable]:
+    """Inputs from the plant: the measured pose, velocity (and muscle forces)."""
+    table = signal_variables(rig, "alpha", "pose", "input", "1", "measured pose", rig.home)
+    table += signal_variables(rig, "omega", "dof", "input", "rad/s", "measured velocity (ball: body-frame angular velocity)")
     if with_forces:
-        table += array_variables("f", M, "input", "N", "measured force of muscle {i}")
+        table += signal_variables(rig, "f", "muscle", "input", "N", "measured force")
     return table
 
 
-def reference_inputs() -> list[Variable]:
+def reference_inputs(rig) -> list[Variable]:
     """Inputs from the reference trajectory."""
-    table = array_variables("alpha_d", 4, "input", "1", "desired orientation quaternion [eta, ex, ey, ez], component {i}", [1.0, 0.0, 0.0, 0.0])
-    table += array_variables("omega_d", 3, "input", "rad/s", "desired body-frame angular velocity, axis {i}")
-    table += array_variables("omega_dot_d", 3, "input", "rad/s2", "desired body-frame angular acceleration, axis {i}")
+    table = signal_variables(rig, "alpha_d", "pose", "input", "1", "desired pose", rig.home)
+    table += signal_variables(rig, "omega_d", "dof", "input", "rad/s", "desired velocity (ball: body-frame angular velocity)")
+    table += signal_variables(rig, "omega_dot_d", "dof", "input", "rad/s2", "desired acceleration")
     return table
 
 
@@ -34,10 +30,12 @@ def muscle_index() -> Variable:
     return Variable("muscle", "parameter", "1", "1-based index of the muscle this controller drives", 1, integer=True)
 
 
-def check_muscle_index(slave) -> None:
-    """Raise ``ValueError`` unless the slave's ``muscle`` parameter is >= 1."""
-    if slave.value("muscle") < 1:
-        raise ValueError(f"muscle must be an integer >= 1, got {int(slave.value('muscle'))}")
+def check_muscle_index(slave, n_muscles: int) -> int:
+    """The slave's ``muscle`` parameter (1-based), or ``ValueError`` unless it is in [1, n_muscles]."""
+    muscle = int(slave.value("muscle"))
+    if not 1 <= muscle <= n_muscles:
+        raise ValueError(f"muscle must be an integer in [1, {n_muscles}], got {muscle}")
+    return muscle
 
 
 def failure_variables() -> list[Variable]:

@@ -9,9 +9,9 @@ from pythonfmu.default_experiment import DefaultExperiment
 from controllers.dsc import DSCCentral
 from controllers.gains import DSCGains
 from fmus.central_slave import CentralSlave
-from fmus.controller_io import M, failure_variables, plant_feedback, reference_inputs
-from fmus.slave import Variable, array_variables
-from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_parameters, rig_variables
+from fmus.controller_io import failure_variables, plant_feedback, reference_inputs
+from fmus.slave import Variable
+from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_from_slave, rig_variables, signal_variables
 
 STEP = 5e-3
 CENTRAL_GAINS = ("Lambda1", "K_d")
@@ -22,17 +22,19 @@ class DSC(CentralSlave):
 
     description = "Central Dynamic Surface Control (eqs. 15, 16, 59)"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=STEP)
+    uses_rig = True
+
     @classmethod
-    def variables(cls) -> list[Variable]:
-        table = rig_variables(CONTROLLER_RIG) + [v for v in gain_variables(DSCGains) if v.name in CENTRAL_GAINS] + failure_variables()
-        table += plant_feedback(with_forces=True) + reference_inputs()
-        table += array_variables("phi1", M, "output", "N", "virtual control force of muscle {i} (eq. 15)")
-        table += array_variables("phi2_ffw", M, "output", "N/s", "feed-forward L r - K l_dot of muscle {i} (eq. 59)")
+    def variables(cls, rig) -> list[Variable]:
+        table = rig_variables(rig, CONTROLLER_RIG) + [v for v in gain_variables(DSCGains) if v.name in CENTRAL_GAINS] + failure_variables()
+        table += plant_feedback(rig, with_forces=True) + reference_inputs(rig)
+        table += signal_variables(rig, "phi1", "muscle", "output", "N", "virtual control force (eq. 15)")
+        table += signal_variables(rig, "phi2_ffw", "muscle", "output", "N/s", "feed-forward L r - K l_dot (eq. 59)")
         table.append(Variable("qp_fallbacks", "output", "1", "number of steps that used the relaxed force distribution", integer=True))
         return table
 
     def make_law(self):
-        return DSCCentral(rig_parameters(self, CONTROLLER_RIG), self.gains.read())
+        return DSCCentral(rig_from_slave(self, self.rig, CONTROLLER_RIG), self.gains.read())
 
     def initialize(self) -> None:
         self.gains = GainReader(self, DSCGains)

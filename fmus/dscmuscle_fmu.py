@@ -19,8 +19,8 @@ class DSCMuscle(MuscleLevelSlave):
     gain_names, input_names = ("Lambda2", "Lambda3", "mu1", "mu2"), ("phi1", "phi2_ffw", "f", "theta_dot")
 
     @classmethod
-    def variables(cls) -> list[Variable]:
-        return cls.parameter_variables() + [
+    def variables(cls, rig) -> list[Variable]:
+        return cls.parameter_variables(rig) + [
             Variable("phi1", "input", "N", "virtual control force from the central DSC"),
             Variable("phi2_ffw", "input", "N/s", "feed-forward L r - K l_dot from the central DSC"),
             Variable("f", "input", "N", "measured muscle force"),

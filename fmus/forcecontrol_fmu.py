@@ -18,8 +18,8 @@ class ForceControl(MuscleLevelSlave):
     law_class, gain_class, gain_names, input_names = ForceController, CFCGains, ("kp", "ki", "T_f"), ("f_d", "f")
 
     @classmethod
-    def variables(cls) -> list[Variable]:
-        return cls.parameter_variables() + [
+    def variables(cls, rig) -> list[Variable]:
+        return cls.parameter_variables(rig) + [
             Variable("f_d", "input", "N", "desired muscle force"),
             Variable("f", "input", "N", "measured muscle force"),
             Variable("theta_dot", "input", "rad/s", "measured spindle velocity (not used by the PI law)"),

@@ -7,35 +7,36 @@ from typing import ClassVar, Sequence
 
 from fmus.controller_io import check_muscle_index, muscle_index
 from fmus.slave import TableSlave, Variable
-from fmus.tables import MUSCLE_RIG, GainReader, gain_variables, rig_parameters, rig_variables
+from fmus.tables import MUSCLE_RIG, GainReader, drives_from_slave, gain_variables, rig_variables
 
 __all__ = ["MuscleLevelSlave"]
 
 
 class MuscleLevelSlave(TableSlave):
-    """Subclasses name the law (``law_class(params, gains, n)`` with ``step(*inputs, h)``), its gains and inputs.
+    """Subclasses name the law (``law_class(drives, gains, n)`` with ``step(*inputs, h)``), its gains and inputs.
 
-    ``per_muscle`` FMUs (one instance per muscle) carry the Integer parameter ``muscle``.
+    ``per_muscle`` FMUs (one instance per muscle) carry the Integer parameter ``muscle``; the
+    others drive every muscle of the rig (the bank layout).
     """
 
     law_class: ClassVar[type]
     gain_class: ClassVar[type]
     gain_names: ClassVar[Sequence[str]]
     input_names: ClassVar[Sequence[str]]
-    muscles: ClassVar[int] = 1
     per_muscle: ClassVar[bool] = True
-    requirements = ("numpy", "scipy", "qpsolvers", "quadprog")
+    uses_rig = True
+    requirements = ("numpy", "scipy", "qpsolvers", "quadprog", "mujoco")
 
     @classmethod
-    def parameter_variables(cls) -> list[Variable]:
+    def parameter_variables(cls, rig) -> list[Variable]:
         table = [muscle_index()] if cls.per_muscle else []
-        return table + rig_variables(MUSCLE_RIG) + [v for v in gain_variables(cls.gain_class) if v.name in cls.gain_names]
+        return table + rig_variables(rig, MUSCLE_RIG) + [v for v in gain_variables(cls.gain_class) if v.name in cls.gain_names]
 
     def initialize(self) -> None:
-        if self.per_muscle:
-            check_muscle_index(self)
+        m = self.rig.n_muscles
+        muscles = [check_muscle_index(self, m) - 1] if self.per_muscle else list(range(m))
         self.gains = GainReader(self, self.gain_class)
-        self.law = self.law_class(rig_parameters(self, MUSCLE_RIG), self.gains.read(), n=self.muscles)
+        self.law = self.law_class(drives_from_slave(self, self.rig, muscles), self.gains.read(), n=len(muscles))
         self._inputs = [self.group(n) for n in self.input_names]
         self._v = self.group("v")
         self._publish(copy.deepcopy(self.law), type(self).default_experiment.step_size)

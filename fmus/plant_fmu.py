@@ -1,35 +1,34 @@
-"""Plant FMU: the musculoskeletal rig of SPEC sections 1-2 (thin slave over :mod:`plant`)."""
+"""Plant FMU: the musculoskeletal plant of SPEC section 1 for the rig it is built for (thin slave over :mod:`plant`)."""
 
 from __future__ import annotations
 
 from pythonfmu.default_experiment import DefaultExperiment
 
-from fmus.slave import TableSlave, Variable, array_variables
-from fmus.tables import rig_parameters, rig_variables
+from fmus.slave import TableSlave, Variable
+from fmus.tables import rig_from_slave, rig_variables, signal_variables
 from plant import Plant as PlantModel
-from plant import RigParameters
 from plant.faults import FAILURE_MODES, MuscleFailure, SensorNoise, Sensors
 
 _MODES = {code: name for name, code in FAILURE_MODES.items()}
 
 STEP = 1e-3
-_DEFAULT = RigParameters()
 
 
 class Plant(TableSlave):
-    """One link on a spherical joint driven by five series-elastic muscles (DC motor, gearhead, spindle, spring)."""
+    """A skeleton of ball and hinge joints driven by series-elastic muscles (DC motor, gearhead, spindle, spring)."""
 
-    description = "Musculoskeletal plant: spherical joint, five series-elastic muscles, Stribeck joint and Coulomb tendon friction"
+    description = "Musculoskeletal plant: ball and hinge joints, series-elastic muscles, Stribeck joint and Coulomb tendon friction"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=STEP)
     feedthrough = False
+    uses_rig = True
     requirements = ("numpy", "scipy", "qpsolvers", "quadprog", "numba", "mujoco")
 
     @classmethod
-    def variables(cls) -> list[Variable]:
-        m = _DEFAULT.n_muscles
-        table = rig_variables()
-        table += array_variables("alpha0", 4, "parameter", "1", "initial orientation quaternion [eta, ex, ey, ez], component {i}", [1.0, 0.0, 0.0, 0.0])
-        table.append(Variable("substeps", "parameter", "1", "RK4 substeps per communication step", 2, integer=True))
+    def variables(cls, rig) -> list[Variable]:
+        model = PlantModel(rig)  # the equilibrium at the home pose: the inputs' start values
+        table = rig_variables(rig)
+        table += signal_variables(rig, "alpha0", "pose", "parameter", "1", "initial pose", rig.home)
+        table.append(Variable("substeps", "parameter", "1", "RK4 substeps per communication step (0: automatic, the smallest number the RK4 stability bound allows, at least 2)", 0, integer=True))
         table += [
             Variable("noise_force", "parameter", "N", "standard deviation of the force measurement noise", 0.0),
             Variable("noise_omega", "parameter", "rad/s", "standard deviation of the body-rate measurement noise", 0.0),
@@ -40,30 +39,33 @@ class Plant(TableSlave):
             Variable("fail_time", "parameter", "s", "time of the failure", 0.0),
             Variable("fail_mode", "parameter", "1", "failure: 1 the tendon snaps (0 N from then on), 2 its force sensor sticks", 1, integer=True),
         ]
-        # inputs start at the voltages that hold the default rig at rest
-        table += array_variables("v", m, "input", "V", "armature voltage of muscle {i}", PlantModel(_DEFAULT).holding_voltage)
-        table += array_variables("alpha", 4, "output", "1", "link orientation quaternion world<-body [eta, ex, ey, ez], component {i}")
-        table += array_variables("omega", 3, "output", "rad/s", "body-frame angular velocity, axis {i}")
-        table += array_variables("f", m, "output", "N", "force of muscle {i} (spring tension)")
-        table += array_variables("theta_dot", m, "output", "rad/s", "spindle velocity of muscle {i}")
-        table += array_variables("theta", m, "output", "rad", "spindle angle of muscle {i}")
-        table += array_variables("l", m, "output", "m", "length of muscle {i} (origin to insertion)")
-        table += array_variables("alpha_m", 4, "output", "1", "measured orientation quaternion [eta, ex, ey, ez], component {i}")
-        table += array_variables("omega_m", 3, "output", "rad/s", "measured body-frame angular velocity, axis {i}")
-        table += array_variables("f_m", m, "output", "N", "measured force of muscle {i}")
-        table += array_variables("theta_dot_m", m, "output", "rad/s", "measured spindle velocity of muscle {i}")
+        # inputs start at the voltages that hold the rig at rest at its home pose
+        table += signal_variables(rig, "v", "muscle", "input", "V", "armature voltage", model.holding_voltage)
+        table += signal_variables(rig, "alpha", "pose", "output", "1", "pose")
+        table += signal_variables(rig, "omega", "dof", "output", "rad/s", "velocity (ball: body-frame angular velocity)")
+        table += signal_variables(rig, "f", "muscle", "output", "N", "force (spring tension)")
+        table += signal_variables(rig, "theta_dot", "muscle", "output", "rad/s", "spindle velocity")
+        table += signal_variables(rig, "theta", "muscle", "output", "rad", "spindle angle")
+        table += signal_variables(rig, "l", "muscle", "output", "m", "length along the muscle path")
+        table += signal_variables(rig, "alpha_m", "pose", "output", "1", "measured pose")
+        table += signal_variables(rig, "omega_m", "dof", "output", "rad/s", "measured velocity")
+        table += signal_variables(rig, "f_m", "muscle", "output", "N", "measured force")
+        table += signal_variables(rig, "theta_dot_m", "muscle", "output", "rad/s", "measured spindle velocity")
         table.append(Variable("voltage_noise", "output", "V", "rms over muscles and steps of the step-to-step change of the applied voltages so far"))
         return table
 
     def initialize(self) -> None:
-        params = rig_parameters(self)
+        rig = rig_from_slave(self, self.rig)
         mode = int(self.value("fail_mode"))
         if mode not in _MODES:
             raise ValueError(f"fail_mode must be 1 (snap) or 2 (stuck sensor), got {mode}")
         failure = MuscleFailure(int(self.value("fail_muscle")), self.value("fail_time"), _MODES[mode])
         noise = SensorNoise(*(self.value(f"noise_{k}") for k in ("force", "omega", "orientation", "spindle")), seed=int(self.value("noise_seed")))
-        self.model = PlantModel(params, alpha0=self.group("alpha0"), substeps=self.value("substeps"), failure=failure)
-        self.sensors = Sensors(noise, params.n_muscles, failure)
+        substeps = int(self.value("substeps"))
+        if substeps < 0:
+            raise ValueError(f"substeps must be an integer >= 0 (0: automatic), got {substeps}")
+        self.model = PlantModel(rig, alpha0=self.group("alpha0"), substeps=substeps or None, failure=failure)
+        self.sensors = Sensors(noise, rig.n_muscles, failure, rig.joints)
         self._v = self.group("v")
         self._outputs = [(self.group(name), name) for name in ("alpha", "omega", "f", "theta_dot", "theta", "l")]
         self._measured = [self.group(name) for name in ("alpha_m", "omega_m", "f_m", "theta_dot_m")]

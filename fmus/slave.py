@@ -131,10 +131,19 @@ class TableSlave(Fmi2Slave):
     #: ``False`` for models whose outputs are functions of their state only (the plant, the
     #: reference); the model description then lists their outputs with ``dependencies=""``.
     feedthrough: ClassVar[bool] = True
+    #: Whether the FMU is built for a rig: its variables then come from ``variables(rig)``, with the
+    #: rig read from the FMU's resources (:func:`fmus.tables.fmu_rig`) into :attr:`rig`.
+    uses_rig: ClassVar[bool] = False
 
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
-        table = self.variables()
+        if self.uses_rig:
+            from fmus.tables import fmu_rig
+
+            self.rig = fmu_rig(kwargs.get("resources"))
+            table = self.variables(self.rig)
+        else:
+            table = self.variables()
         self._table = table
         self._buffer = np.array([v.start for v in table], dtype=float)
         self._index = {v.name: k for k, v in enumerate(table)}
@@ -192,8 +201,8 @@ class TableSlave(Fmi2Slave):
     # -- to be provided by each FMU ---------------------------------------------------------
 
     @classmethod
-    def variables(cls) -> list[Variable]:
-        """The FMU's variables in value-reference order."""
+    def variables(cls, rig=None) -> list[Variable]:
+        """The FMU's variables in value-reference order (for ``rig`` when :attr:`uses_rig`)."""
         raise NotImplementedError
 
     def initialize(self) -> None:

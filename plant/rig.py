@@ -43,7 +43,7 @@ RIGS = {"paper": Path(__file__).with_name("rigs") / "paper.xml", "arm": Path(__f
 _PREFIX = "msk:"
 _BALL, _HINGE = 1, 3
 _JOINT_TYPES = {0: "free", 1: "ball", 2: "slide", 3: "hinge"}
-_WRAP_JOINT = 1  # mjWRAP_JOINT: a fixed tendon's element
+_WRAP_JOINT, _WRAP_SITE = 1, 3  # mjtWrap: a fixed tendon's element, a site on a spatial tendon's path
 
 
 class RigFileError(ValueError):
@@ -158,6 +158,73 @@ class Rig:
         """The muscles' drive quantities as arrays over muscles (``drive.g2[i]`` is muscle i's ``g2``)."""
         return _Drive(self.muscle)
 
+    @property
+    def bodies(self) -> tuple[str, ...]:
+        """Names of the moving bodies (those carried by a joint), in MuJoCo's order."""
+        m = self.model
+        return tuple(m.body(b).name or f"body{b}" for b in range(1, m.nbody) if m.body_weldid[b] != 0)
+
+    def body_inertial(self, body: str) -> tuple[float, np.ndarray, np.ndarray]:
+        """Mass (kg), centre of mass (m, body frame) and inertia ``H`` about the body frame's origin (kg m^2, body axes) of a body."""
+        m = self.model
+        b = m.body(body).id
+        R = _quat_matrix(m.body_iquat[b])
+        com = np.array(m.body_ipos[b])
+        mass = float(m.body_mass[b])
+        H = R @ np.diag(m.body_inertia[b]) @ R.T + mass * (float(com @ com) * np.eye(3) - np.outer(com, com))
+        return mass, com, H
+
+    def muscle_sites(self, i: int) -> tuple[str, ...]:
+        """Names of the sites along muscle ``i``'s (0-based) path: origin, via points, insertion."""
+        m = self.model
+        adr, num = int(m.tendon_adr[i]), int(m.tendon_num[i])
+        return tuple(m.site(int(m.wrap_objid[w])).name for w in range(adr, adr + num) if m.wrap_type[w] == _WRAP_SITE)
+
+    def site_position(self, site: str) -> np.ndarray:
+        """A site's position (m) in the frame of its body."""
+        return np.array(self.model.site(site).pos)
+
+    def modified(self, gravity: float | None = None, bodies: Mapping[str, tuple] | None = None, sites: Mapping[str, Any] | None = None) -> "Rig":
+        """A copy of the rig with its MuJoCo model changed: gravity along -z (m/s^2), bodies' ``(mass, com, H)``
+        (as :meth:`body_inertial` gives them), sites' positions (body frame, m). The muscle and friction
+        parameters are kept. Each value is validated (mass > 0, ``H`` symmetric and its central inertia
+        positive definite)."""
+        import copy
+
+        import mujoco
+
+        model = copy.copy(self.model)
+        if gravity is not None:
+            model.opt.gravity[:] = [0.0, 0.0, -check_range("g", gravity, RigParameters.field_info()["g"]["range"], "m/s2")]
+        for body, (mass, com, H) in (bodies or {}).items():
+            b = model.body(body).id
+            mass = check_range(f"mass of body '{body}'", mass, RigParameters.field_info()["m"]["range"], "kg")
+            com = np.asarray(com, dtype=float)
+            H = np.asarray(H, dtype=float)
+            if com.shape != (3,) or H.shape != (3, 3) or not (np.all(np.isfinite(com)) and np.all(np.isfinite(H))):
+                raise ValueError(f"body '{body}': com must be 3 and H 3 x 3 finite numbers, got shapes {com.shape} and {H.shape}")
+            if not np.allclose(H, H.T, rtol=1e-12, atol=1e-15):
+                raise ValueError(f"H of body '{body}' must be symmetric, got {H.tolist()}")
+            central = H - mass * (float(com @ com) * np.eye(3) - np.outer(com, com))
+            if np.count_nonzero(central - np.diag(np.diag(central))) == 0:
+                values, quat = np.diag(central).copy(), np.array([1.0, 0.0, 0.0, 0.0])
+            else:
+                values, vectors = np.linalg.eigh(central)
+                if np.linalg.det(vectors) < 0:
+                    vectors[:, 0] = -vectors[:, 0]
+                quat = np.zeros(4)
+                mujoco.mju_mat2Quat(quat, vectors.ravel())
+            if values.min() <= 0.0:
+                raise ValueError(f"the inertia of body '{body}' about its centre of mass must be positive definite, got eigenvalues {np.sort(values).tolist()} kg.m2")
+            model.body_mass[b], model.body_ipos[b], model.body_inertia[b], model.body_iquat[b] = mass, com, values, quat
+        for site, pos in (sites or {}).items():
+            pos = np.asarray(pos, dtype=float)
+            if pos.shape != (3,) or not np.all(np.isfinite(pos)):
+                raise ValueError(f"the position of site '{site}' must be 3 finite numbers (m), got {pos.tolist()}")
+            model.site_pos[model.site(site).id] = pos
+        mujoco.mj_setConst(model, mujoco.MjData(model))
+        return Rig(model, name=self.name, path=self.path, text=self.text, muscle=self.muscle, joint_friction=self.joint_friction, home=self.home)
+
     def muscle_parameters(self, i: int) -> MuscleParameters:
         """Muscle ``i``'s (0-based) drive parameters as one object."""
         return MuscleParameters(**{k: float(v[i]) for k, v in self.muscle.items()})
@@ -243,6 +310,12 @@ class _Drive(MotorDrive):
         self.__dict__.update(muscle)
 
 
+def _quat_matrix(q) -> np.ndarray:
+    from . import quaternion
+
+    return quaternion.to_matrix(np.asarray(q, dtype=float))
+
+
 def _frozen(a) -> np.ndarray:
     a = np.array(a, dtype=float)
     a.setflags(write=False)
@@ -251,7 +324,9 @@ def _frozen(a) -> np.ndarray:
 
 def _broadcast(name: str, value, n: int, labels, what: str) -> np.ndarray:
     info = RigParameters.field_info()[name]
-    values = np.broadcast_to(np.asarray(value, dtype=float), (n,)) if np.ndim(value) == 0 else np.asarray(value, dtype=float)
+    if np.ndim(value) == 0:  # one value for the whole rig: named as it was given
+        return np.full(n, check_range(name, value, info["range"], info["unit"]))
+    values = np.asarray(value, dtype=float)
     if values.shape != (n,):
         raise ValueError(f"{name} must be one number or {n} (one per {what}), got shape {values.shape}")
     return np.array([check_range(f"{name} of {label}", v, info["range"], info["unit"]) for label, v in zip(labels, values)])
@@ -348,8 +423,11 @@ def _overrides(model, source: str, muscle_names, joints) -> tuple[dict, dict]:
     return muscle, friction
 
 
-def load_rig(rig: "str | Path | Rig") -> Rig:
+def load_rig(rig: "str | Path | Rig", check_home: bool = True) -> Rig:
     """Load a rig: ``"paper"`` or ``"arm"`` (shipped with the package), or the path of an MJCF file.
+
+    ``check_home`` refuses a home pose that the muscles cannot hold (the FMUs skip it for the
+    rig they carry, which was checked when they were built).
 
     Raises
     ------
@@ -380,12 +458,13 @@ def load_rig(rig: "str | Path | Rig") -> Rig:
     home = np.array(model.key_qpos[key]) if key is not None else np.array(model.qpos0)
     name = _model_name(model)
     loaded = Rig(model, name=path.stem if name in ("", "MuJoCo Model") else name, path=path, text=path.read_text(), muscle=muscle, joint_friction=friction, home=home)
-    from .statics import check_pose_holdable
+    if check_home:
+        from .statics import check_pose_holdable
 
-    try:
-        check_pose_holdable(loaded, loaded.home)
-    except ValueError as error:
-        raise _refuse(source, f"home pose: {error}") from None
+        try:
+            check_pose_holdable(loaded, loaded.home)
+        except ValueError as error:
+            raise _refuse(source, f"home pose: {error}") from None
     return loaded
 
 

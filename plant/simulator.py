@@ -73,8 +73,9 @@ class Plant:
     alpha0 : array_like (nq,), optional
         Initial pose (ball quaternions world <- body, hinge angles); default the rig's home pose.
     substeps : int, optional
-        RK4 substeps per communication step, >= 1. Default: the smallest number that the
-        stability bound allows at a 1 ms step, and at least 2.
+        RK4 substeps per communication step, >= 1. Default (``None``): automatic, the smallest
+        number that the stability bound allows at the communication step, and at least 2
+        (:attr:`substeps` shows it for a 1 ms step until another step is taken).
     failure : MuscleFailure, optional
         A tendon that snaps at a given time (a ``"stuck"`` failure concerns
         the sensors, :class:`plant.faults.Sensors`, not the plant).
@@ -85,6 +86,7 @@ class Plant:
 
         self.rig, self.params = _as_rig(rig)
         rig = self.rig
+        self.automatic_substeps = substeps is None
         if substeps is None:
             substeps = max(2, rig.min_substeps(DEFAULT_STEP))
         if isinstance(substeps, bool) or not float(substeps).is_integer() or int(substeps) < 1:
@@ -236,8 +238,10 @@ class Plant:
             raise ValueError(f"step size must be > 0 s, got {h!r}")
         if h == self._checked_step:
             return
-        dt = h / self.substeps
         rig = self.rig
+        if self.automatic_substeps:
+            self.substeps = max(2, rig.min_substeps(h))
+        dt = h / self.substeps
         if dt >= rig.max_stable_substep():
             raise ValueError(
                 f"step {h:g} s with substeps = {self.substeps} is unstable for RK4 under the joint friction "

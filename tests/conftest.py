@@ -61,11 +61,14 @@ def open_slave(fmu_dir, tmp_path):
     opened: list[LoggedSlave] = []
     extracted: dict[str, str] = {}
 
-    def factory(name: str, instance_name: str = "instance") -> LoggedSlave:
-        fmu = fmu_dir / f"{name}.fmu"
-        if name not in extracted:
-            extracted[name] = extract(fmu, unzipdir=tmp_path / name)
-        s = LoggedSlave(fmu, extracted[name], instance_name)
+    def factory(name: str, instance_name: str = "instance", folder: Path | None = None) -> LoggedSlave:
+        """``folder``: where the FMU is (default: the paper rig's FMUs)."""
+        fmu = Path(folder or fmu_dir) / f"{name}.fmu"
+        key = str(fmu)
+        if key not in extracted:
+            extracted[key] = extract(fmu, unzipdir=tmp_path / f"{name}-{len(extracted)}")
+        name = key
+        s = LoggedSlave(fmu, extracted[key], instance_name)
         opened.append(s)
         return s
 
@@ -75,3 +78,9 @@ def open_slave(fmu_dir, tmp_path):
             s.close()
         except Exception:
             pass
+
+
+@pytest.fixture(scope="session")
+def arm_fmu_dir(rig_fmu_dir) -> Path:
+    """The shipped arm's FMUs, built once per session (and cached by the sources' and the rig file's hash)."""
+    return rig_fmu_dir("arm")

@@ -12,8 +12,8 @@ def test_benchmarks_quick_mode_writes_a_table_and_json(tmp_path):
     out = tmp_path / "bench.json"
     done = subprocess.run([sys.executable, "-m", "benchmarks", "--quick", "--out", str(out)], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-2000:]
-    assert "| loop | layout |" in done.stdout and "plant step (1 ms, 2 RK4 substeps)" in done.stdout
+    assert "| rig | loop | layout |" in done.stdout and "plant step (1 ms, 2 RK4 substeps)" in done.stdout and "arm: DSC central step" in done.stdout
     results = json.loads(out.read_text())
-    assert {(r["loop"], r["layout"]) for r in results["loops"]} == {(l, k) for l in ("cfc", "dsc", "adsc") for k in ("distributed", "bank")}
+    assert {(r["rig"], r["loop"], r["layout"]) for r in results["loops"]} == {(g, l, k) for g in ("paper", "arm") for l in ("cfc", "dsc", "adsc") for k in ("distributed", "bank")}
     assert [r["muscles"] for r in results["plant_scaling"]] == [5, 10, 20, 40]
     assert all(r["real_time_factor"] > 0 for r in results["loops"])

@@ -90,7 +90,7 @@ def test_cli_missing_fmu_fails_naming_it(fmu_dir, tmp_path, capsys):
 def test_cli_failing_step_writes_what_was_recorded_and_exits_non_zero(fmu_dir, tmp_path, capsys):
     out = tmp_path / "out"
     # an unstable joint-friction regularisation makes the plant refuse its first step
-    code = cli(["run", "dsc", "--friction", "high", "--set", "plant.omega_eps=0.002", "--stop-time", "0.5", "--fmu-dir", str(fmu_dir), "--out", str(out)])
+    code = cli(["run", "dsc", "--friction", "high", "--set", "plant.omega_eps=0.002", "--set", "plant.substeps=2", "--stop-time", "0.5", "--fmu-dir", str(fmu_dir), "--out", str(out)])
     err = capsys.readouterr().err
     assert code != 0
     assert "component 'plant': fmi2DoStep failed at t = 0 s" in err and "use substeps >= 8" in err

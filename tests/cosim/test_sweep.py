@@ -30,7 +30,7 @@ def test_a_failing_run_is_a_row_with_its_error_and_the_others_finish(fmu_dir, tm
         Point(0, "cfc", "low", {"cfc.P": 80.0}, 0.5),
         Point(1, "cfc", "low", {"plant.K": -1.0}, 0.5),  # fails initialisation
         Point(2, "cfc", "low", {"cfc.P": 120.0}, 0.5),
-        Point(3, "cfc", "high", {"plant.omega_eps": 0.002}, 0.5),  # fails its first step
+        Point(3, "cfc", "high", {"plant.omega_eps": 0.002, "plant.substeps": 2}, 0.5),  # fails its first step
     ]
     rows = sweep(points, tmp_path, workers=2, fmu_dir=fmu_dir, log=None)
     assert [r["status"] for r in rows] == ["ok", "error", "ok", "error"]

@@ -6,7 +6,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
 from controllers import ReferenceTrajectory
-from plant import Plant, RigParameters
+from plant import Plant, RigParameters, load_rig
 
 M = 5
 OUTPUTS = [f"alpha[{k}]" for k in range(1, 5)] + [f"omega[{k}]" for k in range(1, 4)] + [f"f[{i}]" for i in range(1, M + 1)]
@@ -82,7 +82,7 @@ def test_five_plant_instances_in_one_process_keep_their_own_state(open_slave):
         ({"K": -1.0}, "K must be > 0 N/m, got -1.0"),
         ({"mu_c": 1.0}, "mu_c must be in [0, 1), got 1.0"),
         ({"R_A": 0.0}, "R_A must be > 0 Ohm"),
-        ({"substeps": 0}, "substeps must be an integer >= 1"),
+        ({"substeps": -1}, "substeps must be an integer >= 0 (0: automatic)"),
         ({"alpha0[1]": 2.0}, "alpha0 must be a unit quaternion"),
     ],
 )
@@ -97,11 +97,19 @@ def test_out_of_range_parameter_fails_initialisation_naming_it(open_slave, param
 
 def test_unstable_step_is_refused_naming_the_smallest_substeps(open_slave):
     s = open_slave("Plant")
-    s.initialize({"tau_s": 0.05, "tau_c": 0.04, "omega_eps": 2e-3})
+    s.initialize({"tau_s": 0.05, "tau_c": 0.04, "omega_eps": 2e-3, "substeps": 2})
     with pytest.raises(FMICallException) as error:
         s.slave.doStep(0.0, 1e-3)
     assert error.value.status >= 2
     assert "use substeps >= 8" in s.log_text()
+
+
+def test_automatic_substeps_take_the_smallest_stable_number(open_slave):
+    s = open_slave("Plant")
+    s.initialize({"tau_s": 0.05, "tau_c": 0.04, "omega_eps": 2e-3})  # substeps 0: automatic
+    for k in range(10):
+        s.slave.doStep(k * 1e-3, 1e-3)
+    assert np.isfinite(s.get(OUTPUTS)).all()
 
 
 def test_non_finite_input_fails_the_step_and_never_propagates_nan(open_slave):
@@ -136,7 +144,7 @@ def test_model_description_has_units_descriptions_and_the_fmus_step(fmu_dir, nam
     from fmus import FMUS
     from fmus.build import ROOT, _load_slave_class
 
-    declared = {v.name: v.unit for v in _load_slave_class(ROOT / "fmus" / FMUS[name], name).variables()}
+    declared = {v.name: v.unit for v in _load_slave_class(ROOT / "fmus" / FMUS[name], name).variables(load_rig("paper"))}
     assert {v.name for v in md.modelVariables} == set(declared)
     for v in md.modelVariables:
         assert v.description, f"{name}.{v.name} has no description"
