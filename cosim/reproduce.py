@@ -201,7 +201,7 @@ def _report(summary: dict, attribution: dict, stop_time: float, wall: float, ten
         "",
         f"- **The orderings hold.** At low friction DSC beats CFC by {e['low']['cfc'] / e['low']['dsc']:.1f}x (paper: 13x); at high friction "
         f"the adaptive DSC beats DSC by {e['high']['dsc'] / e['high']['adsc']:.0f}x and CFC by {e['high']['cfc'] / e['high']['adsc']:.0f}x (paper: 7.7x and 8.9x).",
-        f"- **CFC is better here at low friction** ({e['low']['cfc']:.4f} rad against the paper's 0.052). The paper gives neither its "
+        f"- **CFC is {'better' if e['low']['cfc'] < PAPER['low']['cfc'] else 'worse'} here at low friction** ({e['low']['cfc']:.4f} rad against the paper's 0.052). The paper gives neither its "
         "CFC gains nor its force controller, so the cause cannot be measured here; ours give CFC the same joint-level bandwidth as "
         "DSC (10 rad/s) and a PI force loop with static feed-forward.",
         f"- **CFC and DSC lose far more to high friction** ({e['high']['cfc']:.3f} and {e['high']['dsc']:.3f} rad against the paper's 0.080 and 0.069). "
@@ -219,13 +219,8 @@ def _report(summary: dict, attribution: dict, stop_time: float, wall: float, ten
         "lifted and shrinks on the way back down (panels (c), (d)). Joint friction alone costs far less, and gives errors of the paper's order. So the paper's "
         "numbers are consistent with a much weaker effect of its tendon friction than eq. 58 read as a loss of `mu_c f`; the paper "
         "does not say how its Simulink model applied it.",
-        f"- **Efforts.** The mean voltages are not within a factor 1.5 of each other at high friction when the target says they should be: "
-        f"CFC draws {hv['cfc']:.2f} V against DSC's {hv['dsc']:.2f} V and the adaptive DSC's {hv['adsc']:.2f} V. The gains are the same "
-        "for every scenario by protocol and were not retuned to equalise effort; the extra voltage is CFC fighting its large "
-        f"error (the tendon-only runs draw {ae['tendon-cfc']:.2f} V for CFC, {ae['tendon-dsc']:.2f} V for DSC). At low friction the "
-        "efforts agree closely. In a noise-free simulation effort does not constrain the gains (see the README); the comparison "
-        "under sensor noise and one voltage-noise budget is its own study.",
-        f"- **The adaptive DSC does better than the paper's** ({e['high']['adsc']:.4f} rad against 0.009). Its networks learn what "
+        _effort_text(hv, ae, {k: m['mean_effort'] for k, m in summary['low'].items()}),
+        f"- **The adaptive DSC does {'better' if e['high']['adsc'] < PAPER['high']['adsc'] else 'worse'} than the paper's** ({e['high']['adsc']:.4f} rad against 0.009). Its networks learn what "
         "the loop needs, not the friction functions themselves (README, \"The adaptive networks\").",
         _tension_text(tensions),
         "",
@@ -237,6 +232,33 @@ def _report(summary: dict, attribution: dict, stop_time: float, wall: float, ten
         "",
     ]
     return "\n".join(lines)
+
+
+def _effort_text(hv: dict, ae: dict, low: dict) -> str:
+    """The efforts bullet: whether the high-friction efforts are within a factor 1.5, and which controller draws the most."""
+    ratio = max(hv.values()) / min(hv.values())
+    listed = f"CFC draws {hv['cfc']:.2f} V against DSC's {hv['dsc']:.2f} V and the adaptive DSC's {hv['adsc']:.2f} V"
+    if ratio <= 1.5:
+        head = f"- **Efforts.** The mean voltages at high friction are within a factor 1.5 of each other ({ratio:.2f}): {listed}."
+    else:
+        head = f"- **Efforts.** The mean voltages are not within a factor 1.5 of each other at high friction when the target says they should be: {listed}."
+    most = max(hv, key=hv.get)
+    if most == "cfc":
+        why = (
+            "The gains are the same for every scenario by protocol and were not retuned to equalise effort; the extra voltage is CFC fighting its large "
+            f"error (the tendon-only runs draw {ae['tendon-cfc']:.2f} V for CFC, {ae['tendon-dsc']:.2f} V for DSC)."
+        )
+    else:
+        why = (
+            f"The gains are the same for every scenario by protocol and were not retuned to equalise effort; the {LABELS[most]} draws the most, "
+            f"and CFC and DSC draw less while their tendon-only runs already sag (tendon-only: {ae['tendon-cfc']:.2f} V for CFC, {ae['tendon-dsc']:.2f} V for DSC)."
+        )
+    if max(low.values()) / min(low.values()) <= 1.1:
+        why += " At low friction the efforts agree closely."
+    return (
+        f"{head} {why} In a noise-free simulation effort does not constrain the gains (see the README); the comparison "
+        "under sensor noise and one voltage-noise budget is its own study."
+    )
 
 
 def _tension_text(tensions: dict) -> str:
