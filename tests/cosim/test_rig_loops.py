@@ -91,3 +91,14 @@ def test_a_users_own_rig_file_builds_runs_and_is_drawn(tmp_path):
     direct = run_direct("dsc", "low", 2.0, rig=str(rig))
     assert np.max(np.abs(result.angle_error - direct.angle_error)) < 1e-9
     assert main(["draw", "--rig", str(rig), "--out", str(tmp_path / "finger.png")]) == 0
+
+
+def test_a_sweep_on_the_arm_keeps_per_joint_errors(arm_fmu_dir, tmp_path):
+    pytest.importorskip("dask.distributed")
+    from cosim.sweep import grid_points, sweep
+
+    points = grid_points("dsc", {"dsc.Lambda1": [6.0, 12.0]}, "low", stop_time=0.5, rig="arm")
+    rows = sweep(points, tmp_path, workers=2, fmu_dir=arm_fmu_dir, log=None)
+    assert [r["status"] for r in rows] == ["ok", "ok"]
+    serial = cosim.run("dsc", "low", {"dsc.Lambda1": 12.0}, stop_time=0.5, rig="arm", layout="bank", fmu_dir=arm_fmu_dir)
+    assert rows[1]["mean_error_elbow"] == serial.metrics["mean_error_elbow"]
