@@ -16,7 +16,7 @@ from .master import Master, Recording
 from .metrics import StreamingMetrics, error_vectors, joint_errors, tracking_metrics
 from .system import LOOPS, SystemDescription, SystemError, read_ssd, rig_system
 
-__all__ = ["run", "run_on", "load_system", "CosimResult", "friction_overrides", "plant_overrides", "StreamingRecording", "metric_outputs"]
+__all__ = ["run", "run_on", "load_system", "CosimResult", "friction_overrides", "plant_overrides", "tendon_friction_overrides", "StreamingRecording", "metric_outputs"]
 
 
 @dataclass
@@ -201,6 +201,16 @@ def friction_overrides(friction: str, rig=None) -> dict[str, float]:
     return plant_overrides(FRICTION_PRESETS[friction], rig)
 
 
+def tendon_friction_overrides(reading: str) -> dict[str, int]:
+    """``{"plant.tendon_friction": 1 or 2}`` for the reading ``"loss"`` or ``"coulomb"`` of eq. 58."""
+    from plant.parameters import TENDON_FRICTION, check_tendon_friction
+
+    try:
+        return {"plant.tendon_friction": TENDON_FRICTION[check_tendon_friction(reading)]}
+    except ValueError as error:
+        raise SystemError(str(error)) from None
+
+
 def plant_overrides(values: dict[str, float], rig=None, component: str = "plant") -> dict[str, float]:
     """``{"tau_s": 0.05}`` as overrides of a component's rig parameters: ``{"plant.tau_s": 0.05}``, or one per
     muscle or dof (``plant.tau_s[1]`` ...) where the rig's FMUs declare that parameter so."""
@@ -257,6 +267,7 @@ def run(
     faults: "Faults | None" = None,
     stream_to: str | Path | None = None,
     rig="paper",
+    tendon_friction: str | None = None,
 ) -> CosimResult:
     """Run a closed loop through its FMUs with the multi-rate master.
 
@@ -288,6 +299,8 @@ def run(
     rig : str, path or Rig
         For a built-in loop: the rig (``"paper"``, ``"arm"`` or an MJCF file); its loop is
         generated and its FMUs built on first use (cached by the rig file's hash).
+    tendon_friction : {"loss", "coulomb"}, optional
+        The plant's reading of eq. 58 (``plant.tendon_friction``; default: the rig's, ``loss``).
 
     Raises
     ------
@@ -299,6 +312,8 @@ def run(
 
     system = loop if isinstance(loop, SystemDescription) else load_system(loop, layout, rig)
     fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir(rig=rig)
+    if tendon_friction is not None:
+        overrides = {**tendon_friction_overrides(tendon_friction), **(overrides or {})}
     with Master(system, fmu_dir, algorithm) as master:
         return run_on(master, friction, overrides, stop_time, record_interval, progress, checkpoint, checkpoint_every, resume, faults, stream_to)
 

@@ -112,7 +112,7 @@ def _run(args) -> int:
             args.loop, args.friction, overrides, args.stop_time, args.algorithm, args.fmu_dir,
             progress=Progress(f"{Path(args.loop).stem} {args.friction}"),
             checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every, resume=args.resume, layout=args.layout,
-            faults=faults, stream_to=(out / "results.csv") if args.stream else None, rig=rig,
+            faults=faults, stream_to=(out / "results.csv") if args.stream else None, rig=rig, tendon_friction=args.tendon_friction,
         )
     except CosimError as error:
         print(f"\nerror: {error}", file=sys.stderr)
@@ -173,6 +173,7 @@ def main(argv=None) -> int:
     run.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"), default="gauss-seidel", help="master algorithm (default: gauss-seidel)")
     run.add_argument("--layout", choices=("distributed", "bank"), default="distributed", help="muscle controllers: one FMU per muscle (default) or one for all")
     run.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
+    run.add_argument("--tendon-friction", choices=("loss", "coulomb"), default=None, help="reading of eq. 58: a constant loss (the default) or Coulomb friction against the tendon's sliding")
     run.add_argument("--fmu-dir", default=None, help="folder of FMUs for sources not found beside the .ssd (default: the project's, built on demand)")
     run.add_argument("--out", default=None, help="output folder (default: results/LOOP-FRICTION)")
     run.add_argument("--checkpoint", default=None, metavar="FILE", help="write the whole co-simulation to FILE as it runs")
@@ -197,6 +198,7 @@ def main(argv=None) -> int:
     reproduce.add_argument("--stop-time", type=float, default=15.0, help="simulated time per run in s (default: 15)")
     reproduce.add_argument("--study", action="store_true", help="also the friction study (90 runs on Dask), in the report")
     reproduce.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
+    reproduce.add_argument("--tendon-friction", choices=("loss", "coulomb"), default="loss", help="reading of eq. 58 of the main table (the report shows both side by side)")
 
     export = commands.add_parser("export-osp", help="write a loop as an OSP system structure for libcosim")
     export.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
@@ -240,6 +242,8 @@ def main(argv=None) -> int:
     study.add_argument("--stop-time", type=float, default=15.0)
     study.add_argument("--quick", action="store_true", help="a small, short version (friction: a 3 x 3 grid; fairness: few candidates, 2 s runs)")
     study.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
+    study.add_argument("--tendon-friction", choices=("loss", "coulomb"), default="loss", help="friction: the reading of eq. 58 (default loss)")
+    study.add_argument("--trials", type=int, default=None, help="fairness: trials per search (default 300); a rerun with more resumes the journal and adds them")
 
     draw = commands.add_parser("draw", help="draw a rig at its home pose (3D, front and top view) as PNG")
     draw.add_argument("--out", default="rig.png", help="PNG file (default: rig.png)")
@@ -265,7 +269,7 @@ def main(argv=None) -> int:
     if args.command == "reproduce":
         from .reproduce import main as reproduce_main
 
-        return reproduce_main(args.out, args.stop_time, args.study, args.rig)
+        return reproduce_main(args.out, args.stop_time, args.study, args.rig, args.tendon_friction)
     if args.command == "export-osp":
         return _export(args)
     if args.command == "sweep":
@@ -287,11 +291,14 @@ def main(argv=None) -> int:
         if args.name == "fairness":
             from .tune import fairness_study
 
-            fairness_study(args.out or "docs/fairness", args.quick, args.scheduler, args.workers, log=lambda s: print(s, file=sys.stderr, flush=True), rig=args.rig)
+            fairness_study(args.out or "docs/fairness", args.quick, args.scheduler, args.workers, log=lambda s: print(s, file=sys.stderr, flush=True), rig=args.rig, trials=args.trials)
             return 0
         from .sweep import friction_study
 
-        friction_study(args.out or "results/friction", args.scheduler, args.workers, args.stop_time, args.quick, log=lambda s: print(s, end="" if s.startswith("\r") else "\n", file=sys.stderr, flush=True), rig=args.rig)
+        friction_study(
+            args.out or "results/friction", args.scheduler, args.workers, args.stop_time, args.quick,
+            log=lambda s: print(s, end="" if s.startswith("\r") else "\n", file=sys.stderr, flush=True), rig=args.rig, tendon_friction=args.tendon_friction,
+        )
         return 0
     if args.command == "tune":
         from .tune import tune

@@ -10,6 +10,7 @@ paper. Runs go on two worker processes (this machine's two cores).
 from __future__ import annotations
 
 import json
+import math
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -52,6 +53,16 @@ ATTRIBUTION = [
 ]
 
 
+#: The runs shown under both readings of eq. 58: the high preset and the tendon-only attribution runs.
+READINGS = ("high-cfc", "high-dsc", "high-adsc", "tendon-cfc", "tendon-dsc")
+
+
+def _with_reading(scenario: Scenario, reading: str, suffix: str = "") -> Scenario:
+    from .api import tendon_friction_overrides
+
+    return Scenario(scenario.key + suffix, scenario.loop, scenario.friction, scenario.overrides + tuple(tendon_friction_overrides(reading).items()), scenario.label)
+
+
 def _run_one(scenario: Scenario, out: str, fmu_dir: str, stop_time: float, rig: str = "paper"):
     from .api import run
 
@@ -62,12 +73,14 @@ def _run_one(scenario: Scenario, out: str, fmu_dir: str, stop_time: float, rig: 
     return scenario, result, time.perf_counter() - start
 
 
-def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int = 2, log=print, study: bool = False, rig: str = "paper") -> dict:
+def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int = 2, log=print, study: bool = False, rig: str = "paper", tendon_friction: str = "loss") -> dict:
     """Run every scenario on a rig, write the runs, ``summary.json``, ``fig3.png``, ``rig.png`` and ``REPORT.md``; return the summary.
 
-    ``rig`` is ``"paper"`` (default), ``"arm"`` or an MJCF path. With ``study``, also the friction
-    study (:func:`cosim.sweep.friction_study`) into ``out/friction``, its figure and tables
-    appended to the report.
+    ``rig`` is ``"paper"`` (default), ``"arm"`` or an MJCF path; ``tendon_friction`` the reading
+    of eq. 58 of the main table (the high-friction and tendon-only runs also run under the other
+    reading, for the report's side-by-side section). With ``study``, also the friction study
+    (:func:`cosim.sweep.friction_study`) into ``out/friction``, its figure and tables appended to
+    the report.
     """
     from plant import load_rig
 
@@ -80,7 +93,10 @@ def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     fmu_dir = str(project_fmu_dir(progress=log, rig=rig_model))
-    scenarios = SCENARIOS + ATTRIBUTION
+    other = "coulomb" if tendon_friction == "loss" else "loss"
+    main = [s if tendon_friction == "loss" else _with_reading(s, tendon_friction) for s in SCENARIOS + ATTRIBUTION]
+    extra = [_with_reading(s, other, f"-{other}") for s in SCENARIOS + ATTRIBUTION if s.key in READINGS]
+    scenarios = main + extra
     results = {}
     start = time.perf_counter()
     with ProcessPoolExecutor(max_workers=workers) as pool:
@@ -98,6 +114,10 @@ def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int
     draw_rig(out / "rig.png", rig_model)
     tensions = {s.key: tension(results[s.key]) for s in SCENARIOS}
     report = _report(summary, {s.key: results[s.key].metrics for s in ATTRIBUTION}, stop_time, wall, tensions, None if rig == "paper" else rig_model)
+    readings = {tendon_friction: {k: results[k].metrics["mean_error"] for k in READINGS}, other: {k: results[f"{k}-{other}"].metrics["mean_error"] for k in READINGS}}
+    summary["readings"] = readings
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    report = report.replace("\n## The rig\n", "\n" + _readings_text(readings, tendon_friction) + "\n## The rig\n")
     if study:
         from .sweep import friction_study
 
@@ -234,6 +254,47 @@ def _report(summary: dict, attribution: dict, stop_time: float, wall: float, ten
     return "\n".join(lines)
 
 
+def _readings_text(readings: dict, main: str) -> str:
+    """The section comparing the two readings of eq. 58 at the high preset, against the paper."""
+    loss, coulomb = readings["loss"], readings["coulomb"]
+    paper = {"high-cfc": PAPER["high"]["cfc"], "high-dsc": PAPER["high"]["dsc"], "high-adsc": PAPER["high"]["adsc"]}
+    names = {"high-cfc": "high preset, CFC", "high-dsc": "high preset, DSC", "high-adsc": "high preset, adaptive DSC", "tendon-cfc": "tendon friction only, CFC", "tendon-dsc": "tendon friction only, DSC"}
+    rows = ["| run | loss: link gets (1 - mu_c) f | coulomb: f (1 + mu_c tanh(l_dot / l_dot_eps)) | paper |", "| --- | --- | --- | --- |"]
+    rows += [f"| {names[k]} | {loss[k]:.4f} | {coulomb[k]:.4f} | {paper[k]:.3f} |" if k in paper else f"| {names[k]} | {loss[k]:.4f} | {coulomb[k]:.4f} | - |" for k in READINGS]
+
+    def distance(r):
+        return float(np.mean([abs(math.log(r[k] / paper[k])) for k in paper]))
+
+    d_loss, d_coulomb = distance(loss), distance(coulomb)
+    closer, farther = ("coulomb", "loss") if d_coulomb < d_loss else ("loss", "coulomb")
+    above = [k for k in ("tendon-cfc", "tendon-dsc") if min(loss[k], coulomb[k]) > paper["high-" + k.split("-")[1]]]
+    lines = [
+        "## Two readings of eq. 58 (tendon friction)",
+        "",
+        "The paper calls its tendon friction \"Coulomb friction which depends only on the transmitted force\", `f_F = mu_c f`. "
+        f"Read as a constant loss, the link always receives `(1 - mu_c) f`, at rest too; read as Coulomb friction against the tendon's sliding, a "
+        "shortening muscle delivers `(1 - mu_c) f`, a lengthening one `(1 + mu_c) f`, and a muscle at rest `f` (`l_dot_eps` = 5 mm/s regularises the sign). "
+        f"Mean error (rad), default gains, {'the main table above uses ' + main}:",
+        "",
+        *rows,
+        "",
+        f"- **The {closer} reading fits the paper's high-friction numbers better**: the mean |log(error / paper)| over CFC, DSC and the adaptive DSC is "
+        f"{min(d_loss, d_coulomb):.2f} against {max(d_loss, d_coulomb):.2f} for the {farther} reading "
+        f"(CFC {coulomb['high-cfc']:.3f} against {loss['high-cfc']:.3f} rad, DSC {coulomb['high-dsc']:.3f} against {loss['high-dsc']:.3f}, "
+        f"adaptive DSC {coulomb['high-adsc']:.4f} against {loss['high-adsc']:.4f}; coulomb against loss).",
+        f"- **Neither reaches the paper's 0.080 / 0.069 rad.** "
+        + (
+            f"The tendon friction alone already costs more than the paper's whole high-friction error under both readings ({', '.join(names[k] for k in above)}): "
+            "with `mu_c = 0.4` the muscles that lift the link against gravity are the shortening ones, and both readings take 40 % of their force "
+            "while they lift; the loss reading also at rest. So the paper's Simulink model most likely applied a weaker tendon effect than "
+            "`mu_c = 0.4` on the transmitted force, under either reading, or one the controllers partly saw (a friction on the measured side)."
+            if above else "The tendon-only runs stay below the paper's errors, so the remaining difference is in the joint part or the gains."
+        ),
+        "",
+    ]
+    return "\n".join(lines)
+
+
 def _effort_text(hv: dict, ae: dict, low: dict) -> str:
     """The efforts bullet: whether the high-friction efforts are within a factor 1.5, and which controller draws the most."""
     ratio = max(hv.values()) / min(hv.values())
@@ -276,9 +337,9 @@ def _tension_text(tensions: dict) -> str:
     )
 
 
-def main(out: str, stop_time: float, study: bool = False, rig: str = "paper") -> int:
+def main(out: str, stop_time: float, study: bool = False, rig: str = "paper", tendon_friction: str = "loss") -> int:
     try:
-        reproduce(out, stop_time, log=lambda s: print(s, file=sys.stdout, flush=True), study=study, rig=rig)
+        reproduce(out, stop_time, log=lambda s: print(s, file=sys.stdout, flush=True), study=study, rig=rig, tendon_friction=tendon_friction)
     except ValueError as error:  # a bad rig file: its error, nothing written
         print(f"error: {error}", file=sys.stderr)
         return 2

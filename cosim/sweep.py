@@ -227,17 +227,22 @@ TAU_S = (0.005, 0.01, 0.02, 0.05, 0.08)  # includes both of the paper's presets 
 TAU_C_RATIO = FRICTION_PRESETS["high"]["tau_c"] / FRICTION_PRESETS["high"]["tau_s"]  # 0.8 in both of the paper's presets
 
 
-def friction_study(out: str | Path = "results/friction", scheduler: str | None = None, workers: int = 2, stop_time: float = 15.0, quick: bool = False, log=print, rig: str = "paper") -> list[dict]:
+def friction_study(
+    out: str | Path = "results/friction", scheduler: str | None = None, workers: int = 2, stop_time: float = 15.0, quick: bool = False, log=print, rig: str = "paper",
+    tendon_friction: str = "loss",
+) -> list[dict]:
     """Mean error of CFC, DSC and adaptive DSC over tendon friction ``mu_c`` and stiction ``tau_s`` on a rig.
 
-    ``tau_c = 0.8 tau_s`` as in both of the paper's presets. Writes ``friction.csv``,
-    ``friction.png`` and ``REPORT.md`` into ``out``.
+    ``tau_c = 0.8 tau_s`` as in both of the paper's presets; ``tendon_friction`` is the reading of
+    eq. 58 (``"loss"`` or ``"coulomb"``). Writes ``friction.csv``, ``friction.png`` and
+    ``REPORT.md`` into ``out``.
     """
     from plant import load_rig
 
-    from .api import plant_overrides
+    from .api import plant_overrides, tendon_friction_overrides
 
-    model = load_rig(rig)
+    reading = tendon_friction_overrides(tendon_friction)
+    model = load_rig(rig).replace(tendon_friction=tendon_friction)
     mu_c, tau_s = (MU_C[::2], TAU_S[::2]) if quick else (MU_C, TAU_S)
     points = []
     for loop in ("cfc", "dsc", "adsc"):
@@ -245,7 +250,7 @@ def friction_study(out: str | Path = "results/friction", scheduler: str | None =
             values = {"mu_c": m, "tau_s": t, "tau_c": TAU_C_RATIO * t}
             # high stiction needs more RK4 substeps (SPEC section 1): the smallest stable count, at least the default 2
             substeps = max(2, model.replace(**values).min_substeps(1e-3))
-            overrides = {**plant_overrides(values, model), "plant.substeps": substeps}
+            overrides = {**plant_overrides(values, model), "plant.substeps": substeps, **(reading if tendon_friction != "loss" else {})}
             points.append(Point(len(points), loop, "low", overrides, stop_time, "bank", str(rig)))
     rows = sweep(points, None, scheduler, workers, log=log)
     out = Path(out)
@@ -255,7 +260,7 @@ def friction_study(out: str | Path = "results/friction", scheduler: str | None =
     (out / "sweep.json").rename(out / "friction.json")
     (out / "sweep.png").unlink()
     _plot_friction(rows, mu_c, tau_s, out / "friction.png")
-    (out / "REPORT.md").write_text(_friction_report(rows, mu_c, tau_s, stop_time))
+    (out / "REPORT.md").write_text(_friction_report(rows, mu_c, tau_s, stop_time, tendon_friction))
     if log:
         log(f"wrote {out / 'REPORT.md'}, {out / 'friction.png'} and {out / 'friction.csv'}")
     return rows
@@ -300,12 +305,17 @@ def _plot_friction(rows, mu_c, tau_s, path: Path) -> None:
     plt.close(fig)
 
 
-def _friction_report(rows, mu_c, tau_s, stop_time) -> str:
+def _friction_report(rows, mu_c, tau_s, stop_time, tendon_friction: str = "loss") -> str:
+    substeps = sorted({int(_value(r, "substeps")) for r in rows if "plant.substeps" in r})
+    reading = {
+        "loss": "tendon friction read as a constant loss (the link receives `(1 - mu_c) f`, eq. 58 as SPEC reads it)",
+        "coulomb": "tendon friction read as Coulomb friction against the tendon's sliding (the link receives `f (1 + mu_c tanh(l_dot / l_dot_eps))`)",
+    }[tendon_friction]
     lines = [
-        "# Friction study",
+        "# Friction study" + ("" if tendon_friction == "loss" else ", the coulomb reading of eq. 58"),
         "",
-        f"Mean position error (rad) over the paper's {stop_time:g} s trajectory, default gains, bank layout; `tau_c = 0.8 tau_s`;",
-        "the plant takes the smallest stable number of RK4 substeps (3 at `tau_s = 0.08`, 2 elsewhere).",
+        f"Mean position error (rad) over the paper's {stop_time:g} s trajectory, default gains, bank layout; `tau_c = 0.8 tau_s`; {reading}.",
+        f"The plant takes the smallest stable number of RK4 substeps at each point ({', '.join(map(str, substeps))}).",
         "The paper's Section VI shows two points of this surface: `mu_c = 0, tau_s = 0.01` (low) and `mu_c = 0.4, tau_s = 0.05` (high).",
         "",
         "![friction study](friction.png)",

@@ -1,12 +1,21 @@
 """Gains tuned against a voltage-noise budget, and the fair comparison of the controllers: ``cosim tune``, ``cosim study fairness``.
 
-A gain set is admissible at a budget when, with realistic sensor noise and two noise
-seeds, every run is stable over the whole trajectory, its ``voltage_noise`` is within
-the budget, its peak ``|v|`` is at most 12 V and it never saturates. Among the
-admissible sets the tuner keeps the one with the lowest mean error (mean over the
-seeds). The search: seeded log-uniform samples of the loop's gain space (the
-defaults among them), then, per budget, rounds of local refinement around the best
-admissible set; every candidate runs on Dask through the sweep engine.
+Every gain set runs with realistic sensor noise (:meth:`plant.faults.SensorNoise.realistic`).
+
+- **The search** is Optuna's multi-objective TPE sampler (``multivariate``, constraints): one
+  search per controller and friction preset minimises the mean error and the voltage noise
+  together, each the worst over the *training* noise seeds, under the constraints peak ``|v|``
+  <= 12 V and a stable run (mean error < 0.5 rad); a failed run fails its trial. One search
+  returns the whole front, so every budget is answered from it: a search per budget would cost
+  the trials once per budget. Gains and filter constants are sampled in log scale over wide
+  spaces (:data:`SPACES`). Trials run on Dask through the sweep engine in ask-and-tell batches,
+  and the study lives in an Optuna journal file, so an interrupted study resumes.
+- **Held-out selection**: at each budget the candidates are the best trials whose training
+  voltage noise is within it; each is evaluated on the *held-out* seeds, and the reported set is
+  the best one admissible there too (every held-out run stable, within the budget, peak <= 12 V).
+  The reported error is the mean over the held-out seeds, with their min-max.
+- **Convergence**: two independent searches (sampler seeds) per controller and preset; the
+  report compares their held-out bests at every budget and plots best-so-far against trials.
 """
 
 from __future__ import annotations
@@ -14,184 +23,308 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Sequence
 
 import numpy as np
 
-__all__ = ["SPACES", "search", "tune", "fairness_study", "BUDGETS", "PEAK_LIMIT"]
+__all__ = ["SPACES", "Search", "tune", "fairness_study", "BUDGETS", "PEAK_LIMIT", "TRAIN_SEEDS", "HELD_OUT_SEEDS", "on_bound"]
 
 BUDGETS = (0.05, 0.1, 0.2, 0.5, 1.0, 2.0)
 PEAK_LIMIT = 12.0  # V
-SEEDS = (1, 2)
+UNSTABLE = 0.5  # rad: a mean error above this is not tracking
+TRAIN_SEEDS = (1, 2)
+HELD_OUT_SEEDS = (11, 12, 13, 14)
+#: Fraction of a gain's log range next to either bound where a reported best counts as on the bound.
+BOUND_MARGIN = 0.05
 
-#: The gains each loop's tuner varies, with their bounds (log scale; 0 lower bounds mean "off" is allowed).
+#: The gains each loop's search varies, with their bounds (all sampled in log scale).
 SPACES: dict[str, dict[str, tuple[float, float]]] = {
-    "cfc": {"cfc.P": (10.0, 400.0), "cfc.D": (3.0, 40.0), "muscles.kp": (0.1, 4.0), "muscles.ki": (0.5, 40.0), "cfc.T_omega": (0.001, 0.1), "muscles.T_f": (0.0005, 0.05)},
-    "dsc": {"dsc.Lambda1": (2.0, 30.0), "dsc.K_d": (4.0, 60.0), "muscles.Lambda2": (5.0, 200.0), "muscles.Lambda3": (20.0, 800.0), "muscles.mu1": (0.002, 0.1), "muscles.mu2": (0.001, 0.05)},
-    "adsc": {"adsc.Lambda1": (2.0, 30.0), "adsc.K_d": (4.0, 60.0), "muscles.Lambda2": (5.0, 200.0), "muscles.Lambda3": (20.0, 800.0), "muscles.mu1": (0.002, 0.1), "muscles.mu2": (0.001, 0.05), "adsc.r_dead": (0.005, 0.1)},
+    "cfc": {"cfc.P": (1.0, 1e5), "cfc.D": (0.3, 1e3), "muscles.kp": (0.01, 100.0), "muscles.ki": (0.01, 1e3), "cfc.T_omega": (1e-4, 1.0), "muscles.T_f": (1e-5, 0.5)},
+    "dsc": {"dsc.Lambda1": (0.3, 1e3), "dsc.K_d": (0.3, 1e4), "muscles.Lambda2": (0.05, 1e4), "muscles.Lambda3": (0.5, 1e4), "muscles.mu1": (1e-4, 10.0), "muscles.mu2": (1e-4, 10.0)},
+    "adsc": {"adsc.Lambda1": (0.3, 1e3), "adsc.K_d": (0.3, 1e4), "muscles.Lambda2": (0.05, 1e4), "muscles.Lambda3": (0.5, 1e4), "muscles.mu1": (1e-4, 10.0), "muscles.mu2": (1e-4, 10.0), "adsc.r_dead": (1e-4, 1.0)},
 }
 
 
+def _summary(runs: list[dict | None]) -> dict:
+    """Worst-case training objectives of one gain set's runs (one per seed)."""
+    ok = all(m is not None and m.get("status") == "ok" and math.isfinite(m["mean_error"]) for m in runs)
+    if not ok:
+        return {"ok": False}
+    return {
+        "ok": True,
+        "error": float(np.max([m["mean_error"] for m in runs])),
+        "mean_error": float(np.mean([m["mean_error"] for m in runs])),
+        "voltage_noise": float(np.max([m["voltage_noise"] for m in runs])),
+        "peak": float(np.max([m["max_effort"] for m in runs])),
+    }
+
+
+def admissible(runs: list[dict | None], budget: float) -> bool:
+    """Every run stable, within the voltage-noise budget (V) and the peak-voltage limit."""
+    s = _summary(runs)
+    return s["ok"] and s["error"] < UNSTABLE and s["voltage_noise"] <= budget and s["peak"] <= PEAK_LIMIT
+
+
+def on_bound(gains: dict, space: dict[str, tuple[float, float]]) -> list[str]:
+    """The gains within :data:`BOUND_MARGIN` of their log range from a bound of ``space``."""
+    out = []
+    for name, value in gains.items():
+        if name in space:
+            lo, hi = space[name]
+            x = (math.log(value) - math.log(lo)) / (math.log(hi) - math.log(lo))
+            if x < BOUND_MARGIN or x > 1.0 - BOUND_MARGIN:
+                out.append(name)
+    return out
+
+
 @dataclass
-class Candidate:
-    gains: dict
-    runs: list  # metrics per seed (None for a failed run)
+class Search:
+    """One Optuna study over a loop's gain space: ask gain sets in batches, tell their runs.
 
-    def admissible(self, budget: float) -> bool:
-        return all(
-            m is not None and m["status"] == "ok" and math.isfinite(m["mean_error"]) and m["mean_error"] < 0.5
-            and m["voltage_noise"] <= budget and m["max_effort"] <= PEAK_LIMIT
-            for m in self.runs
-        )
-
-    @property
-    def error(self) -> float:
-        return float(np.mean([m["mean_error"] for m in self.runs])) if all(m and m["status"] == "ok" for m in self.runs) else math.inf
-
-    @property
-    def voltage_noise(self) -> float:
-        return float(np.max([m["voltage_noise"] for m in self.runs])) if all(m and m["status"] == "ok" for m in self.runs) else math.inf
-
-
-def _log_sample(rng, bounds):
-    lo, hi = bounds
-    return float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
-
-
-def search(
-    evaluate: Callable[[list[dict]], list[list[dict]]],
-    space: dict[str, tuple[float, float]],
-    budgets: Sequence[float],
-    start: dict,
-    samples: int = 24,
-    rounds: int = 2,
-    per_round: int = 6,
-    seed: int = 0,
-) -> tuple[dict[float, Candidate | None], list[Candidate]]:
-    """Best admissible candidate per budget, and every candidate tried.
-
-    ``evaluate`` takes gain sets and returns, for each, its metrics per noise seed.
+    ``evaluate(gain_sets)`` returns, for each set, its metrics per training seed (None for a failed run).
     """
-    rng = np.random.default_rng(seed)
-    pool = [dict(start)] + [{k: _log_sample(rng, b) for k, b in space.items()} for _ in range(samples)]
-    tried = [Candidate(g, r) for g, r in zip(pool, evaluate(pool))]
 
-    def best(budget):
-        ok = [c for c in tried if c.admissible(budget)]
-        return min(ok, key=lambda c: c.error) if ok else None
+    name: str
+    space: dict[str, tuple[float, float]]
+    storage: object = None
+    seed: int = 0
+    defaults: dict | None = None
+    startup: int = 20
+    study: object = field(init=False)
 
-    scale = 0.5  # log-width of the local moves, halved every round
-    for _ in range(rounds):
-        moves = []
-        for budget in budgets:
-            centre = best(budget)
-            if centre is None:
-                continue
-            for _ in range(per_round):
-                moves.append({k: float(np.clip(v * math.exp(rng.normal(0.0, scale)), *space[k])) if k in space else v for k, v in centre.gains.items()})
-        if moves:
-            tried += [Candidate(g, r) for g, r in zip(moves, evaluate(moves))]
-        scale /= 2
-    return {b: best(b) for b in budgets}, tried
+    def __post_init__(self) -> None:
+        import optuna
+
+        optuna.logging.set_verbosity(optuna.logging.WARNING)
+        sampler = optuna.samplers.TPESampler(seed=self.seed, multivariate=True, n_startup_trials=self.startup)
+        self.study = optuna.create_study(study_name=self.name, storage=self.storage, directions=["minimize", "minimize"], sampler=sampler, load_if_exists=True)
+        if self.defaults and not self.study.trials:
+            self.study.enqueue_trial({k: float(np.clip(v, *self.space[k])) for k, v in self.defaults.items()})
+
+    @property
+    def done(self) -> int:
+        from optuna.trial import TrialState
+
+        return sum(t.state in (TrialState.COMPLETE, TrialState.FAIL) for t in self.study.trials)
+
+    def ask(self, n: int) -> list:
+        from optuna.distributions import FloatDistribution
+
+        distributions = {k: FloatDistribution(lo, hi, log=True) for k, (lo, hi) in self.space.items()}
+        return [self.study.ask(distributions) for _ in range(n)]
+
+    def tell(self, trial, runs: list[dict | None]) -> None:
+        from optuna.trial import TrialState
+
+        s = _summary(runs)
+        trial.set_user_attr("runs", runs)
+        if not s["ok"]:
+            self.study.tell(trial, state=TrialState.FAIL)
+            return
+        trial.set_constraint("peak", s["peak"] - PEAK_LIMIT)  # feasible when <= 0
+        trial.set_constraint("stable", s["error"] - UNSTABLE)
+        self.study.tell(trial, [s["error"], s["voltage_noise"]])
+
+    def step(self, evaluate: Callable[[list[dict]], list[list]], n: int) -> None:
+        """One batch: ask ``n`` trials, evaluate them, tell the results."""
+        trials = self.ask(n)
+        for trial, runs in zip(trials, evaluate([t.params for t in trials])):
+            self.tell(trial, runs)
+
+    def trials(self) -> list:
+        """Completed trials in order, each as ``(number, gains, training summary)``."""
+        from optuna.trial import TrialState
+
+        return [(t.number, dict(t.params), _summary(t.user_attrs["runs"])) for t in self.study.trials if t.state == TrialState.COMPLETE]
+
+    def candidates(self, budget: float, k: int = 2) -> list[dict]:
+        """The ``k`` best gain sets admissible at ``budget`` on the training seeds."""
+        ok = [(s["error"], g) for _, g, s in self.trials() if s["ok"] and s["error"] < UNSTABLE and s["peak"] <= PEAK_LIMIT and s["voltage_noise"] <= budget]
+        return [g for _, g in sorted(ok, key=lambda x: x[0])[:k]]
+
+    def best_so_far(self, budget: float) -> list[tuple[int, float]]:
+        """Best training error admissible at ``budget`` after each trial: ``(trials so far, error)``."""
+        best, out = math.inf, []
+        for n, (_, _, s) in enumerate(sorted(self.trials(), key=lambda t: t[0]), start=1):
+            if s["ok"] and s["error"] < UNSTABLE and s["peak"] <= PEAK_LIMIT and s["voltage_noise"] <= budget:
+                best = min(best, s["error"])
+            out.append((n, best))
+        return out
 
 
-def _dask_evaluator(loop: str, friction: str, stop_time: float, client, log, rig: str = "paper") -> Callable:
+NOISE = {"plant.noise_force": 0.1, "plant.noise_omega": 0.005, "plant.noise_orientation": 0.001, "plant.noise_spindle": 0.05}
+#: The fair comparison's controller and preset pairs: CFC and DSC at low friction, DSC and the adaptive DSC at high.
+PAIRS = (("low", "cfc"), ("low", "dsc"), ("high", "dsc"), ("high", "adsc"))
+
+
+def _evaluate_all(requests: list[tuple[str, str, dict, Sequence[int]]], stop_time: float, client, rig: str = "paper") -> list[list[dict]]:
+    """Run every ``(loop, friction, gains, seeds)`` on Dask at once (bank layout); return the metrics per seed of each."""
     from .sweep import Point, sweep
 
-    def evaluate(gain_sets: list[dict]) -> list[list[dict]]:
-        points = []
-        for gains in gain_sets:
-            for s in SEEDS:
-                noise = {"plant.noise_force": 0.1, "plant.noise_omega": 0.005, "plant.noise_orientation": 0.001, "plant.noise_spindle": 0.05, "plant.noise_seed": s}
-                points.append(Point(len(points), loop, friction, {**gains, **noise}, stop_time, "bank", str(rig)))
-        rows = sweep(points, None, log=log, client=client)
-        return [rows[k : k + len(SEEDS)] for k in range(0, len(rows), len(SEEDS))]
-
-    return evaluate
+    points, spans = [], []
+    for loop, friction, gains, seeds in requests:
+        first = len(points)
+        for seed in seeds:
+            points.append(Point(len(points), loop, friction, {**gains, **NOISE, "plant.noise_seed": seed}, stop_time, "bank", str(rig)))
+        spans.append((first, len(points)))
+    rows = sweep(points, None, log=None, client=client) if points else []
+    return [rows[a:b] for a, b in spans]
 
 
 def _defaults(loop: str) -> dict:
+    """The default gains (the bandwidth protocol) as a first trial, clipped into the space."""
     from controllers.gains import AdaptiveGains, CFCGains, DSCGains
 
     central = {"cfc": CFCGains(), "dsc": DSCGains(), "adsc": DSCGains()}[loop]
     extra = AdaptiveGains() if loop == "adsc" else None
     out = {}
-    for name in SPACES[loop]:
-        component, _, gain = name.partition(".")
+    for name, (lo, hi) in SPACES[loop].items():
+        gain = name.partition(".")[2]
         source = extra if (extra is not None and hasattr(extra, gain)) else central
-        default = getattr(source, gain)
-        out[name] = default if default > 0 else SPACES[loop][name][0]
+        out[name] = float(np.clip(getattr(source, gain) or lo, lo, hi))
     return out
 
 
+def _storage(path: Path):
+    import optuna
+    from optuna.storages.journal import JournalFileBackend
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return optuna.storages.JournalStorage(JournalFileBackend(str(path)))
+
+
+def _search_until(searches: dict, n_trials: int, batch: int, stop_time: float, client, rig: str, log=None) -> None:
+    """Ask-and-tell rounds over every search at once until each has ``n_trials`` trials (resumes where a journal left off)."""
+    start, total = time.perf_counter(), n_trials * len(searches)
+    while True:
+        asked = {key: s.ask(min(batch, n_trials - s.done)) for key, s in searches.items() if s.done < n_trials}
+        if not asked:
+            return
+        requests, owners = [], []
+        for (friction, loop, _), trials in ((k, v) for k, v in asked.items()):
+            for trial in trials:
+                requests.append((loop, friction, trial.params, TRAIN_SEEDS))
+        for key, trials in asked.items():
+            owners += [(key, t) for t in trials]
+        for (key, trial), runs in zip(owners, _evaluate_all(requests, stop_time, client, rig)):
+            searches[key].tell(trial, [r if r["status"] == "ok" else None for r in runs])
+        if log:
+            done = sum(s.done for s in searches.values())
+            log(f"{done}/{total} trials, {time.perf_counter() - start:.0f} s")
+
+
 def tune(loop: str, friction: str, budget: float, out: str | Path | None = None, scheduler=None, workers: int = 2, stop_time: float = 15.0, samples: int = 24, rounds: int = 2, log=print, rig: str = "paper") -> dict:
-    """The best admissible gains of ``loop`` on ``rig`` at one voltage-noise budget (V); writes ``tune_runs.json`` and ``best_gains.json``."""
+    """The best gains of ``loop`` on ``rig`` at one voltage-noise budget (V), chosen on the training seeds.
+
+    ``samples`` trials besides the defaults, asked in ``rounds`` batches; writes ``tune_runs.json``
+    (every trial's gains and runs) and ``best_gains.json`` (for ``cosim run --gains``).
+    """
     from plant import load_rig
 
     from .sweep import _client
 
     load_rig(rig)  # a bad rig file: its error, before the cluster starts
+    if loop not in SPACES:
+        raise ValueError(f"loop must be one of {sorted(SPACES)}, got {loop!r}")
     client, cluster = _client(scheduler, workers)
     try:
-        best, tried = search(_dask_evaluator(loop, friction, stop_time, client, log, rig), SPACES[loop], [budget], _defaults(loop), samples, rounds)
+        search = Search(f"tune-{loop}-{friction}", SPACES[loop], None, 0, _defaults(loop), startup=max(1, samples // 2))
+        key = (friction, loop, 0)
+        _search_until({key: search}, samples + 1, max(1, math.ceil((samples + 1) / max(1, rounds))), stop_time, client, rig)
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
-    result = best[budget]
+    chosen = search.candidates(budget, 1)
+    summary = {g_key: s for _, g, s in search.trials() for g_key in [json.dumps(g, sort_keys=True)]}
+    best = chosen[0] if chosen else None
+    s = summary[json.dumps(best, sort_keys=True)] if best else None
     if out is not None:
         out = Path(out)
         out.mkdir(parents=True, exist_ok=True)
-        (out / "tune_runs.json").write_text(json.dumps([{"gains": c.gains, "runs": c.runs} for c in tried], indent=1) + "\n")
-        (out / "best_gains.json").write_text(json.dumps(result.gains if result else {}, indent=2) + "\n")
-    return {"budget": budget, "gains": result.gains if result else None, "mean_error": result.error if result else None, "voltage_noise": result.voltage_noise if result else None}
+        (out / "tune_runs.json").write_text(json.dumps([{"gains": t.params, "runs": t.user_attrs.get("runs")} for t in search.study.trials], indent=1) + "\n")
+        (out / "best_gains.json").write_text(json.dumps(best or {}, indent=2) + "\n")
+    return {"budget": budget, "gains": best, "mean_error": s["mean_error"] if s else None, "voltage_noise": s["voltage_noise"] if s else None}
 
 
-def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, scheduler=None, workers: int = 2, log=print, rig: str = "paper") -> dict:
-    """Best error at each budget for CFC, DSC (low friction) and DSC, adaptive DSC (high friction) on ``rig``; figure, table, JSON, report."""
+def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, scheduler=None, workers: int = 2, log=print, rig: str = "paper", trials: int | None = None) -> dict:
+    """Each controller at its best under noise, by budget: CFC, DSC (low friction) and DSC, adaptive DSC (high friction).
+
+    Two independent searches per pair (sampler seeds 0 and 1), ``trials`` each (default 300;
+    ``quick``: 8 trials of 2 s runs at three budgets), resumable from ``out/fairness.journal``;
+    then held-out selection. Writes ``fairness.json``, ``fairness.png``, ``convergence.png`` and
+    ``REPORT.md`` into ``out``.
+    """
     from plant import load_rig
 
     from .sweep import _client
 
     load_rig(rig)
-
-    stop_time, samples, rounds, per_round = (2.0, 4, 1, 2) if quick else (15.0, 24, 2, 6)
+    stop_time, n_trials, batch = (2.0, 8, 4) if quick else (15.0, trials or 300, 4)
     budgets = BUDGETS[1::2] if quick else BUDGETS
+    out = Path(out)
+    storage = _storage(out / "fairness.journal")
+    searches = {(f, l, seed): Search(f"{f}-{l}-seed{seed}-{stop_time:g}s", SPACES[l], storage, seed, _defaults(l), startup=min(20, n_trials // 2)) for f, l in PAIRS for seed in (0, 1)}
     start = time.perf_counter()
-    study = {"low": {}, "high": {}}
     client, cluster = _client(scheduler, workers)
     try:
-        for friction, loops in (("low", ("cfc", "dsc")), ("high", ("dsc", "adsc"))):
-            for loop in loops:
-                best, _ = search(_dask_evaluator(loop, friction, stop_time, client, None, rig), SPACES[loop], budgets, _defaults(loop), samples, rounds, per_round)
-                study[friction][loop] = [
-                    {"budget": b, "mean_error": c.error if c else None, "voltage_noise": c.voltage_noise if c else None, "gains": c.gains if c else None} for b, c in best.items()
-                ]
-                if log:
-                    log(f"{friction} friction, {loop}: " + ", ".join(f"{b:g} V: {c.error:.4f}" if c else f"{b:g} V: none" for b, c in best.items()))
+        _search_until(searches, n_trials, batch, stop_time, client, rig, log)
+        search_time = time.perf_counter() - start
+        picks = {key: {b: s.candidates(b, 2) for b in budgets} for key, s in searches.items()}
+        unique = {}
+        for (friction, loop, seed), by_budget in picks.items():
+            for gains in (g for gs in by_budget.values() for g in gs):
+                unique.setdefault((friction, loop, json.dumps(gains, sort_keys=True)), gains)
+        keys = list(unique)
+        held = dict(zip(keys, _evaluate_all([(l, f, unique[k], HELD_OUT_SEEDS) for k in keys for f, l in [(k[0], k[1])]], stop_time, client, rig)))
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
-    study["ratios"] = {
-        "dsc_over_cfc_low": [_ratio(study["low"]["dsc"][k], study["low"]["cfc"][k]) for k in range(len(budgets))],
-        "adsc_over_dsc_high": [_ratio(study["high"]["adsc"][k], study["high"]["dsc"][k]) for k in range(len(budgets))],
-        "budgets": list(budgets),
-    }
+    study = {"budgets": list(budgets), "trials_per_search": n_trials, "train_seeds": list(TRAIN_SEEDS), "held_out_seeds": list(HELD_OUT_SEEDS), "stop_time": stop_time, "quick": quick, "searches": {}, "best": {}}
+    for (friction, loop, seed), search in searches.items():
+        entry = {"trials": search.done, "points": [], "convergence": {f"{b:g}": search.best_so_far(b) for b in budgets}}
+        for b in budgets:
+            chosen = None
+            failed = []
+            for gains in picks[friction, loop, seed][b]:
+                runs = [r if r["status"] == "ok" else None for r in held[friction, loop, json.dumps(gains, sort_keys=True)]]
+                if admissible(runs, b):
+                    errors = [r["mean_error"] for r in runs]
+                    chosen = {
+                        "budget": b, "gains": gains, "mean_error": float(np.mean(errors)), "min_error": float(np.min(errors)), "max_error": float(np.max(errors)),
+                        "voltage_noise": float(max(r["voltage_noise"] for r in runs)), "peak": float(max(r["max_effort"] for r in runs)), "on_bound": on_bound(gains, SPACES[loop]),
+                    }
+                    break
+                failed.append(gains)
+            entry["points"].append(chosen or {"budget": b, "gains": None, "mean_error": None, "failed_held_out": failed})
+        study["searches"][f"{friction}-{loop}-{seed}"] = entry
+    for friction, loop in PAIRS:
+        rows = []
+        for k, b in enumerate(budgets):
+            a, c = (study["searches"][f"{friction}-{loop}-{seed}"]["points"][k] for seed in (0, 1))
+            found = [p for p in (a, c) if p["mean_error"] is not None]
+            best = min(found, key=lambda p: p["mean_error"]) if found else None
+            agree = None
+            if len(found) == 2:
+                agree = max(a["mean_error"], c["mean_error"]) / min(a["mean_error"], c["mean_error"]) <= 1.2
+            rows.append({"budget": b, "best": best, "errors": [a["mean_error"], c["mean_error"]], "agree": agree})
+        study["best"][f"{friction}-{loop}"] = rows
     study["wall_time_s"] = time.perf_counter() - start
-    study["quick"] = quick
-    out = Path(out)
+    study["search_time_s"] = search_time
     out.mkdir(parents=True, exist_ok=True)
-    (out / "fairness.json").write_text(json.dumps(study, indent=2) + "\n")
+    (out / "fairness.json").write_text(json.dumps(study, indent=1) + "\n")
     _plot(study, out / "fairness.png")
-    (out / "REPORT.md").write_text(_report(study, stop_time))
+    _plot_convergence(study, out / "convergence.png")
+    (out / "REPORT.md").write_text(_report(study))
+    if log:
+        log(f"wrote {out / 'REPORT.md'}, {out / 'fairness.json'}, {out / 'fairness.png'} and {out / 'convergence.png'}")
     return study
 
 
-def _ratio(a, b):
-    return a["mean_error"] / b["mean_error"] if a["mean_error"] and b["mean_error"] else None
+LABELS = {("low", "cfc"): "CFC, low friction", ("low", "dsc"): "DSC, low friction", ("high", "dsc"): "DSC, high friction", ("high", "adsc"): "adaptive DSC, high friction"}
 
 
 def _plot(study, path: Path) -> None:
@@ -200,31 +333,63 @@ def _plot(study, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(7, 5))
+    fig, ax = plt.subplots(figsize=(7.5, 5))
     styles = {("low", "cfc"): "o-", ("low", "dsc"): "s-", ("high", "dsc"): "s--", ("high", "adsc"): "^--"}
     for (friction, loop), style in styles.items():
-        rows = [r for r in study[friction][loop] if r["mean_error"] is not None]
-        ax.plot([r["voltage_noise"] for r in rows], [r["mean_error"] for r in rows], style, label=f"{loop.upper()} ({friction} friction)")
+        rows = [r for r in study["best"][f"{friction}-{loop}"] if r["best"] is not None]
+        x = [r["budget"] for r in rows]
+        y = np.array([r["best"]["mean_error"] for r in rows])
+        spread = np.array([[r["best"]["mean_error"] - r["best"]["min_error"], r["best"]["max_error"] - r["best"]["mean_error"]] for r in rows]).T.reshape(2, -1)
+        ax.errorbar(x, y, yerr=spread, fmt=style, capsize=3, label=LABELS[friction, loop])
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("voltage noise: rms step-to-step change of v (V)")
-    ax.set_ylabel("mean error (rad), best admissible gains")
+    ax.set_xlabel("voltage-noise budget (V)")
+    ax.set_ylabel("mean error (rad), held-out seeds (bars: min-max)")
     ax.grid(alpha=0.3, which="both")
     ax.legend()
-    ax.set_title("Each controller at its best under sensor noise, by voltage-noise budget")
+    ax.set_title("Each controller at its best under sensor noise, by budget")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
 
-def _report(study, stop_time) -> str:
-    budgets = study["ratios"]["budgets"]
+def _plot_convergence(study, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    budgets = study["budgets"]
+    shown = [b for b in budgets if b in (0.1, 1.0)] or budgets[:2]
+    fig, axes = plt.subplots(1, len(PAIRS), figsize=(4.2 * len(PAIRS), 3.8), squeeze=False)
+    for ax, (friction, loop) in zip(axes[0], PAIRS):
+        for b, colour in zip(shown, ("tab:blue", "tab:orange")):
+            for seed, dash in ((0, "-"), (1, "--")):
+                curve = study["searches"][f"{friction}-{loop}-{seed}"]["convergence"][f"{b:g}"]
+                n = [c[0] for c in curve if math.isfinite(c[1])]
+                e = [c[1] for c in curve if math.isfinite(c[1])]
+                ax.plot(n, e, dash, color=colour, label=f"{b:g} V, search {seed}")
+        ax.set_yscale("log")
+        ax.set_xlabel("trials")
+        ax.set_title(LABELS[friction, loop], fontsize=10)
+        ax.grid(alpha=0.3, which="both")
+    axes[0, 0].set_ylabel("best training error so far (rad)")
+    axes[0, -1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _report(study) -> str:
+    budgets = study["budgets"]
     lines = [
         "# A fair comparison under sensor noise",
         "",
-        f"Realistic sensor noise (forces 0.1 N, body rate 0.005 rad/s, orientation 0.001 rad, spindle rate 0.05 rad/s), two noise seeds, {stop_time:g} s runs.",
-        f"A gain set is admissible at a budget when both runs are stable, their voltage noise is within the budget and their peak |v| is at most {PEAK_LIMIT:g} V.",
-        f"Wall time {study['wall_time_s']:.0f} s on this machine (Dask, two workers).",
+        f"Realistic sensor noise (forces 0.1 N, body rate 0.005 rad/s, orientation 0.001 rad, spindle rate 0.05 rad/s), {study['stop_time']:g} s runs, bank layout.",
+        f"Two independent Optuna searches (multi-objective TPE, sampler seeds 0 and 1) of {study['trials_per_search']} trials per controller and preset, trained on the noise seeds "
+        f"{', '.join(map(str, study['train_seeds']))}; every reported point is evaluated on the held-out seeds {', '.join(map(str, study['held_out_seeds']))} (mean, and min-max in brackets).",
+        f"A gain set is admissible at a budget when every run is stable (mean error < {UNSTABLE:g} rad), its voltage noise is within the budget and its peak |v| is at most {PEAK_LIMIT:g} V, on the training and on the held-out seeds.",
+        f"Wall time {study['wall_time_s']:.0f} s on this machine (Dask, two workers), {study['search_time_s']:.0f} s of it searching.",
         "",
         "![fairness](fairness.png)",
         "",
@@ -232,15 +397,33 @@ def _report(study, stop_time) -> str:
         "| --- | --- | --- | --- | --- | --- | --- |",
     ]
 
-    def e(r):
-        return f"{r['mean_error']:.4f}" if r["mean_error"] is not None else "none"
+    def cell(row):
+        b = row["best"]
+        if b is None:
+            return "none"
+        flag = " (on a bound: " + ", ".join(b["on_bound"]) + ")" if b["on_bound"] else ""
+        return f"{b['mean_error']:.5f} [{b['min_error']:.5f}-{b['max_error']:.5f}]{flag}"
 
-    def q(x):
-        return f"{x:.2f}" if x is not None else "-"
+    def ratio(a, b):
+        return f"{a['best']['mean_error'] / b['best']['mean_error']:.2f}" if a["best"] and b["best"] else "-"
+
+    best = study["best"]
+    for k, b in enumerate(budgets):
+        lc, ld, hd, ha = best["low-cfc"][k], best["low-dsc"][k], best["high-dsc"][k], best["high-adsc"][k]
+        lines.append(f"| {b:g} | {cell(lc)} | {cell(ld)} | {ratio(ld, lc)} | {cell(hd)} | {cell(ha)} | {ratio(ha, hd)} |")
+    lines += ["", "## Do the two searches agree?", "", "Held-out mean error of the best admissible set of each search (search 0 / search 1), and whether they agree within 20 %:", ""]
+    lines += ["| budget (V) | " + " | ".join(LABELS[p] for p in PAIRS) + " |", "| --- |" + " --- |" * len(PAIRS)]
+
+    def pair(row):
+        e = row["errors"]
+        text = " / ".join(f"{x:.5f}" if x is not None else "none" for x in e)
+        return text + ("" if row["agree"] is None else (" (agree)" if row["agree"] else " (**differ**)"))
 
     for k, b in enumerate(budgets):
-        lines.append(
-            f"| {b:g} | {e(study['low']['cfc'][k])} | {e(study['low']['dsc'][k])} | {q(study['ratios']['dsc_over_cfc_low'][k])} | "
-            f"{e(study['high']['dsc'][k])} | {e(study['high']['adsc'][k])} | {q(study['ratios']['adsc_over_dsc_high'][k])} |"
-        )
+        lines.append(f"| {b:g} | " + " | ".join(pair(best[f'{f}-{l}'][k]) for f, l in PAIRS) + " |")
+    lines += ["", "![convergence](convergence.png)", "", "## The chosen gains", ""]
+    for f, l in PAIRS:
+        lines.append(f"- {LABELS[f, l]}: " + "; ".join(
+            f"{r['budget']:g} V: " + (", ".join(f"{k.partition('.')[2]} {v:.4g}" for k, v in r["best"]["gains"].items()) if r["best"] else "none") for r in best[f"{f}-{l}"]
+        ))
     return "\n".join(lines) + "\n"

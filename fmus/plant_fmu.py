@@ -7,6 +7,8 @@ from pythonfmu.default_experiment import DefaultExperiment
 from fmus.slave import TableSlave, Variable
 from fmus.tables import rig_from_slave, rig_variables, signal_variables
 from plant import Plant as PlantModel
+from plant import RigParameters
+from plant.parameters import TENDON_FRICTION
 from plant.faults import FAILURE_MODES, MuscleFailure, SensorNoise, Sensors
 
 _MODES = {code: name for name, code in FAILURE_MODES.items()}
@@ -52,10 +54,14 @@ class Plant(TableSlave):
         table += signal_variables(rig, "f_m", "muscle", "output", "N", "measured force")
         table += signal_variables(rig, "theta_dot_m", "muscle", "output", "rad/s", "measured spindle velocity")
         table.append(Variable("voltage_noise", "output", "V", "rms over muscles and steps of the step-to-step change of the applied voltages so far"))
+        # appended last, so that every earlier value reference stays as it was
+        table.append(Variable("tendon_friction", "parameter", "1", "reading of eq. 58: 1 loss (the link receives (1 - mu_c) f), 2 coulomb (f (1 + mu_c tanh(l_dot / l_dot_eps)), against the sliding)", TENDON_FRICTION[rig.tendon_friction], integer=True))
+        info = RigParameters.field_info()["l_dot_eps"]
+        table.append(Variable("l_dot_eps", "parameter", info["unit"], info["description"], rig.l_dot_eps))
         return table
 
     def initialize(self) -> None:
-        rig = rig_from_slave(self, self.rig)
+        rig = rig_from_slave(self, self.rig).replace(tendon_friction=int(self.value("tendon_friction")), l_dot_eps=self.value("l_dot_eps"))
         mode = int(self.value("fail_mode"))
         if mode not in _MODES:
             raise ValueError(f"fail_mode must be 1 (snap) or 2 (stuck sensor), got {mode}")

@@ -45,7 +45,7 @@ RIG_FILE = "rig"
 
 _INFO = RigParameters.field_info()
 #: Every rig parameter group, in declaration order (the paper rig's FMU order).
-ALL_RIG = ("m", "g") + tuple(n for n in RigParameters.scalar_names() if n not in ("m", "g")) + ("c", "H", "origins", "insertions", "via")
+ALL_RIG = ("m", "g") + tuple(n for n in MUSCLE_FIELDS if n != "mu_c") + JOINT_FRICTION_FIELDS + ("mu_c", "c", "H", "origins", "insertions", "via")
 #: Rig parameters a central controller uses (its model; friction is not part of it).
 CONTROLLER_RIG = ("m", "g", "K", "r_s", "N", "eta_G", "R_A", "c_M", "J_m", "V_max", "f_min", "c", "H", "origins", "insertions", "via")
 #: Rig parameters a muscle-level controller uses.

@@ -34,9 +34,9 @@ mj_solveM = types.ExternalFunction("mj_solveM", types.void(types.uintp, types.ui
 mj_fullM = types.ExternalFunction("mj_fullM", types.void(types.uintp, types.uintp, types.voidptr))
 
 BALL, HINGE = 1, 3
-# rows of ``mus`` (per muscle)
-K, K_NL, R_S, MU_C, MOTOR_DAMPING, R_S_OVER_JT, G2, V_MAX = range(8)
-N_MUSCLE_ROWS = 8
+# rows of ``mus`` (per muscle); TENDON_MODE 1: the loss reading of eq. 58, 2: the coulomb reading
+K, K_NL, R_S, MU_C, MOTOR_DAMPING, R_S_OVER_JT, G2, V_MAX, TENDON_MODE, L_DOT_EPS = range(10)
+N_MUSCLE_ROWS = 10
 # rows of ``fr`` (per degree of freedom)
 TAU_S, TAU_C, OMEGA_S, DELTA_S, MU_V, OMEGA_EPS = range(6)
 N_FRICTION_ROWS = 6
@@ -54,6 +54,18 @@ def _friction(w, j, fr):
     """Regularised Stribeck torque (N m) of degree of freedom j at velocity w (rad/s), eq. 57."""
     stribeck = fr[TAU_C, j] + (fr[TAU_S, j] - fr[TAU_C, j]) * math.exp(-(abs(w / fr[OMEGA_S, j]) ** fr[DELTA_S, j]))
     return math.tanh(w / fr[OMEGA_EPS, j]) * stribeck + fr[MU_V, j] * w
+
+
+@njit(cache=True)
+def _transmission(i, mus, L, qvel):
+    """Fraction of muscle i's force that reaches the skeleton (eq. 58): ``1 - mu_c`` (loss), or
+    ``1 + mu_c tanh(l_dot / l_dot_eps)`` with ``l_dot = L_i q_dot`` (coulomb: against the sliding)."""
+    if mus[TENDON_MODE, i] == 1.0:
+        return 1.0 - mus[MU_C, i]
+    l_dot = 0.0
+    for j in range(L.shape[1]):
+        l_dot += L[i, j] * qvel[j]
+    return 1.0 + mus[MU_C, i] * math.tanh(l_dot / mus[L_DOT_EPS, i])
 
 
 @njit(cache=True)
@@ -102,7 +114,7 @@ def muscle_state(x, mj, joints, qpos, ten_length, ten_J, rownnz, rowadr, colind,
 def derivative(x, v, mj, joints, qpos, qvel, ten_length, ten_J, rownnz, rowadr, colind, mus, fr, l_rest, dx, f, l, L, active, torque, acc):
     """State derivative of x under (saturated) voltages v into dx.
 
-    ``H q_ddot = -L^T (1 - mu_c) f - (C q_dot + tau_G) - tau_F`` (eqs. 2, 43, 57, 58), with
+    ``H q_ddot = -L^T f_link - (C q_dot + tau_G) - tau_F`` (eqs. 2, 43, 57, 58; ``f_link`` by :func:`_transmission`), with
     ``H``, ``C q_dot + tau_G`` (``mj_rne``) and ``L`` from MuJoCo; ``theta_ddot = f2 + g2 v`` (eq. 4).
     ``torque`` and ``acc`` are scratch arrays of length nv.
     """
@@ -117,10 +129,11 @@ def derivative(x, v, mj, joints, qpos, qvel, ten_length, ten_J, rownnz, rowadr, 
     mj_comVel(mj[0], mj[1])
     mj_rne(mj[0], mj[1], 0, torque.ctypes.data)  # torque <- C q_dot + tau_G
     for j in range(nv):
-        t = -torque[j] - _friction(qvel[j], j, fr)
-        for i in range(m):
-            t -= L[i, j] * (1.0 - mus[MU_C, i]) * f[i]
-        torque[j] = t
+        torque[j] = -torque[j] - _friction(qvel[j], j, fr)
+    for i in range(m):
+        f_link = _transmission(i, mus, L, qvel) * f[i]
+        for j in range(nv):
+            torque[j] -= L[i, j] * f_link
     mj_solveM(mj[0], mj[1], acc.ctypes.data, torque.ctypes.data, 1)
     for j in range(nv):
         dx[nq + j] = acc[j]

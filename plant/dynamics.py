@@ -84,7 +84,8 @@ def state_derivative(
     -------
     ndarray (7 + 2m,)
         ``[alpha_dot (eq. 3), omega_dot (eq. 43), theta_dot, theta_ddot (eq. 4)]`` with
-        ``H omega_dot = -L^T (1 - mu_c) f - omega x (H omega) - tau_G - tau_F``.
+        ``H omega_dot = -L^T f_link - omega x (H omega) - tau_G - tau_F`` with ``f_link`` of
+        :func:`~plant.friction.tendon_transmission` (eq. 58, either reading).
     """
     skeleton = skeleton or SphericalJoint.from_parameters(params)
     m = params.n_muscles
@@ -94,7 +95,7 @@ def state_derivative(
     L = muscle_jacobian(skeleton, alpha, params)
     f = muscle_forces(x, params, l_rest, skeleton, active)
     torque = (
-        -L.T @ tendon_transmission(f, params)
+        -L.T @ tendon_transmission(f, params, L @ omega)
         - skeleton.coriolis(alpha, omega) @ omega
         - skeleton.gravity_torque(alpha)
         - joint_friction(omega, params)

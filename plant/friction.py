@@ -21,6 +21,15 @@ def joint_friction(omega: np.ndarray, params: RigParameters) -> np.ndarray:
     return np.tanh(w / params.omega_eps) * stribeck + params.mu_v * w
 
 
-def tendon_transmission(f: np.ndarray, params: RigParameters) -> np.ndarray:
-    """Force (N) that reaches the link of the measured muscle force ``f``: ``(1 - mu_c) f`` (eq. 58)."""
-    return (1.0 - params.mu_c) * np.asarray(f, dtype=float)
+def tendon_transmission(f: np.ndarray, params: RigParameters, l_dot=None) -> np.ndarray:
+    """Force (N) that reaches the link of the measured muscle force ``f`` (eq. 58).
+
+    The ``loss`` reading: ``(1 - mu_c) f``. The ``coulomb`` reading: friction against the
+    tendon's sliding at lengthening rate ``l_dot`` (m/s, 0 when not given):
+    ``f (1 + mu_c tanh(l_dot / l_dot_eps))``.
+    """
+    f = np.asarray(f, dtype=float)
+    if params.tendon_friction == "loss":
+        return (1.0 - params.mu_c) * f
+    l_dot = np.zeros_like(f) if l_dot is None else np.asarray(l_dot, dtype=float)
+    return f * (1.0 + params.mu_c * np.tanh(l_dot / params.l_dot_eps))

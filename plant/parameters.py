@@ -17,6 +17,8 @@ import numpy as np
 
 __all__ = [
     "RigParameters",
+    "TENDON_FRICTION",
+    "check_tendon_friction",
     "MuscleParameters",
     "MotorDrive",
     "MUSCLE_FIELDS",
@@ -185,8 +187,14 @@ class RigParameters(MotorDrive):
         and Coulomb torques (N m), viscous coefficient (N m s/rad), Stribeck
         velocity (rad/s), Stribeck exponent, regularisation velocity (rad/s).
     mu_c : float
-        Coulomb tendon friction coefficient in [0, 1): the link receives
-        ``(1 - mu_c) f`` (eq. 58).
+        Coulomb tendon friction coefficient in [0, 1) (eq. 58).
+    tendon_friction : {"loss", "coulomb"}
+        The reading of eq. 58: ``"loss"`` (default), the link receives ``(1 - mu_c) f`` whatever
+        the tendon does; ``"coulomb"``, friction opposes the tendon's sliding: the link receives
+        ``f (1 + mu_c tanh(l_dot / l_dot_eps))`` (less while the muscle shortens, more while it
+        lengthens, ``f`` at rest).
+    l_dot_eps : float
+        Regularisation speed (m/s) of the ``coulomb`` reading's sign, > 0.
     """
 
     m: float = _scalar(1.0, "kg", "link mass")
@@ -212,8 +220,11 @@ class RigParameters(MotorDrive):
     delta_s: float = _scalar(2.0, "1", "Stribeck exponent")
     omega_eps: float = _scalar(0.01, "rad/s", "friction sign regularisation velocity (tanh)")
     mu_c: float = _scalar(0.0, "1", "Coulomb tendon friction coefficient", Range(0.0, 1.0, high_closed=False))
+    l_dot_eps: float = _scalar(0.005, "m/s", "tendon friction sign regularisation speed (tanh), the coulomb reading of eq. 58")
+    tendon_friction: str = field(default="loss", metadata={"description": "reading of eq. 58: 'loss' (the link receives (1 - mu_c) f) or 'coulomb' (f (1 + mu_c tanh(l_dot / l_dot_eps)))"})
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "tendon_friction", check_tendon_friction(self.tendon_friction))
         for f in dataclasses.fields(self):
             if "range" in f.metadata:
                 value = check_range(f.name, getattr(self, f.name), f.metadata["range"], f.metadata["unit"])
@@ -263,7 +274,7 @@ class RigParameters(MotorDrive):
 
     @classmethod
     def scalar_names(cls) -> list[str]:
-        """Names of the scalar fields (the FMU parameters of the same name)."""
+        """Names of the real scalar fields."""
         return [f.name for f in dataclasses.fields(cls) if "range" in f.metadata]
 
     @classmethod
@@ -296,6 +307,21 @@ class RigParameters(MotorDrive):
 
 #: Real-axis extent of the RK4 stability region, rounded down (exact: 2.785...).
 RK4_STABILITY_LIMIT = 2.78
+
+
+#: The readings of eq. 58 (FMU parameter ``tendon_friction``): 1 a constant loss, 2 Coulomb friction against the tendon's sliding.
+TENDON_FRICTION = {"loss": 1, "coulomb": 2}
+
+
+def check_tendon_friction(value) -> str:
+    """``value`` as a reading's name (``"loss"``, ``"coulomb"``, or their codes 1, 2), or ``ValueError``."""
+    names = {str(code): name for name, code in TENDON_FRICTION.items()}
+    key = str(int(value)) if isinstance(value, (int, float)) and not isinstance(value, bool) and float(value).is_integer() else str(value)
+    if key in TENDON_FRICTION:
+        return key
+    if key in names:
+        return names[key]
+    raise ValueError(f"tendon_friction must be 'loss' (1) or 'coulomb' (2), got {value!r}")
 
 
 #: Muscle, motor, spring and tendon-friction parameters: one value per muscle on a rig (SPEC section 2).

@@ -13,8 +13,9 @@ A rig file is an ordinary MJCF model:
   data="6000"/>`` for the muscle (tendon) named ``flexor``. Muscle parameters are
   :data:`~plant.parameters.MUSCLE_FIELDS` (one value per muscle); joint-friction parameters are
   :data:`~plant.parameters.JOINT_FRICTION_FIELDS`, set for the whole rig or per joint
-  (``msk:tau_s:elbow``; a ball joint's value holds for its three body axes). Every value is
-  validated with the range of the :class:`~plant.RigParameters` field of the same name.
+  (``msk:tau_s:elbow``; a ball joint's value holds for its three body axes); the reading of
+  eq. 58 for the whole rig: ``msk:tendon_friction`` 1 (loss) or 2 (coulomb), ``msk:l_dot_eps``.
+  Every value is validated with the range of the :class:`~plant.RigParameters` field of the same name.
 - **Initial pose**: the keyframe named ``home`` if there is one, else ``qpos0``.
 
 Refused, with an error naming the file and the element: free and slide joints, joint limits,
@@ -33,7 +34,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, RK4_STABILITY_LIMIT, MotorDrive, MuscleParameters, RigParameters, check_range
+from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, RK4_STABILITY_LIMIT, MotorDrive, MuscleParameters, RigParameters, check_range, check_tendon_friction
 
 __all__ = ["Rig", "Joint", "load_rig", "RIGS", "RigFileError"]
 
@@ -97,11 +98,17 @@ class Rig:
         Per-degree-of-freedom values of :data:`~plant.parameters.JOINT_FRICTION_FIELDS`.
     home : ndarray (nq,)
         Initial pose.
+    tendon_friction : {"loss", "coulomb"}
+        The reading of eq. 58 (see :class:`~plant.RigParameters`); ``l_dot_eps`` (m/s) its
+        regularisation speed.
     digest : str
         SHA-256 of the rig file's text.
     """
 
-    def __init__(self, model, *, name: str, path: Path | None, text: str, muscle: Mapping[str, np.ndarray], joint_friction: Mapping[str, np.ndarray], home: np.ndarray) -> None:
+    def __init__(
+        self, model, *, name: str, path: Path | None, text: str, muscle: Mapping[str, np.ndarray], joint_friction: Mapping[str, np.ndarray], home: np.ndarray,
+        tendon_friction: str = "loss", l_dot_eps: float = 0.005,
+    ) -> None:
         self.model = model
         self.name = name
         self.path = path
@@ -112,6 +119,8 @@ class Rig:
         self.muscle = {k: _frozen(muscle[k]) for k in MUSCLE_FIELDS}
         self.joint_friction = {k: _frozen(joint_friction[k]) for k in JOINT_FRICTION_FIELDS}
         self.home = _frozen(home)
+        self.tendon_friction = check_tendon_friction(tendon_friction)
+        self.l_dot_eps = check_range("l_dot_eps", l_dot_eps, RigParameters.field_info()["l_dot_eps"]["range"], "m/s")
 
     def __deepcopy__(self, memo) -> "Rig":
         return self  # immutable, and its MuJoCo model is never modified
@@ -223,7 +232,7 @@ class Rig:
                 raise ValueError(f"the position of site '{site}' must be 3 finite numbers (m), got {pos.tolist()}")
             model.site_pos[model.site(site).id] = pos
         mujoco.mj_setConst(model, mujoco.MjData(model))
-        return Rig(model, name=self.name, path=self.path, text=self.text, muscle=self.muscle, joint_friction=self.joint_friction, home=self.home)
+        return Rig(model, name=self.name, path=self.path, text=self.text, muscle=self.muscle, joint_friction=self.joint_friction, home=self.home, tendon_friction=self.tendon_friction, l_dot_eps=self.l_dot_eps)
 
     def muscle_parameters(self, i: int) -> MuscleParameters:
         """Muscle ``i``'s (0-based) drive parameters as one object."""
@@ -236,17 +245,21 @@ class Rig:
     # -- variants -------------------------------------------------------------------------------
 
     def replace(self, **values: Any) -> "Rig":
-        """A copy with parameters changed for the whole rig (a scalar) or per muscle / per dof (an array)."""
+        """A copy with parameters changed for the whole rig (a scalar) or per muscle / per dof (an array);
+        also ``tendon_friction`` and ``l_dot_eps``."""
         muscle = dict(self.muscle)
         friction = dict(self.joint_friction)
+        tendon = {"tendon_friction": self.tendon_friction, "l_dot_eps": self.l_dot_eps}
         for name, value in values.items():
-            if name in MUSCLE_FIELDS:
+            if name in tendon:
+                tendon[name] = value
+            elif name in MUSCLE_FIELDS:
                 muscle[name] = _broadcast(name, value, self.n_muscles, self.muscle_names, "muscle")
             elif name in JOINT_FRICTION_FIELDS:
                 friction[name] = _broadcast(name, value, self.nv, self.dof_names, "degree of freedom")
             else:
-                raise ValueError(f"unknown rig parameter {name!r}; known: {sorted(MUSCLE_FIELDS + JOINT_FRICTION_FIELDS)}")
-        return Rig(self.model, name=self.name, path=self.path, text=self.text, muscle=muscle, joint_friction=friction, home=self.home)
+                raise ValueError(f"unknown rig parameter {name!r}; known: {sorted(MUSCLE_FIELDS + JOINT_FRICTION_FIELDS + tuple(tendon))}")
+        return Rig(self.model, name=self.name, path=self.path, text=self.text, muscle=muscle, joint_friction=friction, home=self.home, **tendon)
 
     def with_friction(self, friction: str | None) -> "Rig":
         """The rig at a friction preset (``"low"`` or ``"high"``: ``tau_s``, ``tau_c`` for every dof and ``mu_c`` for every muscle); ``None`` keeps the file's values."""
@@ -267,7 +280,7 @@ class Rig:
         model = mujoco.MjModel.from_xml_string(text)
         muscle = {k: np.full(params.n_muscles, float(getattr(params, k))) for k in MUSCLE_FIELDS}
         friction = {k: np.full(model.nv, float(getattr(params, k))) for k in JOINT_FRICTION_FIELDS}
-        return cls(model, name="paper", path=None, text=text, muscle=muscle, joint_friction=friction, home=np.array(model.qpos0))
+        return cls(model, name="paper", path=None, text=text, muscle=muscle, joint_friction=friction, home=np.array(model.qpos0), tendon_friction=params.tendon_friction, l_dot_eps=params.l_dot_eps)
 
     # -- the RK4 stability bound (SPEC section 1, generalised) ------------------------------------
 
@@ -276,31 +289,41 @@ class Rig:
         f = self.joint_friction
         return f["tau_s"] / f["omega_eps"] + f["mu_v"]
 
-    def friction_rate(self, pose: np.ndarray | None = None) -> float:
-        """Largest eigenvalue (1/s) of ``H^-1 B`` at ``pose`` (default the home pose), ``B = diag(b_j)``.
+    def friction_rate(self, pose: np.ndarray | None = None, forces: np.ndarray | None = None) -> float:
+        """Largest eigenvalue (1/s) of ``H^-1 B`` at ``pose`` (default the home pose).
 
-        Near rest the joint friction acts as the damper ``B`` on the skeleton; explicit RK4 is
-        stable while ``dt`` times this rate stays below 2.78. On one body on a ball joint it is
+        Near rest the joint friction acts as the damper ``B = diag(b_j)`` on the skeleton; under the
+        coulomb reading of eq. 58 each muscle adds ``mu_c f_i L_i^T L_i / l_dot_eps`` at its force
+        ``f_i`` (N; default: the pretension at the pose). Explicit RK4 is stable while ``dt`` times
+        this rate stays below 2.78. On one body on a ball joint with the loss reading it is
         ``b / I_min``, the bound of SPEC section 1.
         """
         from scipy.linalg import eigh
 
         from .mjskeleton import MuJoCoSkeleton
 
-        b = self.friction_slopes()
-        if not np.any(b > 0.0):
-            return 0.0
-        H = MuJoCoSkeleton(self).mass_matrix(self.home if pose is None else pose)
-        return float(eigh(np.diag(b), H, eigvals_only=True)[-1])
+        pose = self.home if pose is None else pose
+        B = np.diag(self.friction_slopes())
+        terms = MuJoCoSkeleton(self).terms(pose)
+        if self.tendon_friction == "coulomb" and np.any(self.muscle["mu_c"] > 0.0):
+            if forces is None:
+                from .statics import rig_pretension
 
-    def max_stable_substep(self) -> float:
-        """Largest stable RK4 substep (s) under the regularised joint friction."""
-        rate = self.friction_rate()
+                forces = rig_pretension(self, pose)
+            weights = self.muscle["mu_c"] * np.asarray(forces, dtype=float) / self.l_dot_eps
+            B = B + terms.L.T @ (weights[:, None] * terms.L)
+        if not np.any(B):
+            return 0.0
+        return float(eigh(B, terms.H, eigvals_only=True)[-1])
+
+    def max_stable_substep(self, pose: np.ndarray | None = None, forces: np.ndarray | None = None) -> float:
+        """Largest stable RK4 substep (s) under the regularised joint (and coulomb tendon) friction."""
+        rate = self.friction_rate(pose, forces)
         return math.inf if rate == 0.0 else RK4_STABILITY_LIMIT / rate
 
-    def min_substeps(self, step: float) -> int:
+    def min_substeps(self, step: float, pose: np.ndarray | None = None, forces: np.ndarray | None = None) -> int:
         """Smallest number of RK4 substeps that keeps a communication step ``step`` (s) stable."""
-        return int(math.floor(step / self.max_stable_substep())) + 1
+        return int(math.floor(step / self.max_stable_substep(pose, forces))) + 1
 
 
 class _Drive(MotorDrive):
@@ -385,6 +408,7 @@ def _overrides(model, source: str, muscle_names, joints) -> tuple[dict, dict]:
     m, nv = model.ntendon, model.nv
     muscle = {k: np.full(m, float(getattr(default, k))) for k in MUSCLE_FIELDS}
     friction = {k: np.full(nv, float(getattr(default, k))) for k in JOINT_FRICTION_FIELDS}
+    tendon = {"tendon_friction": default.tendon_friction, "l_dot_eps": default.l_dot_eps}
     joint_dofs = {j.name: range(j.dof, j.dof + j.nv) for j in joints}
     entries = []
     for k in range(model.nnumeric):
@@ -393,6 +417,13 @@ def _overrides(model, source: str, muscle_names, joints) -> tuple[dict, dict]:
             continue
         parts = name[len(_PREFIX):].split(":")
         field = parts[0]
+        if field in ("tendon_friction", "l_dot_eps") and len(parts) == 1:
+            data = model.numeric_data[model.numeric_adr[k] : model.numeric_adr[k] + model.numeric_size[k]]
+            try:
+                tendon[field] = check_tendon_friction(data[0]) if field == "tendon_friction" else check_range(name, data[0], info[field]["range"], info[field]["unit"])
+            except (ValueError, IndexError) as error:
+                raise _refuse(source, f"<numeric name=\"{name}\">: {error}") from None
+            continue
         if field not in MUSCLE_FIELDS + JOINT_FRICTION_FIELDS or len(parts) > 2:
             raise _refuse(source, f"unknown parameter <numeric name=\"{name}\">; known: msk:NAME or msk:NAME:ELEMENT with NAME one of {', '.join(MUSCLE_FIELDS + JOINT_FRICTION_FIELDS)}")
         data = model.numeric_data[model.numeric_adr[k] : model.numeric_adr[k] + model.numeric_size[k]]
@@ -420,7 +451,7 @@ def _overrides(model, source: str, muscle_names, joints) -> tuple[dict, dict]:
                 target[list(joint_dofs[element])] = value
             else:
                 raise _refuse(source, f"<numeric name=\"{name}\"> names joint '{element}', which is not a joint of the rig; joints: {', '.join(joint_dofs)}")
-    return muscle, friction
+    return muscle, friction, tendon
 
 
 def load_rig(rig: "str | Path | Rig", check_home: bool = True) -> Rig:
@@ -453,11 +484,11 @@ def load_rig(rig: "str | Path | Rig", check_home: bool = True) -> Rig:
     _validate_model(model, source)
     joints = _joints(model)
     muscle_names = tuple(model.tendon(i).name or f"muscle{i + 1}" for i in range(model.ntendon))
-    muscle, friction = _overrides(model, source, muscle_names, joints)
+    muscle, friction, tendon = _overrides(model, source, muscle_names, joints)
     key = next((k for k in range(model.nkey) if model.key(k).name == "home"), None)
     home = np.array(model.key_qpos[key]) if key is not None else np.array(model.qpos0)
     name = _model_name(model)
-    loaded = Rig(model, name=path.stem if name in ("", "MuJoCo Model") else name, path=path, text=path.read_text(), muscle=muscle, joint_friction=friction, home=home)
+    loaded = Rig(model, name=path.stem if name in ("", "MuJoCo Model") else name, path=path, text=path.read_text(), muscle=muscle, joint_friction=friction, home=home, **tendon)
     if check_home:
         from .statics import check_pose_holdable
 

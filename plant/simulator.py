@@ -15,7 +15,7 @@ from .compiled import load_mj_kernel
 from .faults import MuscleFailure
 from .mjskeleton import joint_table
 from .muscles import spring_energy, spring_extension
-from .parameters import RigParameters
+from .parameters import TENDON_FRICTION, RigParameters
 from .rig import Rig, load_rig
 from .statics import rig_pretension
 
@@ -86,14 +86,12 @@ class Plant:
 
         self.rig, self.params = _as_rig(rig)
         rig = self.rig
-        self.automatic_substeps = substeps is None
-        if substeps is None:
-            substeps = max(2, rig.min_substeps(DEFAULT_STEP))
-        if isinstance(substeps, bool) or not float(substeps).is_integer() or int(substeps) < 1:
+        if substeps is not None and (isinstance(substeps, bool) or not float(substeps).is_integer() or int(substeps) < 1):
             raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
-        self.substeps = int(substeps)
         self.alpha0 = check_pose(rig, rig.home if alpha0 is None else alpha0)
         self.f0 = rig_pretension(rig, self.alpha0)
+        self.automatic_substeps = substeps is None
+        self.substeps = max(2, rig.min_substeps(DEFAULT_STEP, self.alpha0, self.f0)) if substeps is None else int(substeps)
         drive = rig.drive
         self._data = mujoco.MjData(rig.model)
         self._kernel = load_mj_kernel()
@@ -104,6 +102,8 @@ class Plant:
         mus = np.zeros((k.N_MUSCLE_ROWS, rig.n_muscles))
         for row, value in ((k.K, drive.K), (k.K_NL, drive.K_nl), (k.R_S, drive.r_s), (k.MU_C, drive.mu_c), (k.MOTOR_DAMPING, drive.motor_damping), (k.R_S_OVER_JT, drive.r_s / drive.J_T), (k.G2, drive.g2), (k.V_MAX, drive.V_max)):
             mus[row] = value
+        mus[k.TENDON_MODE] = TENDON_FRICTION[rig.tendon_friction]
+        mus[k.L_DOT_EPS] = rig.l_dot_eps
         fr = np.zeros((k.N_FRICTION_ROWS, rig.nv))
         friction = rig.joint_friction
         for row, name in ((k.TAU_S, "tau_s"), (k.TAU_C, "tau_c"), (k.OMEGA_S, "omega_s"), (k.DELTA_S, "delta_s"), (k.MU_V, "mu_v"), (k.OMEGA_EPS, "omega_eps")):
@@ -238,15 +238,16 @@ class Plant:
             raise ValueError(f"step size must be > 0 s, got {h!r}")
         if h == self._checked_step:
             return
-        rig = self.rig
+        rig, where = self.rig, (self.alpha0, self.f0)
         if self.automatic_substeps:
-            self.substeps = max(2, rig.min_substeps(h))
+            self.substeps = max(2, rig.min_substeps(h, *where))
         dt = h / self.substeps
-        if dt >= rig.max_stable_substep():
+        if dt >= rig.max_stable_substep(*where):
+            tendon = " + mu_c f L^T L / l_dot_eps (coulomb tendon friction)" if rig.tendon_friction == "coulomb" else ""
             raise ValueError(
                 f"step {h:g} s with substeps = {self.substeps} is unstable for RK4 under the joint friction "
-                f"(dt lambda_max(H^-1 B) = {dt * rig.friction_rate():.3g} with B = diag(tau_s / omega_eps + mu_v), must be < 2.78; "
-                f"on one body, dt tau_s / (omega_eps I_min)); use substeps >= {rig.min_substeps(h)} or a larger omega_eps"
+                f"(dt lambda_max(H^-1 B) = {dt * rig.friction_rate(*where):.3g} with B = diag(tau_s / omega_eps + mu_v){tendon}, must be < 2.78; "
+                f"on one body, dt tau_s / (omega_eps I_min)); use substeps >= {rig.min_substeps(h, *where)} or a larger omega_eps"
             )
         self._checked_step = h
 

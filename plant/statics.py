@@ -79,20 +79,22 @@ def static_pretension(skeleton: SphericalJoint, alpha: np.ndarray, params: RigPa
     """
     L = muscle_jacobian(skeleton, alpha, params)
     tau = skeleton.gravity_torque(alpha)
-    f_link = minimum_norm_forces(L, tau, float(tendon_transmission(params.f_min, params)))
+    transmission = float(tendon_transmission(1.0, params))  # at rest: 1 - mu_c (loss) or 1 (coulomb)
+    f_link = minimum_norm_forces(L, tau, transmission * params.f_min)
     if f_link is None:
         raise ValueError(
             f"no muscle forces >= f_min = {params.f_min} N hold the link at pose alpha = {np.round(alpha, 6).tolist()}; "
             "the muscles cannot balance gravity there"
         )
-    return f_link / (1.0 - params.mu_c)
+    return f_link / transmission
 
 
 def rig_pretension(rig, pose) -> np.ndarray:
     """Muscle forces ``f_0`` (N) that hold a :class:`~plant.rig.Rig` at rest at ``pose``.
 
     The minimum-norm solution of eq. 14 for the gravity torque with each muscle's tendon loss
-    (eq. 58): ``-L^T ((1 - mu_c) f_0) = tau_G``, ``f_0 >= f_min``.
+    (eq. 58): ``-L^T ((1 - mu_c) f_0) = tau_G``, ``f_0 >= f_min``; under the coulomb reading
+    there is no friction at rest, ``-L^T f_0 = tau_G``.
 
     Raises
     ------
@@ -103,8 +105,9 @@ def rig_pretension(rig, pose) -> np.ndarray:
 
     skeleton = MuJoCoSkeleton(rig)
     terms = skeleton.terms(pose)
-    transmission = 1.0 - rig.muscle["mu_c"]
-    # with f_link = (1 - mu_c) f: -L^T f_link = tau_G, f_link >= (1 - mu_c) f_min
+    # the loss reading: f_link = (1 - mu_c) f, also at rest; the coulomb reading: no friction at rest
+    transmission = 1.0 - rig.muscle["mu_c"] if rig.tendon_friction == "loss" else np.ones(rig.n_muscles)
+    # -L^T f_link = tau_G, f_link >= transmission f_min
     f_link = minimum_norm_forces(terms.L, terms.tau_G, transmission * rig.muscle["f_min"])
     if f_link is None:
         torques = ", ".join(f"{n} {t:.4g}" for n, t in zip(rig.dof_names, terms.tau_G))

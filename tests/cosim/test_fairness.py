@@ -8,7 +8,7 @@ import pytest
 
 import cosim
 from cosim.faults import Faults
-from cosim.tune import search
+from cosim.tune import Search, on_bound
 from plant.faults import SensorNoise
 
 
@@ -22,14 +22,21 @@ def synthetic(gain_sets):
     return out
 
 
-def test_tuner_finds_the_known_optimum_and_never_an_inadmissible_set():
-    best, tried = search(synthetic, {"x": (0.1, 100.0)}, [0.2, 0.5], {"x": 1.0}, samples=40, rounds=3, per_round=8)
-    assert best[0.2].gains["x"] == pytest.approx(2.0, rel=0.1)  # on the budget's boundary
-    assert best[0.5].gains["x"] == pytest.approx(3.0, rel=0.1)  # the unconstrained optimum fits the budget
-    for budget, candidate in best.items():
-        assert candidate.admissible(budget) and candidate.voltage_noise <= budget
-    none, _ = search(synthetic, {"x": (5.0, 100.0)}, [0.2], {"x": 10.0}, samples=5, rounds=1)
-    assert none[0.2] is None  # nothing admissible: none returned, not the least bad
+def test_the_search_finds_the_known_front_and_never_an_inadmissible_set():
+    search = Search("synthetic", {"x": (0.1, 100.0)}, seed=3, defaults={"x": 1.0}, startup=10)
+    for _ in range(15):
+        search.step(synthetic, 4)
+    assert search.done == 60
+    assert search.candidates(0.2)[0]["x"] == pytest.approx(2.0, rel=0.1)  # on the budget's boundary
+    assert search.candidates(0.5)[0]["x"] == pytest.approx(3.0, rel=0.1)  # the unconstrained optimum fits the budget
+    for budget in (0.2, 0.5):
+        assert all(g["x"] / 10.0 <= budget for g in search.candidates(budget, 5))
+    curve = search.best_so_far(0.2)
+    assert len(curve) == 60 and all(a[1] >= b[1] for a, b in zip(curve, curve[1:]))  # best so far never rises
+    nothing = Search("none", {"x": (5.0, 100.0)}, seed=0, startup=2)
+    nothing.step(synthetic, 5)
+    assert nothing.candidates(0.2) == []  # nothing admissible: none returned, not the least bad
+    assert on_bound({"x": 99.0}, {"x": (0.1, 100.0)}) == ["x"] and on_bound({"x": 3.0}, {"x": (0.1, 100.0)}) == []
 
 
 def test_noise_off_reproduces_the_noise_free_run_exactly(fmu_dir):
@@ -49,10 +56,19 @@ def test_fairness_study_quick_writes_its_table_json_and_figure(tmp_path):
 
     assert cli(["study", "fairness", "--quick", "--out", str(tmp_path)]) == 0
     study = json.loads((tmp_path / "fairness.json").read_text())
-    assert set(study["low"]) == {"cfc", "dsc"} and set(study["high"]) == {"dsc", "adsc"}
-    assert len(study["ratios"]["dsc_over_cfc_low"]) == len(study["ratios"]["budgets"]) == 3
-    assert "| budget (V) |" in (tmp_path / "REPORT.md").read_text()
-    assert (tmp_path / "fairness.png").stat().st_size > 10_000
+    assert set(study["best"]) == {"low-cfc", "low-dsc", "high-dsc", "high-adsc"} and len(study["searches"]) == 8
+    assert all(len(rows) == len(study["budgets"]) == 3 for rows in study["best"].values())
+    for entry in study["searches"].values():
+        assert entry["trials"] == study["trials_per_search"]
+        for point in entry["points"]:  # a reported point is a held-out evaluation
+            assert point["mean_error"] is None or point["min_error"] <= point["mean_error"] <= point["max_error"]
+    report = (tmp_path / "REPORT.md").read_text()
+    assert "| budget (V) |" in report and "Do the two searches agree?" in report
+    assert (tmp_path / "fairness.png").stat().st_size > 10_000 and (tmp_path / "convergence.png").stat().st_size > 10_000
+    journal = tmp_path / "fairness.journal"
+    size = journal.stat().st_size
+    assert cli(["study", "fairness", "--quick", "--out", str(tmp_path)]) == 0  # resumes: every trial is already there
+    assert journal.stat().st_size < 1.2 * size
 
 
 def test_cosim_tune_writes_every_run_and_gains_that_cosim_run_loads(tmp_path, capsys):

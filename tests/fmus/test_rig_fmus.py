@@ -15,9 +15,9 @@ from plant import RigParameters, load_rig
 
 
 def paper_parameter_names() -> list[str]:
-    """The paper rig's Plant parameters as the FMUs declared them before rigs were files: every
-    RigParameters scalar, then c[k], H[j,k], o[i,k], p[i,k]."""
-    names = RigParameters.scalar_names()
+    """The paper rig's Plant parameters as the FMUs declared them before rigs were files: the
+    RigParameters scalars of then, c[k], H[j,k], o[i,k], p[i,k]."""
+    names = ["m", "g", "K", "K_nl", "r_s", "N", "eta_G", "R_A", "c_M", "J_m", "V_max", "f_min", "tau_s", "tau_c", "mu_v", "omega_s", "delta_s", "omega_eps", "mu_c"]
     names += [f"c[{k}]" for k in range(1, 4)] + [f"H[{j},{k}]" for j in range(1, 4) for k in range(1, 4)]
     names += [f"{base}[{i},{k}]" for base in ("o", "p") for i in range(1, 6) for k in range(1, 4)]
     return names

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from plant import Plant, RigParameters, SphericalJoint, rk4_step, state_derivative, total_energy
+from plant import Plant, RigParameters, SphericalJoint, muscle_jacobian, rk4_step, state_derivative, total_energy
 from plant import quaternion as quat
 
 FRICTIONLESS = dict(tau_s=0.0, tau_c=0.0, mu_v=0.0, mu_c=0.0)
@@ -96,3 +96,61 @@ def test_voltage_saturates_at_v_max():
     a.step(np.full(5, 24.0), 1e-3)
     b.step(np.full(5, 1000.0), 1e-3)
     np.testing.assert_array_equal(a.x, b.x)
+
+
+@pytest.mark.parametrize("reading", ["loss", "coulomb"])
+def test_both_readings_of_tendon_friction_equal_the_analytic_oracle(reading):
+    params = RigParameters.reference("high", tendon_friction=reading)
+    plant = Plant(params)
+    x = plant.x.copy()
+    for k in range(300):
+        v = plant.holding_voltage + 2.0 * np.sin(0.02 * k + np.arange(5))
+        plant.step(v, 1e-3)
+        x = rk4_step(x, v, 1e-3, plant.substeps, params, plant.l_rest)
+    np.testing.assert_allclose(plant.x, x, rtol=0, atol=1e-12)
+    assert rotation_angle(plant.alpha0, plant.alpha) > 1e-3
+
+
+def test_coulomb_tendon_friction_only_removes_energy_with_shorted_motors():
+    params = RigParameters(tau_s=0.0, tau_c=0.0, mu_v=0.0, mu_c=0.4, tendon_friction="coulomb")
+    plant = Plant(params)
+    x = plant.x.copy()
+    x[0:4] = quat.from_rotation_vector([0.25, -0.15, 0.3])
+    x[4:7] = [0.5, -0.3, 1.0]
+    plant.set_state(x)
+    energies = [plant.energy()]
+    for _ in range(1500):
+        plant.step(np.zeros(5), 1e-3)
+        energies.append(plant.energy())
+    assert np.diff(energies).max() <= 1e-10 * energies[0]
+    motors_only = Plant(RigParameters(tau_s=0.0, tau_c=0.0, mu_v=0.0, mu_c=0.0))
+    motors_only.set_state(x)
+    for _ in range(1500):
+        motors_only.step(np.zeros(5), 1e-3)
+    assert energies[-1] < motors_only.energy() - 1e-4  # the tendon friction really dissipates, on top of the motors
+
+
+def test_coulomb_tendon_friction_has_no_loss_at_rest():
+    alpha0 = quat.from_rotation_vector([0.3, -0.2, 0.1])
+    loss, coulomb = (Plant(RigParameters.reference("high", tendon_friction=r), alpha0=alpha0) for r in ("loss", "coulomb"))
+    joint = SphericalJoint.from_parameters(loss.params)
+    L, tau_G = muscle_jacobian(joint, alpha0, loss.params), joint.gravity_torque(alpha0)
+    np.testing.assert_allclose(-L.T @ (0.6 * loss.f0), tau_G, atol=1e-9)  # the loss reading loses 40 % at rest too
+    np.testing.assert_allclose(-L.T @ coulomb.f0, tau_G, atol=1e-9)  # the coulomb reading: all of it arrives
+    assert coulomb.f0.sum() < loss.f0.sum()
+    dx = state_derivative(coulomb.x, coulomb.holding_voltage, coulomb.params, coulomb.l_rest)
+    assert np.max(np.abs(dx)) < 1e-10
+    for _ in range(2000):
+        coulomb.step(coulomb.holding_voltage, 1e-3)
+    assert rotation_angle(coulomb.alpha0, coulomb.alpha) < 1e-4
+
+
+def test_an_unstable_coulomb_regularisation_is_refused_with_the_smallest_substeps():
+    params = RigParameters.reference("high", tendon_friction="coulomb", l_dot_eps=2e-5)
+    with pytest.raises(ValueError, match=r"coulomb tendon friction.*use substeps >= \d+"):
+        Plant(params, substeps=2).step(np.zeros(5) + Plant(params).holding_voltage, 1e-3)
+    automatic = Plant(params)
+    assert automatic.substeps > 2
+    automatic.step(automatic.holding_voltage, 1e-3)
+    with pytest.raises(ValueError, match="tendon_friction must be 'loss' .1. or 'coulomb' .2."):
+        RigParameters(tendon_friction="sticky")
