@@ -353,13 +353,18 @@ def run_on(
         record = [f"{i.name}.{v.name}" for i in master.instances for v in i.fmu.md.modelVariables if v.causality == "output"]
     sink = StreamingRecording(stream_to, record, effort_sources(system), rig.joints if rig is not None else None) if stream_to is not None else None
     try:
-        recording = master.run(stop_time, record, record_interval, parameters, progress, checkpoint, checkpoint_every, resume, sink)
+        with master.interruptible():
+            recording = master.run(stop_time, record, record_interval, parameters, progress, checkpoint, checkpoint_every, resume, sink)
     except CosimError as error:
         if sink is not None:
             sink.close()
             error.result = sink.result(system.name, settings)
         elif error.result is not None:
             error.result = result_from(system, error.result, settings, rig)
+        from .fmi import Interrupted
+
+        if isinstance(error, Interrupted) and error.result is not None:
+            error.result.metrics.update(interrupted=True, time_reached=error.time)
         raise
     if sink is not None:
         sink.close()

@@ -68,6 +68,18 @@ def load_gains(path: str, layout: str, n_muscles: int = 5) -> dict:
     return gains
 
 
+def output_folder_problem(out: Path) -> str | None:
+    """Why ``out`` cannot take a run's files (a sentence naming it), or None; nothing is created."""
+    import os
+
+    if out.exists() and not out.is_dir():
+        return f"--out {out} is an existing file, not a folder; give a folder for results.csv, metrics.json and errors.png"
+    parent = next((p for p in [out, *out.parents] if p.exists()), Path("."))
+    if not parent.is_dir() or not os.access(parent, os.W_OK | os.X_OK):
+        return f"--out {out}: the folder {parent} is not writable"
+    return None
+
+
 def faults_from(args):
     """The :class:`~cosim.faults.Faults` of ``cosim run``'s fault options, or None."""
     from plant.faults import MuscleFailure, SensorNoise
@@ -94,7 +106,7 @@ def faults_from(args):
 
 def _run(args) -> int:
     from .api import run
-    from .fmi import CosimError
+    from .fmi import CosimError, Interrupted
 
     from plant import load_rig
 
@@ -105,6 +117,14 @@ def _run(args) -> int:
         return 2
     suffix = "" if args.rig == "paper" else f"-{rig.name}"
     out = Path(args.out or f"results/{Path(args.loop).stem}-{args.friction}{suffix}")
+    problem = output_folder_problem(out)
+    if problem:
+        print(f"error: {problem}", file=sys.stderr)
+        return 2
+    for what, path in (("--resume", args.resume), ("--gains", args.gains)):
+        if path and not Path(path).is_file():
+            print(f"error: {what} {path} does not exist (or is not a file)", file=sys.stderr)
+            return 2
     try:
         overrides = {**load_gains(args.gains, args.layout, rig.n_muscles), **parse_set(args.set)} if args.gains else parse_set(args.set)
         faults = faults_from(args)
@@ -114,6 +134,18 @@ def _run(args) -> int:
             checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every, resume=args.resume, layout=args.layout,
             faults=faults, stream_to=(out / "results.csv") if args.stream else None, rig=rig, tendon_friction=args.tendon_friction,
         )
+    except Interrupted as error:  # Ctrl-C or SIGTERM: what was computed, one line, the shell's exit code
+        wrote = ""
+        if error.result is not None and len(error.result.time):
+            if getattr(error.result, "csv_path", None) is None:
+                error.result.save(out)
+            else:
+                (out / "metrics.json").write_text(json.dumps({**error.result.metrics, "settings": error.result.settings}, indent=2) + "\n")
+            wrote = f"; wrote {out / 'results.csv'}, {out / 'metrics.json'}" + ("" if getattr(error.result, "csv_path", None) else f" and {out / 'errors.png'}")
+        if args.checkpoint:
+            wrote += f"; checkpoint {args.checkpoint} (continue with --resume {args.checkpoint})"
+        print(f"\ninterrupted at t = {error.time:.2f} s{wrote}", file=sys.stderr)
+        return error.exit_code
     except CosimError as error:
         print(f"\nerror: {error}", file=sys.stderr)
         if error.result is not None and len(error.result.time):
@@ -221,6 +253,7 @@ def main(argv=None) -> int:
     sweep.add_argument("--workers", type=int, default=2, help="worker processes of the local cluster (default 2)")
     sweep.add_argument("--out", default="results/sweep", help="output folder (default: results/sweep)")
     sweep.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
+    sweep.add_argument("--resume", action="store_true", help="skip the points the output's journal (sweep.jsonl) already holds")
 
     tune = commands.add_parser("tune", help="best gains under sensor noise within a voltage-noise budget (on Dask)")
     tune.add_argument("loop", choices=("cfc", "dsc", "adsc"))
@@ -243,6 +276,7 @@ def main(argv=None) -> int:
     study.add_argument("--quick", action="store_true", help="a small, short version (friction: a 3 x 3 grid; fairness: few candidates, 2 s runs)")
     study.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
     study.add_argument("--tendon-friction", choices=("loss", "coulomb"), default="loss", help="friction: the reading of eq. 58 (default loss)")
+    study.add_argument("--resume", action="store_true", help="friction: skip the runs friction.jsonl already holds (fairness always continues its Optuna journal)")
     study.add_argument("--trials", type=int, default=None, help="fairness: trials per search (default 300); a rerun with more resumes the journal and adds them")
 
     draw = commands.add_parser("draw", help="draw a rig at its home pose (3D, front and top view) as PNG")
@@ -288,17 +322,23 @@ def main(argv=None) -> int:
         except ValueError as error:
             print(f"error: {error}", file=sys.stderr)
             return 2
-        if args.name == "fairness":
-            from .tune import fairness_study
+        from .sweep import SweepInterrupted, friction_study
 
-            fairness_study(args.out or "docs/fairness", args.quick, args.scheduler, args.workers, log=lambda s: print(s, file=sys.stderr, flush=True), rig=args.rig, trials=args.trials)
-            return 0
-        from .sweep import friction_study
+        try:
+            if args.name == "fairness":
+                from .tune import fairness_study
 
-        friction_study(
-            args.out or "results/friction", args.scheduler, args.workers, args.stop_time, args.quick,
-            log=lambda s: print(s, end="" if s.startswith("\r") else "\n", file=sys.stderr, flush=True), rig=args.rig, tendon_friction=args.tendon_friction,
-        )
+                fairness_study(args.out or "docs/fairness", args.quick, args.scheduler, args.workers, log=lambda s: print(s, file=sys.stderr, flush=True), rig=args.rig, trials=args.trials)
+                return 0
+            friction_study(
+                args.out or "results/friction", args.scheduler, args.workers, args.stop_time, args.quick,
+                log=lambda s: print(s, end="" if s.startswith("\r") else "\n", file=sys.stderr, flush=True), rig=args.rig, tendon_friction=args.tendon_friction,
+                resume=args.resume,
+            )
+        except SweepInterrupted as stopped:
+            where = "its Optuna journal (fairness.journal); the same command continues it" if args.name == "fairness" else "friction.jsonl; the same command with --resume finishes the rest"
+            print(f"\ninterrupted: {stopped.done} of {stopped.total} runs of the last batch finished; every finished run is in {where}", file=sys.stderr)
+            return stopped.exit_code
         return 0
     if args.command == "tune":
         from .tune import tune

@@ -79,6 +79,22 @@ class CosimError(RuntimeError):
         self.result = None
 
 
+class Interrupted(CosimError):
+    """The run was stopped by a signal (SIGINT or SIGTERM) between two ticks: ``signal`` is its number,
+    ``time`` the simulated time reached (s), ``result`` what was recorded up to there."""
+
+    def __init__(self, signal: int, time: float) -> None:
+        import signal as signals
+
+        super().__init__(f"interrupted by {signals.Signals(signal).name} at t = {time:.2f} s", None, time)
+        self.signal = signal
+
+    @property
+    def exit_code(self) -> int:
+        """The shell's convention: 128 + the signal's number (130 for SIGINT, 143 for SIGTERM)."""
+        return 128 + int(self.signal)
+
+
 def check_archive(path: Path) -> None:
     """Refuse an FMU archive with a member that would land outside its folder (``..``, absolute, drive, link)."""
     import stat

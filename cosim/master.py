@@ -37,10 +37,13 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from .fmi import CosimError, FMUFile, Instance
+import contextlib
+import signal
+
+from .fmi import CosimError, FMUFile, Instance, Interrupted
 from .system import SystemDescription
 
-__all__ = ["Master", "Recording", "ALGORITHMS", "CosimError"]
+__all__ = ["Master", "Recording", "ALGORITHMS", "CosimError", "Interrupted"]
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
 _NS = 1e9  # step sizes are handled as integer nanoseconds
@@ -118,6 +121,8 @@ class Master:
         self.system = system
         self.algorithm = algorithm
         self.instances: list[Instance] = []
+        #: The number of a signal that asked the run to stop; the loop stops at the next tick.
+        self.stop_requested: int | None = None
         self._unzip_root = Path(tempfile.mkdtemp(prefix="msk-cosim-"))
         try:
             self._load(Path(fmu_dir) if fmu_dir else None)
@@ -336,13 +341,43 @@ class Master:
         recorder.flush()
         return recording()
 
+    # -- interruption ----------------------------------------------------------------------------
+
+    @contextlib.contextmanager
+    def interruptible(self, signals=(signal.SIGINT, signal.SIGTERM)):
+        """While inside, SIGINT and SIGTERM only ask the run to stop: the loop finishes no FMU call
+        halfway and stops at the next tick with :class:`~cosim.fmi.Interrupted`. Outside the main
+        thread (a Dask worker) nothing is installed."""
+        import threading
+
+        if threading.current_thread() is not threading.main_thread():
+            yield self
+            return
+
+        def request(signum, frame):
+            self.stop_requested = signum
+
+        previous = {s: signal.signal(s, request) for s in signals}
+        try:
+            yield self
+        finally:
+            for s, handler in previous.items():
+                signal.signal(s, handler)
+
+    def _check_stop(self, k: int, start: int, n_ticks: int, recorder: "_Recorder") -> None:
+        if self.stop_requested is None:
+            return
+        if self._checkpoint is not None and k > start:
+            self._maybe_checkpoint(k, start, n_ticks, recorder, force=True)
+        raise Interrupted(self.stop_requested, k * self.tick)
+
     # -- checkpoints ---------------------------------------------------------------------------
 
     def _fingerprint(self) -> list:
         return [[i.name, i.fmu.md.guid, self.period[i.name]] for i in self.instances] + [self.algorithm, self.tick_ns]
 
-    def _maybe_checkpoint(self, k: int, start: int, n_ticks: int, recorder: _Recorder) -> None:
-        if self._checkpoint is None or k == start or k >= n_ticks or k % self._checkpoint[1]:
+    def _maybe_checkpoint(self, k: int, start: int, n_ticks: int, recorder: _Recorder, force: bool = False) -> None:
+        if self._checkpoint is None or k == start or k >= n_ticks or (k % self._checkpoint[1] and not force):
             return
         path, _, record = self._checkpoint
         meta = {"tick": k, "fingerprint": self._fingerprint(), "record": record}
@@ -358,15 +393,21 @@ class Master:
     def _resume(self, path: Path, record: list, recorder: _Recorder) -> int:
         if not path.is_file():
             raise CosimError(f"checkpoint {path} does not exist")
-        with np.load(path) as data:
-            meta = json.loads(str(data["meta"]))
-            if meta["fingerprint"] != self._fingerprint() or meta["record"] != record:
-                raise CosimError(f"checkpoint {path} was written by a different system, algorithm or recording; it cannot resume this one")
-            for n, instance in enumerate(self.instances):
-                instance.restore_state(data[f"state_{n}"].tobytes())
-                instance.inputs[:] = data[f"inputs_{n}"]
-            recorder.times.extend(data["times"].tolist())
-            recorder.rows.extend(list(data["rows"]))
+        try:
+            with np.load(path, allow_pickle=False) as data:
+                meta = json.loads(str(data["meta"]))
+                if not isinstance(meta, dict) or {"tick", "fingerprint", "record"} - set(meta):
+                    raise ValueError("no checkpoint header")
+                arrays = {k: np.array(data[k]) for k in data.files}
+        except Exception as error:  # numpy, zipfile and json all have their own words for a bad file
+            raise CosimError(f"checkpoint {path} is not a checkpoint of this project (corrupt, truncated or another kind of file): {type(error).__name__}") from None
+        if meta["fingerprint"] != self._fingerprint() or meta["record"] != record:
+            raise CosimError(f"checkpoint {path} was written by a different system, algorithm or recording; it cannot resume this one")
+        for n, instance in enumerate(self.instances):
+            instance.restore_state(arrays[f"state_{n}"].tobytes())
+            instance.inputs[:] = arrays[f"inputs_{n}"]
+        recorder.times.extend(arrays["times"].tolist())
+        recorder.rows.extend(list(arrays["rows"]))
         return int(meta["tick"])
 
     def _initialize(self, stop_time: float, overrides: dict) -> None:
@@ -405,6 +446,7 @@ class Master:
         report = max(1, n_ticks // 100)
         for k in range(start, n_ticks + 1):
             t = k * self.tick
+            self._check_stop(k, start, n_ticks, recorder)
             self._maybe_checkpoint(k, start, n_ticks, recorder)
             snapshot[:] = live
             if k < n_ticks:
@@ -441,6 +483,7 @@ class Master:
         report = max(1, n_ticks // 100)
         for k in range(start, n_ticks + 1):
             t = k * self.tick
+            self._check_stop(k, start, n_ticks, recorder)
             self._maybe_checkpoint(k, start, n_ticks, recorder)
             if k % every == 0 or k == n_ticks:
                 recorder.add(t, live[recorded])

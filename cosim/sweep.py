@@ -24,7 +24,7 @@ import numpy as np
 
 from plant.parameters import FRICTION_PRESETS
 
-__all__ = ["Point", "grid_points", "sample_points", "parse_distribution", "sweep", "run_point", "friction_study", "as_table", "METRICS"]
+__all__ = ["Point", "grid_points", "sample_points", "parse_distribution", "sweep", "run_point", "friction_study", "as_table", "read_journal", "SweepInterrupted", "METRICS"]
 
 METRICS = ("mean_error", "rms_error", "max_error", "mean_velocity_error", "mean_effort", "max_effort", "voltage_noise", "qp_fallbacks")
 
@@ -114,12 +114,52 @@ def run_point(point: Point, fmu_dir: str) -> dict:
 
 
 def _client(scheduler: str | None, workers: int):
+    import dask
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
         return Client(scheduler), None
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    # a worker that dies takes its one running point with it, reported as such, instead of retrying it
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
     return Client(cluster), cluster
+
+
+class SweepInterrupted(Exception):
+    """A sweep stopped by SIGINT or SIGTERM: ``done`` of ``total`` runs finished and are on disk."""
+
+    def __init__(self, signal: int, done: int, total: int) -> None:
+        super().__init__(f"interrupted after {done} of {total} runs")
+        self.signal, self.done, self.total = signal, done, total
+
+    @property
+    def exit_code(self) -> int:
+        return 128 + int(self.signal)
+
+
+def _same_point(row: dict, point: Point) -> bool:
+    return row.get("point") == _point_key(point)
+
+
+def _point_key(point: Point) -> str:
+    return json.dumps([point.loop, point.friction, point.overrides, point.stop_time, point.layout, point.rig], sort_keys=True, default=float)
+
+
+def read_journal(path: Path, points: Sequence[Point]) -> dict[int, dict]:
+    """The finished rows of an earlier sweep over the same points, by point index (others are ignored)."""
+    rows: dict[int, dict] = {}
+    if not path.is_file():
+        return rows
+    by_index = {p.index: p for p in points}
+    for line in path.read_text().splitlines():
+        try:
+            row = json.loads(line)
+        except ValueError:  # a line cut short by a crash
+            continue
+        point = by_index.get(row.get("run"))
+        if point is not None and _same_point(row, point):
+            rows[point.index] = row
+    return rows
 
 
 def sweep(
@@ -130,44 +170,100 @@ def sweep(
     fmu_dir: str | Path | None = None,
     log: Callable[[str], None] | None = print,
     client=None,
+    journal: str | Path | None = None,
+    resume: bool = False,
 ) -> list[dict]:
     """Run every point on Dask; return the rows (one per point, in point order) and write ``sweep.csv`` and a figure.
+
+    Every finished run is appended to a journal (``out/sweep.jsonl`` unless ``journal`` says
+    otherwise) as it completes, so an interrupted or crashed sweep keeps its finished rows; with
+    ``resume`` the points the journal already holds are not run again. A point whose worker
+    dies becomes a failed row (``worker died``) and the sweep goes on with a replacement worker.
+    SIGINT or SIGTERM stop the cluster cleanly, write the partial table and raise
+    :class:`SweepInterrupted`.
 
     Parameters
     ----------
     points : sequence of Point
     out : path, optional
-        Folder for ``sweep.csv``, ``sweep.json`` and ``sweep.png``.
+        Folder for ``sweep.csv``, ``sweep.json``, ``sweep.png`` and the journal.
     scheduler : str, optional
         Address of an existing Dask scheduler; default: a local cluster of ``workers`` processes.
     client : dask.distributed.Client, optional
         A client to reuse (it is left open), instead of making one for this sweep.
     """
+    import signal
+    import threading
+
     from dask.distributed import as_completed
 
     from .fmucache import project_fmu_dir
 
-    rigs = {p.rig for p in points}
+    journal = Path(journal) if journal else (Path(out) / "sweep.jsonl" if out is not None else None)
+    rows: dict[int, dict] = read_journal(journal, points) if (journal is not None and resume) else {}
+    if journal is not None:
+        journal.parent.mkdir(parents=True, exist_ok=True)
+        if not resume:
+            journal.write_text("")
+    pending = [p for p in points if p.index not in rows]
+    rigs = {p.rig for p in pending}
     if fmu_dir is not None and len(rigs) > 1:
         raise ValueError(f"one fmu_dir holds the FMUs of one rig; these points use the rigs {sorted(rigs)}")
     fmu_dirs = {rig: str(fmu_dir or project_fmu_dir(progress=log, rig=rig)) for rig in rigs}
     own = client is None
-    client, cluster = _client(scheduler, workers) if own else (client, None)
-    rows: dict[int, dict] = {}
+    stop: list[int] = []
+    handlers = {}
+    if threading.current_thread() is threading.main_thread():
+        def request(signum, frame):
+            stop.append(signum)
+            raise KeyboardInterrupt
+
+        handlers = {sig: signal.signal(sig, request) for sig in (signal.SIGINT, signal.SIGTERM)}
     start = time.perf_counter()
     try:
-        futures = [client.submit(run_point, p, fmu_dirs[p.rig], pure=False) for p in points]
-        for n, future in enumerate(as_completed(futures), start=1):
-            row = future.result()
-            rows[row["run"]] = row
-            if log:
-                bar = "#" * int(25 * n / len(points))
-                log(f"\r[{bar:<25}] {n}/{len(points)} runs, {time.perf_counter() - start:.0f} s" + ("\n" if n == len(points) else ""))
+        client, cluster = _client(scheduler, workers) if own else (client, None)
+        try:
+            in_flight = max(1, len(client.nthreads()))  # one point per worker: a dying worker takes one point with it
+            queue = list(pending)
+            futures = {}
+
+            def submit(point):
+                future = client.submit(run_point, point, fmu_dirs[point.rig], pure=False)
+                futures[future] = point
+                return future
+
+            running = as_completed([submit(queue.pop(0)) for _ in range(min(in_flight, len(queue)))])
+            for n, future in enumerate(running, start=1):
+                point = futures.pop(future)
+                try:
+                    row = future.result()
+                except Exception as error:  # the worker died under it (KilledWorker), or the task could not run
+                    row = {"run": point.index, "loop": point.loop, "friction": point.friction, **point.overrides}
+                    row.update({m: float("nan") for m in METRICS}, status="error", error=f"worker died ({type(error).__name__}: {error})"[:2000], seconds=float("nan"))
+                row["point"] = _point_key(point)
+                rows[point.index] = row
+                if journal is not None:
+                    with open(journal, "a") as f:
+                        f.write(json.dumps(row, default=float) + "\n")
+                if queue:
+                    running.add(submit(queue.pop(0)))
+                if log:
+                    total = len(pending)
+                    bar = "#" * int(25 * n / max(1, total))
+                    log(f"\r[{bar:<25}] {n}/{total} runs, {time.perf_counter() - start:.0f} s" + ("\n" if n == total else ""))
+        finally:
+            if own:
+                client.close()
+                if cluster is not None:
+                    cluster.close()
+    except KeyboardInterrupt:
+        done = [rows[p.index] for p in points if p.index in rows]
+        if out is not None and done:
+            write_sweep(done, Path(out))
+        raise SweepInterrupted(stop[0] if stop else signal.SIGINT, len(done), len(points)) from None
     finally:
-        if own:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+        for sig, handler in handlers.items():
+            signal.signal(sig, handler)
     ordered = [rows[p.index] for p in points]
     if out is not None:
         write_sweep(ordered, Path(out))
@@ -177,6 +273,7 @@ def sweep(
 def write_sweep(rows: list[dict], out: Path) -> None:
     """``sweep.csv`` (one row per run), ``sweep.json`` and ``sweep.png``."""
     out.mkdir(parents=True, exist_ok=True)
+    rows = [{k: v for k, v in row.items() if k != "point"} for row in rows]
     columns = list(dict.fromkeys(k for row in rows for k in row))
     with open(out / "sweep.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, columns)
@@ -230,8 +327,12 @@ TAU_C_RATIO = FRICTION_PRESETS["high"]["tau_c"] / FRICTION_PRESETS["high"]["tau_
 def friction_study(
     out: str | Path = "results/friction", scheduler: str | None = None, workers: int = 2, stop_time: float = 15.0, quick: bool = False, log=print, rig: str = "paper",
     tendon_friction: str = "loss",
+    resume: bool = False,
 ) -> list[dict]:
     """Mean error of CFC, DSC and adaptive DSC over tendon friction ``mu_c`` and stiction ``tau_s`` on a rig.
+
+    Every finished run goes to ``out/friction.jsonl`` as it completes; ``resume`` runs only the
+    points that file does not hold yet.
 
     ``tau_c = 0.8 tau_s`` as in both of the paper's presets; ``tendon_friction`` is the reading of
     eq. 58 (``"loss"`` or ``"coulomb"``). Writes ``friction.csv``, ``friction.png`` and
@@ -252,8 +353,8 @@ def friction_study(
             substeps = max(2, model.replace(**values).min_substeps(1e-3))
             overrides = {**plant_overrides(values, model), "plant.substeps": substeps, **(reading if tendon_friction != "loss" else {})}
             points.append(Point(len(points), loop, "low", overrides, stop_time, "bank", str(rig)))
-    rows = sweep(points, None, scheduler, workers, log=log)
     out = Path(out)
+    rows = sweep(points, None, scheduler, workers, log=log, journal=out / "friction.jsonl", resume=resume)
     out.mkdir(parents=True, exist_ok=True)
     write_sweep(rows, out)
     (out / "sweep.csv").rename(out / "friction.csv")
@@ -353,7 +454,11 @@ def main_sweep(args) -> int:
         points = grid_points(args.loop, grid, args.friction, args.stop_time, args.layout, args.rig)
     else:
         points = sample_points(args.loop, args.samples, vary, args.seed, args.friction, args.stop_time, args.layout, args.rig)
-    rows = sweep(points, args.out, args.scheduler, args.workers, log=lambda s: print(s, end="", file=sys.stderr, flush=True))
+    try:
+        rows = sweep(points, args.out, args.scheduler, args.workers, log=lambda s: print(s, end="", file=sys.stderr, flush=True), resume=args.resume)
+    except SweepInterrupted as stopped:
+        print(f"\ninterrupted: {stopped.done} of {stopped.total} runs finished; wrote {Path(args.out) / 'sweep.csv'} (run the same command with --resume to finish the rest)", file=sys.stderr)
+        return stopped.exit_code
     failed = sum(r["status"] != "ok" for r in rows)
     print(f"{len(rows)} runs, {failed} failed; wrote {Path(args.out) / 'sweep.csv'} and {Path(args.out) / 'sweep.png'}")
     return 0

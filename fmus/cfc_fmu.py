@@ -11,7 +11,7 @@ from pythonfmu.default_experiment import DefaultExperiment
 from controllers.cfc import CFCCentral
 from controllers.gains import CFCGains
 from fmus.central_slave import CentralSlave
-from fmus.controller_io import failure_variables, plant_feedback, reference_inputs
+from fmus.controller_io import check_failure, failure_variables, plant_feedback, reference_inputs
 from fmus.slave import Variable
 from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_from_slave, rig_variables, signal_variables
 
@@ -35,6 +35,7 @@ class CFC(CentralSlave):
         return table
 
     def initialize(self) -> None:
+        check_failure(self, self.rig.n_muscles)
         self.gains = GainReader(self, CFCGains)
         self.law = CFCCentral(rig_from_slave(self, self.rig, CONTROLLER_RIG), self.gains.read())
         self._inputs = [self.group(n) for n in ("alpha", "omega", "alpha_d", "omega_d", "omega_dot_d")]

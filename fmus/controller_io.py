@@ -5,7 +5,7 @@ from __future__ import annotations
 from .slave import Variable
 from .tables import signal_variables
 
-__all__ = ["plant_feedback", "reference_inputs", "muscle_index", "check_muscle_index", "failure_variables", "apply_failure"]
+__all__ = ["plant_feedback", "reference_inputs", "muscle_index", "check_muscle_index", "failure_variables", "check_failure", "apply_failure"]
 
 
 def plant_feedback(rig, with_forces: bool) -> list[Variable]:
@@ -44,6 +44,16 @@ def failure_variables() -> list[Variable]:
         Variable("fail_muscle", "parameter", "1", "muscle known to fail (1-based; 0: none); from fail_time on it gets no force", 0, integer=True),
         Variable("fail_time", "parameter", "s", "time from which fail_muscle is excluded from the force distribution", 0.0),
     ]
+
+
+def check_failure(slave, n_muscles: int) -> None:
+    """Raise ``ValueError`` unless ``fail_muscle`` is in [0, n_muscles] and ``fail_time`` is finite and >= 0."""
+    muscle = int(slave.value("fail_muscle"))
+    if not 0 <= muscle <= n_muscles:
+        raise ValueError(f"fail_muscle must be an integer in [0, {n_muscles}] (0: none), got {muscle}")
+    t = slave.value("fail_time")
+    if not (t >= 0.0 and t < float("inf")):
+        raise ValueError(f"fail_time must be a finite number >= 0 s, got {t!r}")
 
 
 def apply_failure(slave, law, t: float) -> None:

@@ -9,7 +9,7 @@ from pythonfmu.default_experiment import DefaultExperiment
 from controllers.dsc import DSCCentral
 from controllers.gains import DSCGains
 from fmus.central_slave import CentralSlave
-from fmus.controller_io import failure_variables, plant_feedback, reference_inputs
+from fmus.controller_io import check_failure, failure_variables, plant_feedback, reference_inputs
 from fmus.slave import Variable
 from fmus.tables import CONTROLLER_RIG, GainReader, gain_variables, rig_from_slave, rig_variables, signal_variables
 
@@ -37,6 +37,7 @@ class DSC(CentralSlave):
         return DSCCentral(rig_from_slave(self, self.rig, CONTROLLER_RIG), self.gains.read())
 
     def initialize(self) -> None:
+        check_failure(self, self.rig.n_muscles)
         self.gains = GainReader(self, DSCGains)
         self.law = self.make_law()
         self._inputs = [self.group(n) for n in ("alpha", "omega", "f", "alpha_d", "omega_d", "omega_dot_d")]

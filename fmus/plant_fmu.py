@@ -23,6 +23,7 @@ class Plant(TableSlave):
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=15.0, step_size=STEP)
     feedthrough = False
     uses_rig = True
+    input_kind = "voltage input"
     requirements = ("numpy", "scipy", "qpsolvers", "quadprog", "numba", "mujoco")
 
     @classmethod

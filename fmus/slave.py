@@ -160,6 +160,7 @@ class TableSlave(Fmi2Slave):
         self._is_real = np.array([not v.integer for v in table])
         self._settable = np.array([v.causality != "output" for v in table])
         self._tunable = np.array([v.causality == "parameter" for v in table])
+        self._input_index = np.array([k for k, v in enumerate(table) if v.causality == "input"], dtype=int)
         self._index_cache: dict = {}
         _register_orderly_teardown(kwargs.get("resources"), type(self).__name__)
 
@@ -337,8 +338,19 @@ class TableSlave(Fmi2Slave):
         for obj in (self, type(self), self.log_queue):
             ctypes.pythonapi.Py_IncRef(ctypes.py_object(obj))
 
+    def check_inputs(self) -> None:
+        """Raise ``ValueError`` naming every input that is not a finite number (a NaN never travels on)."""
+        values = self._buffer[self._input_index]
+        if not np.isfinite(values.sum()):
+            bad = ", ".join(f"{self._table[k].name} = {self._buffer[k]}" for k in self._input_index[~np.isfinite(values)])
+            raise ValueError(f"non-finite {self.input_kind} {bad}")
+
+    #: What the inputs are, for the message of :meth:`check_inputs`.
+    input_kind: ClassVar[str] = "input"
+
     def do_step(self, current_time: float, step_size: float) -> bool:
         try:
+            self.check_inputs()
             self.step(current_time, step_size)
         except ValueError as error:
             self.log(f"{self.instance_name}: step at t = {current_time:g} s refused: {error}", Fmi2Status.error)

@@ -92,3 +92,14 @@ def test_cosim_draw_and_the_direct_table_take_a_rig(tmp_path):
     assert (out / "joint_errors.png").exists()
     with pytest.raises(SystemExit):
         main(["draw", "--rig", str(tmp_path / "missing.xml")])
+
+
+def test_the_coulomb_reading_runs_through_the_fmus_as_in_the_library(fmu_dir):
+    import cosim
+    from plant import RigParameters
+
+    fmi = cosim.run("dsc", "high", stop_time=2.0, fmu_dir=fmu_dir, layout="bank", tendon_friction="coulomb")
+    direct = run_direct("dsc", plant_params=RigParameters.reference("high", tendon_friction="coulomb"), stop_time=2.0)
+    assert np.abs(fmi.angle_error - direct.angle_error).max() < 1e-9
+    loss = cosim.run("dsc", "high", stop_time=2.0, fmu_dir=fmu_dir, layout="bank")
+    assert abs(loss.metrics["mean_error"] - fmi.metrics["mean_error"]) > 1e-3  # the readings really differ
