@@ -189,8 +189,12 @@ def load_system(loop: str | Path, layout: str = "distributed", rig="paper") -> S
     if str(loop) in LOOPS:
         return rig_system(str(loop), layout, rig)
     path = Path(loop)
+    if path.suffix == ".ssp":
+        from .ssp import read_ssp
+
+        return read_ssp(path)
     if path.suffix != ".ssd":
-        raise SystemError(f"loop must be one of {', '.join(LOOPS)} or a path to an .ssd file, got {str(loop)!r}")
+        raise SystemError(f"loop must be one of {', '.join(LOOPS)}, a path to an .ssd file or an .ssp archive, got {str(loop)!r}")
     return read_ssd(path)
 
 

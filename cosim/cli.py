@@ -189,6 +189,26 @@ def _export(args) -> int:
     return 0
 
 
+def _export_ssp(args) -> int:
+    from plant import load_rig
+
+    from .api import friction_overrides, load_system, split_overrides
+    from .fmi import CosimError
+    from .fmucache import project_fmu_dir
+    from .ssp import export_ssp
+
+    try:
+        rig = load_rig(args.rig)
+        system = load_system(args.loop, args.layout, rig)
+        preset = friction_overrides(args.friction, rig) if any(c.name == "plant" for c in system.components) else {}
+        path = export_ssp(system, args.out, args.fmu_dir or project_fmu_dir(rig=rig), split_overrides({**preset, **parse_set(args.set)}), args.step)
+    except (CosimError, ValueError) as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    print(path)
+    return 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="cosim", description="Musculoskeletal co-simulation with FMUs.")
     commands = parser.add_subparsers(dest="command", required=True)
@@ -239,6 +259,16 @@ def main(argv=None) -> int:
     export.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
     export.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's, built on demand)")
     export.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
+
+    ssp = commands.add_parser("export-ssp", help="write a loop and its FMUs as an SSP archive (.ssp) for other tools")
+    ssp.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
+    ssp.add_argument("out", help="the .ssp file to write")
+    ssp.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
+    ssp.add_argument("--layout", choices=("distributed", "bank"), default="distributed")
+    ssp.add_argument("--friction", choices=("low", "high"), default="low", help="friction preset of the plant (default: low)")
+    ssp.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="a parameter value, written as a parameter binding (repeatable)")
+    ssp.add_argument("--step", type=float, default=None, metavar="S", help="one communication step for every component (default: each its own)")
+    ssp.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's for the rig, built on demand)")
 
     sweep = commands.add_parser("sweep", help="many independent runs on Dask: a grid or Monte Carlo samples")
     sweep.add_argument("loop", help="cfc, dsc or adsc")
@@ -306,6 +336,8 @@ def main(argv=None) -> int:
         return reproduce_main(args.out, args.stop_time, args.study, args.rig, args.tendon_friction)
     if args.command == "export-osp":
         return _export(args)
+    if args.command == "export-ssp":
+        return _export_ssp(args)
     if args.command == "sweep":
         from .sweep import main_sweep
 
