@@ -114,7 +114,7 @@ def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int
     draw_rig(out / "rig.png", rig_model)
     tensions = {s.key: tension(results[s.key]) for s in SCENARIOS}
     report = _report(summary, {s.key: results[s.key].metrics for s in ATTRIBUTION}, stop_time, wall, tensions, None if rig == "paper" else rig_model)
-    readings = {tendon_friction: {k: results[k].metrics["mean_error"] for k in READINGS}, other: {k: results[f"{k}-{other}"].metrics["mean_error"] for k in READINGS}}
+    readings = {tendon_friction: {k: results[k].metrics for k in READINGS}, other: {k: results[f"{k}-{other}"].metrics for k in READINGS}}
     summary["readings"] = readings
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     report = report.replace("\n## The rig\n", "\n" + _readings_text(readings, tendon_friction) + "\n## The rig\n")
@@ -255,8 +255,10 @@ def _report(summary: dict, attribution: dict, stop_time: float, wall: float, ten
 
 
 def _readings_text(readings: dict, main: str) -> str:
-    """The section comparing the two readings of eq. 58 at the high preset, against the paper."""
-    loss, coulomb = readings["loss"], readings["coulomb"]
+    """The section comparing the two readings of eq. 58 at the high preset, against the paper (``readings``: metrics by reading and run)."""
+    loss = {k: m["mean_error"] for k, m in readings["loss"].items()}
+    coulomb = {k: m["mean_error"] for k, m in readings["coulomb"].items()}
+    cm = readings["coulomb"]
     paper = {"high-cfc": PAPER["high"]["cfc"], "high-dsc": PAPER["high"]["dsc"], "high-adsc": PAPER["high"]["adsc"]}
     names = {"high-cfc": "high preset, CFC", "high-dsc": "high preset, DSC", "high-adsc": "high preset, adaptive DSC", "tendon-cfc": "tendon friction only, CFC", "tendon-dsc": "tendon friction only, DSC"}
     rows = ["| run | loss: link gets (1 - mu_c) f | coulomb: f (1 + mu_c tanh(l_dot / l_dot_eps)) | paper |", "| --- | --- | --- | --- |"]
@@ -290,8 +292,16 @@ def _readings_text(readings: dict, main: str) -> str:
             "`mu_c = 0.4` on the transmitted force, under either reading, or one the controllers partly saw (a friction on the measured side)."
             if above else "The tendon-only runs stay below the paper's errors, so the remaining difference is in the joint part or the gains."
         ),
-        "",
     ]
+    if coulomb["tendon-dsc"] > coulomb["high-dsc"]:
+        lines.append(
+            f"- **Under the coulomb reading the tendon-only runs are worse than the whole high preset** (DSC {coulomb['tendon-dsc']:.3f} against "
+            f"{coulomb['high-dsc']:.3f} rad, CFC {coulomb['tendon-cfc']:.3f} against {coulomb['high-cfc']:.3f}): with only the low joint friction the loop rings "
+            f"against the tendon friction's sign switch (peak |v| {cm['tendon-dsc']['max_effort']:.1f} V for DSC, mean velocity error "
+            f"{cm['tendon-dsc']['mean_velocity_error']:.3f} rad/s), and the high preset's joint friction damps it ({cm['high-dsc']['max_effort']:.1f} V, "
+            f"{cm['high-dsc']['mean_velocity_error']:.3f} rad/s). The loss reading has no such switch and its tendon-only runs sit at its high-preset errors."
+        )
+    lines.append("")
     return "\n".join(lines)
 
 
