@@ -202,12 +202,8 @@ def _search_until(searches: dict, n_trials: int, batch: int, stop_time: float, c
         asked = {key: s.ask(min(batch, n_trials - s.done)) for key, s in searches.items() if s.done < n_trials}
         if not asked:
             return
-        requests, owners = [], []
-        for (friction, loop, _), trials in ((k, v) for k, v in asked.items()):
-            for trial in trials:
-                requests.append((loop, friction, trial.params, TRAIN_SEEDS))
-        for key, trials in asked.items():
-            owners += [(key, t) for t in trials]
+        owners = [(key, trial) for key, trials in asked.items() for trial in trials]
+        requests = [(key[1], key[0], trial.params, TRAIN_SEEDS) for key, trial in owners]  # key: (friction, loop, seed)
         for (key, trial), runs in zip(owners, _evaluate_all(requests, stop_time, client, rig)):
             searches[key].tell(trial, [r if r["status"] == "ok" else None for r in runs])
         if log:
@@ -238,9 +234,8 @@ def tune(loop: str, friction: str, budget: float, out: str | Path | None = None,
         if cluster is not None:
             cluster.close()
     chosen = search.candidates(budget, 1)
-    summary = {g_key: s for _, g, s in search.trials() for g_key in [json.dumps(g, sort_keys=True)]}
     best = chosen[0] if chosen else None
-    s = summary[json.dumps(best, sort_keys=True)] if best else None
+    s = next((summary for _, gains, summary in search.trials() if gains == best), None) if best else None
     if out is not None:
         out = Path(out)
         out.mkdir(parents=True, exist_ok=True)
@@ -278,7 +273,7 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
             for gains in (g for gs in by_budget.values() for g in gs):
                 unique.setdefault((friction, loop, json.dumps(gains, sort_keys=True)), gains)
         keys = list(unique)
-        held = dict(zip(keys, _evaluate_all([(l, f, unique[k], HELD_OUT_SEEDS) for k in keys for f, l in [(k[0], k[1])]], stop_time, client, rig)))
+        held = dict(zip(keys, _evaluate_all([(k[1], k[0], unique[k], HELD_OUT_SEEDS) for k in keys], stop_time, client, rig)))  # k: (friction, loop, gains)
     finally:
         client.close()
         if cluster is not None:
