@@ -118,6 +118,8 @@ def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int
     summary["readings"] = readings
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     report = report.replace("\n## The rig\n", "\n" + _readings_text(readings, tendon_friction) + "\n## The rig\n")
+    n = len(SCENARIOS) + len(ATTRIBUTION)
+    report = report.replace(f"{n} runs, ", f"{n} runs (and {len(extra)} under the other reading of eq. 58), ", 1)
     if study:
         from .sweep import friction_study
 
