@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .parameters import RigParameters
+from .parameters import RigParameters, parallel_axis
 
 __all__ = ["paper_mjcf"]
 
@@ -27,7 +27,7 @@ def paper_mjcf(params: RigParameters | None = None) -> str:
     """
     p = params or RigParameters()
     c = np.asarray(p.c)
-    inertia = np.asarray(p.H) - p.m * (float(c @ c) * np.eye(3) - np.outer(c, c))
+    inertia = np.asarray(p.H) - parallel_axis(p.m, c)
     full = [inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2]]
     origins = "\n".join(f'    <site name="o{i + 1}" pos="{_numbers(o)}" size="0.006"/>' for i, o in enumerate(p.origins))
     insertions = "\n".join(f'      <site name="p{i + 1}" pos="{_numbers(q)}" size="0.006"/>' for i, q in enumerate(p.insertions))

@@ -28,6 +28,7 @@ __all__ = [
     "reference_origins",
     "reference_insertions",
     "cylinder_inertia",
+    "parallel_axis",
     "check_range",
 ]
 
@@ -90,6 +91,12 @@ def cylinder_inertia(m: float, length: float, radius: float) -> np.ndarray:
     """
     ixx = m * (3.0 * radius**2 + length**2) / 12.0 + m * (length / 2.0) ** 2
     return np.diag([ixx, ixx, m * radius**2 / 2.0])
+
+
+def parallel_axis(mass: float, com) -> np.ndarray:
+    """``m (|c|^2 I - c c^T)`` (kg m^2): what moving an inertia from the centre of mass ``c`` to the origin adds (Steiner)."""
+    c = np.asarray(com, dtype=float)
+    return mass * (float(c @ c) * np.eye(3) - np.outer(c, c))
 
 
 def _ring(radius: float, z: float, azimuths_deg) -> np.ndarray:

@@ -34,15 +34,14 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, RK4_STABILITY_LIMIT, MotorDrive, MuscleParameters, RigParameters, check_range, check_tendon_friction
+from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, RK4_STABILITY_LIMIT, MotorDrive, MuscleParameters, RigParameters, check_range, check_tendon_friction, parallel_axis
 
-__all__ = ["Rig", "Joint", "load_rig", "RIGS", "RigFileError"]
+__all__ = ["Rig", "Joint", "load_rig", "RIGS", "RigFileError", "stable_substeps"]
 
 #: The rigs shipped with the package, by name.
 RIGS = {"paper": Path(__file__).with_name("rigs") / "paper.xml", "arm": Path(__file__).with_name("rigs") / "arm.xml"}
 
 _PREFIX = "msk:"
-_BALL, _HINGE = 1, 3
 _JOINT_TYPES = {0: "free", 1: "ball", 2: "slide", 3: "hinge"}
 _WRAP_JOINT, _WRAP_SITE = 1, 3  # mjtWrap: a fixed tendon's element, a site on a spatial tendon's path
 
@@ -180,7 +179,7 @@ class Rig:
         R = _quat_matrix(m.body_iquat[b])
         com = np.array(m.body_ipos[b])
         mass = float(m.body_mass[b])
-        H = R @ np.diag(m.body_inertia[b]) @ R.T + mass * (float(com @ com) * np.eye(3) - np.outer(com, com))
+        H = R @ np.diag(m.body_inertia[b]) @ R.T + parallel_axis(mass, com)
         return mass, com, H
 
     def muscle_sites(self, i: int) -> tuple[str, ...]:
@@ -214,7 +213,7 @@ class Rig:
                 raise ValueError(f"body '{body}': com must be 3 and H 3 x 3 finite numbers, got shapes {com.shape} and {H.shape}")
             if not np.allclose(H, H.T, rtol=1e-12, atol=1e-15):
                 raise ValueError(f"H of body '{body}' must be symmetric, got {H.tolist()}")
-            central = H - mass * (float(com @ com) * np.eye(3) - np.outer(com, com))
+            central = H - parallel_axis(mass, com)
             if np.count_nonzero(central - np.diag(np.diag(central))) == 0:
                 values, quat = np.diag(central).copy(), np.array([1.0, 0.0, 0.0, 0.0])
             else:
@@ -323,7 +322,12 @@ class Rig:
 
     def min_substeps(self, step: float, pose: np.ndarray | None = None, forces: np.ndarray | None = None) -> int:
         """Smallest number of RK4 substeps that keeps a communication step ``step`` (s) stable."""
-        return int(math.floor(step / self.max_stable_substep(pose, forces))) + 1
+        return stable_substeps(step, self.friction_rate(pose, forces))
+
+
+def stable_substeps(step: float, rate: float) -> int:
+    """Smallest number of RK4 substeps of a step ``step`` (s) with ``dt rate < 2.78`` (``rate`` of :meth:`Rig.friction_rate`)."""
+    return int(math.floor(step * rate / RK4_STABILITY_LIMIT)) + 1
 
 
 class _Drive(MotorDrive):

@@ -16,7 +16,7 @@ from .faults import MuscleFailure
 from .mjskeleton import joint_table
 from .muscles import spring_energy, spring_extension
 from .parameters import TENDON_FRICTION, RigParameters
-from .rig import Rig, load_rig
+from .rig import Rig, load_rig, stable_substeps
 from .statics import rig_pretension
 
 __all__ = ["Plant", "check_alpha", "check_pose", "DEFAULT_STEP"]
@@ -90,8 +90,10 @@ class Plant:
             raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
         self.alpha0 = check_pose(rig, rig.home if alpha0 is None else alpha0)
         self.f0 = rig_pretension(rig, self.alpha0)
+        #: ``lambda_max(H^-1 B)`` (1/s) of the friction near rest at the initial pose: the RK4 bound, computed once.
+        self.friction_rate = rig.friction_rate(self.alpha0, self.f0)
         self.automatic_substeps = substeps is None
-        self.substeps = max(2, rig.min_substeps(DEFAULT_STEP, self.alpha0, self.f0)) if substeps is None else int(substeps)
+        self.substeps = max(2, stable_substeps(DEFAULT_STEP, self.friction_rate)) if substeps is None else int(substeps)
         drive = rig.drive
         self._data = mujoco.MjData(rig.model)
         self._kernel = load_mj_kernel()
@@ -238,16 +240,16 @@ class Plant:
             raise ValueError(f"step size must be > 0 s, got {h!r}")
         if h == self._checked_step:
             return
-        rig, where = self.rig, (self.alpha0, self.f0)
+        rate, needed = self.friction_rate, stable_substeps(h, self.friction_rate)
         if self.automatic_substeps:
-            self.substeps = max(2, rig.min_substeps(h, *where))
+            self.substeps = max(2, needed)
         dt = h / self.substeps
-        if dt >= rig.max_stable_substep(*where):
-            tendon = " + mu_c f L^T L / l_dot_eps (coulomb tendon friction)" if rig.tendon_friction == "coulomb" else ""
+        if self.substeps < needed:
+            tendon = " + mu_c f L^T L / l_dot_eps (coulomb tendon friction)" if self.rig.tendon_friction == "coulomb" else ""
             raise ValueError(
                 f"step {h:g} s with substeps = {self.substeps} is unstable for RK4 under the joint friction "
-                f"(dt lambda_max(H^-1 B) = {dt * rig.friction_rate(*where):.3g} with B = diag(tau_s / omega_eps + mu_v){tendon}, must be < 2.78; "
-                f"on one body, dt tau_s / (omega_eps I_min)); use substeps >= {rig.min_substeps(h, *where)} or a larger omega_eps"
+                f"(dt lambda_max(H^-1 B) = {dt * rate:.3g} with B = diag(tau_s / omega_eps + mu_v){tendon}, must be < 2.78; "
+                f"on one body, dt tau_s / (omega_eps I_min)); use substeps >= {needed} or a larger omega_eps"
             )
         self._checked_step = h
 
