@@ -308,6 +308,8 @@ def main(argv=None) -> int:
     study.add_argument("--tendon-friction", choices=("loss", "coulomb"), default="loss", help="friction: the reading of eq. 58 (default loss)")
     study.add_argument("--resume", action="store_true", help="friction: skip the runs friction.jsonl already holds (fairness always continues its Optuna journal)")
     study.add_argument("--trials", type=int, default=None, help="fairness: trials per search (default 300); a rerun with more resumes the journal and adds them")
+    study.add_argument("--max-trials", type=int, default=None, help="fairness: then up to this many per search for the pairs whose two searches still disagree (default: --trials)")
+    study.add_argument("--minutes", type=float, default=None, help="fairness: stop searching after this many minutes (between rounds), then select on the held-out seeds")
 
     draw = commands.add_parser("draw", help="draw a rig at its home pose (3D, front and top view) as PNG")
     draw.add_argument("--out", default="rig.png", help="PNG file (default: rig.png)")
@@ -360,7 +362,7 @@ def main(argv=None) -> int:
             if args.name == "fairness":
                 from .tune import fairness_study
 
-                fairness_study(args.out or "docs/fairness", args.quick, args.scheduler, args.workers, log=lambda s: print(s, file=sys.stderr, flush=True), rig=args.rig, trials=args.trials)
+                fairness_study(args.out or "docs/fairness", args.quick, args.scheduler, args.workers, log=lambda s: print(s, file=sys.stderr, flush=True), rig=args.rig, trials=args.trials, max_trials=args.max_trials, minutes=args.minutes)
                 return 0
             friction_study(
                 args.out or "results/friction", args.scheduler, args.workers, args.stop_time, args.quick,

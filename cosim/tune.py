@@ -29,7 +29,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-__all__ = ["SPACES", "Search", "tune", "fairness_study", "BUDGETS", "PEAK_LIMIT", "TRAIN_SEEDS", "HELD_OUT_SEEDS", "on_bound"]
+__all__ = ["SPACES", "Search", "objectives", "space_tag", "tune", "fairness_study", "BUDGETS", "PEAK_LIMIT", "TRAIN_SEEDS", "HELD_OUT_SEEDS", "on_bound"]
 
 BUDGETS = (0.05, 0.1, 0.2, 0.5, 1.0, 2.0)
 PEAK_LIMIT = 12.0  # V
@@ -43,7 +43,8 @@ BOUND_MARGIN = 0.05
 SPACES: dict[str, dict[str, tuple[float, float]]] = {
     "cfc": {"cfc.P": (1.0, 1e5), "cfc.D": (0.3, 1e3), "muscles.kp": (0.01, 100.0), "muscles.ki": (0.01, 1e3), "cfc.T_omega": (1e-4, 1.0), "muscles.T_f": (1e-5, 0.5)},
     "dsc": {"dsc.Lambda1": (0.3, 1e3), "dsc.K_d": (0.3, 1e4), "muscles.Lambda2": (0.05, 1e4), "muscles.Lambda3": (0.5, 1e4), "muscles.mu1": (1e-4, 10.0), "muscles.mu2": (1e-4, 10.0)},
-    "adsc": {"adsc.Lambda1": (0.3, 1e3), "adsc.K_d": (0.3, 1e4), "muscles.Lambda2": (0.05, 1e4), "muscles.Lambda3": (0.5, 1e4), "muscles.mu1": (1e-4, 10.0), "muscles.mu2": (1e-4, 10.0), "adsc.r_dead": (1e-4, 1.0)},
+    # K_d down to 1e-3 and r_dead down to 1e-7: the 200-trial study's bests sat on the earlier bounds 0.3 and 1e-4.
+    "adsc": {"adsc.Lambda1": (0.3, 1e3), "adsc.K_d": (1e-3, 1e4), "muscles.Lambda2": (0.05, 1e4), "muscles.Lambda3": (0.5, 1e4), "muscles.mu1": (1e-4, 10.0), "muscles.mu2": (1e-4, 10.0), "adsc.r_dead": (1e-7, 1.0)},
 }
 
 
@@ -79,11 +80,39 @@ def on_bound(gains: dict, space: dict[str, tuple[float, float]]) -> list[str]:
     return out
 
 
+def objectives(summary: dict) -> list[float]:
+    """The two minimised objectives of a trial: log10 of its error (rad) and of its voltage noise (V).
+
+    In log scale the multi-objective sampler weighs the front evenly over decades: in linear scale
+    its hypervolume weights made the region of the small errors, where the budgets differ, a
+    sliver next to the unstable and slow sets.
+    """
+    return [math.log10(max(summary["error"], 1e-12)), math.log10(max(summary["voltage_noise"], 1e-12))]
+
+
+def space_tag(space: dict[str, tuple[float, float]]) -> str:
+    """A short hash of a search space and :data:`OBJECTIVES_VERSION`: the suffix of a study's name in the journal."""
+    import hashlib
+
+    text = json.dumps({"space": {k: list(v) for k, v in sorted(space.items())}, "objectives": OBJECTIVES_VERSION}, sort_keys=True)
+    return hashlib.sha1(text.encode()).hexdigest()[:8]
+
+
+#: Bumped when :func:`objectives` changes, so that a journal's studies with other objectives are not mixed in.
+OBJECTIVES_VERSION = 2
+
+
 @dataclass
 class Search:
     """One Optuna study over a loop's gain space: ask gain sets in batches, tell their runs.
 
     ``evaluate(gain_sets)`` returns, for each set, its metrics per training seed (None for a failed run).
+
+    In a storage the study is named ``name@tag`` (:func:`space_tag`), so a widened space or new
+    objectives make a new study; a new study first takes over the trials of the largest earlier
+    study of the same ``name`` whose gains lie in the new space, their objectives recomputed from
+    the runs they kept, so no run is repeated. Trials that an interrupted process asked but never
+    told are asked again first.
     """
 
     name: str
@@ -93,15 +122,46 @@ class Search:
     defaults: dict | None = None
     startup: int = 20
     study: object = field(init=False)
+    inherited: str | None = field(init=False, default=None)
+    _pending: list = field(init=False, default_factory=list, repr=False)
 
     def __post_init__(self) -> None:
         import optuna
+        from optuna.trial import TrialState
 
         optuna.logging.set_verbosity(optuna.logging.WARNING)
-        sampler = optuna.samplers.TPESampler(seed=self.seed, multivariate=True, n_startup_trials=self.startup)
-        self.study = optuna.create_study(study_name=self.name, storage=self.storage, directions=["minimize", "minimize"], sampler=sampler, load_if_exists=True)
+        sampler = optuna.samplers.TPESampler(seed=self.seed, multivariate=True, constant_liar=True, n_startup_trials=self.startup)
+        self.study = optuna.create_study(study_name=f"{self.name}@{space_tag(self.space)}", storage=self.storage, directions=["minimize", "minimize"], sampler=sampler, load_if_exists=True)
+        self._pending = [t for t in self.study.trials if t.state == TrialState.RUNNING]
+        if self.storage is not None and not self.study.trials:
+            self._inherit()
         if self.defaults and not self.study.trials:
             self.study.enqueue_trial({k: float(np.clip(v, *self.space[k])) for k, v in self.defaults.items()})
+
+    def _distributions(self) -> dict:
+        from optuna.distributions import FloatDistribution
+
+        return {k: FloatDistribution(lo, hi, log=True) for k, (lo, hi) in self.space.items()}
+
+    def _inherit(self) -> None:
+        import optuna
+        from optuna.trial import TrialState
+
+        names = [n for n in optuna.get_all_study_names(self.storage) if n != self.study.study_name and (n == self.name or n.startswith(self.name + "@"))]
+        fits = lambda t: set(t.params) == set(self.space) and all(self.space[k][0] <= v <= self.space[k][1] for k, v in t.params.items())
+        sources = [[t for t in optuna.load_study(study_name=n, storage=self.storage).trials if t.state in (TrialState.COMPLETE, TrialState.FAIL) and "runs" in t.user_attrs and fits(t)] for n in names]
+        if not any(sources):
+            return
+        k = max(range(len(names)), key=lambda i: len(sources[i]))
+        copies = []
+        for t in sorted(sources[k], key=lambda t: t.number):
+            s = _summary(t.user_attrs["runs"])
+            if s["ok"]:
+                copies.append(optuna.trial.create_trial(params=t.params, distributions=self._distributions(), values=objectives(s), user_attrs={"runs": t.user_attrs["runs"]}, constraints={"peak": s["peak"] - PEAK_LIMIT, "stable": s["error"] - UNSTABLE}))
+            else:
+                copies.append(optuna.trial.create_trial(state=TrialState.FAIL, params=t.params, distributions=self._distributions(), user_attrs={"runs": t.user_attrs["runs"]}))
+        self.study.add_trials(copies)
+        self.inherited = names[k]
 
     @property
     def done(self) -> int:
@@ -110,10 +170,12 @@ class Search:
         return sum(t.state in (TrialState.COMPLETE, TrialState.FAIL) for t in self.study.trials)
 
     def ask(self, n: int) -> list:
-        from optuna.distributions import FloatDistribution
+        """``n`` trials: first those an interrupted process left running, then new ones."""
+        import optuna
 
-        distributions = {k: FloatDistribution(lo, hi, log=True) for k, (lo, hi) in self.space.items()}
-        return [self.study.ask(distributions) for _ in range(n)]
+        again = [optuna.trial.Trial(self.study, t._trial_id) for t in self._pending[:n]]
+        del self._pending[:n]
+        return again + [self.study.ask(self._distributions()) for _ in range(n - len(again))]
 
     def tell(self, trial, runs: list[dict | None]) -> None:
         from optuna.trial import TrialState
@@ -125,7 +187,7 @@ class Search:
             return
         trial.set_constraint("peak", s["peak"] - PEAK_LIMIT)  # feasible when <= 0
         trial.set_constraint("stable", s["error"] - UNSTABLE)
-        self.study.tell(trial, [s["error"], s["voltage_noise"]])
+        self.study.tell(trial, objectives(s))
 
     def step(self, evaluate: Callable[[list[dict]], list[list]], n: int) -> None:
         """One batch: ask ``n`` trials, evaluate them, tell the results."""
@@ -154,6 +216,8 @@ class Search:
         return out
 
 
+#: Trials added at a time to a pair whose two searches disagree, in :func:`fairness_study`.
+EXTEND = 40
 NOISE = {"plant.noise_force": 0.1, "plant.noise_omega": 0.005, "plant.noise_orientation": 0.001, "plant.noise_spindle": 0.05}
 #: The fair comparison's controller and preset pairs: CFC and DSC at low friction, DSC and the adaptive DSC at high.
 PAIRS = (("low", "cfc"), ("low", "dsc"), ("high", "dsc"), ("high", "adsc"))
@@ -195,20 +259,38 @@ def _storage(path: Path):
     return optuna.storages.JournalStorage(JournalFileBackend(str(path)))
 
 
-def _search_until(searches: dict, n_trials: int, batch: int, stop_time: float, client, rig: str, log=None) -> None:
-    """Ask-and-tell rounds over every search at once until each has ``n_trials`` trials (resumes where a journal left off)."""
-    start, total = time.perf_counter(), n_trials * len(searches)
+def _search_until(searches: dict, n_trials: int, batch: int, stop_time: float, client, rig: str, log=None, deadline: float | None = None) -> bool:
+    """Ask-and-tell rounds over every search at once until each has ``n_trials`` trials (resumes where a journal left off).
+
+    Stops between rounds once ``time.perf_counter()`` passes ``deadline``; returns whether every search got its trials.
+    """
+    start = time.perf_counter()
     while True:
         asked = {key: s.ask(min(batch, n_trials - s.done)) for key, s in searches.items() if s.done < n_trials}
         if not asked:
-            return
+            return True
+        if deadline is not None and time.perf_counter() > deadline:
+            return False
         owners = [(key, trial) for key, trials in asked.items() for trial in trials]
         requests = [(key[1], key[0], trial.params, TRAIN_SEEDS) for key, trial in owners]  # key: (friction, loop, seed)
         for (key, trial), runs in zip(owners, _evaluate_all(requests, stop_time, client, rig)):
             searches[key].tell(trial, [r if r["status"] == "ok" else None for r in runs])
         if log:
-            done = sum(s.done for s in searches.values())
-            log(f"{done}/{total} trials, {time.perf_counter() - start:.0f} s")
+            log(", ".join(f"{f} {l} {seed}: {s.done}" for (f, l, seed), s in searches.items()) + f" trials, {time.perf_counter() - start:.0f} s")
+
+
+def training_agreement(searches: dict, pair: tuple[str, str], budgets: Sequence[float], tolerance: float = 1.2) -> bool:
+    """Whether the two searches of ``pair`` agree at every budget on their best training error (within ``tolerance`` x), or both find nothing."""
+    for b in budgets:
+        best = []
+        for seed in (0, 1):
+            chosen = searches[(*pair, seed)].candidates(b, 1)
+            best.append(next(s["error"] for _, g, s in searches[(*pair, seed)].trials() if g == chosen[0]) if chosen else None)
+        if (best[0] is None) != (best[1] is None):
+            return False
+        if best[0] is not None and max(best) / min(best) > tolerance:
+            return False
+    return True
 
 
 def tune(loop: str, friction: str, budget: float, out: str | Path | None = None, scheduler=None, workers: int = 2, stop_time: float = 15.0, samples: int = 24, rounds: int = 2, log=print, rig: str = "paper") -> dict:
@@ -244,13 +326,15 @@ def tune(loop: str, friction: str, budget: float, out: str | Path | None = None,
     return {"budget": budget, "gains": best, "mean_error": s["mean_error"] if s else None, "voltage_noise": s["voltage_noise"] if s else None}
 
 
-def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, scheduler=None, workers: int = 2, log=print, rig: str = "paper", trials: int | None = None) -> dict:
+def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, scheduler=None, workers: int = 2, log=print, rig: str = "paper", trials: int | None = None, max_trials: int | None = None, minutes: float | None = None) -> dict:
     """Each controller at its best under noise, by budget: CFC, DSC (low friction) and DSC, adaptive DSC (high friction).
 
     Two independent searches per pair (sampler seeds 0 and 1), ``trials`` each (default 300;
-    ``quick``: 8 trials of 2 s runs at three budgets), resumable from ``out/fairness.journal``;
-    then held-out selection. Writes ``fairness.json``, ``fairness.png``, ``convergence.png`` and
-    ``REPORT.md`` into ``out``.
+    ``quick``: 8 trials of 2 s runs at three budgets), resumable from ``out/fairness.journal``.
+    Then, up to ``max_trials`` per search, the pairs whose two searches still disagree on their
+    training bests (:func:`training_agreement`) get :data:`EXTEND` more trials at a time. The
+    search stops between rounds after ``minutes`` (no limit by default). Then held-out selection.
+    Writes ``fairness.json``, ``fairness.png``, ``convergence.png`` and ``REPORT.md`` into ``out``.
     """
     from plant import load_rig
 
@@ -258,14 +342,30 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
 
     load_rig(rig)
     stop_time, n_trials, batch = (2.0, 8, 4) if quick else (15.0, trials or 300, 4)
+    max_trials = max(n_trials, max_trials or n_trials)
     budgets = BUDGETS[1::2] if quick else BUDGETS
     out = Path(out)
     storage = _storage(out / "fairness.journal")
     searches = {(f, l, seed): Search(f"{f}-{l}-seed{seed}-{stop_time:g}s", SPACES[l], storage, seed, _defaults(l), startup=min(20, n_trials // 2)) for f, l in PAIRS for seed in (0, 1)}
+    for (f, l, seed), search in searches.items():
+        if search.inherited and log:
+            log(f"{f} {l} search {seed}: {search.done} trials taken over from {search.inherited}")
     start = time.perf_counter()
+    deadline = start + 60.0 * minutes if minutes else None
     client, cluster = _client(scheduler, workers)
     try:
-        _search_until(searches, n_trials, batch, stop_time, client, rig, log)
+        stopped = "trials" if _search_until(searches, n_trials, batch, stop_time, client, rig, log, deadline) else "time limit"
+        while stopped == "trials":
+            open_pairs = [p for p in PAIRS if not training_agreement(searches, p, budgets) and min(searches[(*p, seed)].done for seed in (0, 1)) < max_trials]
+            if not open_pairs:
+                stopped = "agreement" if all(training_agreement(searches, p, budgets) for p in PAIRS) else "max trials"
+                break
+            more = {k: s for k, s in searches.items() if k[:2] in open_pairs}
+            target = min(max_trials, max(s.done for s in more.values()) + EXTEND)
+            if log:
+                log(f"searches still apart on training: {', '.join(LABELS[p] for p in open_pairs)}; to {target} trials")
+            if not _search_until(more, target, batch, stop_time, client, rig, log, deadline):
+                stopped = "time limit"
         search_time = time.perf_counter() - start
         picks = {key: {b: s.candidates(b, 2) for b in budgets} for key, s in searches.items()}
         unique = {}
@@ -278,9 +378,9 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
         client.close()
         if cluster is not None:
             cluster.close()
-    study = {"budgets": list(budgets), "trials_per_search": n_trials, "train_seeds": list(TRAIN_SEEDS), "held_out_seeds": list(HELD_OUT_SEEDS), "stop_time": stop_time, "quick": quick, "searches": {}, "best": {}}
+    study = {"budgets": list(budgets), "trials_per_search": n_trials, "max_trials": max_trials, "search_stopped": stopped, "training_agreement": {f"{f}-{l}": training_agreement(searches, (f, l), budgets) for f, l in PAIRS}, "train_seeds": list(TRAIN_SEEDS), "held_out_seeds": list(HELD_OUT_SEEDS), "stop_time": stop_time, "quick": quick, "searches": {}, "best": {}}
     for (friction, loop, seed), search in searches.items():
-        entry = {"trials": search.done, "points": [], "convergence": {f"{b:g}": search.best_so_far(b) for b in budgets}}
+        entry = {"trials": search.done, "inherited": search.inherited, "points": [], "convergence": {f"{b:g}": search.best_so_far(b) for b in budgets}}
         for b in budgets:
             chosen = None
             failed = []
@@ -381,10 +481,12 @@ def _report(study) -> str:
         "# A fair comparison under sensor noise",
         "",
         f"Realistic sensor noise (forces 0.1 N, body rate 0.005 rad/s, orientation 0.001 rad, spindle rate 0.05 rad/s), {study['stop_time']:g} s runs, bank layout.",
-        f"Two independent Optuna searches (multi-objective TPE, sampler seeds 0 and 1) of {study['trials_per_search']} trials per controller and preset, trained on the noise seeds "
+        f"Two independent Optuna searches (multi-objective TPE on log10 error and log10 voltage noise, sampler seeds 0 and 1) per controller and preset, trained on the noise seeds "
         f"{', '.join(map(str, study['train_seeds']))}; every reported point is evaluated on the held-out seeds {', '.join(map(str, study['held_out_seeds']))} (mean, and min-max in brackets).",
         f"A gain set is admissible at a budget when every run is stable (mean error < {UNSTABLE:g} rad), its voltage noise is within the budget and its peak |v| is at most {PEAK_LIMIT:g} V, on the training and on the held-out seeds.",
         f"Wall time {study['wall_time_s']:.0f} s on this machine (Dask, two workers), {study['search_time_s']:.0f} s of it searching.",
+        f"Each search ran at least {study['trials_per_search']} trials; a pair whose two searches still disagreed on their training bests got {EXTEND} more at a time, up to {study['max_trials']}; the search ended by: {study['search_stopped']}. Trials per search: "
+        + ", ".join(f"{LABELS[f, l]} {' / '.join(str(study['searches'][f'{f}-{l}-{seed}']['trials']) for seed in (0, 1))}" for f, l in PAIRS) + ".",
         "",
         "![fairness](fairness.png)",
         "",

@@ -13,11 +13,11 @@ from plant.faults import SensorNoise
 
 
 def synthetic(gain_sets):
-    """Error |log(x / 3)| + 0.01, voltage noise x / 10, peak 1 V: the best admissible x is min(3, 10 budget)."""
+    """Error 0.1 |log(x / 3)| + 0.01 (stable everywhere), voltage noise x / 10, peak 1 V: the best admissible x is min(3, 10 budget)."""
     out = []
     for g in gain_sets:
         x = g["x"]
-        m = {"status": "ok", "mean_error": abs(math.log(x / 3.0)) + 0.01, "voltage_noise": x / 10.0, "max_effort": 1.0}
+        m = {"status": "ok", "mean_error": 0.1 * abs(math.log(x / 3.0)) + 0.01, "voltage_noise": x / 10.0, "max_effort": 1.0}
         out.append([m, dict(m)])
     return out
 
@@ -37,6 +37,45 @@ def test_the_search_finds_the_known_front_and_never_an_inadmissible_set():
     nothing.step(synthetic, 5)
     assert nothing.candidates(0.2) == []  # nothing admissible: none returned, not the least bad
     assert on_bound({"x": 99.0}, {"x": (0.1, 100.0)}) == ["x"] and on_bound({"x": 3.0}, {"x": (0.1, 100.0)}) == []
+
+
+def test_a_widened_space_takes_over_the_trials_and_an_interrupted_batch_is_asked_again(tmp_path):
+    from cosim.tune import _storage, objectives, _summary
+
+    storage = _storage(tmp_path / "journal")
+    first = Search("s", {"x": (0.1, 100.0)}, storage, seed=3, startup=4)
+    for _ in range(3):
+        first.step(synthetic, 4)
+    wide = Search("s", {"x": (0.01, 100.0)}, storage, seed=3, startup=4)
+    assert wide.inherited == first.study.study_name and wide.done == 12 and not wide.study.study_name == first.study.study_name
+    for old, new in zip(first.trials(), wide.trials()):
+        assert old[1] == new[1] and old[2] == new[2]  # the same gains and runs: nothing evaluated again
+    t = wide.study.trials[0]
+    assert t.values == pytest.approx(objectives(_summary(t.user_attrs["runs"])))  # log10 error, log10 voltage noise
+    narrow = Search("s", {"x": (1.0, 100.0)}, storage, seed=3, startup=4)
+    assert narrow.done == sum(1 for _, g, _ in first.trials() if g["x"] >= 1.0)  # only the trials inside the new space
+    left = wide.ask(2)  # asked, never told: the process stops here
+    again = Search("s", {"x": (0.01, 100.0)}, storage, seed=3, startup=4)
+    asked = again.ask(3)
+    assert [t.params for t in asked[:2]] == [t.params for t in left] and len(asked) == 3
+    for trial, runs in zip(asked, synthetic([t.params for t in asked])):
+        again.tell(trial, runs)
+    assert again.done == 15
+
+
+def test_training_agreement_compares_the_two_searches_at_every_budget():
+    from cosim.tune import training_agreement
+
+    searches = {("low", "x", seed): Search(f"agree{seed}", {"x": (0.1, 100.0)}, seed=seed, startup=4) for seed in (0, 1)}
+    for gains in ({"x": 3.0}, {"x": 0.5}):  # each search finds the optimum and one poor set
+        for s in searches.values():
+            s.study.enqueue_trial(gains)
+            s.step(synthetic, 1)
+    assert training_agreement(searches, ("low", "x"), (0.05, 0.5))
+    searches["low", "x", 1].study.enqueue_trial({"x": 1.0})  # search 1 alone finds a set within 0.1 V
+    searches["low", "x", 1].step(synthetic, 1)
+    assert not training_agreement(searches, ("low", "x"), (0.1, 0.5))
+    assert training_agreement(searches, ("low", "x"), (0.5,))
 
 
 def test_noise_off_reproduces_the_noise_free_run_exactly(fmu_dir):
