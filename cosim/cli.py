@@ -370,8 +370,11 @@ def main(argv=None) -> int:
                 resume=args.resume,
             )
         except SweepInterrupted as stopped:
-            where = "its Optuna journal (fairness.journal); the same command continues it" if args.name == "fairness" else "friction.jsonl; the same command with --resume finishes the rest"
-            print(f"\ninterrupted: {stopped.done} of {stopped.total} runs of the last batch finished; every finished run is in {where}", file=sys.stderr)
+            if args.name == "fairness":
+                where = "every trial of the earlier rounds is in its Optuna journal (fairness.journal); the same command continues it and asks this round's trials again"
+            else:
+                where = "every finished run is in friction.jsonl; the same command with --resume finishes the rest"
+            print(f"\ninterrupted: {stopped.done} of {stopped.total} runs of the last batch finished; {where}", file=sys.stderr)
             return stopped.exit_code
         return 0
     if args.command == "tune":

@@ -29,7 +29,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-__all__ = ["SPACES", "Search", "objectives", "space_tag", "tune", "fairness_study", "BUDGETS", "PEAK_LIMIT", "TRAIN_SEEDS", "HELD_OUT_SEEDS", "on_bound"]
+__all__ = ["SPACES", "Search", "objectives", "constraints", "space_tag", "tune", "fairness_study", "BUDGETS", "PEAK_LIMIT", "TRAIN_SEEDS", "HELD_OUT_SEEDS", "on_bound"]
 
 BUDGETS = (0.05, 0.1, 0.2, 0.5, 1.0, 2.0)
 PEAK_LIMIT = 12.0  # V
@@ -80,26 +80,33 @@ def on_bound(gains: dict, space: dict[str, tuple[float, float]]) -> list[str]:
     return out
 
 
-def objectives(summary: dict) -> list[float]:
-    """The two minimised objectives of a trial: log10 of its error (rad) and of its voltage noise (V).
+def objectives(summary: dict, budgets: Sequence[float] = BUDGETS) -> list[float]:
+    """The two minimised objectives of a trial: log10 of its error (rad) and of its voltage noise (V), the latter floored at the smallest budget.
 
-    In log scale the multi-objective sampler weighs the front evenly over decades: in linear scale
-    its hypervolume weights made the region of the small errors, where the budgets differ, a
-    sliver next to the unstable and slow sets.
+    In log scale the multi-objective sampler weighs the front evenly over decades (in linear scale
+    its hypervolume weights made the small errors, where the budgets differ, a sliver). Below the
+    smallest budget every set is admissible at every budget, so less voltage noise is no longer
+    worth anything there: floored, those sets compete on their error alone, and the search does
+    not spend its trials on the quiet, useless end of the front.
     """
-    return [math.log10(max(summary["error"], 1e-12)), math.log10(max(summary["voltage_noise"], 1e-12))]
+    return [math.log10(max(summary["error"], 1e-12)), math.log10(max(summary["voltage_noise"], min(budgets)))]
 
 
-def space_tag(space: dict[str, tuple[float, float]]) -> str:
-    """A short hash of a search space and :data:`OBJECTIVES_VERSION`: the suffix of a study's name in the journal."""
+def constraints(summary: dict, budgets: Sequence[float] = BUDGETS) -> dict[str, float]:
+    """A trial's constraints, feasible when <= 0: peak ``|v|`` <= :data:`PEAK_LIMIT`, stable, voltage noise within the largest budget."""
+    return {"peak": summary["peak"] - PEAK_LIMIT, "stable": summary["error"] - UNSTABLE, "budget": summary["voltage_noise"] - max(budgets)}
+
+
+def space_tag(space: dict[str, tuple[float, float]], budgets: Sequence[float] = BUDGETS) -> str:
+    """A short hash of a search space, the budgets and :data:`OBJECTIVES_VERSION`: the suffix of a study's name in the journal."""
     import hashlib
 
-    text = json.dumps({"space": {k: list(v) for k, v in sorted(space.items())}, "objectives": OBJECTIVES_VERSION}, sort_keys=True)
+    text = json.dumps({"space": {k: list(v) for k, v in sorted(space.items())}, "objectives": [OBJECTIVES_VERSION, min(budgets), max(budgets)]}, sort_keys=True)
     return hashlib.sha1(text.encode()).hexdigest()[:8]
 
 
-#: Bumped when :func:`objectives` changes, so that a journal's studies with other objectives are not mixed in.
-OBJECTIVES_VERSION = 2
+#: Bumped when :func:`objectives` or :func:`constraints` change, so that a journal's studies with other objectives are not mixed in.
+OBJECTIVES_VERSION = 3
 
 
 @dataclass
@@ -121,8 +128,10 @@ class Search:
     seed: int = 0
     defaults: dict | None = None
     startup: int = 20
+    budgets: Sequence[float] = BUDGETS
     study: object = field(init=False)
     inherited: str | None = field(init=False, default=None)
+    inherited_trials: int = field(init=False, default=0)
     _pending: list = field(init=False, default_factory=list, repr=False)
 
     def __post_init__(self) -> None:
@@ -131,7 +140,7 @@ class Search:
 
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         sampler = optuna.samplers.TPESampler(seed=self.seed, multivariate=True, constant_liar=True, n_startup_trials=self.startup)
-        self.study = optuna.create_study(study_name=f"{self.name}@{space_tag(self.space)}", storage=self.storage, directions=["minimize", "minimize"], sampler=sampler, load_if_exists=True)
+        self.study = optuna.create_study(study_name=f"{self.name}@{space_tag(self.space, self.budgets)}", storage=self.storage, directions=["minimize", "minimize"], sampler=sampler, load_if_exists=True)
         self._pending = [t for t in self.study.trials if t.state == TrialState.RUNNING]
         if self.storage is not None and not self.study.trials:
             self._inherit()
@@ -157,11 +166,11 @@ class Search:
         for t in sorted(sources[k], key=lambda t: t.number):
             s = _summary(t.user_attrs["runs"])
             if s["ok"]:
-                copies.append(optuna.trial.create_trial(params=t.params, distributions=self._distributions(), values=objectives(s), user_attrs={"runs": t.user_attrs["runs"]}, constraints={"peak": s["peak"] - PEAK_LIMIT, "stable": s["error"] - UNSTABLE}))
+                copies.append(optuna.trial.create_trial(params=t.params, distributions=self._distributions(), values=objectives(s, self.budgets), user_attrs={"runs": t.user_attrs["runs"]}, constraints=constraints(s, self.budgets)))
             else:
                 copies.append(optuna.trial.create_trial(state=TrialState.FAIL, params=t.params, distributions=self._distributions(), user_attrs={"runs": t.user_attrs["runs"]}))
         self.study.add_trials(copies)
-        self.inherited = names[k]
+        self.inherited, self.inherited_trials = names[k], len(copies)
 
     @property
     def done(self) -> int:
@@ -185,9 +194,9 @@ class Search:
         if not s["ok"]:
             self.study.tell(trial, state=TrialState.FAIL)
             return
-        trial.set_constraint("peak", s["peak"] - PEAK_LIMIT)  # feasible when <= 0
-        trial.set_constraint("stable", s["error"] - UNSTABLE)
-        self.study.tell(trial, objectives(s))
+        for key, value in constraints(s, self.budgets).items():
+            trial.set_constraint(key, value)
+        self.study.tell(trial, objectives(s, self.budgets))
 
     def step(self, evaluate: Callable[[list[dict]], list[list]], n: int) -> None:
         """One batch: ask ``n`` trials, evaluate them, tell the results."""
@@ -308,7 +317,7 @@ def tune(loop: str, friction: str, budget: float, out: str | Path | None = None,
         raise ValueError(f"loop must be one of {sorted(SPACES)}, got {loop!r}")
     client, cluster = _client(scheduler, workers)
     try:
-        search = Search(f"tune-{loop}-{friction}", SPACES[loop], None, 0, _defaults(loop), startup=max(1, samples // 2))
+        search = Search(f"tune-{loop}-{friction}", SPACES[loop], None, 0, _defaults(loop), startup=max(1, samples // 2), budgets=(budget,))
         key = (friction, loop, 0)
         _search_until({key: search}, samples + 1, max(1, math.ceil((samples + 1) / max(1, rounds))), stop_time, client, rig)
     finally:
@@ -346,7 +355,7 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
     budgets = BUDGETS[1::2] if quick else BUDGETS
     out = Path(out)
     storage = _storage(out / "fairness.journal")
-    searches = {(f, l, seed): Search(f"{f}-{l}-seed{seed}-{stop_time:g}s", SPACES[l], storage, seed, _defaults(l), startup=min(20, n_trials // 2)) for f, l in PAIRS for seed in (0, 1)}
+    searches = {(f, l, seed): Search(f"{f}-{l}-seed{seed}-{stop_time:g}s", SPACES[l], storage, seed, _defaults(l), startup=min(20, n_trials // 2), budgets=budgets) for f, l in PAIRS for seed in (0, 1)}
     for (f, l, seed), search in searches.items():
         if search.inherited and log:
             log(f"{f} {l} search {seed}: {search.done} trials taken over from {search.inherited}")
@@ -380,7 +389,7 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
             cluster.close()
     study = {"budgets": list(budgets), "trials_per_search": n_trials, "max_trials": max_trials, "search_stopped": stopped, "training_agreement": {f"{f}-{l}": training_agreement(searches, (f, l), budgets) for f, l in PAIRS}, "train_seeds": list(TRAIN_SEEDS), "held_out_seeds": list(HELD_OUT_SEEDS), "stop_time": stop_time, "quick": quick, "searches": {}, "best": {}}
     for (friction, loop, seed), search in searches.items():
-        entry = {"trials": search.done, "inherited": search.inherited, "points": [], "convergence": {f"{b:g}": search.best_so_far(b) for b in budgets}}
+        entry = {"trials": search.done, "inherited": search.inherited, "inherited_trials": search.inherited_trials, "points": [], "convergence": {f"{b:g}": search.best_so_far(b) for b in budgets}}
         for b in budgets:
             chosen = None
             failed = []
@@ -409,14 +418,20 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
         study["best"][f"{friction}-{loop}"] = rows
     study["wall_time_s"] = time.perf_counter() - start
     study["search_time_s"] = search_time
+    write_report(study, out)
+    if log:
+        log(f"wrote {out / 'REPORT.md'}, {out / 'fairness.json'}, {out / 'fairness.png'} and {out / 'convergence.png'}")
+    return study
+
+
+def write_report(study: dict, out: str | Path) -> None:
+    """Write a fairness study's ``fairness.json``, ``fairness.png``, ``convergence.png`` and ``REPORT.md`` into ``out``."""
+    out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "fairness.json").write_text(json.dumps(study, indent=1) + "\n")
     _plot(study, out / "fairness.png")
     _plot_convergence(study, out / "convergence.png")
     (out / "REPORT.md").write_text(_report(study))
-    if log:
-        log(f"wrote {out / 'REPORT.md'}, {out / 'fairness.json'}, {out / 'fairness.png'} and {out / 'convergence.png'}")
-    return study
 
 
 LABELS = {("low", "cfc"): "CFC, low friction", ("low", "dsc"): "DSC, low friction", ("high", "dsc"): "DSC, high friction", ("high", "adsc"): "adaptive DSC, high friction"}
@@ -464,6 +479,9 @@ def _plot_convergence(study, path: Path) -> None:
                 n = [c[0] for c in curve if math.isfinite(c[1])]
                 e = [c[1] for c in curve if math.isfinite(c[1])]
                 ax.plot(n, e, dash, color=colour, label=f"{b:g} V, search {seed}")
+        taken = {study["searches"][f"{friction}-{loop}-{seed}"].get("inherited_trials", 0) for seed in (0, 1)} - {0}
+        for n0 in taken:  # trials taken over from an earlier study (other objectives or a narrower space)
+            ax.axvline(n0, color="grey", linestyle=":", linewidth=1)
         ax.set_yscale("log")
         ax.set_xlabel("trials")
         ax.set_title(LABELS[friction, loop], fontsize=10)
@@ -518,7 +536,11 @@ def _report(study) -> str:
 
     for k, b in enumerate(budgets):
         lines.append(f"| {b:g} | " + " | ".join(pair(best[f'{f}-{l}'][k]) for f, l in PAIRS) + " |")
-    lines += ["", "![convergence](convergence.png)", "", "## The chosen gains", ""]
+    lines += ["", "![convergence](convergence.png)", ""]
+    taken = sorted({e.get("inherited_trials", 0) for e in study["searches"].values()} - {0})
+    if taken:
+        lines += [f"Dotted lines: the first {' or '.join(map(str, taken))} trials of a search were taken over from an earlier study of the same pair (other objectives or a narrower space), their objectives recomputed from the runs they kept.", ""]
+    lines += ["## The chosen gains", ""]
     for f, l in PAIRS:
         lines.append(f"- {LABELS[f, l]}: " + "; ".join(
             f"{r['budget']:g} V: " + (", ".join(f"{k.partition('.')[2]} {v:.4g}" for k, v in r["best"]["gains"].items()) if r["best"] else "none") for r in best[f"{f}-{l}"]

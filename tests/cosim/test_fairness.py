@@ -23,7 +23,7 @@ def synthetic(gain_sets):
 
 
 def test_the_search_finds_the_known_front_and_never_an_inadmissible_set():
-    search = Search("synthetic", {"x": (0.1, 100.0)}, seed=3, defaults={"x": 1.0}, startup=10)
+    search = Search("synthetic", {"x": (0.1, 100.0)}, seed=3, defaults={"x": 1.0}, startup=10, budgets=(0.2, 0.5))
     for _ in range(15):
         search.step(synthetic, 4)
     assert search.done == 60
@@ -33,7 +33,7 @@ def test_the_search_finds_the_known_front_and_never_an_inadmissible_set():
         assert all(g["x"] / 10.0 <= budget for g in search.candidates(budget, 5))
     curve = search.best_so_far(0.2)
     assert len(curve) == 60 and all(a[1] >= b[1] for a, b in zip(curve, curve[1:]))  # best so far never rises
-    nothing = Search("none", {"x": (5.0, 100.0)}, seed=0, startup=2)
+    nothing = Search("none", {"x": (5.0, 100.0)}, seed=0, startup=2, budgets=(0.2, 0.5))
     nothing.step(synthetic, 5)
     assert nothing.candidates(0.2) == []  # nothing admissible: none returned, not the least bad
     assert on_bound({"x": 99.0}, {"x": (0.1, 100.0)}) == ["x"] and on_bound({"x": 3.0}, {"x": (0.1, 100.0)}) == []
@@ -108,6 +108,12 @@ def test_fairness_study_quick_writes_its_table_json_and_figure(tmp_path):
     size = journal.stat().st_size
     assert cli(["study", "fairness", "--quick", "--out", str(tmp_path)]) == 0  # resumes: every trial is already there
     assert journal.stat().st_size < 1.2 * size
+    assert cli(["study", "fairness", "--quick", "--max-trials", "12", "--out", str(tmp_path)]) == 0  # the pairs still apart get 4 more
+    extended = json.loads((tmp_path / "fairness.json").read_text())
+    for pair, agreed in study["training_agreement"].items():
+        counts = [extended["searches"][f"{pair}-{seed}"]["trials"] for seed in (0, 1)]
+        assert counts == ([8, 8] if agreed else [12, 12])
+    assert extended["search_stopped"] in ("agreement", "max trials") and extended["max_trials"] == 12
 
 
 def test_cosim_tune_writes_every_run_and_gains_that_cosim_run_loads(tmp_path, capsys):
