@@ -29,7 +29,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-__all__ = ["SPACES", "Search", "objectives", "constraints", "space_tag", "tune", "fairness_study", "BUDGETS", "PEAK_LIMIT", "TRAIN_SEEDS", "HELD_OUT_SEEDS", "on_bound"]
+__all__ = ["SPACES", "Search", "objectives", "constraints", "space_tag", "tune", "fairness_study", "BUDGETS", "PEAK_LIMIT", "TRAIN_SEEDS", "HELD_OUT_SEEDS", "on_bound", "REFERENCES", "reference_runs", "reference_results", "training_agreement", "write_report"]
 
 BUDGETS = (0.05, 0.1, 0.2, 0.5, 1.0, 2.0)
 PEAK_LIMIT = 12.0  # V
@@ -225,6 +225,19 @@ class Search:
         return out
 
 
+#: Gain sets found by other searches, run on the study's seeds beside it (:func:`reference_results`):
+#: a converged study finds sets at least as good. The independent search quoted in issue 15 (CFC at
+#: low friction, DSC at high friction) and the first study's DSC sets at low friction (commit
+#: f4ef331, a random search with local moves over narrow spaces, at 0.1, 0.2, 0.5 and 1 V).
+REFERENCES: tuple[tuple[str, str, str, dict[str, float]], ...] = (
+    ("issue 15's CFC set", "low", "cfc", {"cfc.P": 1600.0, "cfc.D": 57.0, "muscles.kp": 2.0, "muscles.ki": 20.0}),
+    ("issue 15's DSC set", "high", "dsc", {"dsc.Lambda1": 56.57, "dsc.K_d": 226.28, "muscles.Lambda2": 3.125, "muscles.Lambda3": 200.0, "muscles.mu1": 0.32, "muscles.mu2": 0.16}),
+    ("first study's DSC set, 0.1 V", "low", "dsc", {"dsc.Lambda1": 25.37, "dsc.K_d": 38.21, "muscles.Lambda2": 13.30, "muscles.Lambda3": 104.4, "muscles.mu1": 0.02794, "muscles.mu2": 0.03614}),
+    ("first study's DSC set, 0.2 V", "low", "dsc", {"dsc.Lambda1": 15.45, "dsc.K_d": 60.0, "muscles.Lambda2": 19.23, "muscles.Lambda3": 210.0, "muscles.mu1": 0.01401, "muscles.mu2": 0.01392}),
+    ("first study's DSC set, 0.5 V", "low", "dsc", {"dsc.Lambda1": 29.25, "dsc.K_d": 54.98, "muscles.Lambda2": 8.996, "muscles.Lambda3": 104.6, "muscles.mu1": 0.01163, "muscles.mu2": 0.008611}),
+    ("first study's DSC set, 1 V", "low", "dsc", {"dsc.Lambda1": 30.0, "dsc.K_d": 60.0, "muscles.Lambda2": 18.24, "muscles.Lambda3": 171.3, "muscles.mu1": 0.01196, "muscles.mu2": 0.007684}),
+)
+
 #: Trials added at a time to a pair whose two searches disagree, in :func:`fairness_study`.
 EXTEND = 40
 NOISE = {"plant.noise_force": 0.1, "plant.noise_omega": 0.005, "plant.noise_orientation": 0.001, "plant.noise_spindle": 0.05}
@@ -302,6 +315,33 @@ def training_agreement(searches: dict, pair: tuple[str, str], budgets: Sequence[
     return True
 
 
+def reference_runs(references: Sequence[tuple[str, str, str, dict]], stop_time: float, client, rig: str = "paper") -> list[list[dict]]:
+    """Run each reference set (label, friction, loop, gains) on the training and then the held-out seeds."""
+    return _evaluate_all([(loop, friction, gains, (*TRAIN_SEEDS, *HELD_OUT_SEEDS)) for _, friction, loop, gains in references], stop_time, client, rig)
+
+
+def reference_results(study: dict, references: Sequence[tuple[str, str, str, dict]], runs: list[list[dict]]) -> list[dict]:
+    """Compare each reference set's runs (:func:`reference_runs`) with ``study``'s best.
+
+    A set counts at the smallest budget where it is admissible on every seed; ``ratio`` is the
+    study's held-out best there over the set's held-out mean error (below 1: the study found better).
+    """
+    out = []
+    for (label, friction, loop, gains), rows in zip(references, runs):
+        rows = [r if r["status"] == "ok" else None for r in rows]
+        held = rows[len(TRAIN_SEEDS):]
+        entry = {"label": label, "friction": friction, "loop": loop, "gains": gains, "budget": None, "mean_error": None, "study_best": None, "ratio": None}
+        fits = [b for b in study["budgets"] if admissible(rows, b)]
+        if fits:
+            errors = [r["mean_error"] for r in held]
+            best = study["best"][f"{friction}-{loop}"][study["budgets"].index(fits[0])]["best"]
+            entry.update(budget=fits[0], mean_error=float(np.mean(errors)), min_error=float(np.min(errors)), max_error=float(np.max(errors)), voltage_noise=float(max(r["voltage_noise"] for r in rows)))
+            if best is not None:
+                entry.update(study_best=best["mean_error"], ratio=best["mean_error"] / entry["mean_error"])
+        out.append(entry)
+    return out
+
+
 def tune(loop: str, friction: str, budget: float, out: str | Path | None = None, scheduler=None, workers: int = 2, stop_time: float = 15.0, samples: int = 24, rounds: int = 2, log=print, rig: str = "paper") -> dict:
     """The best gains of ``loop`` on ``rig`` at one voltage-noise budget (V), chosen on the training seeds.
 
@@ -335,14 +375,15 @@ def tune(loop: str, friction: str, budget: float, out: str | Path | None = None,
     return {"budget": budget, "gains": best, "mean_error": s["mean_error"] if s else None, "voltage_noise": s["voltage_noise"] if s else None}
 
 
-def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, scheduler=None, workers: int = 2, log=print, rig: str = "paper", trials: int | None = None, max_trials: int | None = None, minutes: float | None = None) -> dict:
+def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, scheduler=None, workers: int = 2, log=print, rig: str = "paper", trials: int | None = None, max_trials: int | None = None, minutes: float | None = None, references: Sequence[tuple[str, str, str, dict]] = REFERENCES) -> dict:
     """Each controller at its best under noise, by budget: CFC, DSC (low friction) and DSC, adaptive DSC (high friction).
 
     Two independent searches per pair (sampler seeds 0 and 1), ``trials`` each (default 300;
     ``quick``: 8 trials of 2 s runs at three budgets), resumable from ``out/fairness.journal``.
     Then, up to ``max_trials`` per search, the pairs whose two searches still disagree on their
     training bests (:func:`training_agreement`) get :data:`EXTEND` more trials at a time. The
-    search stops between rounds after ``minutes`` (no limit by default). Then held-out selection.
+    search stops between rounds after ``minutes`` (no limit by default). Then held-out selection,
+    and the ``references`` (default :data:`REFERENCES`; ``quick``: the first) on the same seeds.
     Writes ``fairness.json``, ``fairness.png``, ``convergence.png`` and ``REPORT.md`` into ``out``.
     """
     from plant import load_rig
@@ -383,6 +424,8 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
                 unique.setdefault((friction, loop, json.dumps(gains, sort_keys=True)), gains)
         keys = list(unique)
         held = dict(zip(keys, _evaluate_all([(k[1], k[0], unique[k], HELD_OUT_SEEDS) for k in keys], stop_time, client, rig)))  # k: (friction, loop, gains)
+        references = () if str(rig) != "paper" else (references[:1] if quick else references)  # sets tuned on the paper rig
+        known = reference_runs(references, stop_time, client, rig)
     finally:
         client.close()
         if cluster is not None:
@@ -416,6 +459,7 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
                 agree = max(a["mean_error"], c["mean_error"]) / min(a["mean_error"], c["mean_error"]) <= 1.2
             rows.append({"budget": b, "best": best, "errors": [a["mean_error"], c["mean_error"]], "agree": agree})
         study["best"][f"{friction}-{loop}"] = rows
+    study["references"] = reference_results(study, references, known)
     study["wall_time_s"] = time.perf_counter() - start
     study["search_time_s"] = search_time
     write_report(study, out)
@@ -536,6 +580,17 @@ def _report(study) -> str:
 
     for k, b in enumerate(budgets):
         lines.append(f"| {b:g} | " + " | ".join(pair(best[f'{f}-{l}'][k]) for f, l in PAIRS) + " |")
+    if study.get("references"):
+        lines += ["", "## Sets found by other searches, on the same seeds", "",
+                  "Each set counts at the smallest budget where it is admissible on all six seeds; the last column is the study's held-out best there over the set's held-out mean (below 1: the study found better).", "",
+                  "| set | pair | budget (V) | held-out mean error (rad) | voltage noise (V) | study's best (rad) | study / set |", "| --- | --- | --- | --- | --- | --- | --- |"]
+        for r in study["references"]:
+            if r["budget"] is None:
+                lines.append(f"| {r['label']} | {LABELS[r['friction'], r['loop']]} | none admissible | - | - | - | - |")
+                continue
+            ratio = f"{r['ratio']:.2f}" if r["ratio"] is not None else "-"
+            best_text = f"{r['study_best']:.5f}" if r["study_best"] is not None else "none"
+            lines.append(f"| {r['label']} | {LABELS[r['friction'], r['loop']]} | {r['budget']:g} | {r['mean_error']:.5f} [{r['min_error']:.5f}-{r['max_error']:.5f}] | {r['voltage_noise']:.3f} | {best_text} | {ratio} |")
     lines += ["", "![convergence](convergence.png)", ""]
     taken = sorted({e.get("inherited_trials", 0) for e in study["searches"].values()} - {0})
     if taken:

@@ -93,27 +93,28 @@ def test_adaptive_dsc_at_its_defaults_stays_out_of_saturation_under_noise_at_low
 def test_fairness_study_quick_writes_its_table_json_and_figure(tmp_path):
     from cosim.cli import main as cli
 
-    assert cli(["study", "fairness", "--quick", "--out", str(tmp_path)]) == 0
+    assert cli(["study", "fairness", "--quick", "--max-trials", "12", "--out", str(tmp_path)]) == 0
     study = json.loads((tmp_path / "fairness.json").read_text())
     assert set(study["best"]) == {"low-cfc", "low-dsc", "high-dsc", "high-adsc"} and len(study["searches"]) == 8
     assert all(len(rows) == len(study["budgets"]) == 3 for rows in study["best"].values())
+    for pair in study["best"]:  # 8 trials each, then 4 more for the pairs whose searches were apart at 8
+        first = [[curve[7][1] for curve in study["searches"][f"{pair}-{seed}"]["convergence"].values()] for seed in (0, 1)]
+        apart = any((math.isinf(a) != math.isinf(b)) or (math.isfinite(a) and max(a, b) / min(a, b) > 1.2) for a, b in zip(*first))
+        assert [study["searches"][f"{pair}-{seed}"]["trials"] for seed in (0, 1)] == ([12, 12] if apart else [8, 8])
+    assert study["search_stopped"] in ("agreement", "max trials") and study["max_trials"] == 12
     for entry in study["searches"].values():
-        assert entry["trials"] == study["trials_per_search"]
         for point in entry["points"]:  # a reported point is a held-out evaluation
             assert point["mean_error"] is None or point["min_error"] <= point["mean_error"] <= point["max_error"]
     report = (tmp_path / "REPORT.md").read_text()
     assert "| budget (V) |" in report and "Do the two searches agree?" in report
+    (ref,) = study["references"]  # quick: the first reference set, on the same six seeds
+    assert ref["label"] == "issue 15's CFC set" and (ref["budget"] is None or ref["min_error"] <= ref["mean_error"] <= ref["max_error"])
+    assert "Sets found by other searches" in report
     assert (tmp_path / "fairness.png").stat().st_size > 10_000 and (tmp_path / "convergence.png").stat().st_size > 10_000
     journal = tmp_path / "fairness.journal"
     size = journal.stat().st_size
-    assert cli(["study", "fairness", "--quick", "--out", str(tmp_path)]) == 0  # resumes: every trial is already there
+    assert cli(["study", "fairness", "--quick", "--max-trials", "12", "--out", str(tmp_path)]) == 0  # resumes: every trial is already there
     assert journal.stat().st_size < 1.2 * size
-    assert cli(["study", "fairness", "--quick", "--max-trials", "12", "--out", str(tmp_path)]) == 0  # the pairs still apart get 4 more
-    extended = json.loads((tmp_path / "fairness.json").read_text())
-    for pair, agreed in study["training_agreement"].items():
-        counts = [extended["searches"][f"{pair}-{seed}"]["trials"] for seed in (0, 1)]
-        assert counts == ([8, 8] if agreed else [12, 12])
-    assert extended["search_stopped"] in ("agreement", "max trials") and extended["max_trials"] == 12
 
 
 def test_cosim_tune_writes_every_run_and_gains_that_cosim_run_loads(tmp_path, capsys):
