@@ -4,18 +4,22 @@ Every gain set runs with realistic sensor noise (:meth:`plant.faults.SensorNoise
 
 - **The search** is Optuna's multi-objective TPE sampler (``multivariate``, constraints): one
   search per controller and friction preset minimises the mean error and the voltage noise
-  together, each the worst over the *training* noise seeds, under the constraints peak ``|v|``
-  <= 12 V and a stable run (mean error < 0.5 rad); a failed run fails its trial. One search
-  returns the whole front, so every budget is answered from it: a search per budget would cost
-  the trials once per budget. Gains and filter constants are sampled in log scale over wide
-  spaces (:data:`SPACES`). Trials run on Dask through the sweep engine in ask-and-tell batches,
-  and the study lives in an Optuna journal file, so an interrupted study resumes.
+  together (:func:`objectives`: each the worst over the *training* noise seeds, in log10, the
+  voltage noise floored at the smallest budget) under the constraints peak ``|v|`` <= 12 V, a
+  stable run (mean error < 0.5 rad) and voltage noise within the largest budget
+  (:func:`constraints`); a failed run fails its trial. One search returns the whole front, so
+  every budget is answered from it: a search per budget would cost the trials once per budget.
+  Gains and filter constants are sampled in log scale over wide spaces (:data:`SPACES`). Trials
+  run on Dask through the sweep engine in ask-and-tell batches, and the study lives in an Optuna
+  journal file, so an interrupted study resumes.
 - **Held-out selection**: at each budget the candidates are the best trials whose training
   voltage noise is within it; each is evaluated on the *held-out* seeds, and the reported set is
   the best one admissible there too (every held-out run stable, within the budget, peak <= 12 V).
   The reported error is the mean over the held-out seeds, with their min-max.
-- **Convergence**: two independent searches (sampler seeds) per controller and preset; the
-  report compares their held-out bests at every budget and plots best-so-far against trials.
+- **Convergence**: two independent searches (sampler seeds) per controller and preset; pairs
+  whose searches still disagree get more trials; the report compares their held-out bests at
+  every budget, plots best-so-far against trials, and runs sets found by other searches
+  (:data:`REFERENCES`) on the same seeds.
 """
 
 from __future__ import annotations
@@ -29,7 +33,11 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-__all__ = ["SPACES", "Search", "objectives", "constraints", "space_tag", "tune", "fairness_study", "BUDGETS", "PEAK_LIMIT", "TRAIN_SEEDS", "HELD_OUT_SEEDS", "on_bound", "REFERENCES", "reference_runs", "reference_results", "training_agreement", "write_report"]
+__all__ = [
+    "SPACES", "BUDGETS", "PEAK_LIMIT", "TRAIN_SEEDS", "HELD_OUT_SEEDS", "REFERENCES",
+    "Search", "objectives", "constraints", "space_tag", "on_bound", "training_agreement",
+    "tune", "fairness_study", "reference_runs", "reference_results", "write_report",
+]
 
 BUDGETS = (0.05, 0.1, 0.2, 0.5, 1.0, 2.0)
 PEAK_LIMIT = 12.0  # V
