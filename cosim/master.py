@@ -26,19 +26,18 @@ Semantics (what the tests check):
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
 import shutil
+import signal
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Sequence
 
 import numpy as np
-
-import contextlib
-import signal
 
 from .fmi import CosimError, FMUFile, Instance, Interrupted
 from .system import SystemDescription

@@ -70,10 +70,14 @@ def _summary(runs: list[dict | None]) -> dict:
     }
 
 
+def _admits(summary: dict, budget: float) -> bool:
+    """A summary (:func:`_summary`) of runs that all finished, are stable, within the voltage-noise budget (V) and the peak-voltage limit."""
+    return summary["ok"] and summary["error"] < UNSTABLE and summary["voltage_noise"] <= budget and summary["peak"] <= PEAK_LIMIT
+
+
 def admissible(runs: list[dict | None], budget: float) -> bool:
     """Every run stable, within the voltage-noise budget (V) and the peak-voltage limit."""
-    s = _summary(runs)
-    return s["ok"] and s["error"] < UNSTABLE and s["voltage_noise"] <= budget and s["peak"] <= PEAK_LIMIT
+    return _admits(_summary(runs), budget)
 
 
 def on_bound(gains: dict, space: dict[str, tuple[float, float]]) -> list[str]:
@@ -149,10 +153,11 @@ class Search:
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         sampler = optuna.samplers.TPESampler(seed=self.seed, multivariate=True, constant_liar=True, n_startup_trials=self.startup)
         self.study = optuna.create_study(study_name=f"{self.name}@{space_tag(self.space, self.budgets)}", storage=self.storage, directions=["minimize", "minimize"], sampler=sampler, load_if_exists=True)
-        self._pending = [t for t in self.study.trials if t.state == TrialState.RUNNING]
-        if self.storage is not None and not self.study.trials:
+        known = self.study.get_trials(deepcopy=False)
+        self._pending = [t for t in known if t.state == TrialState.RUNNING]
+        if self.storage is not None and not known:
             self._inherit()
-        if self.defaults and not self.study.trials:
+        if self.defaults and not self.study.get_trials(deepcopy=False):
             self.study.enqueue_trial({k: float(np.clip(v, *self.space[k])) for k, v in self.defaults.items()})
 
     def _distributions(self) -> dict:
@@ -170,13 +175,13 @@ class Search:
         if not any(sources):
             return
         k = max(range(len(names)), key=lambda i: len(sources[i]))
-        copies = []
+        copies, distributions = [], self._distributions()
         for t in sorted(sources[k], key=lambda t: t.number):
             s = _summary(t.user_attrs["runs"])
             if s["ok"]:
-                copies.append(optuna.trial.create_trial(params=t.params, distributions=self._distributions(), values=objectives(s, self.budgets), user_attrs={"runs": t.user_attrs["runs"]}, constraints=constraints(s, self.budgets)))
+                copies.append(optuna.trial.create_trial(params=t.params, distributions=distributions, values=objectives(s, self.budgets), user_attrs={"runs": t.user_attrs["runs"]}, constraints=constraints(s, self.budgets)))
             else:
-                copies.append(optuna.trial.create_trial(state=TrialState.FAIL, params=t.params, distributions=self._distributions(), user_attrs={"runs": t.user_attrs["runs"]}))
+                copies.append(optuna.trial.create_trial(state=TrialState.FAIL, params=t.params, distributions=distributions, user_attrs={"runs": t.user_attrs["runs"]}))
         self.study.add_trials(copies)
         self.inherited, self.inherited_trials = names[k], len(copies)
 
@@ -184,7 +189,7 @@ class Search:
     def done(self) -> int:
         from optuna.trial import TrialState
 
-        return sum(t.state in (TrialState.COMPLETE, TrialState.FAIL) for t in self.study.trials)
+        return len(self.study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.FAIL)))
 
     def ask(self, n: int) -> list:
         """``n`` trials: first those an interrupted process left running, then new ones."""
@@ -216,18 +221,26 @@ class Search:
         """Completed trials in order, each as ``(number, gains, training summary)``."""
         from optuna.trial import TrialState
 
-        return [(t.number, dict(t.params), _summary(t.user_attrs["runs"])) for t in self.study.trials if t.state == TrialState.COMPLETE]
+        return [(t.number, dict(t.params), _summary(t.user_attrs["runs"])) for t in self.study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))]
+
+    def _ranked(self, budget: float) -> list[tuple[dict, dict]]:
+        """The trials admissible at ``budget`` on the training seeds, best training error first: ``(gains, summary)``."""
+        return [(g, s) for _, g, s in sorted((t for t in self.trials() if _admits(t[2], budget)), key=lambda t: t[2]["error"])]
 
     def candidates(self, budget: float, k: int = 2) -> list[dict]:
         """The ``k`` best gain sets admissible at ``budget`` on the training seeds."""
-        ok = [(s["error"], g) for _, g, s in self.trials() if s["ok"] and s["error"] < UNSTABLE and s["peak"] <= PEAK_LIMIT and s["voltage_noise"] <= budget]
-        return [g for _, g in sorted(ok, key=lambda x: x[0])[:k]]
+        return [g for g, _ in self._ranked(budget)[:k]]
+
+    def best(self, budget: float) -> tuple[dict, dict] | None:
+        """The best gain set admissible at ``budget`` on the training seeds and its training summary, or None."""
+        ranked = self._ranked(budget)
+        return ranked[0] if ranked else None
 
     def best_so_far(self, budget: float) -> list[tuple[int, float]]:
         """Best training error admissible at ``budget`` after each trial: ``(trials so far, error)``."""
         best, out = math.inf, []
         for n, (_, _, s) in enumerate(sorted(self.trials(), key=lambda t: t[0]), start=1):
-            if s["ok"] and s["error"] < UNSTABLE and s["peak"] <= PEAK_LIMIT and s["voltage_noise"] <= budget:
+            if _admits(s, budget):
                 best = min(best, s["error"])
             out.append((n, best))
         return out
@@ -312,10 +325,7 @@ def _search_until(searches: dict, n_trials: int, batch: int, stop_time: float, c
 def training_agreement(searches: dict, pair: tuple[str, str], budgets: Sequence[float], tolerance: float = 1.2) -> bool:
     """Whether the two searches of ``pair`` agree at every budget on their best training error (within ``tolerance`` x), or both find nothing."""
     for b in budgets:
-        best = []
-        for seed in (0, 1):
-            chosen = searches[(*pair, seed)].candidates(b, 1)
-            best.append(next(s["error"] for _, g, s in searches[(*pair, seed)].trials() if g == chosen[0]) if chosen else None)
+        best = [found[1]["error"] if found else None for found in (searches[(*pair, seed)].best(b) for seed in (0, 1))]
         if (best[0] is None) != (best[1] is None):
             return False
         if best[0] is not None and max(best) / min(best) > tolerance:
@@ -372,9 +382,7 @@ def tune(loop: str, friction: str, budget: float, out: str | Path | None = None,
         client.close()
         if cluster is not None:
             cluster.close()
-    chosen = search.candidates(budget, 1)
-    best = chosen[0] if chosen else None
-    s = next((summary for _, gains, summary in search.trials() if gains == best), None) if best else None
+    best, s = search.best(budget) or (None, None)
     if out is not None:
         out = Path(out)
         out.mkdir(parents=True, exist_ok=True)
