@@ -198,8 +198,11 @@ def load_system(loop: str | Path, layout: str = "distributed", rig="paper") -> S
     return read_ssd(path)
 
 
-def friction_overrides(friction: str, rig=None) -> dict[str, float]:
-    """The plant parameters of a friction preset, as ``{"plant.tau_s": ...}`` (per muscle or dof where the rig's FMUs have them so)."""
+def friction_overrides(friction: str | None, rig=None) -> dict[str, float]:
+    """The plant parameters of a friction preset, as ``{"plant.tau_s": ...}`` (per muscle or dof where the rig's FMUs have them so);
+    none for ``None`` or ``"file"`` (the rig file's own values)."""
+    if friction in (None, "file"):
+        return {}
     if friction not in FRICTION_PRESETS:
         raise SystemError(f"friction must be one of {', '.join(FRICTION_PRESETS)}, got {friction!r}")
     return plant_overrides(FRICTION_PRESETS[friction], rig)
@@ -257,7 +260,7 @@ def result_from(system: SystemDescription, recording: Recording, settings: dict,
 
 def run(
     loop: str | Path | SystemDescription = "dsc",
-    friction: str = "low",
+    friction: str | None = None,
     overrides: dict[str, float] | None = None,
     stop_time: float = 15.0,
     algorithm: str = "gauss-seidel",
@@ -272,14 +275,22 @@ def run(
     stream_to: str | Path | None = None,
     rig="paper",
     tendon_friction: str | None = None,
+    trajectory=None,
 ) -> CosimResult:
     """Run a closed loop through its FMUs with the multi-rate master.
+
+    Before anything runs, the trajectory is checked against the rig at the chosen friction
+    (:func:`controllers.feasibility.check_trajectory`: workspace and drives' limits); an
+    infeasible one raises its one-line reason. The metrics carry ``trajectory_scale`` (the share of
+    the default amplitude used, 1 unless the default had to shrink) and, when it shrank,
+    ``trajectory_note``.
 
     Parameters
     ----------
     loop : {"cfc", "dsc", "adsc"}, path to an ``.ssd`` file, or a SystemDescription
-    friction : {"low", "high"}
-        Friction preset applied to the component ``plant`` when the system has one (before ``overrides``).
+    friction : {"low", "high"} or None
+        Friction preset applied to the component ``plant`` when the system has one (before
+        ``overrides``); None (default) keeps the rig file's values (for the paper rig: ``low``).
     overrides : dict, optional
         ``{"component.parameter": value}``, e.g. ``{"dsc.Lambda1": 8}``.
     stop_time : float
@@ -305,6 +316,11 @@ def run(
         generated and its FMUs built on first use (cached by the rig file's hash).
     tendon_friction : {"loss", "coulomb"}, optional
         The plant's reading of eq. 58 (``plant.tendon_friction``; default: the rig's, ``loss``).
+    trajectory : path or TableTrajectory, optional
+        The user's motion, a CSV table (:func:`controllers.trajectory.load_trajectory`): the Reference
+        FMU is built carrying it (cached by the table's hash). A
+        :class:`~controllers.trajectory.RigTrajectory` sets the Reference FMU's profile parameters.
+        Default: the rig's default trajectory.
 
     Raises
     ------
@@ -314,17 +330,79 @@ def run(
     """
     from .fmucache import project_fmu_dir
 
+    from controllers.trajectory import RigTrajectory, TableTrajectory
+
     system = loop if isinstance(loop, SystemDescription) else load_system(loop, layout, rig)
-    fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir(rig=rig)
+    table = None
+    if isinstance(trajectory, TableTrajectory):
+        table = Path(trajectory.source)
+    elif isinstance(trajectory, RigTrajectory):
+        overrides = {**profile_overrides(trajectory), **(overrides or {})}
+    elif trajectory is not None:
+        table = Path(trajectory)
+    fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir(rig=rig, trajectory=table)
     if tendon_friction is not None:
         overrides = {**tendon_friction_overrides(tendon_friction), **(overrides or {})}
     with Master(system, fmu_dir, algorithm) as master:
-        return run_on(master, friction, overrides, stop_time, record_interval, progress, checkpoint, checkpoint_every, resume, faults, stream_to)
+        scale, note = check_before_run(master, friction, overrides, table)
+        result = run_on(master, friction, overrides, stop_time, record_interval, progress, checkpoint, checkpoint_every, resume, faults, stream_to)
+    result.metrics["trajectory_scale"] = scale
+    if note:
+        result.metrics["trajectory_note"] = note
+    if table is not None:
+        result.settings["trajectory"] = str(table)
+    return result
+
+
+def profile_overrides(trajectory) -> dict[str, float]:
+    """A :class:`~controllers.trajectory.RigTrajectory` as the Reference FMU's parameters (amplitude, axis per joint; duration)."""
+    joints = trajectory.rig.joints
+    out: dict[str, float] = {"reference.duration": trajectory.duration}
+    for k, j in enumerate(joints, start=1):
+        suffix = "" if len(joints) == 1 else f"[{k}]"
+        motion = trajectory.motions[j.name]
+        out[f"reference.amplitude_deg{suffix}"] = motion.sign * motion.amplitude_deg
+        out[f"reference.axis_deg{suffix}"] = motion.axis_deg
+    return out
+
+
+def check_before_run(master: Master, friction, overrides, table=None) -> tuple[float, str | None]:
+    """Check the loop's trajectory against its rig at ``friction`` before it runs (a loop of this project's:
+    a Plant and a Reference FMU built for a rig); the default trajectory's scale and note.
+
+    Raises
+    ------
+    InfeasibleTrajectory
+        The one-line reason (time, pose, torque, muscles at their limits).
+    """
+    from controllers.feasibility import check_trajectory, default_trajectory
+    from controllers.trajectory import JointMotion, RigTrajectory, load_trajectory
+
+    rig = master.rig_model
+    names = {c.name for c in master.system.components}
+    if rig is None or not {"plant", "reference"} <= names:
+        return 1.0, None
+    default = default_trajectory(rig)
+    if table is not None:
+        trajectory = load_trajectory(rig, table)
+        check_trajectory(rig.with_friction(None if friction in (None, "file") else friction), trajectory)
+        return 1.0, None
+    values = {k.partition(".")[2]: v for k, v in (overrides or {}).items() if k.startswith("reference.")}
+    motions = {}
+    for k, j in enumerate(rig.joints, start=1):
+        suffix = "" if len(rig.joints) == 1 else f"[{k}]"
+        base = default.trajectory.motions[j.name]
+        amplitude = float(values.get(f"amplitude_deg{suffix}", base.sign * base.amplitude_deg))
+        motions[j.name] = JointMotion(abs(amplitude), float(values.get(f"axis_deg{suffix}", base.axis_deg)), -1.0 if amplitude < 0 else 1.0)
+    trajectory = RigTrajectory(rig, float(values.get("duration", default.trajectory.duration)), motions)
+    check_trajectory(rig.with_friction(None if friction in (None, "file") else friction), trajectory)
+    changed = any(m != default.trajectory.motions[name] for name, m in motions.items())
+    return (1.0, None) if changed else (default.scale, default.note)
 
 
 def run_on(
     master: Master,
-    friction: str = "low",
+    friction: str | None = None,
     overrides: dict[str, float] | None = None,
     stop_time: float = 15.0,
     record_interval: float = 5e-3,

@@ -116,12 +116,13 @@ def _run(args) -> int:
         print(f"error: {error}", file=sys.stderr)
         return 2
     suffix = "" if args.rig == "paper" else f"-{rig.name}"
-    out = Path(args.out or f"results/{Path(args.loop).stem}-{args.friction}{suffix}")
+    friction = None if args.friction == "file" else args.friction
+    out = Path(args.out or f"results/{Path(args.loop).stem}{'' if friction is None else '-' + friction}{suffix}")
     problem = output_folder_problem(out)
     if problem:
         print(f"error: {problem}", file=sys.stderr)
         return 2
-    for what, path in (("--resume", args.resume), ("--gains", args.gains)):
+    for what, path in (("--resume", args.resume), ("--gains", args.gains), ("--trajectory", args.trajectory)):
         if path and not Path(path).is_file():
             print(f"error: {what} {path} does not exist (or is not a file)", file=sys.stderr)
             return 2
@@ -129,10 +130,11 @@ def _run(args) -> int:
         overrides = {**load_gains(args.gains, args.layout, rig.n_muscles), **parse_set(args.set)} if args.gains else parse_set(args.set)
         faults = faults_from(args)
         result = run(
-            args.loop, args.friction, overrides, args.stop_time, args.algorithm, args.fmu_dir,
+            args.loop, friction, overrides, args.stop_time, args.algorithm, args.fmu_dir,
             progress=Progress(f"{Path(args.loop).stem} {args.friction}"),
             checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every, resume=args.resume, layout=args.layout,
             faults=faults, stream_to=(out / "results.csv") if args.stream else None, rig=rig, tendon_friction=args.tendon_friction,
+            trajectory=args.trajectory,
         )
     except Interrupted as error:  # Ctrl-C or SIGTERM: what was computed, one line, the shell's exit code
         wrote = ""
@@ -162,10 +164,26 @@ def _run(args) -> int:
 
         print(f"wrote the reference {save_reference(result, args.save_reference)}")
     m = result.metrics
+    if m.get("trajectory_note"):
+        print(m["trajectory_note"])
     if "qp_fallbacks" in m and m["qp_fallbacks"]:
         print(f"the force distribution fell back to the relaxed problem {m['qp_fallbacks']} times")
     print(f"mean error {m['mean_error']:.5f} rad, RMS {m['rms_error']:.5f} rad, max {m['max_error']:.5f} rad; mean |v| {m['mean_effort']:.3f} V, max |v| {m['max_effort']:.2f} V")
     print(f"wrote {out / 'results.csv'}, {out / 'metrics.json'} and {out / 'errors.png'}")
+    return 0
+
+
+def _import_rig(args) -> int:
+    from plant import RigFileError, import_mjcf
+
+    try:
+        report = import_mjcf(args.source, args.out)
+    except RigFileError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    print(report.to_markdown())
+    print(f"wrote {args.out} and {Path(args.out).with_suffix('.import.md')}" + (f" and {len(report.assets)} asset(s) in {Path(args.out).stem}_assets/" if report.assets else ""))
+    print(f"next: cosim build --rig {args.out} --out build/fmus-{Path(args.out).stem}; cosim run dsc --rig {args.out}")
     return 0
 
 
@@ -216,10 +234,16 @@ def main(argv=None) -> int:
     build = commands.add_parser("build", help="build all FMUs (same as python -m fmus)")
     build.add_argument("--out", default="build/fmus", help="destination folder (default: build/fmus)")
     build.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
+    build.add_argument("--trajectory", default=None, help="a CSV table of joint coordinates over time (time, then a column per joint coordinate) for the Reference FMU to carry and follow")
+
+    import_rig = commands.add_parser("import-rig", help="translate a published MuJoCo model (MyoSuite, MuJoCo's model folder) into a rig, with a report")
+    import_rig.add_argument("source", help="the MJCF file as published")
+    import_rig.add_argument("--out", required=True, help="the rig file to write (.xml); its report goes beside it as .import.md")
 
     run = commands.add_parser("run", help="run a closed loop through its FMUs")
     run.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
-    run.add_argument("--friction", choices=("low", "high"), default="low", help="friction preset of the plant (default: low)")
+    run.add_argument("--friction", choices=("file", "low", "high"), default="file", help="friction of the plant: the rig file's own values (default; the paper rig's are the low preset) or a preset on top of them")
+    run.add_argument("--trajectory", default=None, help="a CSV table of joint coordinates over time to follow (default: the rig's default trajectory)")
     run.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
     run.add_argument("--stop-time", type=float, default=15.0, help="simulated time in s (default: 15)")
     run.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"), default="gauss-seidel", help="master algorithm (default: gauss-seidel)")
@@ -255,7 +279,7 @@ def main(argv=None) -> int:
     export = commands.add_parser("export-osp", help="write a loop as an OSP system structure for libcosim")
     export.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
     export.add_argument("dir", help="folder to write OspSystemStructure.xml and the FMUs into")
-    export.add_argument("--friction", choices=("low", "high"), default="low", help="friction preset of the plant (default: low)")
+    export.add_argument("--friction", choices=("file", "low", "high"), default="file", help="friction of the plant: the rig file's own values (default) or a preset")
     export.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
     export.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's, built on demand)")
     export.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
@@ -265,7 +289,7 @@ def main(argv=None) -> int:
     ssp.add_argument("out", help="the .ssp file to write")
     ssp.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
     ssp.add_argument("--layout", choices=("distributed", "bank"), default="distributed")
-    ssp.add_argument("--friction", choices=("low", "high"), default="low", help="friction preset of the plant (default: low)")
+    ssp.add_argument("--friction", choices=("file", "low", "high"), default="file", help="friction of the plant: the rig file's own values (default) or a preset")
     ssp.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="a parameter value, written as a parameter binding (repeatable)")
     ssp.add_argument("--step", type=float, default=None, metavar="S", help="one communication step for every component (default: each its own)")
     ssp.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's for the rig, built on demand)")
@@ -324,7 +348,7 @@ def main(argv=None) -> int:
         from fmus.build import build_all
 
         try:
-            for path in build_all(Path(args.out), rig=args.rig):
+            for path in build_all(Path(args.out), rig=args.rig, trajectory=args.trajectory):
                 print(path)
         except ValueError as error:
             print(f"error: {error}", file=sys.stderr)
@@ -332,6 +356,8 @@ def main(argv=None) -> int:
         return 0
     if args.command == "run":
         return _run(args)
+    if args.command == "import-rig":
+        return _import_rig(args)
     if args.command == "reproduce":
         from .reproduce import main as reproduce_main
 

@@ -15,6 +15,8 @@ from pathlib import Path
 import numpy as np
 
 from controllers import ReferenceTrajectory, RigTrajectory
+from controllers.feasibility import check_trajectory, default_trajectory
+from controllers.trajectory import TableTrajectory, load_trajectory
 from controllers.adaptive import AdaptiveDSCCentral
 from controllers.cfc import CFCCentral, ForceController
 from controllers.dsc import DSCCentral, DSCMuscle
@@ -46,6 +48,9 @@ class DirectResult:
     f: np.ndarray
     rig: Rig | None = None
     controllers: dict = field(default_factory=dict)
+    #: The share of the default amplitude used (1 unless the default trajectory had to shrink), and why it shrank.
+    trajectory_scale: float = 1.0
+    trajectory_note: str | None = None
 
     @property
     def joint_errors(self) -> np.ndarray:
@@ -60,7 +65,7 @@ class DirectResult:
     def metrics(self) -> dict[str, float]:
         """Mean, RMS and max of :attr:`angle_error` (rad), the mean and max of each joint's error, mean and peak ``|v|`` (V)."""
         e, v = self.angle_error, np.abs(self.v)
-        out = {"mean_error": float(e.mean()), "rms_error": float(np.sqrt(np.mean(e * e))), "max_error": float(e.max()), "mean_effort": float(v.mean()), "max_effort": float(v.max())}
+        out = {"mean_error": float(e.mean()), "rms_error": float(np.sqrt(np.mean(e * e))), "max_error": float(e.max()), "mean_effort": float(v.mean()), "max_effort": float(v.max()), "trajectory_scale": self.trajectory_scale}
         for j, column in zip(self.rig.joints, self.joint_errors.T):
             out[f"mean_error_{j.name}"] = float(column.mean())
             out[f"max_error_{j.name}"] = float(column.max())
@@ -71,7 +76,7 @@ def run_direct(
     loop: str,
     friction: str | None = "low",
     stop_time: float = 15.0,
-    trajectory: ReferenceTrajectory | RigTrajectory | None = None,
+    trajectory: "ReferenceTrajectory | RigTrajectory | TableTrajectory | str | Path | None" = None,
     plant_params: RigParameters | None = None,
     controller_params: RigParameters | None = None,
     cfc: CFCGains | None = None,
@@ -89,7 +94,11 @@ def run_direct(
         The plant's friction preset; ``None`` keeps the rig file's values. The controllers'
         models are friction-free.
     trajectory : optional
-        Default: :class:`~controllers.RigTrajectory` of the rig (the paper's profile on every joint).
+        A trajectory object, or the path of a CSV table (:func:`controllers.trajectory.load_trajectory`).
+        Default: the rig's default trajectory (:func:`controllers.feasibility.default_trajectory`:
+        the paper's profile on every joint, inside the workspace, shrunk where the drives cannot
+        follow it). Checked against the plant's rig before the run
+        (:func:`controllers.feasibility.check_trajectory`).
     plant_params, controller_params : RigParameters, optional
         The paper rig's parameter sets for the plant and the controllers' model (model mismatch);
         they replace ``rig`` and ``friction``.
@@ -104,7 +113,14 @@ def run_direct(
     else:
         model_rig = load_rig(rig)
         plant_rig = model_rig.with_friction(friction)
-    trajectory = trajectory or RigTrajectory(model_rig)
+    scale, note = 1.0, None
+    if trajectory is None:
+        default = default_trajectory(model_rig)
+        trajectory, scale, note = default.trajectory, default.scale, default.note
+    elif isinstance(trajectory, (str, Path)):
+        trajectory = load_trajectory(model_rig, trajectory)
+    if not isinstance(trajectory, ReferenceTrajectory):
+        check_trajectory(plant_rig, trajectory)
     plant = Plant(plant_rig, alpha0=trajectory.at(0.0)[0])
     m = plant_rig.n_muscles
     drives = [model_rig.muscle_parameters(i) for i in range(m)]
@@ -139,7 +155,7 @@ def run_direct(
         plant.step(v, PLANT_STEP)
     alpha_d, omega_d, _ = trajectory.at(n_ticks * PLANT_STEP)
     record(n_ticks * PLANT_STEP)  # the stop time: recorded, nothing steps
-    return DirectResult(**{k: np.array(val) for k, val in rows.items()}, rig=plant_rig, controllers={"central": central, "muscles": muscles})
+    return DirectResult(**{k: np.array(val) for k, val in rows.items()}, rig=plant_rig, controllers={"central": central, "muscles": muscles}, trajectory_scale=scale, trajectory_note=note)
 
 
 #: The runs of :func:`run_table`: each loop with default gains at both friction presets.

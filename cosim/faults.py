@@ -101,6 +101,11 @@ class Faults:
             for c in controllers:
                 out.update({f"{c}.{name}": value * self.mismatch["stiffness"] for name, value in nominal("K").items()})
         if "friction" in self.mismatch:
-            for k, v in FRICTION_PRESETS[friction].items():
+            if friction in FRICTION_PRESETS:
+                base = FRICTION_PRESETS[friction]
+            else:  # the rig file's own values (the first dof's and muscle's where they differ)
+                loaded = load_rig(rig)
+                base = {"tau_s": float(loaded.joint_friction["tau_s"][0]), "tau_c": float(loaded.joint_friction["tau_c"][0]), "mu_c": float(loaded.muscle["mu_c"][0])}
+            for k, v in base.items():
                 out[f"plant.{k}"] = float(np.clip(v * self.mismatch["friction"], 0.0, 0.95 if k == "mu_c" else np.inf))
         return out

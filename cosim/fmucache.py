@@ -35,16 +35,36 @@ def source_hash() -> str:
     return digest.hexdigest()[:16]
 
 
-def project_fmu_dir(progress=None, rig="paper") -> Path:
+def project_fmu_dir(progress=None, rig="paper", trajectory=None) -> Path:
     """A folder holding every project FMU built for ``rig`` from the current sources (built once, then reused).
 
     ``rig`` is a rig, its name or an MJCF path; a bad rig file raises its error before anything is built.
+    ``trajectory``, the path of a CSV table: the Reference FMU carries it (the other FMUs are the rig's).
     """
-    from fmus.build import build_all
+    from fmus.build import build_all, build_fmu, check_table
     from plant import load_rig
     from plant.compiled import cache_root
 
     rig = load_rig(rig)
+    if trajectory is not None:
+        table = check_table(rig, trajectory)
+        plain = project_fmu_dir(progress, rig)
+        target = cache_root() / f"{plain.name}-{hashlib.sha256(table.read_bytes()).hexdigest()[:12]}"
+        if not (target / "Reference.fmu").is_file():
+            staging = Path(tempfile.mkdtemp(prefix=".fmus-", dir=target.parent))
+            try:
+                for name in PROJECT_FMUS:
+                    if name != "Reference":
+                        shutil.copy2(plain / f"{name}.fmu", staging / f"{name}.fmu")
+                build_fmu("Reference", staging, rig, table)
+                try:
+                    os.replace(staging, target)
+                except OSError:  # another process built them first
+                    shutil.rmtree(staging, ignore_errors=True)
+            finally:
+                if staging.exists():
+                    shutil.rmtree(staging, ignore_errors=True)
+        return target
     target = cache_root() / f"fmus-{source_hash()}-{rig.digest[:12]}"
     if all((target / f"{name}.fmu").is_file() for name in PROJECT_FMUS):
         return target

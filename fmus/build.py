@@ -74,14 +74,15 @@ def _load_slave_class(script: Path, name: str):
     return getattr(module, name)
 
 
-def _complete_model_description(xml: bytes, table, feedthrough: bool, rig=None, name: str = "") -> bytes:
+def _complete_model_description(xml: bytes, table, feedthrough: bool, rig=None, name: str = "", trajectory_digest: str = "") -> bytes:
     root = ET.fromstring(xml)
     if rig is not None:
         import uuid
 
         from cosim.fmucache import source_hash
 
-        root.set("guid", "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"msk-cosim:{name}:{rig.digest}:{source_hash()}")) + "}")
+        tail = f":{trajectory_digest}" if trajectory_digest else ""
+        root.set("guid", "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"msk-cosim:{name}:{rig.digest}:{source_hash()}{tail}")) + "}")
         root.set("description", f"{root.get('description', '')} (rig '{rig.name}')")
     for element in root.iter():
         element.text = element.text.strip() or None if element.text else None
@@ -134,19 +135,33 @@ def fmu_rig_info(fmu: str | Path) -> dict | None:
     return None if rig is None else dict(rig.attrib)
 
 
-def build_fmu(name: str, out: Path, rig="paper") -> Path:
-    """Build the FMU ``name`` (a key of :data:`fmus.FMUS`) for ``rig`` into ``out/<name>.fmu``."""
+def build_fmu(name: str, out: Path, rig="paper", trajectory=None) -> Path:
+    """Build the FMU ``name`` (a key of :data:`fmus.FMUS`) for ``rig`` into ``out/<name>.fmu``.
+
+    ``trajectory`` (the path of a CSV table, :func:`controllers.trajectory.load_trajectory`) goes
+    into the Reference FMU's resources; the other FMUs ignore it.
+    """
     if name not in FMUS:
         raise ValueError(f"unknown FMU {name!r}; known: {sorted(FMUS)}")
-    return build_script(ROOT / "fmus" / FMUS[name], name, out, rig)
+    return build_script(ROOT / "fmus" / FMUS[name], name, out, rig, trajectory if name == "Reference" else None)
 
 
-def build_script(script: Path, name: str, out: Path, rig="paper") -> Path:
+def check_table(rig, trajectory) -> Path:
+    """The trajectory table ``trajectory`` checked for ``rig`` (columns, rows, workspace, drives); its path."""
+    from controllers.feasibility import check_trajectory
+    from controllers.trajectory import load_trajectory
+
+    check_trajectory(rig, load_trajectory(rig, trajectory))
+    return Path(trajectory)
+
+
+def build_script(script: Path, name: str, out: Path, rig="paper", trajectory=None) -> Path:
     """Build the slave class ``name`` of ``script`` (a :class:`~fmus.slave.TableSlave`) into ``out/<name>.fmu``.
 
     The script's file name is its module name inside the FMU: it must be unique
     among all FMUs loaded into one process. A slave that ``uses_rig`` is built for
-    ``rig`` (a rig, its name or an MJCF path), which it then carries in its resources.
+    ``rig`` (a rig, its name or an MJCF path), which it then carries in its resources
+    with its assets (meshes). ``trajectory``: a CSV table carried as ``resources/trajectory.csv``.
     """
     from pythonfmu.builder import FmuBuilder
 
@@ -167,13 +182,27 @@ def build_script(script: Path, name: str, out: Path, rig="paper") -> Path:
         shutil.copy2(script, staged_script)
         (staging / RIG_FILE).mkdir()
         (staging / RIG_FILE / f"{_file_name(rig)}.xml").write_text(rig.text)
+        for relative, data in rig.assets.items():
+            (staging / RIG_FILE / relative).parent.mkdir(parents=True, exist_ok=True)
+            (staging / RIG_FILE / relative).write_bytes(data)
+        extra = []
+        digest = ""
+        if trajectory is not None:
+            import hashlib
+
+            from .reference_fmu import TRAJECTORY_FILE
+
+            table = check_table(rig, trajectory)
+            shutil.copyfile(table, staging / TRAJECTORY_FILE)
+            extra.append(staging / TRAJECTORY_FILE)
+            digest = hashlib.sha256(table.read_bytes()).hexdigest()
         if str(staging) not in sys.path:
             sys.path.insert(0, str(staging))
         try:
             built = FmuBuilder.build_FMU(
                 staged_script,
                 dest=staging / "fmu",
-                project_files=[staging / p for p in PACKAGES] + [staging / RIG_FILE],
+                project_files=[staging / p for p in PACKAGES] + [staging / RIG_FILE] + extra,
                 canGetAndSetFMUstate=True,
                 canSerializeFMUstate=True,
             )
@@ -187,7 +216,7 @@ def build_script(script: Path, name: str, out: Path, rig="paper") -> Path:
             for item in source.infolist():
                 data = source.read(item.filename)
                 if item.filename == "modelDescription.xml":
-                    data = _complete_model_description(data, table, slave.feedthrough, rig if getattr(slave, "uses_rig", False) else None, name)
+                    data = _complete_model_description(data, table, slave.feedthrough, rig if getattr(slave, "uses_rig", False) else None, name, digest)
                 sink.writestr(item, data)
             sink.writestr("resources/requirements.txt", requirements)
     return target
@@ -198,12 +227,15 @@ def _file_name(rig) -> str:
     return "".join(c if c.isalnum() or c in "-_" else "_" for c in rig.name) or "rig"
 
 
-def build_all(out: Path, names=None, rig="paper") -> list[Path]:
-    """Build the FMUs ``names`` (default: all of :data:`fmus.FMUS`) for ``rig`` into ``out``."""
+def build_all(out: Path, names=None, rig="paper", trajectory=None) -> list[Path]:
+    """Build the FMUs ``names`` (default: all of :data:`fmus.FMUS`) for ``rig`` into ``out``; the Reference
+    FMU carries the trajectory table ``trajectory`` when one is given."""
     from plant import load_rig
 
-    rig = load_rig(rig)  # a bad rig file fails here, before anything is built
-    return [build_fmu(name, out, rig) for name in (names or FMUS)]
+    rig = load_rig(rig)  # a bad rig file or table fails here, before anything is built
+    if trajectory is not None:
+        check_table(rig, trajectory)
+    return [build_fmu(name, out, rig, trajectory) for name in (names or FMUS)]
 
 
 def main(argv=None) -> int:
@@ -212,10 +244,11 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m fmus", description="Build the project's FMUs.")
     parser.add_argument("--out", default="build/fmus", help="destination folder (default: build/fmus)")
     parser.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
+    parser.add_argument("--trajectory", default=None, help="a CSV table of joint coordinates over time for the Reference FMU to carry and follow")
     parser.add_argument("names", nargs="*", help=f"FMUs to build (default: all of {', '.join(FMUS)})")
     args = parser.parse_args(argv)
     try:
-        for path in build_all(Path(args.out), args.names or None, args.rig):
+        for path in build_all(Path(args.out), args.names or None, args.rig, args.trajectory):
             print(path)
     except ValueError as error:
         parser.error(str(error))

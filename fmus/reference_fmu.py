@@ -1,14 +1,27 @@
-"""Reference FMU: the desired trajectory of SPEC section 2 for every joint of the rig (thin slave over :mod:`controllers.trajectory`)."""
+"""Reference FMU: the desired trajectory for every joint of the rig (thin slave over :mod:`controllers.trajectory`).
+
+Built plainly, it moves every joint along the paper's profile from the home pose, inside the rig's
+workspace (its default amplitudes are :func:`controllers.feasibility.default_trajectory`'s). Built
+with a table (``cosim build --trajectory motion.csv``), it carries the table in its resources
+(``resources/trajectory.csv``) and follows it; the profile's parameters are then unused. Either
+way it checks the trajectory at initialisation (workspace, drives' limits) and fails with the
+reason when the rig cannot follow it.
+"""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from pythonfmu.default_experiment import DefaultExperiment
 
-from controllers.trajectory import JointMotion, RigTrajectory
+from controllers.feasibility import check_trajectory, default_trajectory
+from controllers.trajectory import JointMotion, RigTrajectory, load_trajectory
 from fmus.slave import TableSlave, Variable
 from fmus.tables import signal_variables
 
 STEP = 5e-3
+#: Where a Reference FMU built with a table carries it, relative to its resources folder.
+TRAJECTORY_FILE = "trajectory.csv"
 
 
 def _names(rig, base: str) -> list[str]:
@@ -27,12 +40,12 @@ class Reference(TableSlave):
 
     @classmethod
     def variables(cls, rig) -> list[Variable]:
-        default = JointMotion()
+        motions = default_trajectory(rig).trajectory.motions
         table = [
-            Variable(name, "parameter", "deg", f"azimuth of the rotation axis in the parent's X-Y plane, joint '{j.name}'" + ("" if j.kind == "ball" else " (unused: a hinge turns about its axis)"), default.axis_deg)
+            Variable(name, "parameter", "deg", f"azimuth of the rotation axis in the parent's X-Y plane, joint '{j.name}'" + ("" if j.kind == "ball" else " (unused: a hinge turns about its axis)"), motions[j.name].axis_deg)
             for name, j in zip(_names(rig, "axis_deg"), rig.joints)
         ]
-        table += [Variable(name, "parameter", "deg", f"peak angle (signed), joint '{j.name}'", default.amplitude_deg) for name, j in zip(_names(rig, "amplitude_deg"), rig.joints)]
+        table += [Variable(name, "parameter", "deg", f"peak angle (signed), joint '{j.name}'", motions[j.name].sign * motions[j.name].amplitude_deg) for name, j in zip(_names(rig, "amplitude_deg"), rig.joints)]
         table.append(Variable("duration", "parameter", "s", "period of the up-and-back motion", 15.0))
         table += signal_variables(rig, "alpha_d", "pose", "output", "1", "desired pose")
         table += signal_variables(rig, "omega_d", "dof", "output", "rad/s", "desired velocity (ball: body-frame angular velocity)")
@@ -41,11 +54,16 @@ class Reference(TableSlave):
 
     def initialize(self) -> None:
         rig = self.rig
-        motions = {}
-        for j, axis, amplitude in zip(rig.joints, _names(rig, "axis_deg"), _names(rig, "amplitude_deg")):
-            a = self.value(amplitude)
-            motions[j.name] = JointMotion(amplitude_deg=abs(a), axis_deg=self.value(axis), sign=-1.0 if a < 0 else 1.0)
-        self.trajectory = RigTrajectory(rig, self.value("duration"), motions)
+        table = Path(self.resources or ".") / TRAJECTORY_FILE
+        if table.is_file():
+            self.trajectory = load_trajectory(rig, table)
+        else:
+            motions = {}
+            for j, axis, amplitude in zip(rig.joints, _names(rig, "axis_deg"), _names(rig, "amplitude_deg")):
+                a = self.value(amplitude)
+                motions[j.name] = JointMotion(amplitude_deg=abs(a), axis_deg=self.value(axis), sign=-1.0 if a < 0 else 1.0)
+            self.trajectory = RigTrajectory(rig, self.value("duration"), motions)
+        check_trajectory(rig, self.trajectory)
         self._outputs = (self.group("alpha_d"), self.group("omega_d"), self.group("omega_dot_d"))
         self._publish(self.start_time)
 

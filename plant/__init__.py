@@ -11,6 +11,7 @@ from .friction import joint_friction, tendon_transmission
 from .mjskeleton import MuJoCoSkeleton, SkeletonTerms
 from .muscles import muscle_jacobian, muscle_lengths, spindle_acceleration, spring_extension, spring_force
 from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, MuscleParameters, RigParameters
+from .mjcf_import import ImportReport, import_mjcf
 from .rig import RIGS, Joint, Rig, RigFileError, load_rig
 from .simulator import Plant
 from .skeleton import Skeleton, SphericalJoint
@@ -18,6 +19,7 @@ from .statics import minimum_norm_forces, rig_pretension, static_pretension
 
 __all__ = [
     "FRICTION_PRESETS",
+    "ImportReport",
     "JOINT_FRICTION_FIELDS",
     "MUSCLE_FIELDS",
     "Joint",
@@ -32,6 +34,7 @@ __all__ = [
     "Skeleton",
     "SkeletonTerms",
     "SphericalJoint",
+    "import_mjcf",
     "joint_friction",
     "load_rig",
     "minimum_norm_forces",

@@ -17,11 +17,20 @@ A rig file is an ordinary MJCF model:
   eq. 58 for the whole rig: ``msk:tendon_friction`` 1 (loss) or 2 (coulomb), ``msk:l_dot_eps``.
   Every value is validated with the range of the :class:`~plant.RigParameters` field of the same name.
 - **Initial pose**: the keyframe named ``home`` if there is one, else ``qpos0``.
+- **Workspace**: a joint's ``range`` (hinge: lower and upper angle; ball: the largest rotation
+  from the zero pose) bounds where the trajectories go (:mod:`controllers.workspace`). It is not a
+  limit: the plant computes no limit or contact forces.
+- **Rotor and reflected inertia**: a joint's ``armature`` is part of MuJoCo's mass matrix, so the
+  plant and the controllers' models both have it.
+- **Assets**: meshes (and textures, height fields, skins) at paths inside the rig's folder are part
+  of the rig (:attr:`Rig.assets`) and travel with it into its FMUs.
 
-Refused, with an error naming the file and the element: free and slide joints, joint limits,
-equality constraints, actuators, fixed tendons, tendon limits, and MuJoCo's own passive elements
-that would count twice (joint ``damping``, ``frictionloss``, ``armature``, ``stiffness``;
-tendon ``stiffness``, ``damping``, ``frictionloss``, ``armature``).
+Refused, with an error naming the file and the element: free and slide joints, equality
+constraints, actuators, fixed tendons, tendon limits, ``<include>`` (a rig is one file), assets
+outside the rig's folder, and MuJoCo's own passive elements that would count twice (joint
+``damping``, ``frictionloss``, ``stiffness``; tendon ``stiffness``, ``damping``,
+``frictionloss``, ``armature``). Each of these messages ends with the way out:
+``cosim import-rig FILE --out RIG.xml`` (:func:`plant.import_mjcf`) translates a published model.
 """
 
 from __future__ import annotations
@@ -42,6 +51,8 @@ __all__ = ["Rig", "Joint", "load_rig", "RIGS", "RigFileError", "stable_substeps"
 RIGS = {"paper": Path(__file__).with_name("rigs") / "paper.xml", "arm": Path(__file__).with_name("rigs") / "arm.xml"}
 
 _PREFIX = "msk:"
+#: The way out that ends every refusal of a file as published (:func:`plant.import_mjcf`).
+IMPORT_HINT = "cosim import-rig FILE --out RIG.xml translates a published model"
 _JOINT_TYPES = {0: "free", 1: "ball", 2: "slide", 3: "hinge"}
 _WRAP_JOINT, _WRAP_SITE = 1, 3  # mjtWrap: a fixed tendon's element, a site on a spatial tendon's path
 
@@ -100,19 +111,26 @@ class Rig:
     tendon_friction : {"loss", "coulomb"}
         The reading of eq. 58 (see :class:`~plant.RigParameters`); ``l_dot_eps`` (m/s) its
         regularisation speed.
+    assets : dict of str to bytes
+        The files the rig file names (meshes, textures), by their paths relative to its folder.
     digest : str
-        SHA-256 of the rig file's text.
+        SHA-256 of the rig file's text (and of its assets, when it has any).
     """
 
     def __init__(
         self, model, *, name: str, path: Path | None, text: str, muscle: Mapping[str, np.ndarray], joint_friction: Mapping[str, np.ndarray], home: np.ndarray,
-        tendon_friction: str = "loss", l_dot_eps: float = 0.005,
+        tendon_friction: str = "loss", l_dot_eps: float = 0.005, assets: Mapping[str, bytes] | None = None,
     ) -> None:
         self.model = model
         self.name = name
         self.path = path
         self.text = text
-        self.digest = hashlib.sha256(text.encode()).hexdigest()
+        self.assets = dict(sorted((assets or {}).items()))
+        digest = hashlib.sha256(text.encode())
+        for relative, data in self.assets.items():
+            digest.update(relative.encode())
+            digest.update(data)
+        self.digest = digest.hexdigest()
         self.joints = _joints(model)
         self.muscle_names = tuple(model.tendon(i).name or f"muscle{i + 1}" for i in range(model.ntendon))
         self.muscle = {k: _frozen(muscle[k]) for k in MUSCLE_FIELDS}
@@ -160,6 +178,13 @@ class Rig:
         for j in self.joints:
             names += [f"{j.name}_{a}" for a in ("eta", "ex", "ey", "ez")] if j.kind == "ball" else [j.name]
         return tuple(names)
+
+    @property
+    def joint_ranges(self) -> dict[str, tuple[float, float] | None]:
+        """Each joint's range (rad) from the file, or None: a hinge's ``(lower, upper)`` angle, a
+        ball's ``(0, largest rotation from the zero pose)``. The workspace, not a limit."""
+        m = self.model
+        return {j.name: (float(m.jnt_range[k][0]), float(m.jnt_range[k][1])) if m.jnt_limited[k] else None for k, j in enumerate(self.joints)}
 
     @property
     def drive(self) -> "MotorDrive":
@@ -231,7 +256,7 @@ class Rig:
                 raise ValueError(f"the position of site '{site}' must be 3 finite numbers (m), got {pos.tolist()}")
             model.site_pos[model.site(site).id] = pos
         mujoco.mj_setConst(model, mujoco.MjData(model))
-        return Rig(model, name=self.name, path=self.path, text=self.text, muscle=self.muscle, joint_friction=self.joint_friction, home=self.home, tendon_friction=self.tendon_friction, l_dot_eps=self.l_dot_eps)
+        return Rig(model, name=self.name, path=self.path, text=self.text, muscle=self.muscle, joint_friction=self.joint_friction, home=self.home, tendon_friction=self.tendon_friction, l_dot_eps=self.l_dot_eps, assets=self.assets)
 
     def muscle_parameters(self, i: int) -> MuscleParameters:
         """Muscle ``i``'s (0-based) drive parameters as one object."""
@@ -258,7 +283,7 @@ class Rig:
                 friction[name] = _broadcast(name, value, self.nv, self.dof_names, "degree of freedom")
             else:
                 raise ValueError(f"unknown rig parameter {name!r}; known: {sorted(MUSCLE_FIELDS + JOINT_FRICTION_FIELDS + tuple(tendon))}")
-        return Rig(self.model, name=self.name, path=self.path, text=self.text, muscle=muscle, joint_friction=friction, home=self.home, **tendon)
+        return Rig(self.model, name=self.name, path=self.path, text=self.text, muscle=muscle, joint_friction=friction, home=self.home, assets=self.assets, **tendon)
 
     def with_friction(self, friction: str | None) -> "Rig":
         """The rig at a friction preset (``"low"`` or ``"high"``: ``tau_s``, ``tau_c`` for every dof and ``mu_c`` for every muscle); ``None`` keeps the file's values."""
@@ -366,32 +391,35 @@ def _joints(model) -> tuple[Joint, ...]:
     )
 
 
-def _refuse(source: str, message: str) -> RigFileError:
-    return RigFileError(f"{source}: {message}")
+def _refuse(source: str, message: str, hint: bool = False) -> RigFileError:
+    return RigFileError(f"{source}: {message}" + (f"; {IMPORT_HINT}" if hint else ""))
 
 
 def _validate_model(model, source: str) -> None:
-    """Refuse what the plant does not model, or would model twice."""
+    """Refuse what the plant does not model, or would model twice (with the import's way out)."""
     for j in range(model.njnt):
         name = model.joint(j).name or f"#{j + 1}"
         kind = _JOINT_TYPES[int(model.jnt_type[j])]
         if kind not in ("ball", "hinge"):
             raise _refuse(source, f"joint '{name}' is a {kind} joint; a rig has ball and hinge joints only")
-        if model.jnt_limited[j]:
-            raise _refuse(source, f"joint '{name}' has a range (limit); joint limits are not modelled, remove range/limited")
-        if model.jnt_stiffness[j] != 0.0:
-            raise _refuse(source, f"joint '{name}' has stiffness = {model.jnt_stiffness[j]:g}; MuJoCo's passive joint springs are not part of the plant")
+        if kind == "ball" and model.jnt_limited[j] and model.jnt_range[j][0] != 0.0:
+            raise _refuse(source, f"ball joint '{name}' has range {model.jnt_range[j].tolist()} rad; a ball joint's range is 0 and its largest rotation")
+        if model.jnt_limited[j] and not model.jnt_range[j][0] < model.jnt_range[j][1]:
+            raise _refuse(source, f"joint '{name}' has an empty range {model.jnt_range[j].tolist()} rad; its lower bound must be below its upper bound")
+        if np.any(model.jnt_stiffness[j] != 0.0):
+            raise _refuse(source, f"joint '{name}' has stiffness = {float(np.ravel(model.jnt_stiffness[j])[0]):g}; MuJoCo's passive joint springs are not part of the plant")
         dofs = range(int(model.jnt_dofadr[j]), int(model.jnt_dofadr[j]) + (3 if kind == "ball" else 1))
-        for attribute, field in (("damping", model.dof_damping), ("frictionloss", model.dof_frictionloss), ("armature", model.dof_armature)):
-            if any(field[d] != 0.0 for d in dofs):
-                raise _refuse(source, f"joint '{name}' has {attribute} = {field[dofs[0]]:g}; the plant models joint friction itself (msk:tau_s, msk:tau_c, msk:mu_v ...), so MuJoCo's would count twice")
+        for attribute, field in (("damping", model.dof_damping), ("frictionloss", model.dof_frictionloss)):
+            if any(np.any(field[d] != 0.0) for d in dofs):
+                value = float(np.ravel(field[dofs[0]])[0])
+                raise _refuse(source, f"joint '{name}' has {attribute} = {value:g}; the plant models joint friction itself (msk:tau_s, msk:tau_c, msk:mu_v ...), so MuJoCo's would count twice", hint=True)
     for b in range(1, model.nbody):
         if model.body_dofnum[b] > 0 and model.body_mass[b] <= 0.0:
             raise _refuse(source, f"body '{model.body(b).name}' moves but has no mass; give it an <inertial> or a geom with mass")
     if model.neq:
         raise _refuse(source, f"equality constraint '{model.eq(0).name or '#1'}' found; a rig has no equality constraints")
     if model.nu:
-        raise _refuse(source, f"actuator '{model.actuator(0).name or '#1'}' found; the muscles are the rig's only actuators (spatial tendons)")
+        raise _refuse(source, f"actuator '{model.actuator(0).name or '#1'}' found; the muscles are the rig's only actuators (spatial tendons)", hint=True)
     if model.ntendon == 0:
         raise _refuse(source, "no spatial tendons; every muscle is a <spatial> tendon from an origin site to an insertion site")
     for t in range(model.ntendon):
@@ -399,11 +427,47 @@ def _validate_model(model, source: str) -> None:
         if model.wrap_type[model.tendon_adr[t]] == _WRAP_JOINT:
             raise _refuse(source, f"tendon '{name}' is a fixed tendon; muscles are <spatial> tendons")
         if model.tendon_limited[t]:
-            raise _refuse(source, f"tendon '{name}' has a range (limit); tendon limits are not modelled")
+            raise _refuse(source, f"tendon '{name}' has a range (limit); tendon limits are not modelled", hint=True)
         for attribute, field in (("stiffness", model.tendon_stiffness), ("damping", model.tendon_damping), ("frictionloss", model.tendon_frictionloss), ("armature", model.tendon_armature)):
-            if field[t] != 0.0:
-                raise _refuse(source, f"tendon '{name}' has {attribute} = {field[t]:g}; the plant models the muscle's spring and tendon friction itself (msk:K, msk:mu_c ...)")
+            if np.any(field[t] != 0.0):
+                raise _refuse(source, f"tendon '{name}' has {attribute} = {float(np.ravel(field[t])[0]):g}; the plant models the muscle's spring and tendon friction itself (msk:K, msk:mu_c ...)", hint=True)
 
+
+def _asset_files(path: Path, source: str) -> dict[str, bytes]:
+    """The files a rig file names (meshes, height fields, skins, textures), by path relative to its folder.
+
+    Read with MuJoCo's parser (compiler ``meshdir``/``texturedir`` applied); a file outside the rig's
+    folder or missing is refused, so that the rig and its assets can be copied as one folder.
+    """
+    import os
+
+    import mujoco
+
+    try:
+        spec = mujoco.MjSpec.from_file(str(path))
+    except ValueError as error:
+        raise _refuse(source, f"not a valid MJCF model: {_first_line(error)}") from None
+    named = [("mesh", e.name, spec.meshdir, e.file) for e in spec.meshes] + [("hfield", e.name, spec.meshdir, e.file) for e in spec.hfields]
+    named += [("skin", e.name, spec.meshdir, e.file) for e in spec.skins]
+    for texture in spec.textures:
+        named += [("texture", texture.name, spec.texturedir, f) for f in [texture.file, *texture.cubefiles]]
+    assets: dict[str, bytes] = {}
+    for kind, name, folder, file in named:
+        if not file:
+            continue
+        relative = os.path.normpath(os.path.join(folder or "", file))
+        label = f"{kind} '{name or file}'"
+        if os.path.isabs(relative) or relative.startswith(".."):
+            raise _refuse(source, f"{label} reads {file!r}, outside the rig's folder; a rig carries its assets in its folder", hint=True)
+        full = path.parent / relative
+        if not full.is_file():
+            raise _refuse(source, f"{label}: file {relative!r} not found beside the rig")
+        assets[Path(relative).as_posix()] = full.read_bytes()
+    return assets
+
+
+def _first_line(error: Exception) -> str:
+    return " ".join(str(error).split())
 
 def _overrides(model, source: str, muscle_names, joints) -> tuple[dict, dict]:
     """Parameters of the file: reference defaults, then ``msk:NAME``, then ``msk:NAME:ELEMENT``."""
@@ -481,10 +545,14 @@ def load_rig(rig: "str | Path | Rig", check_home: bool = True) -> Rig:
         if not path.is_file():
             raise RigFileError(f"rig {str(rig)!r} is neither a shipped rig ({', '.join(RIGS)}) nor an existing MJCF file")
     source = str(path)
-    try:
-        model = mujoco.MjModel.from_xml_path(source)
+    text = path.read_text()
+    assets = _asset_files(path, source)
+    try:  # the text and its assets alone: what an FMU carries
+        model = mujoco.MjModel.from_xml_string(text, assets=assets)
     except ValueError as error:
-        raise _refuse(source, f"not a valid MJCF model: {error}") from None
+        if "include" in str(error).lower():
+            raise _refuse(source, "includes other files (<include>); a rig is one MJCF file", hint=True) from None
+        raise _refuse(source, f"not a valid MJCF model: {_first_line(error)}") from None
     _validate_model(model, source)
     joints = _joints(model)
     muscle_names = tuple(model.tendon(i).name or f"muscle{i + 1}" for i in range(model.ntendon))
@@ -492,7 +560,7 @@ def load_rig(rig: "str | Path | Rig", check_home: bool = True) -> Rig:
     key = next((k for k in range(model.nkey) if model.key(k).name == "home"), None)
     home = np.array(model.key_qpos[key]) if key is not None else np.array(model.qpos0)
     name = _model_name(model)
-    loaded = Rig(model, name=path.stem if name in ("", "MuJoCo Model") else name, path=path, text=path.read_text(), muscle=muscle, joint_friction=friction, home=home, **tendon)
+    loaded = Rig(model, name=path.stem if name in ("", "MuJoCo Model") else name, path=path, text=text, muscle=muscle, joint_friction=friction, home=home, assets=assets, **tendon)
     if check_home:
         from .statics import check_pose_holdable
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 import quadprog
 
@@ -10,22 +12,30 @@ from .muscles import muscle_jacobian
 from .parameters import RigParameters
 from .skeleton import SphericalJoint
 
-__all__ = ["minimum_norm_forces", "static_pretension", "rig_pretension", "check_pose_holdable"]
+__all__ = ["minimum_norm_forces", "static_pretension", "rig_pretension", "check_pose_holdable", "HOLDING_SHARE", "drive_force_limit", "holding_forces", "Shortfall", "torque_shortfall"]
+
+#: Share of a drive's voltage limit that holding a pose at rest may take: the rest is the controllers'
+#: headroom for motion, friction and disturbances (docs/model.md, "What the drives can hold").
+HOLDING_SHARE = 0.5
 
 
-def _quadprog(L: np.ndarray, tau: np.ndarray, f_min: float) -> np.ndarray | None:
+def _quadprog(L: np.ndarray, tau: np.ndarray, f_min, f_max=None) -> np.ndarray | None:
     """Eq. 14 with quadprog itself: ``min 1/2 f^T f`` s.t. ``C^T f >= b``, the first n (torques) as equalities.
 
     Skips qpsolvers' conversions and checks (~30 us a call here); the tests
-    check it against qpsolvers' daqp.
+    check it against qpsolvers' daqp. ``f_max`` (N, per muscle) adds upper bounds.
     """
     m, n = L.shape
-    C = np.empty((m, n + m))
+    rows = n + m if f_max is None else n + 2 * m
+    C = np.empty((m, rows))
     C[:, :n] = -L
-    C[:, n:] = np.eye(m)
-    b = np.empty(n + m)
+    C[:, n : n + m] = np.eye(m)
+    b = np.empty(rows)
     b[:n] = tau
-    b[n:] = f_min  # a number, or one bound per muscle
+    b[n : n + m] = f_min  # a number, or one bound per muscle
+    if f_max is not None:
+        C[:, n + m :] = -np.eye(m)
+        b[n + m :] = -np.asarray(f_max, dtype=float)
     try:
         return quadprog.solve_qp(np.eye(m), np.zeros(m), C, b, n)[0]
     except ValueError:  # "constraints are inconsistent, no solution"
@@ -121,3 +131,52 @@ def rig_pretension(rig, pose) -> np.ndarray:
 def check_pose_holdable(rig, pose) -> None:
     """Raise ``ValueError`` (naming the pose and its torques) if the muscles cannot hold ``pose`` at rest."""
     rig_pretension(rig, pose)
+
+
+def drive_force_limit(rig) -> np.ndarray:
+    """Per muscle, the largest force (N) its drive holds at rest on :data:`HOLDING_SHARE` of its voltage limit.
+
+    From eq. 4 at rest, ``v = R_A r_s f / (N eta_G c_M)``: ``f_max = HOLDING_SHARE V_max N eta_G c_M / (R_A r_s)``.
+    """
+    return HOLDING_SHARE * rig.muscle["V_max"] / rig.drive.holding_voltage(np.ones(rig.n_muscles))
+
+
+def _link_bounds(rig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Transmission of eq. 58 at rest and the bounds on the force reaching the link (N)."""
+    transmission = 1.0 - rig.muscle["mu_c"] if rig.tendon_friction == "loss" else np.ones(rig.n_muscles)
+    return transmission, transmission * rig.muscle["f_min"], transmission * drive_force_limit(rig)
+
+
+def holding_forces(rig, L: np.ndarray, tau: np.ndarray) -> np.ndarray | None:
+    """Muscle forces (N) of least norm that make the joint torque ``tau`` (N m) through ``L`` within the drives'
+    limits (``f_min <= f <= f_max`` of :func:`drive_force_limit`, eq. 58's loss included), or None."""
+    transmission, low, high = _link_bounds(rig)
+    f_link = minimum_norm_forces_bounded(L, tau, low, high)
+    return None if f_link is None else f_link / transmission
+
+
+def minimum_norm_forces_bounded(L: np.ndarray, tau: np.ndarray, f_min, f_max) -> np.ndarray | None:
+    """Eq. 14 with upper bounds too: ``min |f|^2`` s.t. ``-L^T f = tau``, ``f_min <= f <= f_max``; None when infeasible."""
+    return _quadprog(L, np.asarray(tau, dtype=float), f_min, f_max)
+
+
+class Shortfall(NamedTuple):
+    """Why no admissible forces make a torque: the closest forces (N), the torque they miss (N m, per dof),
+    and the muscles held at their upper and lower bounds (indices)."""
+
+    forces: np.ndarray
+    missing: np.ndarray
+    at_max: tuple[int, ...]
+    at_min: tuple[int, ...]
+
+
+def torque_shortfall(rig, L: np.ndarray, tau: np.ndarray) -> Shortfall:
+    """The bounded least-squares forces closest to making ``tau`` (scipy's ``lsq_linear``), for a diagnosis."""
+    from scipy.optimize import lsq_linear
+
+    transmission, low, high = _link_bounds(rig)
+    solution = lsq_linear(-L.T, np.asarray(tau, dtype=float), bounds=(low, high), method="bvls")
+    f_link = solution.x
+    missing = np.asarray(tau, dtype=float) + L.T @ f_link
+    tol = 1e-6 * np.maximum(high, 1.0)
+    return Shortfall(f_link / transmission, missing, tuple(np.flatnonzero(f_link >= high - tol)), tuple(np.flatnonzero(f_link <= low + tol)))

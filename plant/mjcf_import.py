@@ -1,0 +1,412 @@
+"""Import a published MuJoCo model as a rig: read with ``mujoco.MjSpec``, translate, write one self-contained file.
+
+:func:`import_mjcf` reads any MJCF file with MuJoCo's model-editing API (includes, defaults and
+``childclass`` resolved by MuJoCo), and writes a rig that :func:`plant.load_rig` loads, with a
+report of every element and what became of it (docs/rigs.md, "Bring a published model"):
+
+- **translated**: joint ``damping`` -> the joint's viscous friction ``msk:mu_v``; ``frictionloss``
+  -> its Coulomb and stiction torques ``msk:tau_c``, ``msk:tau_s`` (0 where the file has none: the
+  file's joints are frictionless); ``armature`` kept (MuJoCo's mass matrix has it, so the plant and
+  the controllers' models agree); joint ``range`` kept as the workspace (no limit forces);
+- **replaced**: each actuator on a spatial tendon (``muscle``, ``motor``, ``general``): the tendon
+  becomes one of this project's muscles (motor, gearhead, spindle, series spring), the file's force
+  law is dropped. Where a file has actuators, its unactuated spatial tendons are left out (they
+  carry no force in the published model either); a file without actuators keeps every tendon;
+- **dropped**: tendon ranges, contacts (geoms' ``contype``/``conaffinity``, pairs, excludes),
+  planes, lights, cameras, textures and materials, sensors, keyframes other than ``home``;
+- **refused**, with the element and the reason: free and slide joints, joint springs, equality
+  constraints, actuators on joints or fixed tendons, fixed tendons, tendon springs, dampers and
+  friction, gravity compensation, flexes and plugins;
+- **the drive must be able to do the work**: the default trajectory is checked with the statics QP
+  within the drives' limits (:mod:`controllers.feasibility`); a home pose the drives cannot hold is
+  refused naming the muscles and the parameters to change, a default motion they cannot follow is
+  shrunk and said so;
+- **assets carried**: meshes (height fields, skins) are copied beside the rig into
+  ``<RIG>_assets/`` with relative paths, so the rig's folder is self-contained.
+
+Nothing is written when the import is refused.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import shutil
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .rig import RigFileError
+
+__all__ = ["ImportReport", "import_mjcf"]
+
+
+@dataclass
+class ImportReport:
+    """What :func:`import_mjcf` did, element by element.
+
+    Attributes
+    ----------
+    source, destination : Path
+    name : str
+        The rig's name.
+    translated, replaced, dropped, kept : list of str
+        One line per element (or group of alike elements) and what became of it.
+    drive : list of str
+        The drive check: holding forces at home and along the default trajectory against the limits.
+    trajectory : str
+        The default trajectory (fitted to the workspace, shrunk where infeasible).
+    assets : list of str
+        The files copied beside the rig (relative paths).
+    """
+
+    source: Path
+    destination: Path
+    name: str = ""
+    translated: list[str] = field(default_factory=list)
+    replaced: list[str] = field(default_factory=list)
+    dropped: list[str] = field(default_factory=list)
+    kept: list[str] = field(default_factory=list)
+    drive: list[str] = field(default_factory=list)
+    trajectory: str = ""
+    assets: list[str] = field(default_factory=list)
+
+    def to_markdown(self) -> str:
+        """The report as a Markdown page (written beside the rig as ``RIG.import.md``)."""
+        lines = [f"# Import of `{self.source.name}` as rig `{self.name}`", "", f"Source: `{self.source}`  ", f"Rig: `{self.destination.name}`", ""]
+        for title, items in (
+            ("Translated", self.translated),
+            ("Replaced", self.replaced),
+            ("Dropped", self.dropped),
+            ("Kept", self.kept),
+            ("Assets carried", self.assets),
+            ("Drive check", self.drive),
+        ):
+            lines += [f"## {title}", ""] + ([f"- {item}" for item in items] or ["- nothing"]) + [""]
+        lines += ["## Default trajectory", "", self.trajectory, "", "The plant computes no contact and no joint-limit forces: the ranges bound the trajectories, they do not act on the skeleton.", ""]
+        return "\n".join(lines)
+
+    def __str__(self) -> str:
+        return self.to_markdown()
+
+
+def _enum(value) -> str:
+    return str(value).split(".")[-1].split("_", 1)[-1].lower()
+
+
+def _refuse(source: Path, message: str) -> RigFileError:
+    return RigFileError(f"{source}: {message}")
+
+
+def _scalar(values) -> float:
+    return float(np.ravel(values)[0])
+
+
+def import_mjcf(source: str | Path, destination: str | Path) -> ImportReport:
+    """Read the MJCF file ``source`` and write it as a rig to ``destination`` (``.xml``), with its report.
+
+    Writes ``destination``, its assets in ``<stem>_assets/`` beside it, and ``<stem>.import.md``.
+
+    Raises
+    ------
+    RigFileError
+        For a file MuJoCo cannot read, or an element the plant cannot model (named, with the reason),
+        or a home pose the drives cannot hold; nothing is written then.
+    """
+    import mujoco
+
+    source, destination = Path(source), Path(destination)
+    if not source.is_file():
+        raise RigFileError(f"{source}: no such MJCF file")
+    if destination.suffix != ".xml":
+        raise RigFileError(f"--out {destination}: a rig file ends in .xml")
+    if destination.resolve() == source.resolve():
+        raise RigFileError(f"--out {destination}: would overwrite the source; give another file")
+    try:
+        spec = mujoco.MjSpec.from_file(str(source))
+    except ValueError as error:
+        raise _refuse(source, f"not a valid MJCF model: {' '.join(str(error).split())}") from None
+    report = ImportReport(source, destination)
+    _check_asset_files(spec, source)
+    _refuse_unmodelled(spec, source)
+    actuated = _replace_actuators(spec, report, source)
+    _drop(spec, report)
+    numerics = _translate_joints(spec, report, source)
+    _tendons(spec, report, source, actuated)
+    for name, value in numerics:
+        numeric = spec.add_numeric()
+        numeric.name, numeric.size, numeric.data = name, 1, [value]
+    spec.comment = f" Rig imported by msk-cosim (cosim import-rig) from {source.name}; see {destination.stem}.import.md. The source's license applies. "
+    try:
+        edited = spec.compile()
+    except ValueError as error:
+        raise _refuse(source, f"MuJoCo cannot compile the model: {' '.join(str(error).split())}") from None
+    assets = _assets(spec, source, destination, report)
+    with tempfile.TemporaryDirectory(prefix="msk-import-") as tmp:
+        staged = Path(tmp) / destination.name
+        for relative, origin in assets.items():
+            (staged.parent / relative).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(origin, staged.parent / relative)
+        spec.modelfiledir = tmp  # MuJoCo's writer reads the meshes, now at their new place
+        staged.write_text(spec.to_xml())
+        rig = _load_written(staged, edited, source)
+        report.name = rig.name
+        _check_drives(rig, report, source)
+        destination.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(staged, destination)
+        for relative in assets:
+            target = destination.parent / relative
+            target.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(staged.parent / relative, target)
+    destination.with_suffix(".import.md").write_text(report.to_markdown())
+    return report
+
+
+def _refuse_unmodelled(spec, source: Path) -> None:
+    import mujoco
+
+    for joint in spec.joints:
+        kind = _enum(joint.type)
+        if kind in ("free", "slide"):
+            raise _refuse(source, f"joint '{joint.name or '(unnamed)'}' is a {kind} joint; a rig has ball and hinge joints only (a {kind} joint would move the skeleton in ways the muscles' model does not know)")
+        if np.any(np.asarray(joint.stiffness) != 0.0):
+            raise _refuse(source, f"joint '{joint.name}' has a spring (stiffness = {_scalar(joint.stiffness):g}); the plant has no passive joint springs")
+    if spec.equalities:
+        raise _refuse(source, f"equality constraint '{spec.equalities[0].name or '#1'}' found; the plant computes no constraint forces")
+    if spec.flexes:
+        raise _refuse(source, f"flex '{spec.flexes[0].name or '#1'}' found; the plant models rigid bodies only")
+    if spec.plugins:
+        raise _refuse(source, "the model uses an engine plugin; the plant does not run MuJoCo plugins")
+    for body in spec.bodies:
+        if body.gravcomp != 0.0:
+            raise _refuse(source, f"body '{body.name}' has gravity compensation (gravcomp = {body.gravcomp:g}); the plant applies full gravity")
+    for tendon in spec.tendons:
+        for attribute in ("stiffness", "damping", "frictionloss", "armature"):
+            if np.any(np.asarray(getattr(tendon, attribute)) != 0.0):
+                raise _refuse(source, f"tendon '{tendon.name}' has {attribute} = {_scalar(getattr(tendon, attribute)):g}; the plant models the muscle's spring and tendon friction itself (msk:K, msk:mu_c)")
+    del mujoco
+
+
+def _replace_actuators(spec, report: ImportReport, source: Path) -> set[str]:
+    """Every actuator on a tendon is dropped, its tendon becoming a muscle; the names of those tendons."""
+    import mujoco
+
+    spatial = _spatial_tendons(spec)
+    actuated: set[str] = set()
+    for actuator in list(spec.actuators):
+        name = actuator.name or "(unnamed)"
+        if actuator.trntype != mujoco.mjtTrn.mjTRN_TENDON:
+            raise _refuse(source, f"actuator '{name}' acts on the {_enum(actuator.trntype)} '{actuator.target}'; only actuators on spatial tendons become muscles, so the plant cannot drive it")
+        if actuator.target not in spatial:
+            raise _refuse(source, f"actuator '{name}' acts on the fixed tendon '{actuator.target}'; muscles are spatial tendons")
+        law = _force_law(actuator)
+        report.replaced.append(f"actuator `{name}` ({law}) on tendon `{actuator.target}`: the tendon is a muscle of this project's drive (motor, gearhead, spindle, series spring); the file's force law is dropped")
+        actuated.add(actuator.target)
+        spec.delete(actuator)
+    return actuated
+
+
+def _force_law(actuator) -> str:
+    gain, bias, dynamics = _enum(actuator.gaintype), _enum(actuator.biastype), _enum(actuator.dyntype)
+    if gain == "muscle":
+        peak = actuator.gainprm[2]
+        return "MuJoCo muscle, " + (f"peak force {peak:g} N" if peak > 0 else f"peak force from scale {actuator.gainprm[3]:g}")
+    return f"{gain} gain, {bias} bias, {dynamics} dynamics, gear {actuator.gear[0]:g}"
+
+
+def _spatial_tendons(spec) -> set[str]:
+    """Names of the spatial tendons (those whose path has sites), from a compiled copy without actuators."""
+    copy = spec.copy()
+    for actuator in list(copy.actuators):
+        copy.delete(actuator)
+    for key in list(copy.keys):
+        copy.delete(key)
+    model = copy.compile()
+    return {model.tendon(t).name for t in range(model.ntendon) if model.wrap_type[model.tendon_adr[t]] != 1}
+
+
+def _drop(spec, report: ImportReport) -> None:
+    import mujoco
+
+    planes = [g for g in spec.geoms if g.type == mujoco.mjtGeom.mjGEOM_PLANE]
+    for kind, items in (
+        ("plane", planes), ("light", list(spec.lights)), ("camera", list(spec.cameras)), ("sensor", list(spec.sensors)),
+        ("contact pair", list(spec.pairs)), ("contact exclude", list(spec.excludes)),
+    ):
+        if items:
+            names = ", ".join(f"`{i.name}`" for i in items if i.name)
+            report.dropped.append(f"{len(items)} {kind}{'s' if len(items) > 1 else ''}{f' ({names})' if names else ''}: not part of the plant")
+            for item in items:
+                spec.delete(item)
+    keys = [k for k in spec.keys if k.name != "home"]
+    if keys:
+        report.dropped.append(f"{len(keys)} keyframe(s) other than `home` ({', '.join(f'`{k.name}`' for k in keys if k.name) or 'unnamed'}): the rig starts at `home` or `qpos0`")
+        for key in keys:
+            spec.delete(key)
+    textures, materials = list(spec.textures), list(spec.materials)
+    if textures or materials:
+        report.dropped.append(f"{len(textures)} texture(s) and {len(materials)} material(s): appearance only")
+        for element in list(spec.geoms) + list(spec.sites) + list(spec.tendons) + list(spec.skins):
+            element.material = ""
+        for default in _defaults(spec):
+            default.geom.material = default.site.material = default.tendon.material = ""
+        for item in materials + textures:
+            spec.delete(item)
+    touching = [g for g in spec.geoms if g.contype or g.conaffinity]
+    if touching:
+        report.dropped.append(f"contacts of {len(touching)} geom(s) (contype/conaffinity set to 0): the plant computes no contacts")
+        for geom in touching:
+            geom.contype = geom.conaffinity = 0
+    for default in _defaults(spec):
+        default.geom.contype = default.geom.conaffinity = 0
+    used = {g.meshname for g in spec.geoms if g.type == mujoco.mjtGeom.mjGEOM_MESH}
+    unused = [m for m in spec.meshes if m.name not in used]
+    if unused:
+        report.dropped.append(f"{len(unused)} mesh asset(s) no geom shows ({', '.join(f'`{m.name}`' for m in unused)}): not copied")
+        for mesh in unused:
+            spec.delete(mesh)
+    report.dropped.append("simulation options (time step, solver, integrator): the FMUs' step sizes and the plant's RK4 replace them")
+
+
+def _translate_joints(spec, report: ImportReport, source: Path) -> list[tuple[str, float]]:
+    """Joint damping, frictionloss and armature translated; the ``msk:`` numerics to add."""
+    import mujoco
+
+    numerics: list[tuple[str, float]] = []
+    frictionless = True
+    for k, joint in enumerate(spec.joints):
+        if not joint.name:
+            joint.name = f"joint{k + 1}"
+            report.translated.append(f"unnamed joint #{k + 1}: named `{joint.name}`")
+        damping = np.asarray(joint.damping, dtype=float)
+        if np.any(damping[1:] != 0.0):
+            raise _refuse(source, f"joint '{joint.name}' has nonlinear damping {damping.tolist()}; the plant's viscous friction is linear (msk:mu_v)")
+        if damping[0] != 0.0:
+            numerics.append((f"msk:mu_v:{joint.name}", float(damping[0])))
+            report.translated.append(f"joint `{joint.name}` damping {damping[0]:g} N m s/rad -> viscous friction `msk:mu_v:{joint.name}`")
+        joint.damping = np.zeros_like(damping)
+        if joint.frictionloss != 0.0:
+            frictionless = False
+            numerics += [(f"msk:tau_c:{joint.name}", float(joint.frictionloss)), (f"msk:tau_s:{joint.name}", float(joint.frictionloss))]
+            report.translated.append(f"joint `{joint.name}` frictionloss {joint.frictionloss:g} N m -> Coulomb and stiction torques `msk:tau_c:{joint.name}`, `msk:tau_s:{joint.name}`")
+            joint.frictionloss = 0.0
+        if joint.armature != 0.0:
+            report.kept.append(f"joint `{joint.name}` armature {joint.armature:g} kg m^2: part of the mass matrix of the plant and of the controllers' models")
+        if joint.limited != mujoco.mjtLimited.mjLIMITED_FALSE and (joint.range[0] != 0.0 or joint.range[1] != 0.0):
+            unit = "deg" if spec.compiler.degree else "rad"
+            report.kept.append(f"joint `{joint.name}` range [{joint.range[0]:g}, {joint.range[1]:g}] {unit}: the workspace of the trajectories, not a limit")
+    for default in _defaults(spec):  # so that a joint added to the rig later inherits no MuJoCo friction, and angles in radians
+        default.joint.damping = np.zeros_like(np.asarray(default.joint.damping, dtype=float))
+        default.joint.frictionloss = 0.0
+        if spec.compiler.degree:
+            default.joint.range = np.radians(np.asarray(default.joint.range, dtype=float))
+    numerics = [("msk:tau_s", 0.0), ("msk:tau_c", 0.0)] + sorted(numerics, key=lambda n: n[0].count(":"))
+    report.translated.append("joint Coulomb friction: " + ("0 where the file has no frictionloss" if not frictionless else "none in the file, so `msk:tau_s` = `msk:tau_c` = 0 (the `low`/`high` presets add the paper's)"))
+    return numerics
+
+
+def _tendons(spec, report: ImportReport, source: Path, actuated: set[str]) -> None:
+    import mujoco
+
+    spatial = _spatial_tendons(spec)
+    for tendon in list(spec.tendons):
+        if tendon.name not in spatial:
+            raise _refuse(source, f"tendon '{tendon.name}' is a fixed tendon (a sum of joint angles); muscles are spatial tendons")
+        if actuated and tendon.name not in actuated:
+            report.dropped.append(f"tendon `{tendon.name}`: no actuator acts on it in the file, so it carries no force there and is no muscle here")
+            spec.delete(tendon)
+            continue
+        if tendon.limited != mujoco.mjtLimited.mjLIMITED_FALSE and (tendon.range[0] != 0.0 or tendon.range[1] != 0.0):
+            report.dropped.append(f"tendon `{tendon.name}` range [{tendon.range[0]:g}, {tendon.range[1]:g}] m: tendon limits are not modelled")
+        tendon.limited = mujoco.mjtLimited.mjLIMITED_FALSE
+        tendon.range = [0.0, 0.0]
+    if not spec.tendons:
+        raise _refuse(source, "no spatial tendons: nothing to become a muscle")
+    report.kept.append(f"{len(spec.tendons)} spatial tendon(s) as the muscles, in file order: {', '.join(f'`{t.name}`' for t in spec.tendons)}")
+
+
+def _asset_elements(spec):
+    for kind, elements in (("mesh", spec.meshes), ("hfield", spec.hfields), ("skin", spec.skins)):
+        for element in elements:
+            if element.file:
+                yield kind, element
+
+
+def _check_asset_files(spec, source: Path) -> None:
+    """Refuse a missing mesh (height field, skin) file by name, before MuJoCo's compiler meets it."""
+    base = Path(spec.modelfiledir or source.parent)
+    for kind, element in _asset_elements(spec):
+        origin = base / spec.meshdir / element.file
+        if not origin.is_file():
+            raise _refuse(source, f"{kind} '{element.name or element.file}': file {origin.resolve()} not found")
+
+
+def _defaults(spec) -> list:
+    """The default classes the model's elements use (and the main one)."""
+    out, seen = [spec.default], {spec.default.name}
+    for element in list(spec.joints) + list(spec.geoms) + list(spec.sites):
+        default = element.classname
+        if default is not None and default.name not in seen:
+            seen.add(default.name)
+            out.append(default)
+    return out
+
+
+def _assets(spec, source: Path, destination: Path, report: ImportReport) -> dict[str, Path]:
+    """Mesh (height field, skin) files to copy, by path relative to the destination's folder; the spec points at them."""
+    folder = f"{destination.stem}_assets"
+    base = Path(spec.modelfiledir or source.parent)
+    plan: dict[str, Path] = {}
+    taken: set[str] = set()
+    for _, element in _asset_elements(spec):
+        origin = (base / spec.meshdir / element.file).resolve()
+        name = origin.name
+        stem = 1
+        while name in taken and plan.get(name) != origin:
+            stem += 1
+            name = f"{origin.stem}_{stem}{origin.suffix}"
+        taken.add(name)
+        plan[name] = origin
+        element.file = name
+    spec.meshdir = folder if plan else ""
+    report.assets = [f"`{folder}/{name}` (from `{os.path.relpath(origin, source.parent)}`)" for name, origin in plan.items()]
+    return {f"{folder}/{name}": origin for name, origin in plan.items()}
+
+
+def _load_written(path: Path, edited, source: Path):
+    """Load the written rig and check that it is the edited model (MuJoCo's writer, read back)."""
+    from .rig import load_rig
+
+    try:
+        rig = load_rig(path, check_home=False)
+    except RigFileError as error:
+        raise _refuse(source, f"the translated rig does not load: {str(error).split(': ', 1)[-1]}") from None
+    model = rig.model
+    for name in ("jnt_range", "jnt_axis", "qpos0", "body_pos", "body_quat", "body_mass", "body_inertia", "dof_armature", "site_pos", "geom_size"):
+        if not np.allclose(getattr(model, name), getattr(edited, name), rtol=1e-5, atol=1e-9):  # the writer keeps 6 digits
+            raise _refuse(source, f"MuJoCo's writer changed {name} of the translated model; please report this file")
+    return rig
+
+
+def _check_drives(rig, report: ImportReport, source: Path) -> None:
+    """The statics QP within the drives' limits at home and along the default trajectory."""
+    from controllers.feasibility import InfeasibleTrajectory, check_trajectory, default_trajectory
+
+    from .statics import drive_force_limit
+
+    limit = drive_force_limit(rig)
+    try:
+        home = check_trajectory(rig, default_trajectory(rig).trajectory.scaled(0.0))
+        default = default_trajectory(rig)
+        along = check_trajectory(rig, default.trajectory)
+    except (InfeasibleTrajectory, ValueError) as error:
+        raise _refuse(source, f"the drives cannot hold the home pose: {error}") from None
+    report.drive.append(f"the drives hold up to {limit.min():.4g}-{limit.max():.4g} N on half their voltage limit (`msk:V_max`, `msk:N`, `msk:r_s`, `msk:R_A`, `msk:c_M`)")
+    report.drive.append(f"holding the home pose takes at most {home.max_force:.4g} N ({home.max_force_share:.1%} of the limit)")
+    report.drive.append(f"along the default trajectory at most {along.max_force:.4g} N ({along.max_force_share:.1%} of the limit)")
+    motions = ", ".join(f"`{name}` {m.sign * m.amplitude_deg:.3g} deg" for name, m in default.trajectory.motions.items())
+    report.trajectory = f"Every joint up and back along the paper's profile over 15 s, peaks: {motions}." + (f" {default.note[0].upper()}{default.note[1:]}." if default.note else "")
+    if any(math.isclose(0.0, m.amplitude_deg) for m in default.trajectory.motions.values()):
+        report.trajectory += " A joint with peak 0 deg has no room inside its range from the home pose."

@@ -1,0 +1,157 @@
+"""Published MuJoCo models imported as rigs (plant.import_mjcf): translation, report, refusals, assets."""
+
+from __future__ import annotations
+
+import math
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from controllers.workspace import margin
+from controllers.feasibility import InfeasibleTrajectory, check_trajectory, default_trajectory
+from plant import RigFileError, import_mjcf, load_rig
+from plant.mjskeleton import MuJoCoSkeleton
+
+DATA = Path(__file__).resolve().parent.parent / "data"
+FINGER = DATA / "myosuite" / "finger" / "myofinger_v0.xml"
+ARM26 = DATA / "mujoco" / "tendon_arm" / "arm26.xml"
+MESHED = DATA / "meshed" / "meshed.xml"
+
+
+@pytest.fixture(scope="module")
+def finger(tmp_path_factory):
+    out = tmp_path_factory.mktemp("finger") / "finger.xml"
+    return import_mjcf(FINGER, out), load_rig(out)
+
+
+def test_myosuite_finger_translates_damping_armature_and_ranges(finger):
+    report, rig = finger
+    assert rig.muscle_names == ("extn", "mflx", "dflx", "adabR", "adabL")
+    np.testing.assert_allclose(rig.joint_friction["mu_v"], 0.5)  # damping="0.5" of the file's default class
+    np.testing.assert_allclose(rig.joint_friction["tau_s"], 0.0)  # no frictionloss in the file
+    np.testing.assert_allclose(rig.model.dof_armature, 0.01)
+    # the armature is in the mass matrix the plant and the controllers' models use
+    import copy
+
+    import mujoco
+
+    H = MuJoCoSkeleton(rig).mass_matrix(rig.home)
+    bare = copy.copy(rig.model)
+    bare.dof_armature[:] = 0.0
+    data = mujoco.MjData(bare)
+    data.qpos[:] = rig.home
+    mujoco.mj_forward(bare, data)
+    H_bare = np.zeros((bare.nv, bare.nv))
+    mujoco.mj_fullM(bare, data, H_bare)
+    np.testing.assert_allclose(H - H_bare, 0.01 * np.eye(rig.nv), atol=1e-12)
+    assert rig.model.nu == 0 and not rig.model.tendon_limited.any()
+    ranges = rig.joint_ranges
+    assert ranges["IFadb"] == pytest.approx((-math.radians(25), math.radians(25)), rel=1e-5)
+    assert ranges["IFpip"] == pytest.approx((0.0, math.radians(60)), abs=1e-5)
+    text = report.to_markdown()
+    for line in ("damping 0.5 N m s/rad -> viscous friction `msk:mu_v:IFadb`", "actuator `extn` (MuJoCo muscle", "1 plane", "tendon `extn` range [0, 0.33] m", "armature 0.01"):
+        assert line in text
+    assert (Path(report.destination).with_suffix(".import.md")).read_text() == text
+
+
+def test_myosuite_finger_default_trajectory_stays_inside_the_ranges_and_is_feasible(finger):
+    _, rig = finger
+    default = default_trajectory(rig)
+    motions = default.trajectory.motions
+    assert motions["IFadb"].amplitude_deg == pytest.approx(20.0)  # 25 deg range less the 5 deg margin
+    assert motions["IFmcp"].amplitude_deg == 45.0
+    for t in np.linspace(0.0, 15.0, 61):
+        alpha = default.trajectory.at(t)[0]
+        for j in rig.joints:
+            low, high = rig.joint_ranges[j.name]
+            assert low - 1e-9 <= alpha[j.qpos] <= high - margin(low, high) + 1e-9
+    assert check_trajectory(rig, default.trajectory).max_force_share < 1.0
+
+
+def test_mujoco_arm26_imports_and_keeps_its_muscles(tmp_path):
+    report = import_mjcf(ARM26, tmp_path / "arm26.xml")
+    rig = load_rig(tmp_path / "arm26.xml")
+    assert rig.muscle_names == ("SF", "SE", "EF", "EE", "BF", "BE")
+    assert [j.name for j in rig.joints] == ["shoulder", "elbow"]
+    np.testing.assert_allclose(rig.joint_friction["mu_v"], 0.1)
+    assert any("light" in line for line in report.dropped) and any("texture" in line for line in report.dropped)
+    assert default_trajectory(rig).scale == 1.0
+
+
+def test_includes_are_resolved_and_meshes_carried(tmp_path):
+    out = tmp_path / "deep" / "rig.xml"
+    report = import_mjcf(MESHED, out)
+    assert (out.parent / "rig_assets" / "cap.obj").is_file()
+    rig = load_rig(out)
+    assert list(rig.assets) == ["rig_assets/cap.obj"]
+    assert rig.assets["rig_assets/cap.obj"] == (DATA / "meshed" / "meshes" / "cap.obj").read_bytes()
+    # the copy moves as one folder
+    moved = tmp_path / "moved"
+    shutil.copytree(out.parent, moved)
+    assert load_rig(moved / "rig.xml").digest == rig.digest
+    assert report.assets and any("plane" in line for line in report.dropped)
+
+
+def test_hand_written_files_are_refused_with_the_way_out(tmp_path):
+    with pytest.raises(RigFileError, match=r"includes other files .*cosim import-rig FILE --out RIG.xml"):
+        load_rig(MESHED)
+    with pytest.raises(RigFileError, match=r"joint 'IFadb' has damping = 0.5.*cosim import-rig"):
+        load_rig(DATA / "myosuite" / "finger" / "finger_v0.xml")
+
+
+def _write(path: Path, body: str, extra: str = "") -> Path:
+    path.write_text(f"""<mujoco model="bad">{extra}
+  <worldbody>
+    <site name="o1" pos="0.05 0 0"/><site name="o2" pos="-0.05 0 0"/><site name="o3" pos="0 0.05 0"/>
+    <body name="link" pos="0 0 0.1">
+      {body}
+      <inertial pos="0 0 0.1" mass="0.5" diaginertia="0.01 0.01 0.001"/>
+      <site name="i1" pos="0.03 0 0.05"/><site name="i2" pos="-0.03 0 0.05"/><site name="i3" pos="0 0.03 0.05"/>
+    </body>
+  </worldbody>
+  <tendon>
+    <spatial name="t1"><site site="o1"/><site site="i1"/></spatial>
+    <spatial name="t2"><site site="o2"/><site site="i2"/></spatial>
+    <spatial name="t3"><site site="o3"/><site site="i3"/></spatial>
+  </tendon>
+</mujoco>""")
+    return path
+
+
+@pytest.mark.parametrize(
+    "body, extra, message",
+    [
+        ('<freejoint name="float"/>', "", r"joint 'float' is a free joint"),
+        ('<joint name="j" type="slide" axis="1 0 0"/>', "", r"joint 'j' is a slide joint"),
+        ('<joint name="j" type="hinge" axis="0 1 0"/>', '<equality><joint name="tie" joint1="j"/></equality>', r"equality constraint 'tie'"),
+        ('<joint name="j" type="hinge" axis="0 1 0"/>', '<actuator><motor name="m" joint="j"/></actuator>', r"actuator 'm' acts on the joint 'j'"),
+        ('<joint name="j" type="hinge" axis="0 1 0"/>', '<asset><mesh name="gone" file="nowhere.stl"/></asset>', r"mesh 'gone': file .*nowhere.stl not found"),
+    ],
+)
+def test_what_the_plant_cannot_model_is_refused_by_name_and_nothing_is_written(tmp_path, body, extra, message):
+    source = _write(tmp_path / "bad.xml", body, extra)
+    out = tmp_path / "out" / "rig.xml"
+    with pytest.raises(RigFileError, match=message) as error:
+        import_mjcf(source, out)
+    assert "\n" not in str(error.value)
+    assert not out.parent.exists()
+
+
+def test_a_home_pose_the_drives_cannot_hold_is_refused_naming_the_muscles(tmp_path):
+    source = _write(tmp_path / "weak.xml", '<joint name="j" type="hinge" axis="0 1 0"/>', '<custom><numeric name="msk:V_max" data="0.01"/></custom>')
+    out = tmp_path / "out" / "rig.xml"
+    with pytest.raises(RigFileError, match=r"drives cannot hold the home pose.*muscle 't1': its drive holds at most .* N .* below its f_min"):
+        import_mjcf(source, out)
+    assert not out.exists()
+
+
+def test_an_infeasible_trajectory_names_time_torque_and_muscles(finger):
+    _, rig = finger
+    weak = rig.replace(V_max=1.2)  # the drives hold 40 N each on half of 1.2 V
+    with pytest.raises(InfeasibleTrajectory, match=r"t = [0-9.]+ s \(pose: IFadb .*joint torques \[IFadb .*N m.*at their force limit"):
+        check_trajectory(weak, default_trajectory(rig).trajectory)
+    shrunk = default_trajectory(rig.replace(V_max=2.0))
+    assert 0.0 < shrunk.scale < 1.0 and "shrunk" in shrunk.note
+    check_trajectory(rig.replace(V_max=2.0), shrunk.trajectory)
