@@ -344,11 +344,7 @@ def run(
     if tendon_friction is not None:
         overrides = {**tendon_friction_overrides(tendon_friction), **(overrides or {})}
     with Master(system, fmu_dir, algorithm) as master:
-        scale, note = check_before_run(master, friction, overrides, table)
         result = run_on(master, friction, overrides, stop_time, record_interval, progress, checkpoint, checkpoint_every, resume, faults, stream_to)
-    result.metrics["trajectory_scale"] = scale
-    if note:
-        result.metrics["trajectory_note"] = note
     if table is not None:
         result.settings["trajectory"] = str(table)
     return result
@@ -366,9 +362,10 @@ def profile_overrides(trajectory) -> dict[str, float]:
     return out
 
 
-def check_before_run(master: Master, friction, overrides, table=None) -> tuple[float, str | None]:
+def check_before_run(master: Master, friction, overrides) -> tuple[float, str | None]:
     """Check the loop's trajectory against its rig at ``friction`` before it runs (a loop of this project's:
-    a Plant and a Reference FMU built for a rig); the default trajectory's scale and note.
+    a Plant and a Reference FMU built for a rig; the table its Reference FMU carries, or the profile its
+    parameters give); the default trajectory's scale and note.
 
     Raises
     ------
@@ -378,12 +375,14 @@ def check_before_run(master: Master, friction, overrides, table=None) -> tuple[f
     from controllers.feasibility import check_trajectory, default_trajectory
     from controllers.trajectory import JointMotion, RigTrajectory, load_trajectory
 
+    from fmus.reference_fmu import TRAJECTORY_FILE
+
     rig = master.rig_model
-    names = {c.name for c in master.system.components}
-    if rig is None or not {"plant", "reference"} <= names:
+    if rig is None or not {"plant", "reference"} <= set(master.by_name):
         return 1.0, None
     default = default_trajectory(rig)
-    if table is not None:
+    table = Path(master.by_name["reference"].fmu.unzip_dir) / "resources" / TRAJECTORY_FILE
+    if table.is_file():
         trajectory = load_trajectory(rig, table)
         check_trajectory(rig.with_friction(None if friction in (None, "file") else friction), trajectory)
         return 1.0, None
@@ -425,6 +424,7 @@ def run_on(
     rig = master.rig_model
     if rig is not None:
         settings["rig"] = rig.name
+    scale, note = check_before_run(master, friction, overrides)
     preset = friction_overrides(friction, rig) if any(c.name == "plant" for c in system.components) else {}
     scenario = {}
     if faults is not None:
@@ -450,8 +450,13 @@ def run_on(
         raise
     if sink is not None:
         sink.close()
-        return sink.result(system.name, settings)
-    return result_from(system, recording, settings, rig)
+        result = sink.result(system.name, settings)
+    else:
+        result = result_from(system, recording, settings, rig)
+    result.metrics["trajectory_scale"] = scale
+    if note:
+        result.metrics["trajectory_note"] = note
+    return result
 
 
 def metric_outputs(system: SystemDescription, rig=None) -> list[str]:

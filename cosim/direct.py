@@ -74,7 +74,7 @@ class DirectResult:
 
 def run_direct(
     loop: str,
-    friction: str | None = "low",
+    friction: str | None = None,
     stop_time: float = 15.0,
     trajectory: "ReferenceTrajectory | RigTrajectory | TableTrajectory | str | Path | None" = None,
     plant_params: RigParameters | None = None,
@@ -91,8 +91,8 @@ def run_direct(
     ----------
     loop : {"cfc", "dsc", "adsc"}
     friction : {"low", "high"} or None
-        The plant's friction preset; ``None`` keeps the rig file's values. The controllers'
-        models are friction-free.
+        The plant's friction preset; ``None`` (default) keeps the rig file's values (for the paper
+        rig and the arm: the ``low`` preset). The controllers' models are friction-free.
     trajectory : optional
         A trajectory object, or the path of a CSV table (:func:`controllers.trajectory.load_trajectory`).
         Default: the rig's default trajectory (:func:`controllers.feasibility.default_trajectory`:

@@ -21,7 +21,7 @@ __all__ = ["ReadySystem", "fmu_dir", "rig_fmu_dir", "cosim_system"]
 class ReadySystem:
     """A loaded co-simulation: FMUs extracted and instantiated once; :meth:`run` as often as needed."""
 
-    def __init__(self, loop, fmu_dir: Path, friction: str = "low", overrides: dict | None = None, layout: str = "distributed", algorithm: str = "gauss-seidel", faults=None, rig="paper") -> None:
+    def __init__(self, loop, fmu_dir: Path, friction: str | None = None, overrides: dict | None = None, layout: str = "distributed", algorithm: str = "gauss-seidel", faults=None, rig="paper") -> None:
         from cosim.api import load_system
         from cosim.master import Master
         from cosim.system import SystemDescription
@@ -58,19 +58,19 @@ def rig_fmu_dir():
     per session and cached by the hash of the sources and of the rig file's content."""
     from cosim.fmucache import project_fmu_dir
 
-    return lambda rig="paper": project_fmu_dir(rig=rig)
+    return lambda rig="paper", trajectory=None: project_fmu_dir(rig=rig, trajectory=trajectory)
 
 
 @pytest.fixture
 def cosim_system(fmu_dir, rig_fmu_dir):
-    """Factory: ``cosim_system("dsc", friction="low", overrides={...}, rig="arm")`` or ``cosim_system("path/to/loop.ssd")``.
+    """Factory: ``cosim_system("dsc", friction="low", overrides={...}, rig="arm", trajectory="motion.csv")`` or ``cosim_system("path/to/loop.ssd")``.
 
     Every system it made is freed at teardown, also when the test fails.
     """
     made: list[ReadySystem] = []
 
-    def factory(loop, friction: str = "low", overrides: dict | None = None, layout: str = "distributed", algorithm: str = "gauss-seidel", faults=None, fmus=None, rig="paper"):
-        folder = Path(fmus) if fmus else (fmu_dir if str(rig) == "paper" else rig_fmu_dir(rig))
+    def factory(loop, friction: str | None = None, overrides: dict | None = None, layout: str = "distributed", algorithm: str = "gauss-seidel", faults=None, fmus=None, rig="paper", trajectory=None):
+        folder = Path(fmus) if fmus else (fmu_dir if str(rig) == "paper" and trajectory is None else rig_fmu_dir(rig, trajectory))
         system = ReadySystem(loop, folder, friction, overrides, layout, algorithm, faults, rig)
         made.append(system)
         return system

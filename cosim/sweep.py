@@ -40,13 +40,15 @@ class Point:
     stop_time: float = 15.0
     layout: str = "bank"
     rig: str = "paper"
+    #: A CSV trajectory table the Reference FMU follows (its FMUs are built for it), or None.
+    trajectory: str | None = None
 
 
-def grid_points(loop: str, grid: dict[str, Sequence[float]], friction: str = "low", stop_time: float = 15.0, layout: str = "bank", rig: str = "paper") -> list[Point]:
+def grid_points(loop: str, grid: dict[str, Sequence[float]], friction: str = "low", stop_time: float = 15.0, layout: str = "bank", rig: str = "paper", trajectory: str | None = None) -> list[Point]:
     """Every combination of the grid's values (``{"dsc.Lambda1": [5, 10, 20], ...}``)."""
     names = list(grid)
     combos = itertools.product(*(list(grid[n]) for n in names)) if names else [()]
-    return [Point(k, loop, friction, dict(zip(names, values)), stop_time, layout, str(rig)) for k, values in enumerate(combos)]
+    return [Point(k, loop, friction, dict(zip(names, values)), stop_time, layout, str(rig), trajectory) for k, values in enumerate(combos)]
 
 
 _DISTRIBUTION = re.compile(r"^\s*(uniform|loguniform|normal|choice)\s*\((.*)\)\s*$")
@@ -74,13 +76,13 @@ def parse_distribution(text: str) -> Callable[[np.random.Generator], float]:
     return lambda rng: float(rng.normal(a, b))
 
 
-def sample_points(loop: str, samples: int, vary: dict[str, str], seed: int = 0, friction: str = "low", stop_time: float = 15.0, layout: str = "bank", rig: str = "paper") -> list[Point]:
+def sample_points(loop: str, samples: int, vary: dict[str, str], seed: int = 0, friction: str = "low", stop_time: float = 15.0, layout: str = "bank", rig: str = "paper", trajectory: str | None = None) -> list[Point]:
     """``samples`` random points, each parameter drawn from its distribution with one seeded generator."""
     if samples < 1:
         raise ValueError(f"samples must be >= 1, got {samples}")
     rng = np.random.default_rng(seed)
     samplers = {name: parse_distribution(text) for name, text in vary.items()}
-    return [Point(k, loop, friction, {name: draw(rng) for name, draw in samplers.items()}, stop_time, layout, str(rig)) for k in range(samples)]
+    return [Point(k, loop, friction, {name: draw(rng) for name, draw in samplers.items()}, stop_time, layout, str(rig), trajectory) for k in range(samples)]
 
 
 # one loaded master per worker process and system, reused between runs (reset in between)
@@ -142,7 +144,8 @@ def _same_point(row: dict, point: Point) -> bool:
 
 
 def _point_key(point: Point) -> str:
-    return json.dumps([point.loop, point.friction, point.overrides, point.stop_time, point.layout, point.rig], sort_keys=True, default=float)
+    identity = [point.loop, point.friction, point.overrides, point.stop_time, point.layout, point.rig] + ([point.trajectory] if point.trajectory else [])
+    return json.dumps(identity, sort_keys=True, default=float)
 
 
 def read_journal(path: Path, points: Sequence[Point]) -> dict[int, dict]:
@@ -206,10 +209,10 @@ def sweep(
         if not resume:
             journal.write_text("")
     pending = [p for p in points if p.index not in rows]
-    rigs = {p.rig for p in pending}
+    rigs = {(p.rig, p.trajectory) for p in pending}
     if fmu_dir is not None and len(rigs) > 1:
-        raise ValueError(f"one fmu_dir holds the FMUs of one rig; these points use the rigs {sorted(rigs)}")
-    fmu_dirs = {rig: str(fmu_dir or project_fmu_dir(progress=log, rig=rig)) for rig in rigs}
+        raise ValueError(f"one fmu_dir holds the FMUs of one rig and trajectory; these points use {sorted(rigs, key=str)}")
+    fmu_dirs = {key: str(fmu_dir or project_fmu_dir(progress=log, rig=key[0], trajectory=key[1])) for key in rigs}
     own = client is None
     stop: list[int] = []
     handlers = {}
@@ -228,7 +231,7 @@ def sweep(
             futures = {}
 
             def submit(point):
-                future = client.submit(run_point, point, fmu_dirs[point.rig], pure=False)
+                future = client.submit(run_point, point, fmu_dirs[(point.rig, point.trajectory)], pure=False)
                 futures[future] = point
                 return future
 
@@ -451,9 +454,9 @@ def main_sweep(args) -> int:
 
     load_rig(args.rig)  # a bad rig file: its error, before any run
     if grid:
-        points = grid_points(args.loop, grid, args.friction, args.stop_time, args.layout, args.rig)
+        points = grid_points(args.loop, grid, args.friction, args.stop_time, args.layout, args.rig, args.trajectory)
     else:
-        points = sample_points(args.loop, args.samples, vary, args.seed, args.friction, args.stop_time, args.layout, args.rig)
+        points = sample_points(args.loop, args.samples, vary, args.seed, args.friction, args.stop_time, args.layout, args.rig, args.trajectory)
     try:
         rows = sweep(points, args.out, args.scheduler, args.workers, log=lambda s: print(s, end="", file=sys.stderr, flush=True), resume=args.resume)
     except SweepInterrupted as stopped:

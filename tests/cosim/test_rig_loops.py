@@ -88,7 +88,7 @@ def test_a_users_own_rig_file_builds_runs_and_is_drawn(tmp_path):
     rig.write_text(FINGER)
     result = cosim.run("dsc", rig=str(rig), stop_time=2.0, layout="bank")
     assert result.metrics["mean_error"] < 0.05 and "mean_error_knuckle" in result.metrics
-    direct = run_direct("dsc", "low", 2.0, rig=str(rig))
+    direct = run_direct("dsc", None, 2.0, rig=str(rig))  # both keep the file's friction (its knuckle stiction is not the low preset's)
     assert np.max(np.abs(result.angle_error - direct.angle_error)) < 1e-9
     assert main(["draw", "--rig", str(rig), "--out", str(tmp_path / "finger.png")]) == 0
 

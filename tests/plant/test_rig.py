@@ -151,7 +151,7 @@ BAD_FILES = {
     "a free joint": ('<joint name="shoulder" type="ball"/>', '<freejoint name="shoulder"/>', "joint 'shoulder' is a free joint"),
     "a slide joint": ('<joint name="elbow" type="hinge" axis="0 -1 0"/>', '<joint name="elbow" type="slide" axis="0 -1 0"/>', "joint 'elbow' is a slide joint"),
     "a joint frictionloss": ('<joint name="elbow" type="hinge" axis="0 -1 0"/>', '<joint name="elbow" type="hinge" axis="0 -1 0" frictionloss="0.1"/>', "joint 'elbow' has frictionloss"),
-    "a joint limit": ('<joint name="elbow" type="hinge" axis="0 -1 0"/>', '<joint name="elbow" type="hinge" axis="0 -1 0" range="0 2"/>', "joint 'elbow' has a range"),
+    "a joint damping": ('<joint name="elbow" type="hinge" axis="0 -1 0"/>', '<joint name="elbow" type="hinge" axis="0 -1 0" damping="0.1"/>', "joint 'elbow' has damping = 0.1; the plant models joint friction itself (msk:tau_s, msk:tau_c, msk:mu_v ...), so MuJoCo's would count twice; cosim import-rig FILE --out RIG.xml translates a published model"),
     "a body without mass": ('<inertial pos="0 0 -0.125" mass="0.5" diaginertia="0.002717 0.002717 0.000225"/>', "", "forearm"),
     "a tendon stiffness": ('<spatial name="flexor" width="0.002">', '<spatial name="flexor" width="0.002" stiffness="100">', "tendon 'flexor' has stiffness"),
     "an unknown msk parameter": ("<worldbody>", '<custom><numeric name="msk:Kx" data="1"/></custom><worldbody>', 'unknown parameter <numeric name="msk:Kx">'),
