@@ -93,7 +93,7 @@ def check_trajectory(rig, trajectory) -> TrajectoryCheck:
 
 def _explain(rig, t: float, alpha, tau, shortfall, limit) -> str:
     """One line: when, where, the torque, what is missing, the muscles at their limits, what to change."""
-    pose = ", ".join(f"{n} {math.degrees(float(alpha[j.qpos])):.3g} deg" if j.kind == "hinge" else f"{n} {np.round(alpha[j.qpos:j.qpos + 4], 4).tolist()}" for n, j in ((j.name, j) for j in rig.joints))
+    pose = ", ".join(f"{j.name} {math.degrees(float(alpha[j.qpos])):.3g} deg" if j.kind == "hinge" else f"{j.name} {np.round(alpha[j.qpos:j.qpos + 4], 4).tolist()}" for j in rig.joints)
     torque = ", ".join(f"{n} {x:.4g}" for n, x in zip(rig.dof_names, tau))
     missing = ", ".join(f"{n} {x:.3g}" for n, x in zip(rig.dof_names, shortfall.missing) if abs(x) > 1e-9 * max(1.0, float(np.abs(tau).max())))
     names = rig.muscle_names
@@ -166,7 +166,7 @@ def default_trajectory(rig, duration: float = 15.0) -> DefaultTrajectory:
             except InfeasibleTrajectory:
                 high = middle
         scale = low / 100.0
-        peaks = ", ".join(f"{name} {m.sign * m.amplitude_deg * scale:.3g} deg" for name, m in full.motions.items())
+        peaks = ", ".join(f"{name} {m.peak_deg * scale:.3g} deg" for name, m in full.motions.items())
         note = f"the default amplitude is shrunk to {scale:.0%} (peaks: {peaks}) so that the muscles can follow it; at full amplitude {error}"
         result = DefaultTrajectory(full.scaled(scale), scale, note)
     if len(_DEFAULTS) > 64:

@@ -92,6 +92,16 @@ class JointMotion:
         if self.sign not in (1.0, -1.0):
             raise ValueError(f"sign must be +1 or -1, got {self.sign!r}")
 
+    @property
+    def peak_deg(self) -> float:
+        """The signed peak angle ``sign * amplitude_deg`` (deg), as the Reference FMU's ``amplitude_deg`` parameter holds it."""
+        return self.sign * self.amplitude_deg
+
+    @classmethod
+    def from_peak(cls, peak_deg: float, axis_deg: float = 30.0) -> "JointMotion":
+        """The motion of a signed peak angle (deg), e.g. the Reference FMU's ``amplitude_deg`` parameter."""
+        return cls(abs(peak_deg), axis_deg, -1.0 if peak_deg < 0 else 1.0)
+
 
 class RigTrajectory:
     """Every joint of a rig at once along the paper's profile, from the rig's home pose.
@@ -124,7 +134,7 @@ class RigTrajectory:
         from .workspace import fit_motions
 
         self.motions = fit_motions(rig, motions)
-        self._profiles = {name: ReferenceTrajectory(duration=self.duration, amplitude_deg=m.sign * m.amplitude_deg) for name, m in self.motions.items()}
+        self._profiles = {name: ReferenceTrajectory(duration=self.duration, amplitude_deg=m.peak_deg) for name, m in self.motions.items()}
         self._home = np.array(rig.home, dtype=float)
         self._axes = {}
         for j in rig.joints:

@@ -352,13 +352,13 @@ def run(
 
 def profile_overrides(trajectory) -> dict[str, float]:
     """A :class:`~controllers.trajectory.RigTrajectory` as the Reference FMU's parameters (amplitude, axis per joint; duration)."""
-    joints = trajectory.rig.joints
+    from fmus.reference_fmu import parameter_names
+
+    rig = trajectory.rig
     out: dict[str, float] = {"reference.duration": trajectory.duration}
-    for k, j in enumerate(joints, start=1):
-        suffix = "" if len(joints) == 1 else f"[{k}]"
-        motion = trajectory.motions[j.name]
-        out[f"reference.amplitude_deg{suffix}"] = motion.sign * motion.amplitude_deg
-        out[f"reference.axis_deg{suffix}"] = motion.axis_deg
+    for j, amplitude, axis in zip(rig.joints, parameter_names(rig, "amplitude_deg"), parameter_names(rig, "axis_deg")):
+        out[f"reference.{amplitude}"] = trajectory.motions[j.name].peak_deg
+        out[f"reference.{axis}"] = trajectory.motions[j.name].axis_deg
     return out
 
 
@@ -375,7 +375,7 @@ def check_before_run(master: Master, friction, overrides) -> tuple[float, str | 
     from controllers.feasibility import check_trajectory, default_trajectory
     from controllers.trajectory import JointMotion, RigTrajectory, load_trajectory
 
-    from fmus.reference_fmu import TRAJECTORY_FILE
+    from fmus.reference_fmu import TRAJECTORY_FILE, parameter_names
 
     rig = master.rig_model
     if rig is None or not {"plant", "reference"} <= set(master.by_name):
@@ -383,18 +383,15 @@ def check_before_run(master: Master, friction, overrides) -> tuple[float, str | 
     default = default_trajectory(rig)
     table = Path(master.by_name["reference"].fmu.unzip_dir) / "resources" / TRAJECTORY_FILE
     if table.is_file():
-        trajectory = load_trajectory(rig, table)
-        check_trajectory(rig.with_friction(None if friction in (None, "file") else friction), trajectory)
+        check_trajectory(rig.with_friction(friction), load_trajectory(rig, table))
         return 1.0, None
     values = {k.partition(".")[2]: v for k, v in (overrides or {}).items() if k.startswith("reference.")}
     motions = {}
-    for k, j in enumerate(rig.joints, start=1):
-        suffix = "" if len(rig.joints) == 1 else f"[{k}]"
+    for j, amplitude, axis in zip(rig.joints, parameter_names(rig, "amplitude_deg"), parameter_names(rig, "axis_deg")):
         base = default.trajectory.motions[j.name]
-        amplitude = float(values.get(f"amplitude_deg{suffix}", base.sign * base.amplitude_deg))
-        motions[j.name] = JointMotion(abs(amplitude), float(values.get(f"axis_deg{suffix}", base.axis_deg)), -1.0 if amplitude < 0 else 1.0)
+        motions[j.name] = JointMotion.from_peak(float(values.get(amplitude, base.peak_deg)), float(values.get(axis, base.axis_deg)))
     trajectory = RigTrajectory(rig, float(values.get("duration", default.trajectory.duration)), motions)
-    check_trajectory(rig.with_friction(None if friction in (None, "file") else friction), trajectory)
+    check_trajectory(rig.with_friction(friction), trajectory)
     changed = any(m != default.trajectory.motions[name] for name, m in motions.items())
     return (1.0, None) if changed else (default.scale, default.note)
 

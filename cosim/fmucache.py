@@ -51,29 +51,30 @@ def project_fmu_dir(progress=None, rig="paper", trajectory=None) -> Path:
         plain = project_fmu_dir(progress, rig)
         target = cache_root() / f"{plain.name}-{hashlib.sha256(table.read_bytes()).hexdigest()[:12]}"
         if not (target / "Reference.fmu").is_file():
-            staging = Path(tempfile.mkdtemp(prefix=".fmus-", dir=target.parent))
-            try:
+
+            def fill(staging: Path) -> None:
                 for name in PROJECT_FMUS:
                     if name != "Reference":
                         shutil.copy2(plain / f"{name}.fmu", staging / f"{name}.fmu")
                 build_fmu("Reference", staging, rig, table)
-                try:
-                    os.replace(staging, target)
-                except OSError:  # another process built them first
-                    shutil.rmtree(staging, ignore_errors=True)
-            finally:
-                if staging.exists():
-                    shutil.rmtree(staging, ignore_errors=True)
+
+            _publish(target, fill)
         return target
     target = cache_root() / f"fmus-{source_hash()}-{rig.digest[:12]}"
     if all((target / f"{name}.fmu").is_file() for name in PROJECT_FMUS):
         return target
     if progress:
         progress(f"building the FMUs into {target}")
+    _publish(target, lambda staging: build_all(staging, rig=rig))
+    return target
+
+
+def _publish(target: Path, fill) -> None:
+    """Make ``target`` by ``fill``-ing a staging folder beside it and renaming it into place (another process may win)."""
     target.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=".fmus-", dir=target.parent))
     try:
-        build_all(staging, rig=rig)
+        fill(staging)
         try:
             os.replace(staging, target)
         except OSError:  # another process built them first
@@ -81,4 +82,3 @@ def project_fmu_dir(progress=None, rig="paper", trajectory=None) -> Path:
     finally:
         if staging.exists():
             shutil.rmtree(staging, ignore_errors=True)
-    return target

@@ -24,7 +24,7 @@ STEP = 5e-3
 TRAJECTORY_FILE = "trajectory.csv"
 
 
-def _names(rig, base: str) -> list[str]:
+def parameter_names(rig, base: str) -> list[str]:
     """``base`` for a rig of one joint (the paper rig's names), else ``base[j]`` per joint."""
     return [base] if len(rig.joints) == 1 else [f"{base}[{j}]" for j in range(1, len(rig.joints) + 1)]
 
@@ -43,9 +43,9 @@ class Reference(TableSlave):
         motions = default_trajectory(rig).trajectory.motions
         table = [
             Variable(name, "parameter", "deg", f"azimuth of the rotation axis in the parent's X-Y plane, joint '{j.name}'" + ("" if j.kind == "ball" else " (unused: a hinge turns about its axis)"), motions[j.name].axis_deg)
-            for name, j in zip(_names(rig, "axis_deg"), rig.joints)
+            for name, j in zip(parameter_names(rig, "axis_deg"), rig.joints)
         ]
-        table += [Variable(name, "parameter", "deg", f"peak angle (signed), joint '{j.name}'", motions[j.name].sign * motions[j.name].amplitude_deg) for name, j in zip(_names(rig, "amplitude_deg"), rig.joints)]
+        table += [Variable(name, "parameter", "deg", f"peak angle (signed), joint '{j.name}'", motions[j.name].peak_deg) for name, j in zip(parameter_names(rig, "amplitude_deg"), rig.joints)]
         table.append(Variable("duration", "parameter", "s", "period of the up-and-back motion", 15.0))
         table += signal_variables(rig, "alpha_d", "pose", "output", "1", "desired pose")
         table += signal_variables(rig, "omega_d", "dof", "output", "rad/s", "desired velocity (ball: body-frame angular velocity)")
@@ -59,9 +59,8 @@ class Reference(TableSlave):
             self.trajectory = load_trajectory(rig, table)
         else:
             motions = {}
-            for j, axis, amplitude in zip(rig.joints, _names(rig, "axis_deg"), _names(rig, "amplitude_deg")):
-                a = self.value(amplitude)
-                motions[j.name] = JointMotion(amplitude_deg=abs(a), axis_deg=self.value(axis), sign=-1.0 if a < 0 else 1.0)
+            for j, axis, amplitude in zip(rig.joints, parameter_names(rig, "axis_deg"), parameter_names(rig, "amplitude_deg")):
+                motions[j.name] = JointMotion.from_peak(self.value(amplitude), self.value(axis))
             self.trajectory = RigTrajectory(rig, self.value("duration"), motions)
         check_trajectory(rig, self.trajectory)
         self._outputs = (self.group("alpha_d"), self.group("omega_d"), self.group("omega_dot_d"))

@@ -2,7 +2,7 @@
 
 :func:`import_mjcf` reads any MJCF file with MuJoCo's model-editing API (includes, defaults and
 ``childclass`` resolved by MuJoCo), and writes a rig that :func:`plant.load_rig` loads, with a
-report of every element and what became of it (docs/rigs.md, "Bring a published model"):
+report of every element and what became of it (README, "Bring a published model"):
 
 - **translated**: joint ``damping`` -> the joint's viscous friction ``msk:mu_v``; ``frictionloss``
   -> its Coulomb and stiction torques ``msk:tau_c``, ``msk:tau_s`` (0 where the file has none: the
@@ -131,10 +131,11 @@ def import_mjcf(source: str | Path, destination: str | Path) -> ImportReport:
     report = ImportReport(source, destination)
     _check_asset_files(spec, source)
     _refuse_unmodelled(spec, source)
-    actuated = _replace_actuators(spec, report, source)
+    spatial = _spatial_tendons(spec)
+    actuated = _replace_actuators(spec, report, source, spatial)
     _drop(spec, report)
     numerics = _translate_joints(spec, report, source)
-    _tendons(spec, report, source, actuated)
+    _tendons(spec, report, source, actuated, spatial)
     for name, value in numerics:
         numeric = spec.add_numeric()
         numeric.name, numeric.size, numeric.data = name, 1, [value]
@@ -165,8 +166,6 @@ def import_mjcf(source: str | Path, destination: str | Path) -> ImportReport:
 
 
 def _refuse_unmodelled(spec, source: Path) -> None:
-    import mujoco
-
     for joint in spec.joints:
         kind = _enum(joint.type)
         if kind in ("free", "slide"):
@@ -186,14 +185,12 @@ def _refuse_unmodelled(spec, source: Path) -> None:
         for attribute in ("stiffness", "damping", "frictionloss", "armature"):
             if np.any(np.asarray(getattr(tendon, attribute)) != 0.0):
                 raise _refuse(source, f"tendon '{tendon.name}' has {attribute} = {_scalar(getattr(tendon, attribute)):g}; the plant models the muscle's spring and tendon friction itself (msk:K, msk:mu_c)")
-    del mujoco
 
 
-def _replace_actuators(spec, report: ImportReport, source: Path) -> set[str]:
+def _replace_actuators(spec, report: ImportReport, source: Path, spatial: set[str]) -> set[str]:
     """Every actuator on a tendon is dropped, its tendon becoming a muscle; the names of those tendons."""
     import mujoco
 
-    spatial = _spatial_tendons(spec)
     actuated: set[str] = set()
     for actuator in list(spec.actuators):
         name = actuator.name or "(unnamed)"
@@ -307,10 +304,9 @@ def _translate_joints(spec, report: ImportReport, source: Path) -> list[tuple[st
     return numerics
 
 
-def _tendons(spec, report: ImportReport, source: Path, actuated: set[str]) -> None:
+def _tendons(spec, report: ImportReport, source: Path, actuated: set[str], spatial: set[str]) -> None:
     import mujoco
 
-    spatial = _spatial_tendons(spec)
     for tendon in list(spec.tendons):
         if tendon.name not in spatial:
             raise _refuse(source, f"tendon '{tendon.name}' is a fixed tendon (a sum of joint angles); muscles are spatial tendons")
@@ -398,15 +394,15 @@ def _check_drives(rig, report: ImportReport, source: Path) -> None:
 
     limit = drive_force_limit(rig)
     try:
-        home = check_trajectory(rig, default_trajectory(rig).trajectory.scaled(0.0))
         default = default_trajectory(rig)
+        home = check_trajectory(rig, default.trajectory.scaled(0.0))
         along = check_trajectory(rig, default.trajectory)
     except (InfeasibleTrajectory, ValueError) as error:
         raise _refuse(source, f"the drives cannot hold the home pose: {error}") from None
     report.drive.append(f"the drives hold up to {limit.min():.4g}-{limit.max():.4g} N on half their voltage limit (`msk:V_max`, `msk:N`, `msk:r_s`, `msk:R_A`, `msk:c_M`)")
     report.drive.append(f"holding the home pose takes at most {home.max_force:.4g} N ({home.max_force_share:.1%} of the limit)")
     report.drive.append(f"along the default trajectory at most {along.max_force:.4g} N ({along.max_force_share:.1%} of the limit)")
-    motions = ", ".join(f"`{name}` {m.sign * m.amplitude_deg:.3g} deg" for name, m in default.trajectory.motions.items())
+    motions = ", ".join(f"`{name}` {m.peak_deg:.3g} deg" for name, m in default.trajectory.motions.items())
     report.trajectory = f"Every joint up and back along the paper's profile over 15 s, peaks: {motions}." + (f" {default.note[0].upper()}{default.note[1:]}." if default.note else "")
     if any(math.isclose(0.0, m.amplitude_deg) for m in default.trajectory.motions.values()):
         report.trajectory += " A joint with peak 0 deg has no room inside its range from the home pose."

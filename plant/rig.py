@@ -286,8 +286,8 @@ class Rig:
         return Rig(self.model, name=self.name, path=self.path, text=self.text, muscle=muscle, joint_friction=friction, home=self.home, assets=self.assets, **tendon)
 
     def with_friction(self, friction: str | None) -> "Rig":
-        """The rig at a friction preset (``"low"`` or ``"high"``: ``tau_s``, ``tau_c`` for every dof and ``mu_c`` for every muscle); ``None`` keeps the file's values."""
-        if friction is None:
+        """The rig at a friction preset (``"low"`` or ``"high"``: ``tau_s``, ``tau_c`` for every dof and ``mu_c`` for every muscle); ``None`` or ``"file"`` keeps the file's values."""
+        if friction in (None, "file"):
             return self
         if friction not in FRICTION_PRESETS:
             raise ValueError(f"friction must be one of {sorted(FRICTION_PRESETS)}, got {friction!r}")
