@@ -1,21 +1,23 @@
-"""Controller gains: one frozen, validated dataclass per controller, defaults by one protocol.
+"""Controller gains: one frozen, validated dataclass per controller, and the defaults of a rig.
 
-The defaults follow a bandwidth protocol (SPEC section 3, issue 3): the joint
-level of CFC and DSC gets the same closed-loop bandwidth ``w = 10 rad/s``
-(CFC ``P = w^2``, ``D = 2 w``; DSC ``Lambda1 = w``, ``K_d = 2 w H``), the muscle
-levels the SPEC's starting gains, the adaptive laws the SPEC's rates, and the
-same gains serve both friction presets.
+The classes' defaults are the paper rig's gains. The joint level of CFC and DSC gets the
+closed-loop bandwidth ``w = 10 rad/s`` (CFC ``P = w^2``, ``D = 2 w``; DSC ``Lambda1 = w``,
+``K_d = 2 w H``), the muscle levels and the adaptive laws the paper rig's starting values, and
+the same gains serve both friction presets. :func:`rig_gains` carries them to any rig by the
+dimensionless protocol of the README ("Gains for your robot"); on the paper rig it returns
+the classes' defaults exactly.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Mapping
 
 from plant.parameters import NON_NEGATIVE, POSITIVE, Range, check_range
 
-__all__ = ["CFCGains", "DSCGains", "AdaptiveGains", "BANDWIDTH"]
+__all__ = ["CFCGains", "DSCGains", "AdaptiveGains", "BANDWIDTH", "RigGains", "RigScales", "rig_scales", "rig_gains", "remember_gains"]
 
 #: Joint-level closed-loop bandwidth of the default gains (rad/s).
 BANDWIDTH = 10.0
@@ -75,3 +77,203 @@ class AdaptiveGains(_Validated):
     Theta_max_JF: float = _gain(1.0, "N.m", "bound on each joint-friction weight")
     Theta_max_MF: float = _gain(200.0, "N", "bound on each tendon-friction weight")
     r_dead: float = _gain(0.02, "rad/s", "dead zone: no adaptation while |r| is below it (robustness to sensor noise)", NON_NEGATIVE)
+
+
+@dataclass(frozen=True)
+class RigScales:
+    """What the gains scale with, taken along the rig's default trajectory (61 poses) on its friction-free model.
+
+    ``inertia``: the smallest mean inertia of a degree of freedom, ``tr(H) / n`` (kg m^2);
+    ``transmission``: the largest mean ``tr(H^-1 L^T L) / n`` (1/kg), how strongly muscle forces
+    accelerate the joints; ``torque``: the largest inverse-dynamics torque of a degree of freedom
+    (N m); ``force``: the largest muscle force of the distribution (N); ``force_rate``: the fastest
+    force-per-volt rate of a drive, ``K r_s / (c_M N)`` (N/(V s)). Means, not extreme eigenvalues:
+    one scalar learning rate serves every degree of freedom.
+    """
+
+    inertia: float
+    transmission: float
+    torque: float
+    force: float
+    force_rate: float
+
+
+@dataclass(frozen=True)
+class RigGains:
+    """The default gains of one rig (:func:`rig_gains`), with the protocol's notes on it."""
+
+    cfc: CFCGains
+    dsc: DSCGains
+    adaptive: AdaptiveGains
+    #: The share of the paper rig's filter time constants ``mu1, mu2`` the rig's loop needs.
+    filter_scale: float
+    scales: RigScales
+    #: Sentences for the user: where the protocol had to leave the paper rig's values, and why.
+    notes: tuple[str, ...] = ()
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"cfc": dataclasses.asdict(self.cfc), "dsc": dataclasses.asdict(self.dsc), "adaptive": dataclasses.asdict(self.adaptive), "filter_scale": self.filter_scale, "scales": dataclasses.asdict(self.scales), "notes": list(self.notes)}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> "RigGains":
+        return cls(CFCGains(**data["cfc"]), DSCGains(**data["dsc"]), AdaptiveGains(**data["adaptive"]), float(data["filter_scale"]), RigScales(**data["scales"]), tuple(data["notes"]))
+
+    def for_loop(self, loop: str) -> dict[str, Any]:
+        """The gain objects a loop takes: ``{"cfc": ...}``, ``{"dsc": ...}`` or ``{"dsc": ..., "adaptive": ...}``."""
+        return {"cfc": {"cfc": self.cfc}, "dsc": {"dsc": self.dsc}, "adsc": {"dsc": self.dsc, "adaptive": self.adaptive}}[loop]
+
+
+#: Filter time-constant shares tried from the paper rig's down, largest first (:func:`rig_gains`).
+FILTER_LADDER = (1.0, 0.7, 0.5, 0.35, 0.25, 0.2)
+#: Learning-rate shares tried from the inertia-scaled rates down, largest first (:func:`rig_gains`).
+LEARNING_LADDER = (1.0, 0.5, 0.25, 0.1, 0.05, 0.02)
+_GAINS: dict[str, RigGains] = {}
+
+
+def remember_gains(rig, gains: RigGains) -> None:
+    """Take ``gains`` as the defaults of ``rig`` without deriving them (an FMU carries the ones derived when it was built)."""
+    _GAINS[rig.digest] = gains
+
+
+def rig_scales(rig, trajectory=None) -> RigScales:
+    """:class:`RigScales` of ``rig`` (a rig, name or path) along ``trajectory`` (default: the rig's default)."""
+    import numpy as np
+
+    from .distribution import ForceDistribution
+    from .feasibility import default_trajectory
+    from .model import RigModel
+
+    model = RigModel(rig)
+    trajectory = trajectory or default_trajectory(model.rig).trajectory
+    distribution = ForceDistribution(model.f_min)
+    inertia, transmission, torque, force = math.inf, 0.0, 0.0, 0.0
+    n = model.n_dof
+    for t in np.linspace(0.0, float(getattr(trajectory, "duration", 15.0)), 61):
+        alpha, omega, omega_dot = trajectory.at(t)
+        terms = model.terms(alpha)
+        inertia = min(inertia, float(np.trace(terms.H)) / n)
+        transmission = max(transmission, float(np.trace(np.linalg.solve(terms.H, terms.L.T @ terms.L))) / n)
+        tau = terms.H @ omega_dot + model.coriolis(terms, omega) @ omega + terms.tau_G
+        torque = max(torque, float(np.max(np.abs(tau))))
+        force = max(force, float(np.max(distribution(terms.L, tau))))
+    muscle = model.rig.muscle
+    force_rate = float(np.max(muscle["K"] * muscle["r_s"] / (muscle["c_M"] * muscle["N"])))
+    return RigScales(inertia, transmission, torque, force, force_rate)
+
+
+def rig_gains(rig) -> RigGains:
+    """The default gains of ``rig`` (a rig, name or path), memoised by the rig's digest.
+
+    The protocol (README, "Gains for your robot"), against the paper rig's values ``*_p`` and
+    scales (:func:`rig_scales`):
+
+    - joint level: the bandwidth ``w`` of every degree of freedom, as on the paper rig
+      (``Lambda1 = w``, ``K_d = 2 w``, ``P = w^2``, ``D = 2 w``: already relative to ``H``);
+    - muscle level: ``Lambda2``, ``Lambda3`` as on the paper rig (rates against the 1 ms step,
+      already relative to the drive through ``g1``, ``g2``); the DSC filters ``mu1, mu2`` the
+      paper rig's times the largest share of :data:`FILTER_LADDER` for which the DSC loop at the
+      rig's friction passes :func:`controllers.stability.loop_stability`;
+    - CFC's force loop: ``kp, ki`` times ``force_rate_p / force_rate`` (the same force-loop bandwidth);
+    - adaptive laws: ``Gamma_JF`` times ``inertia / inertia_p`` and ``Gamma_MF``
+      times ``transmission_p / transmission`` (the same adaptation rate of the joint error), but
+      never above the paper rig's rates (faster learning than the paper's is not derived, only tuned),
+      then both times the largest share of :data:`LEARNING_LADDER` whose adaptive DSC keeps its
+      trajectory in runs at the low and the high friction presets (:func:`_learning_share`),
+      ``Theta_max_JF`` times ``torque / torque_p`` and ``Theta_max_MF`` times ``force / force_p``
+      (the same share of the torques and forces the weights may carry); ``Sigma``, ``r_dead`` as they are.
+    """
+    from plant import load_rig
+
+    rig = load_rig(rig)
+    if rig.digest in _GAINS:
+        return _GAINS[rig.digest]
+    paper = _paper_gains()
+    scales = rig_scales(rig)
+    if scales.transmission <= 0.0:
+        raise ValueError(f"rig '{rig.name}': no muscle moves any joint along the default trajectory (the muscle Jacobian L is zero); gains cannot be derived")
+    if rig.digest == paper.digest_of:
+        result = paper.gains
+    else:
+        p = paper.gains.scales
+        cfc, dsc, adaptive = CFCGains(), DSCGains(), AdaptiveGains()
+        drive = p.force_rate / scales.force_rate
+        cfc = cfc.replace(kp=cfc.kp * drive, ki=cfc.ki * drive)
+        adaptive = adaptive.replace(
+            Gamma_JF=adaptive.Gamma_JF * min(1.0, scales.inertia / p.inertia),
+            Gamma_MF=adaptive.Gamma_MF * min(1.0, p.transmission / scales.transmission),
+            Theta_max_JF=adaptive.Theta_max_JF * scales.torque / p.torque,
+            Theta_max_MF=adaptive.Theta_max_MF * scales.force / p.force,
+        )
+        share, notes = _filter_share(rig, dsc)
+        dsc = dsc.replace(mu1=dsc.mu1 * share, mu2=dsc.mu2 * share)
+        learning, learning_notes = _learning_share(rig, dsc, adaptive)
+        adaptive = adaptive.replace(Gamma_JF=adaptive.Gamma_JF * learning, Gamma_MF=adaptive.Gamma_MF * learning)
+        result = RigGains(cfc, dsc, adaptive, share, scales, notes + learning_notes)
+    _GAINS[rig.digest] = result
+    return result
+
+
+@dataclass(frozen=True)
+class _Paper:
+    gains: RigGains
+    digest_of: str
+
+
+_PAPER: list[_Paper] = []
+
+
+def _paper_gains() -> _Paper:
+    """The paper rig's gains (the classes' defaults) and scales: the protocol's reference."""
+    if not _PAPER:
+        from plant import load_rig
+
+        paper = load_rig("paper")
+        _PAPER.append(_Paper(RigGains(CFCGains(), DSCGains(), AdaptiveGains(), 1.0, rig_scales(paper)), paper.digest))
+    return _PAPER[0]
+
+
+def _learning_share(rig, dsc: DSCGains, adaptive: AdaptiveGains) -> tuple[float, tuple[str, ...]]:
+    """The largest share on :data:`LEARNING_LADDER` of the learning rates whose adaptive DSC keeps its trajectory
+    over the rig's default trajectory at the low and the high friction presets (runs: the adaptive laws fail
+    nonlinearly, weights switching with the velocity through the narrow neurons near rest, and a linearisation
+    does not see it)."""
+    from .closed_loop import ClosedLoop
+    from .divergence import Divergence, error_bounds
+    from .feasibility import default_trajectory
+    from .orientation import joint_errors
+
+    trajectory = default_trajectory(rig).trajectory
+    ticks = int(round(float(getattr(trajectory, "duration", 15.0)) / 1e-3))
+
+    def keeps_track(gains: AdaptiveGains, friction: str) -> bool:
+        plant = rig.with_friction(friction)
+        closed = ClosedLoop("adsc", plant, rig, trajectory, dsc=dsc, adaptive=gains)
+        divergence = Divergence(error_bounds(rig), plant.muscle["V_max"])
+
+        def sample(t: float) -> bool:
+            error = joint_errors(rig.joints, closed.plant.alpha[None], closed.alpha_d[None])
+            divergence.update([t], error, closed.v[None])
+            return divergence.at is not None
+
+        return closed.run(ticks, sample) is None and divergence.at is None
+
+    for share in LEARNING_LADDER:
+        gains = adaptive.replace(Gamma_JF=adaptive.Gamma_JF * share, Gamma_MF=adaptive.Gamma_MF * share)
+        if keeps_track(gains, "low") and keeps_track(gains, "high"):
+            return share, () if share == 1.0 else (f"the adaptive laws learn at {share:g} of the inertia-scaled rates: faster, the adaptive DSC loses its trajectory at the low or the high friction preset",)
+    return LEARNING_LADDER[-1], (f"the adaptive DSC loses its trajectory at the low or the high friction preset even at {LEARNING_LADDER[-1]:g} of the inertia-scaled learning rates; cosim tune adsc --rig RIG searches further",)
+
+
+def _filter_share(rig, dsc: DSCGains) -> tuple[float, tuple[str, ...]]:
+    """The largest share of the paper rig's ``mu1, mu2`` on :data:`FILTER_LADDER` whose DSC loop passes the check."""
+    from .stability import loop_stability
+
+    verdicts = []
+    for share in FILTER_LADDER:
+        gains = dsc.replace(mu1=dsc.mu1 * share, mu2=dsc.mu2 * share)
+        verdict = loop_stability("dsc", rig, dsc=gains, spacing=0.5)
+        if verdict.stable:
+            notes = () if share == 1.0 else (f"the DSC filters are {share:g} of the paper rig's (mu1 = {gains.mu1:g} s, mu2 = {gains.mu2:g} s): with larger ones the loop is {verdicts[0]}",)
+            return share, notes
+        verdicts.append(verdict.reason())
+    return FILTER_LADDER[0], (f"no DSC filter time constants down to {FILTER_LADDER[-1]:g} of the paper rig's keep the DSC loop at the rig's friction (with the paper rig's: {verdicts[0]}); cosim check dsc --rig RIG shows where and how",)

@@ -1,4 +1,18 @@
-"""The stability conditions (28)-(32) of Lemma 1 for a DSC gain set on a rig.
+"""Stability of a loop on a rig: the sampled-data loop as it runs, and the paper's conditions (28)-(32).
+
+:func:`loop_stability` analyses the loop as it runs: it runs it (the multi-rate, sampled-data
+closed loop: plant with its RK4 substeps, muscle controllers at their rate, the central
+controller at its rate, zero-order holds between them) and linearises it about its own states
+at poses along the trajectory (:mod:`controllers.linearisation`). Per pose: the spectral radius
+of the map over one central period, its mode's frequency and where it lives, and the margins to
+the voltage and force limits. Verdict (:meth:`LoopStability.reason`): the loop is lost when its
+run loses the trajectory, or when its worst mode, growing at each pose's rate for the time the
+run spends there, grows more than :data:`AMPLIFICATION_LOST`-fold.
+
+The conditions of Lemma 1 (below) are sufficient conditions of the continuous, unsaturated loop
+with exact derivatives; they say nothing of the sampled loop and are reported beside it as that.
+
+Lemma 1 for a DSC gain set on a rig:
 
 ``mu1 <= k_e / (c1 lambda_max(L L^T) + 1)`` (28), ``mu2 <= k_e / (c2 g1^2 + 1)`` (29),
 ``K_d H >= 1 / (4 c1)`` (30), ``Lambda2 >= 1 / (4 c2)`` (31), ``Lambda3 >= 0`` (32),
@@ -14,17 +28,25 @@ the figure of merit reported here.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from plant import RigParameters
+from plant.statics import drive_force_limit
 
-from .gains import DSCGains
+
+from .gains import AdaptiveGains, CFCGains, DSCGains
 from .model import RigModel
 from .trajectory import RigTrajectory
 
-__all__ = ["StabilityCheck", "check_stability", "main"]
+__all__ = ["StabilityCheck", "check_stability", "PoseStability", "LoopStability", "loop_stability", "AMPLIFICATION_LOST", "main"]
+
+#: The loop is lost when its worst mode would grow by more than this factor along the trajectory.
+AMPLIFICATION_LOST = 100.0
+#: Poses analysed along the trajectory, every ... s of it.
+POSE_SPACING = 0.25
 
 
 @dataclass(frozen=True)
@@ -42,7 +64,8 @@ class StabilityCheck:
     def holds(self) -> bool:
         return all(self.conditions.values())
 
-    def report(self) -> str:
+    def report(self, verbose: bool = False) -> str:
+        """The table (every second of the trajectory, and every pose where the worst mode grows; all poses with ``verbose``), the verdict, and (28)-(32)."""
         lines = [f"c1 = {self.c1:.4g}, c2 = {self.c2:.4g}, k_e = {self.k_e:.4g} (smallest admissible k_e {self.k_e_min:.4g}), max eig L L^T = {self.max_LLt:.4g} m^2"]
         lines += [f"  ({name}) {'holds' if ok else 'FAILS'}" for name, ok in self.conditions.items()]
         return "\n".join(lines)
@@ -83,21 +106,206 @@ def check_stability(
     return StabilityCheck(c1, c2, k_e, float(max_llt), conditions, float(k_e_min))
 
 
+@dataclass(frozen=True)
+class PoseStability:
+    """The linearised loop at one point of its run."""
+
+    time: float
+    #: Spectral radius of the map over one central period (stable below 1).
+    radius: float
+    #: Frequency (Hz) of the worst mode, up to half the central rate.
+    frequency: float
+    #: Joints and muscles the worst mode moves most (at least half of its largest joint velocity or muscle force).
+    joints: tuple[str, ...]
+    muscles: tuple[str, ...]
+    #: Largest share of a muscle's voltage limit used over the period, and of its force limit (:func:`plant.statics.drive_force_limit`).
+    voltage_share: float
+    force_share: float
+    period: float
+
+    @property
+    def growth(self) -> float:
+        """Growth rate of the worst mode (1/s): ``ln(radius) / period``; negative when it decays."""
+        return math.log(self.radius) / self.period
+
+
+@dataclass(frozen=True)
+class LoopStability:
+    """:func:`loop_stability`'s result: the run, the linearised loop per pose, and the verdict."""
+
+    loop: str
+    rig: str
+    poses: tuple[PoseStability, ...]
+    #: Growth factor of the worst mode along the run: ``exp(sum of positive growth x time)``.
+    amplification: float
+    central_step: float
+    muscle_step: float
+    #: When the run lost its trajectory (:class:`controllers.divergence.Divergence`), or None; and its mean error (rad).
+    lost_at: float | None
+    mean_error: float
+    conditions: StabilityCheck | None = None
+
+    @property
+    def worst(self) -> PoseStability:
+        return max(self.poses, key=lambda p: p.radius)
+
+    @property
+    def stable(self) -> bool:
+        return self.lost_at is None and self.amplification <= AMPLIFICATION_LOST
+
+    def reason(self) -> str:
+        """One line: the verdict, and where and how the loop is lost."""
+        worst = self.worst
+        mode = (
+            f"worst at t = {worst.time:.2f} s, radius {worst.radius:.4f} per {1e3 * worst.period:g} ms (x{math.exp(worst.growth):.3g} per s), "
+            f"{worst.frequency:.1f} Hz, in joints {', '.join(worst.joints) or '-'} and muscles {', '.join(worst.muscles) or '-'}"
+        )
+        if self.lost_at is not None:
+            return f"lost: the loop lost its trajectory at t = {self.lost_at:.2f} s; before that, {mode}"
+        if self.amplification > AMPLIFICATION_LOST:
+            first = next(p for p in self.poses if p.radius > 1.0)
+            return f"unstable: a mode grows from t = {first.time:.2f} s (x{self.amplification:.3g} along the trajectory); {mode}"
+        slow = "" if worst.radius <= 1.0 else f"; a slow mode grows near t = {worst.time:.2f} s (x{math.exp(worst.growth):.3g} per s, x{self.amplification:.3g} along the trajectory)"
+        return f"stable along the trajectory (mean error {self.mean_error:.3g} rad): largest radius {worst.radius:.4f} at t = {worst.time:.2f} s{slow}"
+
+    def report(self, verbose: bool = False) -> str:
+        """The table (every second, and every pose where the worst mode grows; all poses with ``verbose``), the verdict, and (28)-(32)."""
+        lines = [
+            f"loop {self.loop} on rig {self.rig!r}: central step {1e3 * self.central_step:g} ms, muscle step {1e3 * self.muscle_step:g} ms",
+            "   t (s)   radius  growth (1/s)  mode (Hz)  |v|/V_max  f/f_max  joints / muscles of the worst mode",
+        ]
+        shown = {id(self.worst)} | {id(p) for p in self.poses if p.radius > 1.0}
+        step = max(1, int(round(1.0 / (self.poses[1].time - self.poses[0].time)))) if len(self.poses) > 1 else 1
+        for k, p in enumerate(self.poses):
+            if verbose or k % step == 0 or id(p) in shown:
+                lines.append(f"  {p.time:6.2f}  {p.radius:7.4f}  {p.growth:12.2f}  {p.frequency:9.1f}  {p.voltage_share:9.2f}  {p.force_share:7.2f}  {', '.join(p.joints)} / {', '.join(p.muscles)}")
+        lines.append(f"verdict: {self.reason()}")
+        if self.conditions is not None:
+            lines.append("conditions (28)-(32) of Lemma 1 (sufficient for the continuous, unsaturated loop; not a verdict on this sampled loop):")
+            lines.append("  " + self.conditions.report().replace("\n", "\n  "))
+        return "\n".join(lines)
+
+
+def _mode_location(pj, vector: np.ndarray, rig) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """Joints (by pose and velocity) and muscles (by force ``K (L dq + r_s dtheta)``) with at least half the largest share."""
+    nv, m = rig.nv, rig.n_muscles
+    dq, dqdot, dtheta = vector[:nv], vector[nv : 2 * nv], vector[2 * nv : 2 * nv + m]
+    joint_share = np.array([np.linalg.norm(dqdot[j.dof : j.dof + j.nv]) + np.linalg.norm(dq[j.dof : j.dof + j.nv]) for j in rig.joints])
+    force = np.abs(pj.stiffness * (pj.L @ dq + rig.muscle["r_s"] * dtheta))
+    joints = tuple(j.name for j, share in zip(rig.joints, joint_share) if share >= 0.5 * joint_share.max() > 0.0)
+    muscles = tuple(rig.muscle_names[i] for i in np.flatnonzero(force >= 0.5 * force.max()) if force.max() > 0.0)
+    return joints, muscles
+
+
+def loop_stability(
+    loop: str,
+    rig="paper",
+    friction: str | None = None,
+    cfc: CFCGains | None = None,
+    dsc: DSCGains | None = None,
+    adaptive: AdaptiveGains | None = None,
+    trajectory=None,
+    central_step: float = 5e-3,
+    muscle_step: float = 1e-3,
+    spacing: float = POSE_SPACING,
+    stop_time: float | None = None,
+) -> LoopStability:
+    """Analyse ``loop`` (``"cfc"``, ``"dsc"``, ``"adsc"``) on ``rig`` at ``friction`` as it runs.
+
+    The loop runs its trajectory (default: the rig's, :func:`controllers.feasibility.default_trajectory`;
+    up to ``stop_time``, default its duration) from rest, judged by the rule of
+    :class:`controllers.divergence.Divergence`; every ``spacing`` s of the run (until it is lost)
+    its state is the nominal point of the Jacobian of one central period
+    (:func:`controllers.linearisation.period_jacobian`). Gains default to the rig's
+    (:func:`controllers.gains.rig_gains`); ``central_step`` and ``muscle_step`` (s) are the loop's
+    rates (the system description's step sizes). Verdict: stable when the run keeps its trajectory
+    and its worst mode, growing at each pose's rate for the time the run spends there, grows at
+    most :data:`AMPLIFICATION_LOST`-fold.
+
+    Friction is not linearised (the run has it): breakaway and Coulomb friction switch with the
+    sign of the velocity, and the Stribeck curve's falling branch, frozen at a pose where the
+    motion passes slowly through it, looks like a lasting negative damping that a tracking motion
+    crosses in milliseconds. The Jacobians are of the plant without the friction the controllers
+    do not model (breakaway, Coulomb, tendon); viscous damping stays. The adaptive DSC runs as it
+    is, dead zone included: its nonlinear failures (weights switching with the velocity through
+    the narrow neurons near rest) show in the run, not in a linearisation.
+    """
+    from plant import load_rig
+
+    from .closed_loop import ClosedLoop
+    from .divergence import Divergence, error_bounds
+    from .feasibility import default_trajectory
+    from .gains import rig_gains
+    from .linearisation import period_jacobian, snapshot
+    from .orientation import joint_errors
+
+    model_rig = load_rig(rig)
+    plant_rig = model_rig.with_friction(friction)
+    if (loop == "cfc" and cfc is None) or (loop != "cfc" and dsc is None) or (loop == "adsc" and adaptive is None):
+        defaults = rig_gains(model_rig)
+        cfc, dsc, adaptive = cfc or defaults.cfc, dsc or defaults.dsc, adaptive or defaults.adaptive
+    trajectory = trajectory or default_trajectory(model_rig).trajectory
+    steps = {"central_step": central_step, "muscle_step": muscle_step}
+    actual = ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc, dsc, adaptive, **steps)
+    smooth = ClosedLoop(loop, _smooth(plant_rig), model_rig, trajectory, cfc, dsc, adaptive, **steps)
+    duration = float(getattr(trajectory, "duration", 15.0)) if stop_time is None else float(stop_time)
+    every = actual.every
+    wanted = {every * int(round(t / central_step)) for t in np.arange(0.0, duration + 1e-9, spacing)}
+    nominal: dict[int, tuple] = {}
+    divergence = Divergence(error_bounds(model_rig), plant_rig.muscle["V_max"])
+    errors: list[float] = []
+
+    def before(k: int) -> None:
+        if k in wanted:
+            nominal[k] = snapshot(actual)
+
+    def sample(t: float) -> bool:
+        error = joint_errors(model_rig.joints, actual.plant.alpha[None], actual.alpha_d[None])
+        errors.append(float(np.linalg.norm(error)))
+        divergence.update([t], error, actual.v[None])
+        return divergence.at is not None
+
+    blew_up = actual.run(int(round(duration / actual.h)) + 1, sample, before)
+    lost_at = divergence.at if blew_up is None else (divergence.at or blew_up)
+    f_max = drive_force_limit(plant_rig)
+    v_max = plant_rig.muscle["V_max"]
+    poses = []
+    for k0 in sorted(k for k in nominal if lost_at is None or k * actual.h < lost_at):
+        pj = period_jacobian(smooth, k0, nominal[k0])
+        values, vectors = np.linalg.eig(pj.J)
+        worst = int(np.argmax(np.abs(values)))
+        joints, muscles = _mode_location(pj, vectors[:, worst], plant_rig)
+        radius = max(float(abs(values[worst])), 1e-300)
+        frequency = abs(float(np.angle(values[worst]))) / (2.0 * math.pi * smooth.central_step)
+        poses.append(PoseStability(pj.time, radius, frequency, joints, muscles, float(np.max(pj.voltages / v_max)), float(np.max(pj.forces / f_max)), smooth.central_step))
+    times = np.array([p.time for p in poses])
+    dwell = np.diff(np.concatenate([[times[0]], 0.5 * (times[1:] + times[:-1]), [times[-1]]])) if len(times) > 1 else np.array([spacing])
+    amplification = math.exp(min(sum(max(p.growth, 0.0) * d for p, d in zip(poses, dwell)), 700.0))
+    conditions = check_stability(dsc, rig=model_rig, trajectory=trajectory) if loop != "cfc" else None
+    return LoopStability(loop, model_rig.name, tuple(poses), amplification, smooth.central_step, smooth.h, lost_at, float(np.mean(errors)), conditions)
+
+
+def _smooth(rig):
+    """The plant linearised: without the friction the controllers do not model (breakaway, Coulomb and tendon
+    friction); viscous damping stays."""
+    return rig.replace(tau_s=0.0, tau_c=0.0, mu_c=0.0)
+
+
 def main(argv=None) -> int:
+    """``python -m controllers.stability [--rig R] [--loop L] [--friction F]``: :func:`loop_stability` with the rig's default gains; exit 0 stable, 1 not."""
     import argparse
 
-    parser = argparse.ArgumentParser(prog="python -m controllers.stability", description="Check the DSC stability conditions (28)-(32) for the default gains on a rig.")
+    parser = argparse.ArgumentParser(prog="python -m controllers.stability", description="Is a loop with the rig's default gains stable as it runs? (cosim check takes gains too)")
     parser.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
+    parser.add_argument("--loop", default="dsc", choices=("cfc", "dsc", "adsc"))
+    parser.add_argument("--friction", default=None, choices=("low", "high", "none"), help="a preset (default: the rig file's values)")
     args = parser.parse_args(argv)
-    from plant import RigFileError
-
     try:
-        check = check_stability(rig=args.rig)
-    except RigFileError as error:
+        result = loop_stability(args.loop, args.rig, args.friction)
+    except ValueError as error:
         parser.error(str(error))
-    print(f"DSC default gains on the rig {args.rig!r}:", DSCGains())
-    print(check.report())
-    return 0
+    print(result.report())
+    return 0 if result.stable else 1
 
 
 if __name__ == "__main__":

@@ -13,7 +13,7 @@ from plant.parameters import FRICTION_PRESETS
 
 from .faults import Faults
 from .master import Master, Recording
-from .metrics import StreamingMetrics, error_vectors, joint_errors, tracking_metrics
+from .metrics import Divergence, StreamingMetrics, error_vectors, joint_errors, tracking_metrics
 from .system import LOOPS, SystemDescription, SystemError, read_ssd, rig_system
 
 __all__ = ["run", "run_on", "load_system", "CosimResult", "friction_overrides", "plant_overrides", "tendon_friction_overrides", "StreamingRecording", "metric_outputs"]
@@ -128,7 +128,7 @@ class StreamingRecording:
     Used by the master through ``Master.run(..., sink=...)`` for long runs.
     """
 
-    def __init__(self, path: str | Path, names: list[str], effort: list[str], joints=None) -> None:
+    def __init__(self, path: str | Path, names: list[str], effort: list[str], joints=None, divergence: Divergence | None = None) -> None:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.names = list(names)
@@ -147,7 +147,7 @@ class StreamingRecording:
             "v": [col.get(n) for n in effort],
         }
         self._fallbacks = [k for k, n in enumerate(self.names) if n.endswith(".qp_fallbacks")]
-        self.metrics = StreamingMetrics(joints) if all(None not in c for c in self._columns.values()) else None
+        self.metrics = StreamingMetrics(joints, divergence) if all(None not in c for c in self._columns.values()) else None
         self.last_time = None
         self._last_row = None
 
@@ -157,7 +157,7 @@ class StreamingRecording:
         np.savetxt(self._file, np.column_stack([times, rows]), fmt="%.17g", delimiter=",")
         if self.metrics is not None:
             c = self._columns
-            self.metrics.update(rows[:, c["alpha"]], rows[:, c["omega"]], rows[:, c["alpha_d"]], rows[:, c["omega_d"]], rows[:, c["v"]])
+            self.metrics.update(rows[:, c["alpha"]], rows[:, c["omega"]], rows[:, c["alpha_d"]], rows[:, c["omega_d"]], rows[:, c["v"]], times)
         self.last_time, self._last_row = float(times[-1]), rows[-1].copy()
 
     def close(self) -> None:
@@ -244,12 +244,24 @@ def effort_sources(system: SystemDescription) -> list[str]:
     return [f"{c.start_element}.{c.start_connector}" for c in system.connections if c.end_element == "plant" and c.end_connector.startswith("v[")]
 
 
-def result_from(system: SystemDescription, recording: Recording, settings: dict, rig=None) -> CosimResult:
+def divergence_rule(rig, parameters: dict[str, dict[str, float]] | None = None) -> Divergence | None:
+    """The rule that tells a lost run (:class:`~cosim.metrics.Divergence`) for a loop on ``rig``, with the plant's
+    voltage limit as ``parameters`` set it (a lower supply voltage); None without a rig."""
+    if rig is None:
+        return None
+    from controllers.divergence import error_bounds
+
+    plant = (parameters or {}).get("plant", {})
+    v_max = np.array([plant.get(f"V_max[{i + 1}]", plant.get("V_max", limit)) for i, limit in enumerate(rig.muscle["V_max"])], dtype=float)
+    return Divergence(error_bounds(rig), v_max)
+
+
+def result_from(system: SystemDescription, recording: Recording, settings: dict, rig=None, divergence: Divergence | None = None) -> CosimResult:
     series = {name: recording.values[:, k].copy() for k, name in enumerate(recording.names)}
     result = CosimResult(system.name, recording.time.copy(), series, {}, settings, rig=rig)
     if len(result.time) and "plant.alpha[1]" in series and "reference.alpha_d[1]" in series:
         v = np.column_stack([series[s] for s in effort_sources(system)])
-        result.metrics = tracking_metrics(result.alpha, result.omega, result.alpha_d, result.omega_d, v, result.joints)
+        result.metrics = tracking_metrics(result.alpha, result.omega, result.alpha_d, result.omega_d, v, result.joints, result.time, divergence)
         fallbacks = [series[n][-1] for n in series if n.endswith(".qp_fallbacks")]
         if fallbacks:
             result.metrics["qp_fallbacks"] = int(sum(fallbacks))
@@ -430,7 +442,7 @@ def run_on(
     parameters = split_overrides({**preset, **scenario, **(overrides or {})})
     if record is None:
         record = [f"{i.name}.{v.name}" for i in master.instances for v in i.fmu.md.modelVariables if v.causality == "output"]
-    sink = StreamingRecording(stream_to, record, effort_sources(system), rig.joints if rig is not None else None) if stream_to is not None else None
+    sink = StreamingRecording(stream_to, record, effort_sources(system), rig.joints if rig is not None else None, divergence_rule(rig, parameters)) if stream_to is not None else None
     try:
         with master.interruptible():
             recording = master.run(stop_time, record, record_interval, parameters, progress, checkpoint, checkpoint_every, resume, sink)
@@ -439,7 +451,11 @@ def run_on(
             sink.close()
             error.result = sink.result(system.name, settings)
         elif error.result is not None:
-            error.result = result_from(system, error.result, settings, rig)
+            error.result = result_from(system, error.result, settings, rig, divergence_rule(rig, parameters))
+        if error.result is not None and error.result.metrics and _plant_diverged(error):
+            metrics = error.result.metrics
+            if not metrics.get("diverged"):
+                metrics.update(diverged=True, diverged_at=error.time)
         from .fmi import Interrupted
 
         if isinstance(error, Interrupted) and error.result is not None:
@@ -449,11 +465,16 @@ def run_on(
         sink.close()
         result = sink.result(system.name, settings)
     else:
-        result = result_from(system, recording, settings, rig)
+        result = result_from(system, recording, settings, rig, divergence_rule(rig, parameters))
     result.metrics["trajectory_scale"] = scale
     if note:
         result.metrics["trajectory_note"] = note
     return result
+
+
+def _plant_diverged(error) -> bool:
+    """Whether a co-simulation failed because the plant's state became non-finite (the loop diverged)."""
+    return error.component == "plant" and any("diverged" in text for text in [str(error), *error.log])
 
 
 def metric_outputs(system: SystemDescription, rig=None) -> list[str]:

@@ -1,4 +1,4 @@
-"""The ``cosim`` command line: build, run, reproduce, draw, demo."""
+"""The ``cosim`` command line: build, run, check, tune, reproduce, draw, demo."""
 
 from __future__ import annotations
 
@@ -9,6 +9,10 @@ import time
 from pathlib import Path
 
 __all__ = ["main", "parse_set"]
+
+#: ``--friction``: the rig file's own values, or a preset on top of them (:data:`plant.FRICTION_PRESETS`).
+FRICTION_PRESETS_ONLY = ("low", "high", "none")
+FRICTION_CHOICES = ("file", *FRICTION_PRESETS_ONLY)
 
 
 def parse_set(items: list[str]) -> dict[str, float | int]:
@@ -154,6 +158,9 @@ def _run(args) -> int:
             if getattr(error.result, "csv_path", None) is None:
                 error.result.save(out)
             print(f"wrote what was recorded up to t = {error.result.time[-1]:g} s to {out}", file=sys.stderr)
+            if error.result.metrics.get("diverged"):
+                print(f"the loop diverged at t = {error.result.metrics['diverged_at']:g} s (the plant's state became non-finite)", file=sys.stderr)
+                return 3
         return 1
     except ValueError as error:
         print(f"error: {error}", file=sys.stderr)
@@ -170,6 +177,11 @@ def _run(args) -> int:
         print(f"the force distribution fell back to the relaxed problem {m['qp_fallbacks']} times")
     print(f"mean error {m['mean_error']:.5f} rad, RMS {m['rms_error']:.5f} rad, max {m['max_error']:.5f} rad; mean |v| {m['mean_effort']:.3f} V, max |v| {m['max_effort']:.2f} V")
     print(f"wrote {out / 'results.csv'}, {out / 'metrics.json'} and {out / 'errors.png'}")
+    if m.get("diverged"):
+        from controllers.divergence import RULE
+
+        print(f"the loop lost its trajectory at t = {m['diverged_at']:.3f} s: {RULE}; voltages at their limit {100 * m['saturated_fraction']:.0f} % of the time (exit 3)", file=sys.stderr)
+        return 3
     return 0
 
 
@@ -242,7 +254,7 @@ def main(argv=None) -> int:
 
     run = commands.add_parser("run", help="run a closed loop through its FMUs")
     run.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
-    run.add_argument("--friction", choices=("file", "low", "high"), default="file", help="friction of the plant: the rig file's own values (default; the paper rig's are the low preset) or a preset on top of them")
+    run.add_argument("--friction", choices=FRICTION_CHOICES, default="file", help="friction of the plant: the rig file's own values (default; the paper rig's are the low preset) or a preset on top of them")
     run.add_argument("--trajectory", default=None, help="a CSV table of joint coordinates over time to follow (default: the rig's default trajectory)")
     run.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
     run.add_argument("--stop-time", type=float, default=15.0, help="simulated time in s (default: 15)")
@@ -279,7 +291,7 @@ def main(argv=None) -> int:
     export = commands.add_parser("export-osp", help="write a loop as an OSP system structure for libcosim")
     export.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
     export.add_argument("dir", help="folder to write OspSystemStructure.xml and the FMUs into")
-    export.add_argument("--friction", choices=("file", "low", "high"), default="file", help="friction of the plant: the rig file's own values (default) or a preset")
+    export.add_argument("--friction", choices=FRICTION_CHOICES, default="file", help="friction of the plant: the rig file's own values (default) or a preset")
     export.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
     export.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's, built on demand)")
     export.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
@@ -289,7 +301,7 @@ def main(argv=None) -> int:
     ssp.add_argument("out", help="the .ssp file to write")
     ssp.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
     ssp.add_argument("--layout", choices=("distributed", "bank"), default="distributed")
-    ssp.add_argument("--friction", choices=("file", "low", "high"), default="file", help="friction of the plant: the rig file's own values (default) or a preset")
+    ssp.add_argument("--friction", choices=FRICTION_CHOICES, default="file", help="friction of the plant: the rig file's own values (default) or a preset")
     ssp.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="a parameter value, written as a parameter binding (repeatable)")
     ssp.add_argument("--step", type=float, default=None, metavar="S", help="one communication step for every component (default: each its own)")
     ssp.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's for the rig, built on demand)")
@@ -300,7 +312,7 @@ def main(argv=None) -> int:
     sweep.add_argument("--samples", type=int, default=0, metavar="N", help="number of Monte Carlo samples (with --vary)")
     sweep.add_argument("--vary", action="append", metavar="COMPONENT.PARAM=DIST(...)", help="uniform(a,b), loguniform(a,b), normal(m,s) or choice(v1,...) (repeatable)")
     sweep.add_argument("--seed", type=int, default=0, help="seed of the samples (default 0)")
-    sweep.add_argument("--friction", choices=("file", "low", "high"), default="file", help="the rig file's own values (default) or a preset")
+    sweep.add_argument("--friction", choices=FRICTION_CHOICES, default="file", help="the rig file's own values (default) or a preset")
     sweep.add_argument("--stop-time", type=float, default=15.0)
     sweep.add_argument("--layout", choices=("distributed", "bank"), default="bank", help="muscle-controller layout of every run (default: bank, the faster)")
     sweep.add_argument("--scheduler", default=None, metavar="ADDRESS", help="an existing Dask scheduler (default: a local cluster)")
@@ -310,10 +322,18 @@ def main(argv=None) -> int:
     sweep.add_argument("--trajectory", default=None, help="a CSV table of joint coordinates over time for every run to follow")
     sweep.add_argument("--resume", action="store_true", help="skip the points the output's journal (sweep.jsonl) already holds")
 
-    tune = commands.add_parser("tune", help="best gains under sensor noise within a voltage-noise budget (on Dask)")
+    check = commands.add_parser("check", help="is a loop stable on a rig as it runs? (the sampled-data loop linearised along the trajectory; exit 0 stable, 1 not)")
+    check.add_argument("loop", choices=("cfc", "dsc", "adsc"))
+    check.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
+    check.add_argument("--friction", choices=FRICTION_CHOICES, default="file", help="friction of the plant: the rig file's own values (default) or a preset")
+    check.add_argument("--trajectory", default=None, help="a CSV table of joint coordinates over time (default: the rig's default trajectory)")
+    check.add_argument("--gains", default=None, metavar="FILE", help="a gain set from cosim tune (best_gains.json), applied before --set")
+    check.add_argument("--set", action="append", default=[], metavar="COMPONENT.GAIN=VALUE", help="a gain, as cosim run --set takes it (dsc.Lambda1=20, muscles.mu1=0.002; repeatable)")
+
+    tune = commands.add_parser("tune", help="gains that track on a rig under sensor noise, optionally within a voltage-noise budget (on Dask)")
     tune.add_argument("loop", choices=("cfc", "dsc", "adsc"))
-    tune.add_argument("--friction", choices=("low", "high"), default="low")
-    tune.add_argument("--budget", type=float, required=True, metavar="V", help="largest admissible voltage noise (V)")
+    tune.add_argument("--friction", choices=FRICTION_PRESETS_ONLY, default="low")
+    tune.add_argument("--budget", type=float, default=None, metavar="V", help="largest admissible voltage noise (V); without it, the least tracking error")
     tune.add_argument("--scheduler", default=None, metavar="ADDRESS")
     tune.add_argument("--workers", type=int, default=2)
     tune.add_argument("--stop-time", type=float, default=15.0)
@@ -323,7 +343,7 @@ def main(argv=None) -> int:
     tune.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
 
     study = commands.add_parser("study", help="studies of many runs on Dask")
-    study.add_argument("name", choices=("friction", "fairness"), help="friction: error over tendon friction and stiction; fairness: each controller at its best under noise, by budget")
+    study.add_argument("name", choices=("friction", "fairness", "gains"), help="friction: error over tendon friction and stiction; fairness: each controller at its best under noise, by budget; gains: the paper rig's gains against each rig's derived defaults, and the check against the runs")
     study.add_argument("--out", default=None, help="output folder (default: results/friction or docs/fairness)")
     study.add_argument("--scheduler", default=None, metavar="ADDRESS")
     study.add_argument("--workers", type=int, default=2)
@@ -385,6 +405,13 @@ def main(argv=None) -> int:
             return 2
         from .sweep import SweepInterrupted, friction_study
 
+        if args.name == "gains":
+            from .studies.gains import gains_study
+
+            rigs = None if args.rig == "paper" else [args.rig]
+            gains_study(args.out or "docs/gains", rigs, args.scheduler, args.workers, log=lambda s: print(s, file=sys.stderr, flush=True))
+            print((Path(args.out or "docs/gains") / "gains.md").read_text())
+            return 0
         try:
             if args.name == "fairness":
                 from .tune import fairness_study
@@ -404,15 +431,21 @@ def main(argv=None) -> int:
             print(f"\ninterrupted: {stopped.done} of {stopped.total} runs of the last batch finished; {where}", file=sys.stderr)
             return stopped.exit_code
         return 0
+    if args.command == "check":
+        from .check import check_loop
+
+        return check_loop(args)
     if args.command == "tune":
-        from .tune import tune
+        from .tune import describe_tune, tune
 
         try:
             best = tune(args.loop, args.friction, args.budget, args.out, args.scheduler, args.workers, args.stop_time, args.samples, args.rounds, log=None, rig=args.rig)
         except ValueError as error:
             print(f"error: {error}", file=sys.stderr)
             return 2
-        print(json.dumps(best, indent=2))
+        print(describe_tune(best))
+        if args.out:
+            print(f"wrote {Path(args.out) / 'best_gains.json'} (cosim run --gains, cosim check --gains), {Path(args.out) / 'tune.json'} and {Path(args.out) / 'tune_runs.json'}")
         return 0 if best["gains"] else 1
     if args.command == "draw":
         from plant import RigFileError

@@ -17,18 +17,15 @@ import numpy as np
 from controllers import ReferenceTrajectory, RigTrajectory
 from controllers.feasibility import check_trajectory, default_trajectory
 from controllers.trajectory import TableTrajectory, load_trajectory
-from controllers.adaptive import AdaptiveDSCCentral
-from controllers.cfc import CFCCentral, ForceController
-from controllers.dsc import DSCCentral, DSCMuscle
-from controllers.gains import AdaptiveGains, CFCGains, DSCGains
+from controllers.closed_loop import CENTRAL_EVERY, LOOPS, PLANT_STEP, ClosedLoop
+from controllers.gains import AdaptiveGains, CFCGains, DSCGains, rig_gains
 from controllers.orientation import joint_errors
-from plant import Plant, Rig, RigParameters, load_rig
+from controllers.divergence import error_bounds
+from plant import Rig, RigParameters, load_rig
+
+from .metrics import Divergence
 
 __all__ = ["DirectResult", "run_direct", "run_table", "LOOPS", "main"]
-
-LOOPS = ("cfc", "dsc", "adsc")
-PLANT_STEP = 1e-3
-CENTRAL_EVERY = 5  # central controller and reference at 5 ms
 
 
 @dataclass
@@ -51,6 +48,8 @@ class DirectResult:
     #: The share of the default amplitude used (1 unless the default trajectory had to shrink), and why it shrank.
     trajectory_scale: float = 1.0
     trajectory_note: str | None = None
+    #: The time (s) at which the plant's state became non-finite and the run stopped, or None.
+    blew_up_at: float | None = None
 
     @property
     def joint_errors(self) -> np.ndarray:
@@ -63,12 +62,19 @@ class DirectResult:
         return np.sqrt(np.sum(self.joint_errors**2, axis=1))
 
     def metrics(self) -> dict[str, float]:
-        """Mean, RMS and max of :attr:`angle_error` (rad), the mean and max of each joint's error, mean and peak ``|v|`` (V)."""
+        """Mean, RMS and max of :attr:`angle_error` (rad), the mean and max of each joint's error, mean and peak ``|v|`` (V),
+        and whether the run lost its trajectory (``diverged``, ``diverged_at``, ``saturated_fraction``: :class:`cosim.metrics.Divergence`)."""
         e, v = self.angle_error, np.abs(self.v)
         out = {"mean_error": float(e.mean()), "rms_error": float(np.sqrt(np.mean(e * e))), "max_error": float(e.max()), "mean_effort": float(v.mean()), "max_effort": float(v.max()), "trajectory_scale": self.trajectory_scale}
-        for j, column in zip(self.rig.joints, self.joint_errors.T):
+        per_joint = self.joint_errors
+        for j, column in zip(self.rig.joints, per_joint.T):
             out[f"mean_error_{j.name}"] = float(column.mean())
             out[f"max_error_{j.name}"] = float(column.max())
+        divergence = Divergence(error_bounds(self.rig), self.rig.muscle["V_max"])
+        divergence.update(self.time, per_joint, self.v)
+        out.update(divergence.result())
+        if self.blew_up_at is not None and not out["diverged"]:
+            out.update(diverged=True, diverged_at=self.blew_up_at)
         return out
 
 
@@ -102,8 +108,13 @@ def run_direct(
     plant_params, controller_params : RigParameters, optional
         The paper rig's parameter sets for the plant and the controllers' model (model mismatch);
         they replace ``rig`` and ``friction``.
+    cfc, dsc, adaptive : gains, optional
+        Default: the rig's (:func:`controllers.gains.rig_gains`; on the paper rig the classes' defaults).
     rig : str, path or Rig
         ``"paper"`` (default), ``"arm"`` or an MJCF file (:func:`plant.load_rig`).
+
+    A run that loses its trajectory is flagged in :meth:`DirectResult.metrics` (``diverged``); one
+    whose plant state becomes non-finite stops there, keeping its samples (:attr:`DirectResult.blew_up_at`).
     """
     if loop not in LOOPS:
         raise ValueError(f"loop must be one of {LOOPS}, got {loop!r}")
@@ -121,41 +132,21 @@ def run_direct(
         trajectory = load_trajectory(model_rig, trajectory)
     if not isinstance(trajectory, ReferenceTrajectory):
         check_trajectory(plant_rig, trajectory)
-    plant = Plant(plant_rig, alpha0=trajectory.at(0.0)[0])
-    m = plant_rig.n_muscles
-    drives = [model_rig.muscle_parameters(i) for i in range(m)]
-    if loop == "cfc":
-        central = CFCCentral(model_rig, cfc)
-        muscles = [ForceController(drive, cfc) for drive in drives]
-    else:
-        central = DSCCentral(model_rig, dsc) if loop == "dsc" else AdaptiveDSCCentral(model_rig, dsc, adaptive)
-        muscles = [DSCMuscle(drive, dsc) for drive in drives]
+    defaults = rig_gains(model_rig)
+    closed = ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc or defaults.cfc, dsc or defaults.dsc, adaptive or defaults.adaptive)
+    plant = closed.plant
     n_ticks = int(round(stop_time / PLANT_STEP))
     rows = {k: [] for k in ("time", "alpha", "omega", "alpha_d", "omega_d", "v", "f")}
-    v = np.zeros(m)
+
     def record(t):
-        for name, value in (("time", t), ("alpha", plant.alpha), ("omega", plant.omega), ("alpha_d", alpha_d), ("omega_d", omega_d), ("v", v), ("f", plant.f)):
+        for name, value in (("time", t), ("alpha", plant.alpha), ("omega", plant.omega), ("alpha_d", closed.alpha_d), ("omega_d", closed.omega_d), ("v", closed.v), ("f", plant.f)):
             rows[name].append(np.array(value, dtype=float))
 
-    for k in range(n_ticks):
-        t = k * PLANT_STEP
-        if k % CENTRAL_EVERY == 0:
-            alpha_d, omega_d, omega_dot_d = trajectory.at(t)
-            if loop == "cfc":
-                f_d = central.step(plant.alpha, plant.omega, alpha_d, omega_d, omega_dot_d)
-            else:
-                phi1, phi2_ffw = central.step(plant.alpha, plant.omega, plant.f, alpha_d, omega_d, omega_dot_d, CENTRAL_EVERY * PLANT_STEP)
-        for i, muscle in enumerate(muscles):
-            if loop == "cfc":
-                v[i] = muscle.step(f_d[i : i + 1], plant.f[i : i + 1], PLANT_STEP)[0]
-            else:
-                v[i] = muscle.step(phi1[i : i + 1], phi2_ffw[i : i + 1], plant.f[i : i + 1], plant.theta_dot[i : i + 1], PLANT_STEP)[0]
-        if k % CENTRAL_EVERY == 0:
-            record(t)
-        plant.step(v, PLANT_STEP)
-    alpha_d, omega_d, _ = trajectory.at(n_ticks * PLANT_STEP)
-    record(n_ticks * PLANT_STEP)  # the stop time: recorded, nothing steps
-    return DirectResult(**{k: np.array(val) for k, val in rows.items()}, rig=plant_rig, controllers={"central": central, "muscles": muscles}, trajectory_scale=scale, trajectory_note=note)
+    blew_up_at = closed.run(n_ticks, record)  # a non-finite state stops the run; its samples stay
+    if blew_up_at is None:
+        closed.alpha_d, closed.omega_d, _ = trajectory.at(n_ticks * PLANT_STEP)
+        record(n_ticks * PLANT_STEP)  # the stop time: recorded, nothing steps
+    return DirectResult(**{k: np.array(val) for k, val in rows.items()}, rig=plant_rig, controllers={"central": closed.central, "muscles": closed.muscles}, trajectory_scale=scale, trajectory_note=note, blew_up_at=blew_up_at)
 
 
 #: The runs of :func:`run_table`: each loop with default gains at both friction presets.

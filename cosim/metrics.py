@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["error_rotation_vectors", "error_vectors", "joint_errors", "tracking_metrics", "StreamingMetrics", "METRIC_UNITS", "PAPER_JOINTS"]
+from controllers.divergence import SATURATION_HELD, Divergence
+
+__all__ = ["error_rotation_vectors", "error_vectors", "joint_errors", "tracking_metrics", "StreamingMetrics", "Divergence", "SATURATION_HELD", "METRIC_UNITS", "PAPER_JOINTS"]
 
 #: Units of every metric, as written into metrics.json's companion text.
 METRIC_UNITS = {
@@ -21,7 +23,10 @@ METRIC_UNITS = {
     "mean_effort": "V",
     "max_effort": "V",
     "voltage_noise": "V",
+    "diverged_at": "s",
+    "saturated_fraction": "1",
 }
+
 
 
 def error_rotation_vectors(alpha: np.ndarray, alpha_d: np.ndarray) -> np.ndarray:
@@ -76,9 +81,10 @@ def _combined(per_joint: np.ndarray) -> np.ndarray:
     return per_joint[:, 0] if per_joint.shape[1] == 1 else np.sqrt(np.sum(per_joint**2, axis=1))
 
 
-def tracking_metrics(alpha, omega, alpha_d, omega_d, v, joints=None) -> dict[str, float]:
+def tracking_metrics(alpha, omega, alpha_d, omega_d, v, joints=None, time=None, divergence: Divergence | None = None) -> dict[str, float]:
     """Position error ``e`` (mean, RMS, max, rad) and per joint (``mean_error_<joint>``, ``max_error_<joint>``),
-    mean velocity error ``|omega - omega_d|`` (rad/s) and control effort (mean and max ``|v|`` over muscles and samples, V).
+    mean velocity error ``|omega - omega_d|`` (rad/s) and control effort (mean and max ``|v|`` over muscles and samples, V);
+    with ``time`` (s) and a fresh ``divergence``, also ``diverged``, ``diverged_at`` and ``saturated_fraction``.
     """
     joints = joints or PAPER_JOINTS
     per_joint = joint_errors(alpha, alpha_d, joints)
@@ -95,14 +101,18 @@ def tracking_metrics(alpha, omega, alpha_d, omega_d, v, joints=None) -> dict[str
     for j, column in zip(joints, per_joint.T):
         out[f"mean_error_{j.name}"] = float(np.mean(column))
         out[f"max_error_{j.name}"] = float(np.max(column))
+    if divergence is not None and time is not None:
+        divergence.update(time, per_joint, v)
+        out.update(divergence.result())
     return out
 
 
 class StreamingMetrics:
     """:func:`tracking_metrics` folded over chunks of samples, in constant memory."""
 
-    def __init__(self, joints=None) -> None:
+    def __init__(self, joints=None, divergence: Divergence | None = None) -> None:
         self.joints = joints or PAPER_JOINTS
+        self.divergence = divergence
         self.n = 0
         self.n_v = 0
         self.sum_e = self.sum_e2 = self.max_e = 0.0
@@ -111,8 +121,10 @@ class StreamingMetrics:
         self.sum_j = np.zeros(len(self.joints))
         self.max_j = np.zeros(len(self.joints))
 
-    def update(self, alpha, omega, alpha_d, omega_d, v) -> None:
+    def update(self, alpha, omega, alpha_d, omega_d, v, time=None) -> None:
         per_joint = joint_errors(alpha, alpha_d, self.joints)
+        if self.divergence is not None and time is not None:
+            self.divergence.update(time, per_joint, v)
         e = _combined(per_joint)
         w = np.linalg.norm(np.asarray(omega) - np.asarray(omega_d), axis=1)
         v = np.abs(np.asarray(v))
@@ -139,4 +151,6 @@ class StreamingMetrics:
         for j, total, peak in zip(self.joints, self.sum_j, self.max_j):
             out[f"mean_error_{j.name}"] = float(total / self.n)
             out[f"max_error_{j.name}"] = float(peak)
+        if self.divergence is not None:
+            out.update(self.divergence.result())
         return out

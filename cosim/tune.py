@@ -36,7 +36,7 @@ import numpy as np
 __all__ = [
     "SPACES", "BUDGETS", "PEAK_LIMIT", "TRAIN_SEEDS", "HELD_OUT_SEEDS", "REFERENCES",
     "Search", "objectives", "constraints", "space_tag", "on_bound", "training_agreement",
-    "tune", "fairness_study", "reference_runs", "reference_results", "write_report",
+    "tune", "screen", "describe_tune", "NO_BUDGET", "fairness_study", "reference_runs", "reference_results", "write_report",
 ]
 
 BUDGETS = (0.05, 0.1, 0.2, 0.5, 1.0, 2.0)
@@ -280,12 +280,13 @@ def _evaluate_all(requests: list[tuple[str, str, dict, Sequence[int]]], stop_tim
     return [rows[a:b] for a, b in spans]
 
 
-def _defaults(loop: str) -> dict:
-    """The default gains (the bandwidth protocol) as a first trial, clipped into the space."""
-    from controllers.gains import AdaptiveGains, CFCGains, DSCGains
+def _defaults(loop: str, rig="paper") -> dict:
+    """The rig's default gains (:func:`controllers.gains.rig_gains`) as a first trial, clipped into the space."""
+    from controllers.gains import rig_gains
 
-    central = {"cfc": CFCGains(), "dsc": DSCGains(), "adsc": DSCGains()}[loop]
-    extra = AdaptiveGains() if loop == "adsc" else None
+    gains = rig_gains(rig)
+    central = gains.cfc if loop == "cfc" else gains.dsc
+    extra = gains.adaptive if loop == "adsc" else None
     out = {}
     for name, (lo, hi) in SPACES[loop].items():
         gain = name.partition(".")[2]
@@ -360,11 +361,32 @@ def reference_results(study: dict, references: Sequence[tuple[str, str, str, dic
     return out
 
 
-def tune(loop: str, friction: str, budget: float, out: str | Path | None = None, scheduler=None, workers: int = 2, stop_time: float = 15.0, samples: int = 24, rounds: int = 2, log=print, rig: str = "paper") -> dict:
-    """The best gains of ``loop`` on ``rig`` at one voltage-noise budget (V), chosen on the training seeds.
+#: "No budget": a voltage-noise bound no gain set reaches (V), so the search minimises the tracking error alone.
+NO_BUDGET = 1e6
 
-    ``samples`` trials besides the defaults, asked in ``rounds`` batches; writes ``tune_runs.json``
-    (every trial's gains and runs) and ``best_gains.json`` (for ``cosim run --gains``).
+
+def screen(loop: str, friction: str, gains: dict, rig: str = "paper", stop_time: float = 15.0) -> str | None:
+    """Why ``cosim check`` refuses a gain set over ``stop_time`` s (its verdict), or None when it finds the loop stable (no noise, direct)."""
+    from controllers.stability import loop_stability
+
+    from .check import gains_from_overrides
+
+    result = loop_stability(loop, rig, friction, spacing=0.5, stop_time=stop_time, **gains_from_overrides(loop, gains, rig))
+    return None if result.stable else result.reason()
+
+
+def tune(loop: str, friction: str, budget: float | None = None, out: str | Path | None = None, scheduler=None, workers: int = 2, stop_time: float = 15.0, samples: int = 24, rounds: int = 2, log=print, rig: str = "paper") -> dict:
+    """The best gains of ``loop`` on ``rig``: the least tracking error under sensor noise, within a voltage-noise budget (V) if one is given.
+
+    The search starts from the rig's defaults (:func:`controllers.gains.rig_gains`) and asks
+    ``samples`` more trials in ``rounds`` batches; each trial is first checked
+    (:func:`screen`: ``cosim check``'s verdict) and run on the training seeds only if the check
+    finds it stable. The two best sets admissible on the training seeds, and the defaults, are
+    then run on the held-out seeds; the best there is reported with its held-out error beside the
+    defaults'. With a budget and nothing admissible, the result says so and carries the set of
+    least error found, with its voltage noise. Writes ``tune_runs.json`` (every trial's gains,
+    runs or refusal), ``best_gains.json`` (for ``cosim run --gains`` and ``cosim check --gains``) and
+    ``tune.json`` (this result).
     """
     from plant import load_rig
 
@@ -373,22 +395,72 @@ def tune(loop: str, friction: str, budget: float, out: str | Path | None = None,
     load_rig(rig)  # a bad rig file: its error, before the cluster starts
     if loop not in SPACES:
         raise ValueError(f"loop must be one of {sorted(SPACES)}, got {loop!r}")
+    bound = NO_BUDGET if budget is None else float(budget)
+    defaults = _defaults(loop, rig)
+    search = Search(f"tune-{loop}-{friction}", SPACES[loop], None, 0, defaults, startup=max(1, samples // 2), budgets=(bound,))
+    refused: list[dict] = []
     client, cluster = _client(scheduler, workers)
     try:
-        search = Search(f"tune-{loop}-{friction}", SPACES[loop], None, 0, _defaults(loop), startup=max(1, samples // 2), budgets=(budget,))
-        key = (friction, loop, 0)
-        _search_until({key: search}, samples + 1, max(1, math.ceil((samples + 1) / max(1, rounds))), stop_time, client, rig)
+        batch = max(1, math.ceil((samples + 1) / max(1, rounds)))
+        while search.done < samples + 1:
+            trials = search.ask(min(batch, samples + 1 - search.done))
+            verdicts = client.gather([client.submit(screen, loop, friction, t.params, str(rig), stop_time, pure=False) for t in trials])
+            accepted = [t for t, v in zip(trials, verdicts) if v is None]
+            for trial, verdict in zip(trials, verdicts):
+                if verdict is not None:
+                    trial.set_user_attr("refused", verdict)
+                    search.tell(trial, [None])
+                    refused.append({"gains": trial.params, "check": verdict})
+            for trial, runs in zip(accepted, _evaluate_all([(loop, friction, t.params, TRAIN_SEEDS) for t in accepted], stop_time, client, rig)):
+                search.tell(trial, [r if r["status"] == "ok" else None for r in runs])
+            if log:
+                log(f"tune {loop} at {friction} friction: {search.done}/{samples + 1} trials, {len(refused)} refused by the check")
+        candidates = [g for g in search.candidates(bound) if g != defaults]
+        sets = [defaults, *candidates]
+        held = _evaluate_all([(loop, friction, g, HELD_OUT_SEEDS) for g in sets], stop_time, client, rig)
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
-    best, s = search.best(budget) or (None, None)
+    summaries = [_summary(runs) for runs in held]
+    admitted = [(g, s) for g, s in zip(sets, summaries) if _admits(s, bound)]
+    best, best_summary = min(admitted, key=lambda gs: gs[1]["mean_error"]) if admitted else (None, None)
+    default_summary = summaries[0]
+    result = {
+        "budget": budget,
+        "gains": best,
+        "mean_error": best_summary["mean_error"] if best_summary else None,
+        "voltage_noise": best_summary["voltage_noise"] if best_summary else None,
+        "defaults": {"gains": defaults, "mean_error": default_summary.get("mean_error"), "voltage_noise": default_summary.get("voltage_noise"), "admissible": _admits(default_summary, bound)},
+        "held_out_seeds": list(HELD_OUT_SEEDS),
+        "refused_by_check": len(refused),
+    }
+    if best is None:
+        found = min((t for t in search.trials() if t[2]["ok"]), key=lambda t: t[2]["error"], default=None)
+        result["note"] = "no gain set tried is admissible" + ("" if budget is None else f" within {budget:g} V of voltage noise") + " on the held-out seeds"
+        result["least_error_found"] = None if found is None else {"gains": found[1], "mean_error": found[2]["mean_error"], "voltage_noise": found[2]["voltage_noise"]}
     if out is not None:
         out = Path(out)
         out.mkdir(parents=True, exist_ok=True)
-        (out / "tune_runs.json").write_text(json.dumps([{"gains": t.params, "runs": t.user_attrs.get("runs")} for t in search.study.trials], indent=1) + "\n")
+        (out / "tune_runs.json").write_text(json.dumps([{"gains": t.params, "runs": t.user_attrs.get("runs"), "refused": t.user_attrs.get("refused")} for t in search.study.trials], indent=1) + "\n")
         (out / "best_gains.json").write_text(json.dumps(best or {}, indent=2) + "\n")
-    return {"budget": budget, "gains": best, "mean_error": s["mean_error"] if s else None, "voltage_noise": s["voltage_noise"] if s else None}
+        (out / "tune.json").write_text(json.dumps(result, indent=2) + "\n")
+    return result
+
+
+def describe_tune(result: dict) -> str:
+    """What ``cosim tune`` prints: the best set's held-out error beside the defaults', or why there is none."""
+    d = result["defaults"]
+    lines = [f"defaults: mean error {d['mean_error']:.4g} rad, voltage noise {d['voltage_noise']:.3g} V on the held-out seeds" if d["mean_error"] is not None else "defaults: lost their trajectory (or failed) on the held-out seeds"]
+    if result["gains"] is not None:
+        lines.append(f"best: mean error {result['mean_error']:.4g} rad, voltage noise {result['voltage_noise']:.3g} V on the held-out seeds: " + ", ".join(f"{k}={v:.4g}" for k, v in result["gains"].items()))
+    else:
+        lines.append(result["note"])
+        found = result.get("least_error_found")
+        if found:
+            lines.append(f"least error found: {found['mean_error']:.4g} rad at voltage noise {found['voltage_noise']:.3g} V (training seeds): " + ", ".join(f"{k}={v:.4g}" for k, v in found["gains"].items()))
+    lines.append(f"{result['refused_by_check']} gain set(s) refused by cosim check before running")
+    return "\n".join(lines)
 
 
 def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, scheduler=None, workers: int = 2, log=print, rig: str = "paper", trials: int | None = None, max_trials: int | None = None, minutes: float | None = None, references: Sequence[tuple[str, str, str, dict]] = REFERENCES) -> dict:
@@ -412,7 +484,7 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
     budgets = BUDGETS[1::2] if quick else BUDGETS
     out = Path(out)
     storage = _storage(out / "fairness.journal")
-    searches = {(f, l, seed): Search(f"{f}-{l}-seed{seed}-{stop_time:g}s", SPACES[l], storage, seed, _defaults(l), startup=min(20, n_trials // 2), budgets=budgets) for f, l in PAIRS for seed in (0, 1)}
+    searches = {(f, l, seed): Search(f"{f}-{l}-seed{seed}-{stop_time:g}s", SPACES[l], storage, seed, _defaults(l, rig), startup=min(20, n_trials // 2), budgets=budgets) for f, l in PAIRS for seed in (0, 1)}
     for (f, l, seed), search in searches.items():
         if search.inherited and log:
             log(f"{f} {l} search {seed}: {search.done} trials taken over from {search.inherited}")

@@ -24,7 +24,7 @@ class AdaptiveDSC(DSC):
     def variables(cls, rig) -> list[Variable]:
         table = DSC.variables(rig)
         split = next(k for k, v in enumerate(table) if v.name == "fail_time") + 1
-        table[split:split] = gain_variables(AdaptiveGains)
+        table[split:split] = gain_variables(rig, AdaptiveGains)
         table += signal_variables(rig, "tau_F_hat", "dof", "output", "N.m", "estimated joint friction torque")
         table += signal_variables(rig, "f_F_hat", "muscle", "output", "N", "estimated tendon friction force")
         return table

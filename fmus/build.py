@@ -18,6 +18,7 @@ pythonfmu 0.7.0 leaves gaps:
 
 from __future__ import annotations
 
+import json
 import importlib.util
 import math
 import shutil
@@ -167,7 +168,9 @@ def build_script(script: Path, name: str, out: Path, rig="paper", trajectory=Non
 
     from plant import load_rig
 
-    from .tables import RIG_FILE
+    from controllers.gains import rig_gains
+
+    from .tables import GAINS_FILE, RIG_FILE
 
     rig = load_rig(rig)
     script = Path(script)
@@ -182,6 +185,7 @@ def build_script(script: Path, name: str, out: Path, rig="paper", trajectory=Non
         shutil.copy2(script, staged_script)
         (staging / RIG_FILE).mkdir()
         (staging / RIG_FILE / f"{_file_name(rig)}.xml").write_text(rig.text)
+        (staging / RIG_FILE / GAINS_FILE).write_text(json.dumps(rig_gains(rig).to_dict(), indent=2) + "\n")
         for relative, data in rig.assets.items():
             (staging / RIG_FILE / relative).parent.mkdir(parents=True, exist_ok=True)
             (staging / RIG_FILE / relative).write_bytes(data)

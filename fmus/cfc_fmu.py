@@ -28,7 +28,7 @@ class CFC(CentralSlave):
 
     @classmethod
     def variables(cls, rig) -> list[Variable]:
-        table = rig_variables(rig, CONTROLLER_RIG) + [v for v in gain_variables(CFCGains) if v.name in _GAINS] + failure_variables()
+        table = rig_variables(rig, CONTROLLER_RIG) + [v for v in gain_variables(rig, CFCGains) if v.name in _GAINS] + failure_variables()
         table += plant_feedback(rig, with_forces=False) + reference_inputs(rig)
         table += signal_variables(rig, "f_d", "muscle", "output", "N", "desired force")
         table.append(Variable("qp_fallbacks", "output", "1", "number of steps that used the relaxed force distribution", integer=True))

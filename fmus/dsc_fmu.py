@@ -26,7 +26,7 @@ class DSC(CentralSlave):
 
     @classmethod
     def variables(cls, rig) -> list[Variable]:
-        table = rig_variables(rig, CONTROLLER_RIG) + [v for v in gain_variables(DSCGains) if v.name in CENTRAL_GAINS] + failure_variables()
+        table = rig_variables(rig, CONTROLLER_RIG) + [v for v in gain_variables(rig, DSCGains) if v.name in CENTRAL_GAINS] + failure_variables()
         table += plant_feedback(rig, with_forces=True) + reference_inputs(rig)
         table += signal_variables(rig, "phi1", "muscle", "output", "N", "virtual control force (eq. 15)")
         table += signal_variables(rig, "phi2_ffw", "muscle", "output", "N/s", "feed-forward L r - K l_dot (eq. 59)")

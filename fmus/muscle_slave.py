@@ -30,7 +30,7 @@ class MuscleLevelSlave(TableSlave):
     @classmethod
     def parameter_variables(cls, rig) -> list[Variable]:
         table = [muscle_index()] if cls.per_muscle else []
-        return table + rig_variables(rig, MUSCLE_RIG) + [v for v in gain_variables(cls.gain_class) if v.name in cls.gain_names]
+        return table + rig_variables(rig, MUSCLE_RIG) + [v for v in gain_variables(rig, cls.gain_class) if v.name in cls.gain_names]
 
     def initialize(self) -> None:
         m = self.rig.n_muscles

@@ -17,11 +17,13 @@ So the paper rig keeps exactly its parameter set (``m``, ``g``, ``K``, ..., ``mu
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Sequence
 
 import numpy as np
 
+from controllers.gains import AdaptiveGains, CFCGains, DSCGains, RigGains, remember_gains, rig_gains
 from plant import JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, Rig, RigParameters, load_rig
 
 from .slave import TableSlave, Variable, array_variables
@@ -29,6 +31,8 @@ from .slave import TableSlave, Variable, array_variables
 __all__ = [
     "fmu_rig",
     "RIG_FILE",
+    "GAINS_FILE",
+    "rig_default",
     "rig_variables",
     "rig_from_slave",
     "drives_from_slave",
@@ -42,6 +46,8 @@ __all__ = [
 
 #: Where an FMU carries its rig, relative to its resources folder.
 RIG_FILE = "rig"
+#: The rig's default gains (:func:`controllers.gains.rig_gains`), written beside it in the FMU's resources.
+GAINS_FILE = "gains.json"
 
 _INFO = RigParameters.field_info()
 #: Every rig parameter group, in declaration order (the paper rig's FMU order).
@@ -53,12 +59,15 @@ MUSCLE_RIG = ("K", "r_s", "N", "eta_G", "R_A", "c_M", "J_m", "V_max")
 
 
 def fmu_rig(resources: str | Path | None) -> Rig:
-    """The rig an FMU was built for: the one MJCF file in ``resources/rig/``."""
+    """The rig an FMU was built for: the one MJCF file in ``resources/rig/``, with the default gains derived for it at the build (``gains.json``)."""
     folder = Path(resources or ".") / RIG_FILE
     files = sorted(folder.glob("*.xml"))
     if len(files) != 1:
         raise FileNotFoundError(f"an FMU carries its rig as one MJCF file in {folder}, found {len(files)}")
-    return load_rig(files[0], check_home=False)
+    rig = load_rig(files[0], check_home=False)
+    if (folder / GAINS_FILE).is_file():
+        remember_gains(rig, RigGains.from_dict(json.loads((folder / GAINS_FILE).read_text())))
+    return rig
 
 
 def _via_sites(rig: Rig) -> list[str]:
@@ -210,11 +219,17 @@ def _dof_label(rig: Rig, k: int) -> str:
     raise IndexError(k)
 
 
-def gain_variables(*gain_classes) -> list[Variable]:
-    """Tunable parameters for the fields of gain dataclasses, with their defaults."""
+def rig_default(rig: Rig, cls):
+    """The rig's default instance of a gain class (:func:`controllers.gains.rig_gains`)."""
+    gains = rig_gains(rig)
+    return {CFCGains: gains.cfc, DSCGains: gains.dsc, AdaptiveGains: gains.adaptive}[cls]
+
+
+def gain_variables(rig: Rig, *gain_classes) -> list[Variable]:
+    """Tunable parameters for the fields of gain dataclasses, starting at the rig's default gains."""
     table = []
     for cls in gain_classes:
-        default = cls()
+        default = rig_default(rig, cls)
         for name, info in cls.field_info().items():
             table.append(Variable(name, "parameter", info["unit"], info["description"], getattr(default, name), tunable=True))
     return table
@@ -223,11 +238,12 @@ def gain_variables(*gain_classes) -> list[Variable]:
 class GainReader:
     """Rebuilds a gain dataclass from a slave's tunable parameters only when they have changed.
 
-    Gains the slave does not declare keep their defaults.
+    Gains the slave does not declare keep the rig's defaults.
     """
 
     def __init__(self, slave: TableSlave, cls) -> None:
         self.cls = cls
+        self.default = rig_default(slave.rig, cls)
         self.names = [n for n in cls.field_info() if slave.declares(n)]
         self.slave = slave
         self._last = None
@@ -240,6 +256,6 @@ class GainReader:
         self._generation = self.slave.generation
         values = np.array([self.slave.value(n) for n in self.names])
         if self._last is None or not np.array_equal(values, self._last):
-            self.gains = self.cls(**dict(zip(self.names, values)))
+            self.gains = self.default.replace(**dict(zip(self.names, (float(v) for v in values))))
             self._last = values
         return self.gains

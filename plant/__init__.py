@@ -13,7 +13,7 @@ from .muscles import muscle_jacobian, muscle_lengths, spindle_acceleration, spri
 from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, MuscleParameters, RigParameters
 from .mjcf_import import ImportReport, import_mjcf
 from .rig import RIGS, Joint, Rig, RigFileError, load_rig
-from .simulator import Plant
+from .simulator import Plant, PlantDiverged
 from .skeleton import Skeleton, SphericalJoint
 from .statics import minimum_norm_forces, rig_pretension, static_pretension
 
@@ -26,6 +26,7 @@ __all__ = [
     "MuJoCoSkeleton",
     "MuscleParameters",
     "Plant",
+    "PlantDiverged",
     "PlantState",
     "RIGS",
     "Rig",

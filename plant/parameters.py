@@ -114,10 +114,11 @@ def reference_insertions() -> np.ndarray:
     return _ring(0.04, 0.10, [80.0, 100.0, 90.0, 210.0, 330.0])
 
 
-#: Joint and tendon friction of the paper's two scenarios (Section VI).
+#: Joint and tendon friction of the paper's two scenarios (Section VI), and none at all (viscous damping too).
 FRICTION_PRESETS: dict[str, dict[str, float]] = {
     "low": {"tau_s": 0.01, "tau_c": 0.008, "mu_c": 0.0},
     "high": {"tau_s": 0.05, "tau_c": 0.04, "mu_c": 0.4},
+    "none": {"tau_s": 0.0, "tau_c": 0.0, "mu_c": 0.0, "mu_v": 0.0},
 }
 
 

@@ -19,7 +19,7 @@ from .parameters import TENDON_FRICTION, RigParameters
 from .rig import Rig, load_rig, stable_substeps
 from .statics import rig_pretension
 
-__all__ = ["Plant", "check_alpha", "check_pose", "DEFAULT_STEP"]
+__all__ = ["Plant", "PlantDiverged", "check_alpha", "check_pose", "DEFAULT_STEP"]
 
 #: The communication step (s) the default number of substeps is chosen for: the plant's 1 kHz.
 DEFAULT_STEP = 1e-3
@@ -54,6 +54,10 @@ def _as_rig(rig) -> tuple[Rig, RigParameters | None]:
     if isinstance(rig, RigParameters):
         return Rig.from_parameters(rig), rig
     return load_rig(rig), None
+
+
+class PlantDiverged(ValueError):
+    """The plant's state became non-finite within a step (the loop driving it diverged)."""
 
 
 class Plant:
@@ -270,5 +274,6 @@ class Plant:
             bad = ", ".join(f"v[{i + 1}] = {v[i]}" for i in np.flatnonzero(~np.isfinite(v)))
             raise ValueError(f"non-finite voltage input {bad}")
         if status == 2:
-            raise ValueError(f"the plant state became non-finite at t = {self.time + h:g} s (diverged)")
+            raise PlantDiverged(f"the plant state became non-finite at t = {self.time + h:g} s (diverged)")
         self.time += h
+

@@ -122,12 +122,28 @@ def test_cosim_tune_writes_every_run_and_gains_that_cosim_run_loads(tmp_path, ca
 
     out = tmp_path / "tune"
     code = cli(["tune", "cfc", "--budget", "1.0", "--stop-time", "0.5", "--samples", "2", "--rounds", "1", "--out", str(out)])
-    best = json.loads(capsys.readouterr().out)
-    assert code == 0 and best["voltage_noise"] <= 1.0
+    printed = capsys.readouterr().out
+    best = json.loads((out / "tune.json").read_text())
+    assert code == 0 and best["voltage_noise"] <= 1.0 and "defaults: mean error" in printed and "on the held-out seeds" in printed
+    assert best["defaults"]["gains"]["cfc.P"] == 100.0 and best["defaults"]["mean_error"] > 0.0
     runs = json.loads((out / "tune_runs.json").read_text())
-    assert len(runs) >= 3 and all(len(r["runs"]) == 2 for r in runs)  # two noise seeds per candidate
+    assert len(runs) >= 3 and all(len(r["runs"]) == 2 for r in runs if not r["refused"])  # two noise seeds per candidate
     gains = json.loads((out / "best_gains.json").read_text())
     assert gains == best["gains"]
     assert cli(["run", "cfc", "--gains", str(out / "best_gains.json"), "--stop-time", "0.2", "--out", str(tmp_path / "run")]) == 0
     settings = json.loads((tmp_path / "run" / "metrics.json").read_text())["settings"]
     assert settings["overrides"]["cfc.P"] == gains["cfc.P"] and settings["overrides"]["muscle3.kp"] == gains["muscles.kp"]
+
+
+def test_tune_without_a_budget_refuses_what_the_check_finds_unstable_and_reports_the_defaults(tmp_path, capsys):
+    from cosim.cli import main as cli
+    from cosim.tune import screen
+
+    assert screen("dsc", "none", {"dsc.K_d": 400.0}, "paper", 5.0).startswith("lost")  # refused before any FMU runs
+    assert screen("dsc", "low", {}, "paper", 2.0) is None
+    out = tmp_path / "tune"
+    code = cli(["tune", "dsc", "--stop-time", "0.5", "--samples", "3", "--rounds", "1", "--out", str(out)])
+    result = json.loads((out / "tune.json").read_text())
+    assert code == 0 and result["budget"] is None and result["gains"] is not None
+    assert result["mean_error"] <= result["defaults"]["mean_error"] * 1.0001  # the defaults are a candidate: the best is no worse on the held-out seeds
+    assert "refused by cosim check" in capsys.readouterr().out

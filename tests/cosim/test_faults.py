@@ -39,7 +39,7 @@ def test_a_snapped_tendon_carries_nothing_and_the_fallback_engages(fmu_dir):
     assert np.all(result["plant.f[4]"][after] == 0.0) and np.all(result["plant.f[4]"][~after] > 0.0)
     assert result["dsc.phi1[4]"][-1] == 0.0  # the central controller stopped asking muscle 4
     assert result.metrics["qp_fallbacks"] > 0  # the other four cannot make every torque
-    assert all(np.isfinite(v) for k, v in result.metrics.items())
+    assert all(np.isfinite(v) for k, v in result.metrics.items() if k not in ("diverged", "diverged_at"))
 
 
 def test_a_stuck_force_sensor_freezes_the_measurement_not_the_force(fmu_dir):

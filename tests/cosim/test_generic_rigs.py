@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-import cosim.direct
+import controllers.closed_loop
 from controllers import RigTrajectory
 from cosim.direct import run_direct
 from plant import RigParameters, SphericalJoint, load_rig, muscle_forces, muscle_lengths, rk4_step, spring_extension, static_pretension
@@ -33,7 +33,7 @@ def test_the_paper_rig_through_the_generic_path_equals_the_analytic_plant(monkey
     generic = run_direct("dsc", friction="low", stop_time=15.0)
     params = RigParameters.reference("low")
     built = []
-    monkeypatch.setattr(cosim.direct, "Plant", lambda rig, alpha0: built.append(AnalyticPlant(params, alpha0)) or built[-1])
+    monkeypatch.setattr(controllers.closed_loop, "Plant", lambda rig, alpha0: built.append(AnalyticPlant(params, alpha0)) or built[-1])
     analytic = run_direct("dsc", friction="low", stop_time=15.0)
     assert len(built) == 1 and built[0].x.shape == (17,)  # the loop really ran on the analytic plant
     assert np.abs(generic.angle_error - analytic.angle_error).max() < 1e-9

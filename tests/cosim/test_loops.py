@@ -25,7 +25,8 @@ def test_low_friction_dsc_beats_cfc_and_high_friction_adaptive_beats_dsc(three_s
     assert mean["low", "dsc"] < mean["low", "cfc"]
     assert mean["high", "adsc"] < mean["high", "dsc"]
     for r in three_seconds.values():
-        assert all(np.isfinite(v) for v in r.metrics.values())
+        assert all(np.isfinite(v) for k, v in r.metrics.items() if k not in ("diverged", "diverged_at"))
+        assert not r.metrics["diverged"] and r.metrics["diverged_at"] is None and r.metrics["saturated_fraction"] == 0.0
         assert r.metrics["qp_fallbacks"] == 0
 
 

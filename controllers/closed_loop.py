@@ -1,0 +1,137 @@
+"""One closed loop (plant, central controller, muscle controllers) stepped as the master steps it.
+
+Every 1 ms tick at time ``t``, in Gauss-Seidel order: the reference and the central controller
+(when their 5 ms period divides the tick) from the plant's outputs at ``t``; the muscle
+controllers from the central outputs (held between central steps) and the plant's outputs at
+``t``; then the plant over ``[t, t + 1 ms)`` with the muscle voltages held. The direct runs
+(:func:`cosim.direct.run_direct`) and the sampled-data stability analysis
+(:func:`controllers.stability.loop_stability`) both step this object, so they analyse and run
+the same loop.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+from plant import Plant, PlantDiverged, Rig
+
+from .adaptive import AdaptiveDSCCentral
+from .cfc import CFCCentral, ForceController
+from .dsc import DSCCentral, DSCMuscle
+from .gains import AdaptiveGains, CFCGains, DSCGains
+
+__all__ = ["ClosedLoop", "LOOPS", "PLANT_STEP", "CENTRAL_EVERY"]
+
+LOOPS = ("cfc", "dsc", "adsc")
+#: The plant's and the muscle controllers' step (s).
+PLANT_STEP = 1e-3
+#: Plant steps per central step: the central controller and the reference run at 5 ms.
+CENTRAL_EVERY = 5
+
+
+class ClosedLoop:
+    """``loop`` (``"cfc"``, ``"dsc"``, ``"adsc"``) on ``plant_rig``, the controllers modelling ``model_rig``.
+
+    ``trajectory`` has ``at(t) -> (alpha_d, omega_d, omega_dot_d)``. The plant starts at rest in
+    its pretension equilibrium at ``alpha0`` (default: the trajectory's start). Gains default to
+    the classes' defaults.
+    """
+
+    def __init__(
+        self,
+        loop: str,
+        plant_rig: Rig,
+        model_rig: Rig,
+        trajectory,
+        cfc: CFCGains | None = None,
+        dsc: DSCGains | None = None,
+        adaptive: AdaptiveGains | None = None,
+        alpha0=None,
+        central_step: float = CENTRAL_EVERY * PLANT_STEP,
+        muscle_step: float = PLANT_STEP,
+    ) -> None:
+        if loop not in LOOPS:
+            raise ValueError(f"loop must be one of {LOOPS}, got {loop!r}")
+        self.loop = loop
+        self.trajectory = trajectory
+        self.h = float(muscle_step)
+        ratio = central_step / muscle_step
+        if not (ratio >= 1.0 and abs(ratio - round(ratio)) < 1e-9):
+            raise ValueError(f"the central step ({central_step:g} s) must be a whole multiple of the muscle step ({muscle_step:g} s)")
+        self.every = int(round(ratio))
+        self.plant = Plant(plant_rig, alpha0=trajectory.at(0.0)[0] if alpha0 is None else alpha0)
+        drives = [model_rig.muscle_parameters(i) for i in range(plant_rig.n_muscles)]
+        if loop == "cfc":
+            self.central = CFCCentral(model_rig, cfc)
+            self.muscles = [ForceController(drive, cfc) for drive in drives]
+        else:
+            self.central = DSCCentral(model_rig, dsc) if loop == "dsc" else AdaptiveDSCCentral(model_rig, dsc, adaptive)
+            self.muscles = [DSCMuscle(drive, dsc) for drive in drives]
+        m = plant_rig.n_muscles
+        #: The voltages the muscle controllers gave on the last tick (V).
+        self.v = np.zeros(m)
+        #: The central controller's held outputs: ``f_d`` (CFC) or ``phi1`` and ``phi2_ffw`` (DSC).
+        self.held: tuple[np.ndarray, ...] = (np.zeros(m),) if loop == "cfc" else (np.zeros(m), np.zeros(m))
+        self.alpha_d, self.omega_d, self.omega_dot_d = trajectory.at(0.0)
+
+    @property
+    def central_step(self) -> float:
+        return self.every * self.h
+
+    def central_tick(self, t: float) -> None:
+        """The reference and the central controller at time ``t`` (s), from the plant's outputs."""
+        p = self.plant
+        self.alpha_d, self.omega_d, self.omega_dot_d = self.trajectory.at(t)
+        if self.loop == "cfc":
+            self.held = (self.central.step(p.alpha, p.omega, self.alpha_d, self.omega_d, self.omega_dot_d, self.central_step),)
+        else:
+            self.held = self.central.step(p.alpha, p.omega, p.f, self.alpha_d, self.omega_d, self.omega_dot_d, self.central_step)
+
+    def muscle_tick(self) -> np.ndarray:
+        """The muscle controllers from the held central outputs and the plant's outputs: :attr:`v` (V)."""
+        p, v, h = self.plant, self.v, self.h
+        if self.loop == "cfc":
+            (f_d,) = self.held
+            for i, muscle in enumerate(self.muscles):
+                v[i] = muscle.step(f_d[i : i + 1], p.f[i : i + 1], h)[0]
+        else:
+            phi1, phi2_ffw = self.held
+            for i, muscle in enumerate(self.muscles):
+                v[i] = muscle.step(phi1[i : i + 1], phi2_ffw[i : i + 1], p.f[i : i + 1], p.theta_dot[i : i + 1], h)[0]
+        return v
+
+    def control(self, k: int) -> np.ndarray:
+        """The controllers of tick ``k`` (time ``k h``): the central one when its period divides ``k``, then the muscles'."""
+        if k % self.every == 0:
+            self.central_tick(k * self.h)
+        return self.muscle_tick()
+
+    def tick(self, k: int) -> None:
+        """Tick ``k``: the controllers, then the plant over one muscle step."""
+        self.control(k)
+        self.plant.step(self.v, self.h)
+
+    def run(self, ticks: int, sample: Callable[[float], bool | None] | None = None, before: Callable[[int], None] | None = None) -> float | None:
+        """Ticks ``0 .. ticks - 1``: ``before(k)`` first (when given), then the controllers, ``sample(t)`` at every
+        central tick, then the plant. A ``sample`` that returns True stops the run there.
+
+        Returns the time (s) at which the plant's state became non-finite, where the run stopped, or None.
+        """
+        for k in range(ticks):
+            if before is not None:
+                before(k)
+            self.control(k)
+            if sample is not None and k % self.every == 0 and sample(k * self.h):
+                return None
+            try:
+                self.plant.step(self.v, self.h)
+            except PlantDiverged:
+                return (k + 1) * self.h
+        return None
+
+    def period(self, k0: int) -> None:
+        """One central period from tick ``k0`` (a multiple of :attr:`every`)."""
+        for k in range(k0, k0 + self.every):
+            self.tick(k)

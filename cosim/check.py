@@ -1,0 +1,70 @@
+"""``cosim check``: is a loop stable on a rig as it runs, with the gains a user would run it with?
+
+Gains are given as the FMUs' parameters are set (``cosim run --set``, ``best_gains.json``):
+``cfc.P``, ``dsc.Lambda1``, ``adsc.Gamma_JF``, ``muscles.mu1`` (or ``muscle3.mu1``: the
+muscle-level gains are one value for all muscles here). Everything else starts from the rig's
+defaults (:func:`controllers.gains.rig_gains`).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from controllers.gains import AdaptiveGains, CFCGains, DSCGains, rig_gains
+
+__all__ = ["gains_from_overrides", "check_loop"]
+
+
+def gains_from_overrides(loop: str, overrides: dict[str, float], rig) -> dict:
+    """The gain objects of ``loop`` (as :meth:`controllers.gains.RigGains.for_loop`) with ``overrides`` applied to the rig's defaults.
+
+    Raises ``ValueError`` naming an override that is no gain of the loop, or muscle-level values that differ between muscles.
+    """
+    defaults = rig_gains(rig)
+    gains = defaults.for_loop(loop)
+    classes = {"cfc": CFCGains, "dsc": DSCGains, "adaptive": AdaptiveGains}
+    changes: dict[str, dict[str, float]] = {key: {} for key in gains}
+    muscle_values: dict[str, float] = {}
+    for key, value in overrides.items():
+        component, _, name = key.partition(".")
+        if component == "muscles" or (component.startswith("muscle") and component[6:].isdigit()):
+            if name in muscle_values and muscle_values[name] != value:
+                raise ValueError(f"{key} = {value:g}: the check takes one value of {name} for every muscle, got {muscle_values[name]:g} too")
+            muscle_values[name] = value
+            target = "cfc" if loop == "cfc" else "dsc"
+        elif component == loop:
+            target = "adaptive" if loop == "adsc" and name in AdaptiveGains.field_info() else ("cfc" if loop == "cfc" else "dsc")
+        else:
+            raise ValueError(f"{key}: not a gain of the {loop} loop; give {loop}.NAME or muscles.NAME")
+        if name not in classes[target].field_info():
+            raise ValueError(f"{key}: {name} is not a gain of {classes[target].__name__}; known: {', '.join(classes[target].field_info())}")
+        changes[target][name] = float(value)
+    return {key: gain.replace(**changes[key]) for key, gain in gains.items()}
+
+
+def check_loop(args) -> int:
+    """``cosim check LOOP --rig R [--friction F] [--trajectory CSV] [--gains FILE] [--set C.P=V ...]``: exit 0 stable, 1 not, 2 bad input."""
+    import sys
+
+    from controllers.stability import loop_stability
+    from controllers.trajectory import load_trajectory
+    from plant import load_rig
+
+    from .cli import load_gains, parse_set
+
+    try:
+        rig = load_rig(args.rig)
+        overrides = {**(load_gains(args.gains, "bank") if args.gains else {}), **parse_set(args.set)}
+        gains = gains_from_overrides(args.loop, overrides, rig)
+        trajectory = load_trajectory(rig, args.trajectory) if args.trajectory else None
+        friction = None if args.friction == "file" else args.friction
+        result = loop_stability(args.loop, rig, friction, trajectory=trajectory, **gains)
+    except (ValueError, FileNotFoundError) as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    notes = rig_gains(rig).notes
+    print(f"{args.loop} on {Path(str(args.rig)).name} at {args.friction} friction: " + ", ".join(f"{g}" for g in gains.values()))
+    for note in notes:
+        print(f"note: {note}")
+    print(result.report())
+    return 0 if result.stable else 1

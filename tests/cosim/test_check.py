@@ -1,0 +1,54 @@
+"""``cosim check``: the verdict, its exit codes, gains as ``cosim run`` takes them; a lost run exits 3."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from fmpy.util import read_csv
+
+from cosim.check import gains_from_overrides
+from cosim.cli import main as cli
+from controllers.gains import rig_gains
+
+
+def test_check_says_stable_for_the_paper_rigs_dsc(capsys):
+    assert cli(["check", "dsc"]) == 0
+    out = capsys.readouterr().out
+    assert "verdict: stable along the trajectory" in out and "conditions (28)-(32) of Lemma 1" in out
+
+
+def test_check_says_lost_for_a_damping_the_central_rate_cannot_carry(capsys):
+    assert cli(["check", "dsc", "--friction", "none", "--set", "dsc.K_d=400"]) == 1
+    out = capsys.readouterr().out
+    assert "verdict: lost: the loop lost its trajectory at t = 3.3" in out and "in joints shoulder" in out
+
+
+def test_check_refuses_a_gain_the_loop_does_not_have(capsys):
+    assert cli(["check", "dsc", "--set", "dsc.Lambda9=3"]) == 2
+    assert "Lambda9 is not a gain of DSCGains" in capsys.readouterr().err
+
+
+def test_check_takes_a_tuned_gain_file(tmp_path, capsys):
+    path = tmp_path / "best_gains.json"
+    path.write_text(json.dumps({"adsc.Lambda1": 12.0, "muscles.mu1": 0.008, "adsc.Gamma_JF": 1.0}))
+    assert cli(["check", "adsc", "--gains", str(path), "--set", "adsc.K_d=25"]) == 0
+    out = capsys.readouterr().out
+    assert "Lambda1=12.0, K_d=25.0" in out and "mu1=0.008" in out and "Gamma_JF=1.0" in out
+
+
+def test_muscle_gains_are_one_value_for_every_muscle():
+    gains = gains_from_overrides("dsc", {"muscle1.mu2": 0.004, "muscle2.mu2": 0.004}, "paper")
+    assert gains["dsc"].mu2 == 0.004 and gains["dsc"].mu1 == rig_gains("paper").dsc.mu1
+    with pytest.raises(ValueError, match="one value of mu2 for every muscle"):
+        gains_from_overrides("dsc", {"muscle1.mu2": 0.004, "muscle2.mu2": 0.005}, "paper")
+
+
+def test_a_run_that_loses_its_trajectory_says_so_keeps_its_data_and_exits_3(fmu_dir, tmp_path, capsys):
+    out = tmp_path / "lost"
+    code = cli(["run", "dsc", "--friction", "none", "--set", "dsc.K_d=400", "--stop-time", "5", "--fmu-dir", str(fmu_dir), "--out", str(out)])
+    assert code == 3
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["diverged"] and metrics["diverged_at"] == pytest.approx(3.32, abs=0.05)  # where cosim check and the direct run lose it
+    assert "the loop lost its trajectory at t = 3.3" in capsys.readouterr().err
+    assert read_csv(out / "results.csv")["time"][-1] == pytest.approx(5.0)
