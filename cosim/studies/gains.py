@@ -35,7 +35,7 @@ def run_case(rig: str, loop: str, friction: str, which: str) -> dict:
     row = {"rig": model.name, "loop": loop, "friction": friction, "which": which}
     if which == "check":
         result = loop_stability(loop, model, friction, **rig_gains(model).for_loop(loop))
-        return {**row, "stable": result.stable, "far_from_ideal": result.far_from_ideal, "radius": result.worst.radius, "verdict": result.reason()}
+        return {**row, "stable": result.stable, "lost_at": result.lost_at, "amplification": result.amplification, "radius": result.worst.radius, "verdict": result.reason()}
     gains = rig_gains(model).for_loop(loop) if which == "derived" else {"cfc": {"cfc": CFCGains()}, "dsc": {"dsc": DSCGains()}, "adsc": {"dsc": DSCGains(), "adaptive": AdaptiveGains()}}[loop]
     metrics = run_direct(loop, friction, 15.0, rig=model, **gains).metrics()
     return {**row, **{k: metrics[k] for k in ("mean_error", "max_error", "diverged", "diverged_at", "saturated_fraction", "max_effort")}}
@@ -96,8 +96,8 @@ def table(rows: list[dict]) -> str:
                 paper, derived, check = (index.get((rig, loop, friction, w)) for w in ("paper", "derived", "check"))
                 if derived is None or check is None:
                     continue
-                verdict = ("stable" if check["stable"] else "unstable") + (", far from ideal" if check["far_from_ideal"] else "")
-                agrees = "yes" if check["stable"] != derived["diverged"] else ("named: friction" if check["far_from_ideal"] else "NO")
+                verdict = "stable" if check["stable"] else ("lost" if check["lost_at"] is not None else f"unstable (x{check['amplification']:.3g})")
+                agrees = "yes" if check["stable"] != derived["diverged"] else "NO"
                 lines.append(f"| {rig} | {loop} | {friction} | {_cell(paper)} | {_cell(derived)} | {verdict} | {agrees} |")
     return "\n".join(lines)
 
