@@ -17,7 +17,7 @@ from typing import Any, Mapping
 
 from plant.parameters import NON_NEGATIVE, POSITIVE, Range, check_range
 
-__all__ = ["CFCGains", "DSCGains", "AdaptiveGains", "BANDWIDTH", "RigGains", "RigScales", "rig_scales", "rig_gains", "remember_gains"]
+__all__ = ["CFCGains", "DSCGains", "AdaptiveGains", "BANDWIDTH", "RigGains", "RigScales", "rig_scales", "rig_gains", "rig_dsc_gains", "remember_gains"]
 
 #: Joint-level closed-loop bandwidth of the default gains (rad/s).
 BANDWIDTH = 10.0
@@ -86,16 +86,14 @@ class RigScales:
     ``inertia``: the smallest mean inertia of a degree of freedom, ``tr(H) / n`` (kg m^2);
     ``transmission``: the largest mean ``tr(H^-1 L^T L) / n`` (1/kg), how strongly muscle forces
     accelerate the joints; ``torque``: the largest inverse-dynamics torque of a degree of freedom
-    (N m); ``force``: the largest muscle force of the distribution (N); ``force_rate``: the fastest
-    force-per-volt rate of a drive, ``K r_s / (c_M N)`` (N/(V s)). Means, not extreme eigenvalues:
-    one scalar learning rate serves every degree of freedom.
+    (N m); ``force``: the largest muscle force of the distribution (N). Means, not extreme
+    eigenvalues: one scalar learning rate serves every degree of freedom.
     """
 
     inertia: float
     transmission: float
     torque: float
     force: float
-    force_rate: float
 
 
 @dataclass(frozen=True)
@@ -127,7 +125,10 @@ class RigGains:
 FILTER_LADDER = (1.0, 0.7, 0.5, 0.35, 0.25, 0.2)
 #: Learning-rate shares tried from the inertia-scaled rates down, largest first (:func:`rig_gains`).
 LEARNING_LADDER = (1.0, 0.5, 0.25, 0.1, 0.05, 0.02)
+#: Faster steps (central, muscle; s) tried when no filters keep the DSC loop at the 5 ms / 1 ms steps, to name one that does.
+FASTER_STEPS = ((2e-3, 1e-3), (1e-3, 1e-3), (1e-3, 5e-4))
 _GAINS: dict[str, RigGains] = {}
+_FILTERS: dict[str, tuple[DSCGains, float, tuple[str, ...]]] = {}
 
 
 def remember_gains(rig, gains: RigGains) -> None:
@@ -156,9 +157,7 @@ def rig_scales(rig, trajectory=None) -> RigScales:
         tau = terms.H @ omega_dot + model.coriolis(terms, omega) @ omega + terms.tau_G
         torque = max(torque, float(np.max(np.abs(tau))))
         force = max(force, float(np.max(distribution(terms.L, tau))))
-    muscle = model.rig.muscle
-    force_rate = float(np.max(muscle["K"] * muscle["r_s"] / (muscle["c_M"] * muscle["N"])))
-    return RigScales(inertia, transmission, torque, force, force_rate)
+    return RigScales(inertia, transmission, torque, force)
 
 
 def rig_gains(rig) -> RigGains:
@@ -173,7 +172,10 @@ def rig_gains(rig) -> RigGains:
       already relative to the drive through ``g1``, ``g2``); the DSC filters ``mu1, mu2`` the
       paper rig's times the largest share of :data:`FILTER_LADDER` for which the DSC loop at the
       rig's friction passes :func:`controllers.stability.loop_stability`;
-    - CFC's force loop: ``kp, ki`` times ``force_rate_p / force_rate`` (the same force-loop bandwidth);
+    - CFC's force loop: ``kp, ki`` as on the paper rig. In volts per newton they give a stiffer
+      spring a faster force loop, which the stiff rig of ``examples/rigs`` tracks ten times better
+      with than with gains scaled to the same bandwidth; at 1 kHz the reference drive's loop uses
+      2 % of the sampling limit (``kp K r_s / (c_M N) h = 0.024``), and the check guards the rest;
     - adaptive laws: ``Gamma_JF`` times ``inertia / inertia_p`` and ``Gamma_MF``
       times ``transmission_p / transmission`` (the same adaptation rate of the joint error), but
       never above the paper rig's rates (faster learning than the paper's is not derived, only tuned),
@@ -195,22 +197,39 @@ def rig_gains(rig) -> RigGains:
         result = paper.gains
     else:
         p = paper.gains.scales
-        cfc, dsc, adaptive = CFCGains(), DSCGains(), AdaptiveGains()
-        drive = p.force_rate / scales.force_rate
-        cfc = cfc.replace(kp=cfc.kp * drive, ki=cfc.ki * drive)
+        cfc, adaptive = CFCGains(), AdaptiveGains()
         adaptive = adaptive.replace(
             Gamma_JF=adaptive.Gamma_JF * min(1.0, scales.inertia / p.inertia),
             Gamma_MF=adaptive.Gamma_MF * min(1.0, p.transmission / scales.transmission),
             Theta_max_JF=adaptive.Theta_max_JF * scales.torque / p.torque,
             Theta_max_MF=adaptive.Theta_max_MF * scales.force / p.force,
         )
-        share, notes = _filter_share(rig, dsc)
-        dsc = dsc.replace(mu1=dsc.mu1 * share, mu2=dsc.mu2 * share)
+        dsc, share, notes = _dsc_part(rig)
         learning, learning_notes = _learning_share(rig, dsc, adaptive)
         adaptive = adaptive.replace(Gamma_JF=adaptive.Gamma_JF * learning, Gamma_MF=adaptive.Gamma_MF * learning)
         result = RigGains(cfc, dsc, adaptive, share, scales, notes + learning_notes)
     _GAINS[rig.digest] = result
     return result
+
+
+def rig_dsc_gains(rig) -> DSCGains:
+    """The DSC gains of :func:`rig_gains` alone (the filter ladder, none of the adaptive laws' runs), memoised."""
+    from plant import load_rig
+
+    rig = load_rig(rig)
+    return _GAINS[rig.digest].dsc if rig.digest in _GAINS else _dsc_part(rig)[0]
+
+
+def _dsc_part(rig) -> tuple[DSCGains, float, tuple[str, ...]]:
+    """DSC gains with the filters of :func:`_filter_share`, the share and its notes (memoised by digest)."""
+    if rig.digest not in _FILTERS:
+        if rig.digest == _paper_gains().digest_of:
+            _FILTERS[rig.digest] = (DSCGains(), 1.0, ())
+        else:
+            dsc = DSCGains()
+            share, notes = _filter_share(rig, dsc)
+            _FILTERS[rig.digest] = (dsc.replace(mu1=dsc.mu1 * share, mu2=dsc.mu2 * share), share, notes)
+    return _FILTERS[rig.digest]
 
 
 @dataclass(frozen=True)
@@ -276,4 +295,11 @@ def _filter_share(rig, dsc: DSCGains) -> tuple[float, tuple[str, ...]]:
             notes = () if share == 1.0 else (f"the DSC filters are {share:g} of the paper rig's (mu1 = {gains.mu1:g} s, mu2 = {gains.mu2:g} s): with larger ones the loop is {verdicts[0]}",)
             return share, notes
         verdicts.append(verdict.reason())
-    return FILTER_LADDER[0], (f"no DSC filter time constants down to {FILTER_LADDER[-1]:g} of the paper rig's keep the DSC loop at the rig's friction (with the paper rig's: {verdicts[0]}); cosim check dsc --rig RIG shows where and how",)
+    faster = next((steps for steps in FASTER_STEPS if loop_stability("dsc", rig, dsc=dsc, spacing=0.5, central_step=steps[0], muscle_step=steps[1]).stable), None)
+    rate = (
+        f"with the paper rig's filters the loop keeps it at a central step of {1e3 * faster[0]:g} ms and a muscle step of {1e3 * faster[1]:g} ms "
+        "(the step sizes of the dsc, muscle and plant components in the system description)"
+        if faster is not None
+        else f"faster steps, down to {1e3 * FASTER_STEPS[-1][0]:g} ms central and {1e3 * FASTER_STEPS[-1][1]:g} ms muscle, do not keep it either"
+    )
+    return FILTER_LADDER[0], (f"no DSC filter time constants down to {FILTER_LADDER[-1]:g} of the paper rig's keep the DSC loop on its trajectory at the 5 ms / 1 ms steps (with the paper rig's: {verdicts[0]}); {rate}; cosim check dsc --rig RIG shows where and how",)

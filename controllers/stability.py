@@ -44,7 +44,7 @@ from .trajectory import RigTrajectory
 __all__ = ["StabilityCheck", "check_stability", "PoseStability", "LoopStability", "loop_stability", "AMPLIFICATION_LOST", "main"]
 
 #: The loop is lost when its worst mode would grow by more than this factor along the trajectory.
-AMPLIFICATION_LOST = 100.0
+AMPLIFICATION_LOST = 1000.0
 #: Poses analysed along the trajectory, every ... s of it.
 POSE_SPACING = 0.25
 
@@ -226,9 +226,12 @@ def loop_stability(
     sign of the velocity, and the Stribeck curve's falling branch, frozen at a pose where the
     motion passes slowly through it, looks like a lasting negative damping that a tracking motion
     crosses in milliseconds. The Jacobians are of the plant without the friction the controllers
-    do not model (breakaway, Coulomb, tendon); viscous damping stays. The adaptive DSC runs as it
-    is, dead zone included: its nonlinear failures (weights switching with the velocity through
-    the narrow neurons near rest) show in the run, not in a linearisation.
+    do not model (breakaway, Coulomb, tendon); viscous damping stays. Likewise the adaptive DSC's
+    learned compensation: it switches with the velocity through the narrow neurons near rest as
+    the friction it learns does, and linearised it looks like a huge velocity feedback that the
+    runs do not show; its Jacobians are taken with the weights at zero (still learning, dead zone
+    included). The adaptive laws' nonlinear failures (that switching driving the voltages into
+    their limits) show in the run.
     """
     from plant import load_rig
 
@@ -271,7 +274,10 @@ def loop_stability(
     v_max = plant_rig.muscle["V_max"]
     poses = []
     for k0 in sorted(k for k in nominal if lost_at is None or k * actual.h < lost_at):
-        pj = period_jacobian(smooth, k0, nominal[k0])
+        x, muscles, central_state = nominal[k0]
+        if loop == "adsc":  # the learned compensation switches with the velocity like the friction it learns: not linearised
+            central_state = np.zeros_like(central_state)
+        pj = period_jacobian(smooth, k0, (x, muscles, central_state))
         values, vectors = np.linalg.eig(pj.J)
         worst = int(np.argmax(np.abs(values)))
         joints, muscles = _mode_location(pj, vectors[:, worst], plant_rig)

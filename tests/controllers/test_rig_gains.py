@@ -39,9 +39,12 @@ def test_the_protocol_scales_the_adaptive_rates_by_inertia_and_transmission_and_
     assert RigGains.from_dict(arm.to_dict()) == arm
 
 
-def test_stiff_springs_scale_the_force_loop_gains_with_the_drive():
+def test_stiff_springs_keep_the_force_loop_gains_and_track_better_with_them():
     stiff = rig_gains(RIGS / "stiff.xml")  # K ten times the reference: ten times the force per volt and second
-    assert stiff.cfc.kp == pytest.approx(0.1) and stiff.cfc.ki == pytest.approx(1.0)
+    assert stiff.cfc == CFCGains()
+    kept = run_direct("cfc", "none", 15.0, rig=RIGS / "stiff.xml").metrics()["mean_error"]
+    scaled = run_direct("cfc", "none", 15.0, rig=RIGS / "stiff.xml", cfc=CFCGains(kp=0.1, ki=1.0)).metrics()["mean_error"]
+    assert kept < 0.2 * scaled  # measured 0.00101 against 0.0114 rad
 
 
 def test_the_period_jacobian_predicts_a_small_perturbation():
