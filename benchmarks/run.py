@@ -6,7 +6,8 @@
 - whole ``cosim run`` processes (start-up, FMUs, run, CSV, figure);
 - per-call latency of each central controller step, the muscle-level steps, the QP and one
   plant step (library calls), and of one no-op pythonfmu FMU cycle (set + doStep + get);
-- the plant step's cost for 5, 10, 20 and 40 muscles on generated rigs.
+- the plant step's cost for 5, 10, 20 and 40 muscles on generated rigs;
+- ``cosim check``'s wall time on rigs of up to 4 degrees of freedom and 10 muscles (target: under 10 s).
 
 Medians over repeated runs; the spread (min and max) is reported as the machine's noise.
 ``--quick`` runs 1 s loops once each, for CI (no timing is asserted anywhere).
@@ -185,6 +186,32 @@ def plant_scaling(number: int, repeats: int) -> list[dict]:
     return rows
 
 
+def _ring_rig(m: int):
+    """The paper rig's ball joint with ``m`` muscles in a ring, alternate pairs eccentric (as muscles 1 and 2)."""
+    from plant import Rig, RigParameters
+
+    az = np.linspace(0.0, 2 * np.pi, m, endpoint=False)
+    origins = np.column_stack([0.12 * np.cos(az), 0.12 * np.sin(az), np.full(m, -0.03)])
+    twist = np.where(np.arange(m) % 2 == 0, 0.35, -0.35)
+    insertions = np.column_stack([0.04 * np.cos(az + twist), 0.04 * np.sin(az + twist), np.full(m, 0.10)])
+    return Rig.from_parameters(RigParameters(origins=origins, insertions=insertions))
+
+
+def checks(quick: bool) -> list[dict]:
+    """Wall time of ``cosim check`` (:func:`controllers.stability.loop_stability`: a run and its Jacobians every 0.25 s)
+    on the paper rig, the arm (4 dof, 9 muscles) and a ball joint with 10 muscles; target: under 10 s each."""
+    from controllers.stability import loop_stability
+
+    cases = [("paper", "paper", "dsc")] if quick else [("paper", "paper", "dsc"), ("paper", "paper", "adsc"), ("arm", "arm", "dsc"), ("arm", "arm", "adsc"), ("ball, 10 muscles", _ring_rig(10), "dsc")]
+    rows = []
+    for name, rig, loop in cases:
+        loop_stability(loop, rig, stop_time=0.1)  # the rig's default gains and model, derived once
+        start = time.perf_counter()
+        result = loop_stability(loop, rig, stop_time=1.0 if quick else None)
+        rows.append({"rig": name, "loop": loop, "seconds": time.perf_counter() - start, "poses": len(result.poses), "stable": result.stable})
+    return rows
+
+
 def measure(quick: bool = False) -> dict:
     from cosim.fmucache import project_fmu_dir
 
@@ -198,6 +225,7 @@ def measure(quick: bool = False) -> dict:
         "processes": processes(stop, 1 if quick else repeats),
         "latency_us": latencies(number, 3 if not quick else 1, fmu_dir),
         "plant_scaling": plant_scaling(number, 3 if not quick else 1),
+        "checks": checks(quick),
     }
 
 
@@ -216,6 +244,8 @@ def table(r: dict) -> str:
     lines += [f"| {name} | {spread(s)} |" for name, s in r["latency_us"].items()]
     lines += ["", "| muscles | plant step (us) | per muscle (us) |", "| --- | --- | --- |"]
     lines += [f"| {row['muscles']} | {spread(row['step_us'])} | {row['step_us']['median'] / row['muscles']:.2f} |" for row in r["plant_scaling"]]
+    lines += ["", "| cosim check: rig | loop | poses | wall (s) | verdict |", "| --- | --- | --- | --- | --- |"]
+    lines += [f"| {row['rig']} | {row['loop']} | {row['poses']} | {row['seconds']:.2f} | {'stable' if row['stable'] else 'not stable'} |" for row in r["checks"]]
     return "\n".join(lines)
 
 

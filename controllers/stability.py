@@ -227,11 +227,12 @@ def loop_stability(
     motion passes slowly through it, looks like a lasting negative damping that a tracking motion
     crosses in milliseconds. The Jacobians are of the plant without the friction the controllers
     do not model (breakaway, Coulomb, tendon); viscous damping stays. Likewise the adaptive DSC's
-    learned compensation: it switches with the velocity through the narrow neurons near rest as
-    the friction it learns does, and linearised it looks like a huge velocity feedback that the
-    runs do not show; its Jacobians are taken with the weights at zero (still learning, dead zone
-    included). The adaptive laws' nonlinear failures (that switching driving the voltages into
-    their limits) show in the run.
+    adaptive part: its learned compensation switches with the velocity through the narrow neurons
+    near rest as the friction it learns does, and its learning with the dead zone, so that
+    linearised they look like a huge velocity feedback and a learning loop that grows while the
+    runs stay on track (the paper rig and the arm at both presets). The adaptive DSC is linearised
+    as the DSC loop it contains, at the states of its own run; the adaptive laws' nonlinear
+    failures (the switching driving the voltages into their limits) show in that run.
     """
     from plant import load_rig
 
@@ -250,7 +251,7 @@ def loop_stability(
     trajectory = trajectory or default_trajectory(model_rig).trajectory
     steps = {"central_step": central_step, "muscle_step": muscle_step}
     actual = ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc, dsc, adaptive, **steps)
-    smooth = ClosedLoop(loop, _smooth(plant_rig), model_rig, trajectory, cfc, dsc, adaptive, **steps)
+    smooth = ClosedLoop("dsc" if loop == "adsc" else loop, _smooth(plant_rig), model_rig, trajectory, cfc, dsc, **steps)
     duration = float(getattr(trajectory, "duration", 15.0)) if stop_time is None else float(stop_time)
     every = actual.every
     wanted = {every * int(round(t / central_step)) for t in np.arange(0.0, duration + 1e-9, spacing)}
@@ -275,9 +276,7 @@ def loop_stability(
     poses = []
     for k0 in sorted(k for k in nominal if lost_at is None or k * actual.h < lost_at):
         x, muscles, central_state = nominal[k0]
-        if loop == "adsc":  # the learned compensation switches with the velocity like the friction it learns: not linearised
-            central_state = np.zeros_like(central_state)
-        pj = period_jacobian(smooth, k0, (x, muscles, central_state))
+        pj = period_jacobian(smooth, k0, (x, muscles, None if loop == "adsc" else central_state))
         values, vectors = np.linalg.eig(pj.J)
         worst = int(np.argmax(np.abs(values)))
         joints, muscles = _mode_location(pj, vectors[:, worst], plant_rig)

@@ -133,13 +133,18 @@ def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int
     return summary
 
 
+def _lost(metrics: dict) -> str:
+    """A table cell's mark for a run that lost its trajectory (:class:`controllers.divergence.Divergence`)."""
+    return f" (lost at {metrics['diverged_at']:.2f} s)" if metrics.get("diverged") else ""
+
+
 def table(summary: dict) -> str:
     """The results table beside the paper's numbers."""
     rows = ["| friction | controller | mean error (rad) | paper (rad) | RMS (rad) | max (rad) | mean \\|v\\| (V) | max \\|v\\| (V) |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for friction in ("low", "high"):
         for loop, m in summary[friction].items():
             rows.append(
-                f"| {friction} | {LABELS[loop]} | {m['mean_error']:.4f} | {PAPER[friction][loop]:.3f} | {m['rms_error']:.4f} | {m['max_error']:.4f} | {m['mean_effort']:.2f} | {m['max_effort']:.2f} |"
+                f"| {friction} | {LABELS[loop]} | {m['mean_error']:.4f}{_lost(m)} | {PAPER[friction][loop]:.3f} | {m['rms_error']:.4f} | {m['max_error']:.4f} | {m['mean_effort']:.2f} | {m['max_effort']:.2f} |"
             )
     return "\n".join(rows)
 

@@ -105,7 +105,9 @@ def run_point(point: Point, fmu_dir: str) -> dict:
             master.reset()
         result = run_on(master, point.friction, point.overrides, point.stop_time, record=metric_outputs(master.system, master.rig_model))
         row.update({m: result.metrics.get(m, float("nan")) for m in METRICS}, status="ok", error="")
-        row.update({m: v for m, v in result.metrics.items() if m not in row})  # the per-joint errors
+        row.update({m: v for m, v in result.metrics.items() if m not in row})  # the per-joint errors, whether it diverged
+        if result.metrics.get("diverged"):
+            row.update(status="diverged", error=f"lost its trajectory at t = {result.metrics['diverged_at']:.3f} s")
     except Exception as error:  # a failed run is a row, and its master is not reused
         broken = _MASTERS.pop(key, None)
         if broken is not None:
@@ -293,7 +295,7 @@ def plot_sweep(rows: list[dict], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fixed = {"run", "loop", "friction", "status", "error", "seconds", *METRICS}
+    fixed = {"run", "loop", "friction", "status", "error", "seconds", "diverged", "diverged_at", "saturated_fraction", "trajectory_scale", "trajectory_note", *METRICS}
     params = [k for k in rows[0] if k not in fixed and not k.startswith(("mean_error_", "max_error_"))] if rows else []
     ok = [r for r in rows if r["status"] == "ok"]
     fig, axes = plt.subplots(1, max(1, len(params)), figsize=(4.5 * max(1, len(params)), 3.8), squeeze=False)
@@ -462,6 +464,7 @@ def main_sweep(args) -> int:
     except SweepInterrupted as stopped:
         print(f"\ninterrupted: {stopped.done} of {stopped.total} runs finished; wrote {Path(args.out) / 'sweep.csv'} (run the same command with --resume to finish the rest)", file=sys.stderr)
         return stopped.exit_code
-    failed = sum(r["status"] != "ok" for r in rows)
-    print(f"{len(rows)} runs, {failed} failed; wrote {Path(args.out) / 'sweep.csv'} and {Path(args.out) / 'sweep.png'}")
+    failed = sum(r["status"] == "error" for r in rows)
+    lost = sum(r["status"] == "diverged" for r in rows)
+    print(f"{len(rows)} runs, {failed} failed, {lost} lost their trajectory (status diverged); wrote {Path(args.out) / 'sweep.csv'} and {Path(args.out) / 'sweep.png'}")
     return 0

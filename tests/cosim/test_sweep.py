@@ -31,9 +31,11 @@ def test_a_failing_run_is_a_row_with_its_error_and_the_others_finish(fmu_dir, tm
         Point(1, "cfc", "low", {"plant.K": -1.0}, 0.5),  # fails initialisation
         Point(2, "cfc", "low", {"cfc.P": 120.0}, 0.5),
         Point(3, "cfc", "high", {"plant.omega_eps": 0.002, "plant.substeps": 2}, 0.5),  # fails its first step
+        Point(4, "dsc", "none", {"dsc.K_d": 400.0}, 4.0),  # loses its trajectory at 3.32 s (cosim check says so)
     ]
     rows = sweep(points, tmp_path, workers=2, fmu_dir=fmu_dir, log=None)
-    assert [r["status"] for r in rows] == ["ok", "error", "ok", "error"]
+    assert [r["status"] for r in rows] == ["ok", "error", "ok", "error", "diverged"]
+    assert rows[4]["error"].startswith("lost its trajectory at t = 3.3") and rows[4]["diverged"] and not rows[0]["diverged"]
     assert "K must be > 0 N/m, got -1.0" in rows[1]["error"]
     assert "use substeps >= 8" in rows[3]["error"]
     assert np.isfinite(rows[0]["mean_error"]) and np.isfinite(rows[2]["mean_error"]) and rows[0]["mean_error"] != rows[2]["mean_error"]
