@@ -7,7 +7,7 @@ import numpy as np
 from .dsc import DSCCentral
 from .gains import AdaptiveGains, DSCGains
 
-__all__ = ["RBFNetwork", "joint_friction_network", "tendon_friction_network", "AdaptiveDSCCentral"]
+__all__ = ["AdaptiveDSCCentral", "RBFNetwork", "joint_friction_network", "tendon_friction_network"]
 
 
 class RBFNetwork:

@@ -11,7 +11,7 @@ the same loop.
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 
@@ -22,7 +22,7 @@ from .cfc import CFCCentral, ForceController
 from .dsc import DSCCentral, DSCMuscle
 from .gains import AdaptiveGains, CFCGains, DSCGains
 
-__all__ = ["ClosedLoop", "LOOPS", "PLANT_STEP", "CENTRAL_EVERY"]
+__all__ = ["CENTRAL_EVERY", "LOOPS", "PLANT_STEP", "ClosedLoop"]
 
 LOOPS = ("cfc", "dsc", "adsc")
 #: The plant's and the muscle controllers' step (s).
@@ -60,9 +60,11 @@ class ClosedLoop:
         ratio = central_step / muscle_step
         if not (ratio >= 1.0 and abs(ratio - round(ratio)) < 1e-9):
             raise ValueError(f"the central step ({central_step:g} s) must be a whole multiple of the muscle step ({muscle_step:g} s)")
-        self.every = int(round(ratio))
+        self.every = round(ratio)
         self.plant = Plant(plant_rig, alpha0=trajectory.at(0.0)[0] if alpha0 is None else alpha0)
         drives = [model_rig.muscle_parameters(i) for i in range(plant_rig.n_muscles)]
+        self.central: CFCCentral | DSCCentral
+        self.muscles: list[ForceController] | list[DSCMuscle]
         if loop == "cfc":
             self.central = CFCCentral(model_rig, cfc)
             self.muscles = [ForceController(drive, cfc) for drive in drives]

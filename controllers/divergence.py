@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-__all__ = ["LOST_ERROR", "SATURATION_HELD", "RULE", "error_bounds", "Divergence"]
+__all__ = ["LOST_ERROR", "RULE", "SATURATION_HELD", "Divergence", "error_bounds"]
 
 #: A joint whose error passes this (rad, 90 deg), or the width of its range if smaller, has lost its trajectory.
 LOST_ERROR = math.pi / 2

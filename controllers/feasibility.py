@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["InfeasibleTrajectory", "TrajectoryCheck", "check_trajectory", "default_trajectory", "DefaultTrajectory"]
+__all__ = ["DefaultTrajectory", "InfeasibleTrajectory", "TrajectoryCheck", "check_trajectory", "default_trajectory"]
 
 
 class InfeasibleTrajectory(ValueError):

@@ -12,12 +12,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Mapping
+from typing import Any
 
 from plant.parameters import NON_NEGATIVE, POSITIVE, Range, check_range
 
-__all__ = ["CFCGains", "DSCGains", "AdaptiveGains", "BANDWIDTH", "RigGains", "RigScales", "rig_scales", "rig_gains", "rig_dsc_gains", "remember_gains"]
+__all__ = ["BANDWIDTH", "AdaptiveGains", "CFCGains", "DSCGains", "RigGains", "RigScales", "loop_gains", "remember_gains", "rig_dsc_gains", "rig_gains", "rig_scales"]
 
 #: Joint-level closed-loop bandwidth of the default gains (rad/s).
 BANDWIDTH = 10.0
@@ -113,7 +114,7 @@ class RigGains:
         return {"cfc": dataclasses.asdict(self.cfc), "dsc": dataclasses.asdict(self.dsc), "adaptive": dataclasses.asdict(self.adaptive), "filter_scale": self.filter_scale, "scales": dataclasses.asdict(self.scales), "notes": list(self.notes)}
 
     @classmethod
-    def from_dict(cls, data: Mapping[str, Any]) -> "RigGains":
+    def from_dict(cls, data: Mapping[str, Any]) -> RigGains:
         return cls(CFCGains(**data["cfc"]), DSCGains(**data["dsc"]), AdaptiveGains(**data["adaptive"]), float(data["filter_scale"]), RigScales(**data["scales"]), tuple(data["notes"]))
 
     def for_loop(self, loop: str) -> dict[str, Any]:
@@ -212,6 +213,15 @@ def rig_gains(rig) -> RigGains:
     return result
 
 
+def loop_gains(loop: str, rig, cfc: CFCGains | None = None, dsc: DSCGains | None = None, adaptive: AdaptiveGains | None = None) -> tuple:
+    """``(cfc, dsc, adaptive)`` a loop runs with: those given, and the rig's defaults for the ones it needs and lacks
+    (derived only then: deriving them runs the rig's loops)."""
+    if {"cfc": cfc is None, "dsc": dsc is None, "adsc": dsc is None or adaptive is None}[loop]:
+        defaults = rig_gains(rig)
+        cfc, dsc, adaptive = cfc or defaults.cfc, dsc or defaults.dsc, adaptive or defaults.adaptive
+    return cfc, dsc, adaptive
+
+
 def rig_dsc_gains(rig) -> DSCGains:
     """The DSC gains of :func:`rig_gains` alone (the filter ladder, none of the adaptive laws' runs), memoised."""
     from plant import load_rig
@@ -262,7 +272,7 @@ def _learning_share(rig, dsc: DSCGains, adaptive: AdaptiveGains) -> tuple[float,
     from .orientation import joint_errors
 
     trajectory = default_trajectory(rig).trajectory
-    ticks = int(round(float(getattr(trajectory, "duration", 15.0)) / 1e-3))
+    ticks = round(float(getattr(trajectory, "duration", 15.0)) / 1e-3)
 
     def keeps_track(gains: AdaptiveGains, friction: str) -> bool:
         plant = rig.with_friction(friction)
@@ -287,7 +297,7 @@ def _filter_share(rig, dsc: DSCGains) -> tuple[float, tuple[str, ...]]:
     """The largest share of the paper rig's ``mu1, mu2`` on :data:`FILTER_LADDER` whose DSC loop passes the check."""
     from .stability import loop_stability
 
-    verdicts = []
+    verdicts: list[str] = []
     for share in FILTER_LADDER:
         gains = dsc.replace(mu1=dsc.mu1 * share, mu2=dsc.mu2 * share)
         verdict = loop_stability("dsc", rig, dsc=gains, spacing=0.5)

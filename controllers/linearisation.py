@@ -59,7 +59,8 @@ class PeriodJacobian:
 def snapshot(closed: ClosedLoop) -> tuple:
     """The loop's whole state: the plant's, the muscle controllers' and the central controller's."""
     central = closed.central
-    central_state = central.state.copy() if isinstance(central, AdaptiveDSCCentral) else (None if getattr(central, "omega_filtered", None) is None else central.omega_filtered.copy())
+    filtered = getattr(central, "omega_filtered", None)
+    central_state = central.state.copy() if isinstance(central, AdaptiveDSCCentral) else (None if filtered is None else filtered.copy())
     return closed.plant.x.copy(), [m.state.copy() for m in closed.muscles], central_state
 
 

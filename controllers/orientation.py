@@ -9,7 +9,7 @@ import numpy as np
 
 from plant import quaternion as quat
 
-__all__ = ["orientation_error", "rotation_angle", "pose_error", "joint_errors", "skeleton_error"]
+__all__ = ["joint_errors", "orientation_error", "pose_error", "rotation_angle", "skeleton_error"]
 
 
 def orientation_error(alpha: np.ndarray, alpha_d: np.ndarray) -> np.ndarray:

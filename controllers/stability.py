@@ -36,12 +36,11 @@ import numpy as np
 from plant import RigParameters
 from plant.statics import drive_force_limit
 
-
 from .gains import AdaptiveGains, CFCGains, DSCGains
 from .model import RigModel
 from .trajectory import RigTrajectory
 
-__all__ = ["StabilityCheck", "check_stability", "PoseStability", "LoopStability", "loop_stability", "AMPLIFICATION_LOST", "main"]
+__all__ = ["AMPLIFICATION_LOST", "LoopStability", "PoseStability", "StabilityCheck", "check_stability", "loop_stability", "main"]
 
 #: The loop is lost when its worst mode would grow by more than this factor along the trajectory.
 AMPLIFICATION_LOST = 1000.0
@@ -175,7 +174,7 @@ class LoopStability:
             "   t (s)   radius  growth (1/s)  mode (Hz)  |v|/V_max  f/f_max  joints / muscles of the worst mode",
         ]
         shown = {id(self.worst)} | {id(p) for p in self.poses if p.radius > 1.0}
-        step = max(1, int(round(1.0 / (self.poses[1].time - self.poses[0].time)))) if len(self.poses) > 1 else 1
+        step = max(1, round(1.0 / (self.poses[1].time - self.poses[0].time))) if len(self.poses) > 1 else 1
         for k, p in enumerate(self.poses):
             if verbose or k % step == 0 or id(p) in shown:
                 lines.append(f"  {p.time:6.2f}  {p.radius:7.4f}  {p.growth:12.2f}  {p.frequency:9.1f}  {p.voltage_share:9.2f}  {p.force_share:7.2f}  {', '.join(p.joints)} / {', '.join(p.muscles)}")
@@ -239,22 +238,19 @@ def loop_stability(
     from .closed_loop import ClosedLoop
     from .divergence import Divergence, error_bounds
     from .feasibility import default_trajectory
-    from .gains import rig_gains
+    from .gains import loop_gains
     from .linearisation import period_jacobian, snapshot
     from .orientation import joint_errors
 
     model_rig = load_rig(rig)
     plant_rig = model_rig.with_friction(friction)
-    if (loop == "cfc" and cfc is None) or (loop != "cfc" and dsc is None) or (loop == "adsc" and adaptive is None):
-        defaults = rig_gains(model_rig)
-        cfc, dsc, adaptive = cfc or defaults.cfc, dsc or defaults.dsc, adaptive or defaults.adaptive
+    cfc, dsc, adaptive = loop_gains(loop, model_rig, cfc, dsc, adaptive)
     trajectory = trajectory or default_trajectory(model_rig).trajectory
-    steps = {"central_step": central_step, "muscle_step": muscle_step}
-    actual = ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc, dsc, adaptive, **steps)
-    smooth = ClosedLoop("dsc" if loop == "adsc" else loop, _smooth(plant_rig), model_rig, trajectory, cfc, dsc, **steps)
+    actual = ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc, dsc, adaptive, central_step=central_step, muscle_step=muscle_step)
+    smooth = ClosedLoop("dsc" if loop == "adsc" else loop, _smooth(plant_rig), model_rig, trajectory, cfc, dsc, central_step=central_step, muscle_step=muscle_step)
     duration = float(getattr(trajectory, "duration", 15.0)) if stop_time is None else float(stop_time)
     every = actual.every
-    wanted = {every * int(round(t / central_step)) for t in np.arange(0.0, duration + 1e-9, spacing)}
+    wanted = {every * round(t / central_step) for t in np.arange(0.0, duration + 1e-9, spacing)}
     nominal: dict[int, tuple] = {}
     divergence = Divergence(error_bounds(model_rig), plant_rig.muscle["V_max"])
     errors: list[float] = []
@@ -269,7 +265,7 @@ def loop_stability(
         divergence.update([t], error, actual.v[None])
         return divergence.at is not None
 
-    blew_up = actual.run(int(round(duration / actual.h)) + 1, sample, before)
+    blew_up = actual.run(round(duration / actual.h) + 1, sample, before)
     lost_at = divergence.at if blew_up is None else (divergence.at or blew_up)
     f_max = drive_force_limit(plant_rig)
     v_max = plant_rig.muscle["V_max"]

@@ -17,7 +17,7 @@ import numpy as np
 
 from plant.parameters import Range, check_range
 
-__all__ = ["ReferenceTrajectory", "JointMotion", "RigTrajectory", "TableTrajectory", "TrajectoryFileError", "load_trajectory"]
+__all__ = ["JointMotion", "ReferenceTrajectory", "RigTrajectory", "TableTrajectory", "TrajectoryFileError", "load_trajectory"]
 
 
 @dataclass(frozen=True)
@@ -98,7 +98,7 @@ class JointMotion:
         return self.sign * self.amplitude_deg
 
     @classmethod
-    def from_peak(cls, peak_deg: float, axis_deg: float = 30.0) -> "JointMotion":
+    def from_peak(cls, peak_deg: float, axis_deg: float = 30.0) -> JointMotion:
         """The motion of a signed peak angle (deg), e.g. the Reference FMU's ``amplitude_deg`` parameter."""
         return cls(abs(peak_deg), axis_deg, -1.0 if peak_deg < 0 else 1.0)
 
@@ -144,7 +144,7 @@ class RigTrajectory:
                 self._home[j.qpos : j.qpos + 4] = q0
                 self._axes[j.name] = (a, quat.to_matrix(q0).T @ a)
 
-    def scaled(self, factor: float) -> "RigTrajectory":
+    def scaled(self, factor: float) -> RigTrajectory:
         """The same motion with every joint's amplitude multiplied by ``factor`` in [0, 1]."""
         motions = {name: JointMotion(m.amplitude_deg * factor, m.axis_deg, m.sign) for name, m in self.motions.items()}
         return RigTrajectory(self.rig, self.duration, motions)

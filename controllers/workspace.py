@@ -17,7 +17,7 @@ import numpy as np
 
 from plant import quaternion as quat
 
-__all__ = ["MARGIN_DEG", "MARGIN_SHARE", "margin", "fit_motions", "workspace_violation", "ball_rotation"]
+__all__ = ["MARGIN_DEG", "MARGIN_SHARE", "ball_rotation", "fit_motions", "margin", "workspace_violation"]
 
 #: A trajectory keeps this far (deg) inside a joint's range, or :data:`MARGIN_SHARE` of the range if smaller.
 MARGIN_DEG = 5.0

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
@@ -13,10 +13,16 @@ from plant.parameters import FRICTION_PRESETS
 
 from .faults import Faults
 from .master import Master, Recording
-from .metrics import Divergence, StreamingMetrics, error_vectors, joint_errors, tracking_metrics
+from .metrics import (
+    Divergence,
+    StreamingMetrics,
+    error_vectors,
+    joint_errors,
+    tracking_metrics,
+)
 from .system import LOOPS, SystemDescription, SystemError, read_ssd, rig_system
 
-__all__ = ["run", "run_on", "load_system", "CosimResult", "friction_overrides", "plant_overrides", "tendon_friction_overrides", "StreamingRecording", "metric_outputs"]
+__all__ = ["CosimResult", "StreamingRecording", "friction_overrides", "load_system", "metric_outputs", "plant_overrides", "run", "run_on", "tendon_friction_overrides"]
 
 
 @dataclass
@@ -283,7 +289,7 @@ def run(
     checkpoint_every: float | None = None,
     resume: str | Path | None = None,
     layout: str = "distributed",
-    faults: "Faults | None" = None,
+    faults: Faults | None = None,
     stream_to: str | Path | None = None,
     rig="paper",
     tendon_friction: str | None = None,
@@ -340,9 +346,9 @@ def run(
         With the component, variable and time of the failure; its ``result``
         holds the series recorded up to the failure.
     """
-    from .fmucache import project_fmu_dir
-
     from controllers.trajectory import RigTrajectory, TableTrajectory
+
+    from .fmucache import project_fmu_dir
 
     system = loop if isinstance(loop, SystemDescription) else load_system(loop, layout, rig)
     table = None
@@ -386,7 +392,6 @@ def check_before_run(master: Master, friction, overrides) -> tuple[float, str | 
     """
     from controllers.feasibility import check_trajectory, default_trajectory
     from controllers.trajectory import JointMotion, RigTrajectory, load_trajectory
-
     from fmus.reference_fmu import TRAJECTORY_FILE, parameter_names
 
     rig = master.rig_model
@@ -418,7 +423,7 @@ def run_on(
     checkpoint: str | Path | None = None,
     checkpoint_every: float | None = None,
     resume: str | Path | None = None,
-    faults: "Faults | None" = None,
+    faults: Faults | None = None,
     stream_to: str | Path | None = None,
     record: list[str] | None = None,
 ) -> CosimResult:

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from controllers.gains import AdaptiveGains, CFCGains, DSCGains, rig_gains
 
-__all__ = ["gains_from_overrides", "check_loop"]
+__all__ = ["check_loop", "gains_from_overrides"]
 
 
 def gains_from_overrides(loop: str, overrides: dict[str, float], rig) -> dict:

@@ -15,17 +15,17 @@ from pathlib import Path
 import numpy as np
 
 from controllers import ReferenceTrajectory, RigTrajectory
-from controllers.feasibility import check_trajectory, default_trajectory
-from controllers.trajectory import TableTrajectory, load_trajectory
-from controllers.closed_loop import CENTRAL_EVERY, LOOPS, PLANT_STEP, ClosedLoop
-from controllers.gains import AdaptiveGains, CFCGains, DSCGains, rig_gains
-from controllers.orientation import joint_errors
+from controllers.closed_loop import LOOPS, PLANT_STEP, ClosedLoop
 from controllers.divergence import error_bounds
+from controllers.feasibility import check_trajectory, default_trajectory
+from controllers.gains import AdaptiveGains, CFCGains, DSCGains, loop_gains
+from controllers.orientation import joint_errors
+from controllers.trajectory import TableTrajectory, load_trajectory
 from plant import Rig, RigParameters, load_rig
 
 from .metrics import Divergence
 
-__all__ = ["DirectResult", "run_direct", "run_table", "LOOPS", "main"]
+__all__ = ["LOOPS", "DirectResult", "main", "run_direct", "run_table"]
 
 
 @dataclass
@@ -82,14 +82,14 @@ def run_direct(
     loop: str,
     friction: str | None = None,
     stop_time: float = 15.0,
-    trajectory: "ReferenceTrajectory | RigTrajectory | TableTrajectory | str | Path | None" = None,
+    trajectory: ReferenceTrajectory | RigTrajectory | TableTrajectory | str | Path | None = None,
     plant_params: RigParameters | None = None,
     controller_params: RigParameters | None = None,
     cfc: CFCGains | None = None,
     dsc: DSCGains | None = None,
     adaptive: AdaptiveGains | None = None,
     *,
-    rig: "str | Rig" = "paper",
+    rig: str | Rig = "paper",
 ) -> DirectResult:
     """Run one closed loop (``"cfc"``, ``"dsc"`` or ``"adsc"``) on a rig from rest for ``stop_time`` seconds.
 
@@ -132,10 +132,10 @@ def run_direct(
         trajectory = load_trajectory(model_rig, trajectory)
     if not isinstance(trajectory, ReferenceTrajectory):
         check_trajectory(plant_rig, trajectory)
-    defaults = rig_gains(model_rig)
-    closed = ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc or defaults.cfc, dsc or defaults.dsc, adaptive or defaults.adaptive)
+    cfc, dsc, adaptive = loop_gains(loop, model_rig, cfc, dsc, adaptive)
+    closed = ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc, dsc, adaptive)
     plant = closed.plant
-    n_ticks = int(round(stop_time / PLANT_STEP))
+    n_ticks = round(stop_time / PLANT_STEP)
     rows = {k: [] for k in ("time", "alpha", "omega", "alpha_d", "omega_d", "v", "f")}
 
     def record(t):
@@ -154,7 +154,7 @@ TABLE_RUNS = (("cfc", "low"), ("dsc", "low"), ("adsc", "low"), ("cfc", "high"), 
 LOOP_NAMES = {"cfc": "CFC", "dsc": "DSC", "adsc": "adaptive DSC"}
 
 
-def run_table(rig: "str | Rig", out: str | Path, stop_time: float = 15.0) -> Path:
+def run_table(rig: str | Rig, out: str | Path, stop_time: float = 15.0) -> Path:
     """Run the three loops at both presets on a rig with default gains; write ``direct.json``,
     ``direct.md`` (mean and max error, mean and peak ``|v|``, per joint) and ``joint_errors.png`` into ``out``."""
     import json

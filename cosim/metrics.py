@@ -12,7 +12,7 @@ import numpy as np
 
 from controllers.divergence import SATURATION_HELD, Divergence
 
-__all__ = ["error_rotation_vectors", "error_vectors", "joint_errors", "tracking_metrics", "StreamingMetrics", "Divergence", "SATURATION_HELD", "METRIC_UNITS", "PAPER_JOINTS"]
+__all__ = ["METRIC_UNITS", "PAPER_JOINTS", "SATURATION_HELD", "Divergence", "StreamingMetrics", "error_rotation_vectors", "error_vectors", "joint_errors", "tracking_metrics"]
 
 #: Units of every metric, as written into metrics.json's companion text.
 METRIC_UNITS = {

@@ -27,16 +27,33 @@ from __future__ import annotations
 import json
 import math
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Sequence
 
 import numpy as np
 
 __all__ = [
-    "SPACES", "BUDGETS", "PEAK_LIMIT", "TRAIN_SEEDS", "HELD_OUT_SEEDS", "REFERENCES",
-    "Search", "objectives", "constraints", "space_tag", "on_bound", "training_agreement",
-    "tune", "screen", "describe_tune", "NO_BUDGET", "fairness_study", "reference_runs", "reference_results", "write_report",
+    "BUDGETS",
+    "HELD_OUT_SEEDS",
+    "NO_BUDGET",
+    "PEAK_LIMIT",
+    "REFERENCES",
+    "SPACES",
+    "TRAIN_SEEDS",
+    "Search",
+    "constraints",
+    "describe_tune",
+    "fairness_study",
+    "objectives",
+    "on_bound",
+    "reference_results",
+    "reference_runs",
+    "screen",
+    "space_tag",
+    "training_agreement",
+    "tune",
+    "write_report",
 ]
 
 BUDGETS = (0.05, 0.1, 0.2, 0.5, 1.0, 2.0)

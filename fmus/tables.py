@@ -18,30 +18,37 @@ So the paper rig keeps exactly its parameter set (``m``, ``g``, ``K``, ..., ``mu
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 
-from controllers.gains import AdaptiveGains, CFCGains, DSCGains, RigGains, remember_gains, rig_gains
+from controllers.gains import (
+    AdaptiveGains,
+    CFCGains,
+    DSCGains,
+    RigGains,
+    remember_gains,
+    rig_gains,
+)
 from plant import JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, Rig, RigParameters, load_rig
 
-from .slave import TableSlave, Variable, array_variables
+from .slave import TableSlave, Variable
 
 __all__ = [
-    "fmu_rig",
-    "RIG_FILE",
-    "GAINS_FILE",
-    "rig_default",
-    "rig_variables",
-    "rig_from_slave",
-    "drives_from_slave",
-    "signal_variables",
-    "gain_variables",
-    "GainReader",
-    "CONTROLLER_RIG",
-    "MUSCLE_RIG",
     "ALL_RIG",
+    "CONTROLLER_RIG",
+    "GAINS_FILE",
+    "MUSCLE_RIG",
+    "RIG_FILE",
+    "GainReader",
+    "drives_from_slave",
+    "fmu_rig",
+    "gain_variables",
+    "rig_default",
+    "rig_from_slave",
+    "rig_variables",
+    "signal_variables",
 ]
 
 #: Where an FMU carries its rig, relative to its resources folder.

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 ROOT = Path(__file__).resolve().parents[2]
 #: The rigs of the study: shipped, hard (written to be), and published (imported first).
@@ -36,7 +37,7 @@ def run_case(rig: str, loop: str, friction: str, which: str) -> dict:
     if which == "check":
         result = loop_stability(loop, model, friction, **rig_gains(model).for_loop(loop))
         return {**row, "stable": result.stable, "lost_at": result.lost_at, "amplification": result.amplification, "radius": result.worst.radius, "verdict": result.reason()}
-    gains = rig_gains(model).for_loop(loop) if which == "derived" else {"cfc": {"cfc": CFCGains()}, "dsc": {"dsc": DSCGains()}, "adsc": {"dsc": DSCGains(), "adaptive": AdaptiveGains()}}[loop]
+    gains: dict[str, Any] = rig_gains(model).for_loop(loop) if which == "derived" else {"cfc": {"cfc": CFCGains()}, "dsc": {"dsc": DSCGains()}, "adsc": {"dsc": DSCGains(), "adaptive": AdaptiveGains()}}[loop]
     metrics = run_direct(loop, friction, 15.0, rig=model, **gains).metrics()
     return {**row, **{k: metrics[k] for k in ("mean_error", "max_error", "diverged", "diverged_at", "saturated_fraction", "max_effort")}}
 

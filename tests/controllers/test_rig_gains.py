@@ -12,7 +12,13 @@ from controllers.closed_loop import ClosedLoop
 from controllers.divergence import SATURATION_HELD, Divergence, error_bounds
 from controllers.feasibility import default_trajectory
 from controllers.gains import AdaptiveGains, CFCGains, DSCGains, RigGains, rig_gains
-from controllers.linearisation import STEP, _Coordinates, _restore, period_jacobian, snapshot
+from controllers.linearisation import (
+    STEP,
+    _Coordinates,
+    _restore,
+    period_jacobian,
+    snapshot,
+)
 from controllers.stability import loop_stability
 from cosim.direct import run_direct
 from plant import load_rig

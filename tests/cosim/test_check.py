@@ -7,9 +7,9 @@ import json
 import pytest
 from fmpy.util import read_csv
 
+from controllers.gains import rig_gains
 from cosim.check import gains_from_overrides
 from cosim.cli import main as cli
-from controllers.gains import rig_gains
 
 
 def test_check_says_stable_for_the_paper_rigs_dsc(capsys):
