@@ -127,6 +127,11 @@ class PoseStability:
         """Growth rate of the worst mode (1/s): ``ln(radius) / period``; negative when it decays."""
         return math.log(self.radius) / self.period
 
+    @property
+    def per_second(self) -> float:
+        """The worst mode's growth factor over one second (at most 1e304)."""
+        return math.exp(min(self.growth, 700.0))
+
 
 @dataclass(frozen=True)
 class LoopStability:
@@ -156,7 +161,7 @@ class LoopStability:
         """One line: the verdict, and where and how the loop is lost."""
         worst = self.worst
         mode = (
-            f"worst at t = {worst.time:.2f} s, radius {worst.radius:.4f} per {1e3 * worst.period:g} ms (x{math.exp(worst.growth):.3g} per s), "
+            f"worst at t = {worst.time:.2f} s, radius {worst.radius:.4f} per {1e3 * worst.period:g} ms (x{worst.per_second:.3g} per s), "
             f"{worst.frequency:.1f} Hz, in joints {', '.join(worst.joints) or '-'} and muscles {', '.join(worst.muscles) or '-'}"
         )
         if self.lost_at is not None:
@@ -164,7 +169,7 @@ class LoopStability:
         if self.amplification > AMPLIFICATION_LOST:
             first = next(p for p in self.poses if p.radius > 1.0)
             return f"unstable: a mode grows from t = {first.time:.2f} s (x{self.amplification:.3g} along the trajectory); {mode}"
-        slow = "" if worst.radius <= 1.0 else f"; a slow mode grows near t = {worst.time:.2f} s (x{math.exp(worst.growth):.3g} per s, x{self.amplification:.3g} along the trajectory)"
+        slow = "" if worst.radius <= 1.0 else f"; a slow mode grows near t = {worst.time:.2f} s (x{worst.per_second:.3g} per s, x{self.amplification:.3g} along the trajectory)"
         return f"stable along the trajectory (mean error {self.mean_error:.3g} rad): largest radius {worst.radius:.4f} at t = {worst.time:.2f} s{slow}"
 
     def report(self, verbose: bool = False) -> str:
