@@ -378,6 +378,8 @@ def reference_results(study: dict, references: Sequence[tuple[str, str, str, dic
     return out
 
 
+#: ``cosim tune`` searches each gain within this factor of the rig's default, either way.
+LOCAL = 10.0
 #: "No budget": a voltage-noise bound no gain set reaches (V), so the search minimises the tracking error alone.
 NO_BUDGET = 1e6
 
@@ -396,7 +398,8 @@ def tune(loop: str, friction: str, budget: float | None = None, out: str | Path 
     """The best gains of ``loop`` on ``rig``: the least tracking error under sensor noise, within a voltage-noise budget (V) if one is given.
 
     The search starts from the rig's defaults (:func:`controllers.gains.rig_gains`) and asks
-    ``samples`` more trials in ``rounds`` batches; each trial is first checked
+    ``samples`` more trials in ``rounds`` batches, each gain within a factor :data:`LOCAL` of its
+    default (and inside :data:`SPACES`); each trial is first checked
     (:func:`screen`: ``cosim check``'s verdict) and run on the training seeds only if the check
     finds it stable. The two best sets admissible on the training seeds, and the defaults, are
     then run on the held-out seeds; the best there is reported with its held-out error beside the
@@ -414,7 +417,8 @@ def tune(loop: str, friction: str, budget: float | None = None, out: str | Path 
         raise ValueError(f"loop must be one of {sorted(SPACES)}, got {loop!r}")
     bound = NO_BUDGET if budget is None else float(budget)
     defaults = _defaults(loop, rig)
-    search = Search(f"tune-{loop}-{friction}", SPACES[loop], None, 0, defaults, startup=max(1, samples // 2), budgets=(bound,))
+    space = {name: (max(lo, defaults[name] / LOCAL), min(hi, defaults[name] * LOCAL)) for name, (lo, hi) in SPACES[loop].items()}
+    search = Search(f"tune-{loop}-{friction}", space, None, 0, defaults, startup=max(1, samples // 2), budgets=(bound,))
     refused: list[dict] = []
     client, cluster = _client(scheduler, workers)
     try:
