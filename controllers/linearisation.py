@@ -90,7 +90,7 @@ class _Coordinates:
         labels += [(name, i) for i, (law, slots) in enumerate(zip(closed.muscles, self.muscle_slots)) for name in _muscle_state_names(law)[: slots.size]]
         central = closed.central
         self.bases: list[np.ndarray] = []
-        if isinstance(central, AdaptiveDSCCentral):
+        if isinstance(central, AdaptiveDSCCentral) and (central.adaptive.Gamma_JF > 0.0 or central.adaptive.Gamma_MF > 0.0):
             phi_jf = central.joint_net(x[self.nq : self.nq + self.nv])
             phi_mf = central.tendon_net(closed.plant.f)
             n_jf = central.theta_jf.size
@@ -104,9 +104,9 @@ class _Coordinates:
                 basis[n_jf + i * phi_mf.shape[1] : n_jf + (i + 1) * phi_mf.shape[1]] = _direction(phi_mf[i])
                 self.bases.append(basis)
                 labels.append(("weights", ("muscle", i)))
-        elif central_state is not None:  # CFC's body-rate filter (None before its first step: it starts at the measurement)
+        self.filtered = isinstance(central, CFCCentral) and central_state is not None  # None before its first step: it starts at the measurement
+        if self.filtered:
             labels += [("controller filter", j) for j in range(self.nv)]
-        self.filtered = central_state is not None and not self.bases
         self.labels = tuple(labels)
 
     @property

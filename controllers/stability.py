@@ -229,8 +229,9 @@ def loop_stability(
     Friction is not linearised (the run has it): breakaway and Coulomb friction switch with the
     sign of the velocity, and the Stribeck curve's falling branch, frozen at a pose where the
     motion passes slowly through it, looks like a lasting negative damping that a tracking motion
-    crosses in milliseconds. The Jacobians are of the plant without the friction the controllers
-    do not model (breakaway, Coulomb, tendon); viscous damping stays. Likewise the adaptive DSC's
+    crosses in milliseconds. The Jacobians are of the plant without the friction that switches
+    (breakaway and Coulomb joint friction, Coulomb tendon friction); viscous damping and the
+    tendons' constant loss (eq. 58's loss reading, a factor on the force) stay. Likewise the adaptive DSC's
     adaptive part: its learned compensation switches with the velocity through the narrow neurons
     near rest as the friction it learns does, and its learning with the dead zone, so that
     linearised they look like a huge velocity feedback and a learning loop that grows while the
@@ -252,7 +253,8 @@ def loop_stability(
     cfc, dsc, adaptive = loop_gains(loop, model_rig, cfc, dsc, adaptive)
     trajectory = trajectory or default_trajectory(model_rig).trajectory
     actual = ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc, dsc, adaptive, central_step=central_step, muscle_step=muscle_step)
-    smooth = ClosedLoop("dsc" if loop == "adsc" else loop, _smooth(plant_rig), model_rig, trajectory, cfc, dsc, central_step=central_step, muscle_step=muscle_step)
+    frozen = None if adaptive is None else adaptive.replace(Gamma_JF=0.0, Gamma_MF=0.0, Sigma=0.0)
+    smooth = ClosedLoop(loop, _smooth(plant_rig), model_rig, trajectory, cfc, dsc, frozen, central_step=central_step, muscle_step=muscle_step)
     duration = float(getattr(trajectory, "duration", 15.0)) if stop_time is None else float(stop_time)
     every = actual.every
     wanted = {every * round(t / central_step) for t in np.arange(0.0, duration + 1e-9, spacing)}
@@ -276,8 +278,9 @@ def loop_stability(
     v_max = plant_rig.muscle["V_max"]
     poses = []
     for k0 in sorted(k for k in nominal if lost_at is None or k * actual.h < lost_at):
-        x, muscles, central_state = nominal[k0]
-        pj = period_jacobian(smooth, k0, (x, muscles, None if loop == "adsc" else central_state))
+        if loop == "adsc":  # the joint networks' compensation held at the run's velocity: it switches with its sign
+            smooth.central.joint_net = _Held(actual.central.joint_net(nominal[k0][0][model_rig.nq : model_rig.nq + model_rig.nv]))
+        pj = period_jacobian(smooth, k0, nominal[k0])
         values, vectors = np.linalg.eig(pj.J)
         worst = int(np.argmax(np.abs(values)))
         joints, muscles = _mode_location(pj, vectors[:, worst], plant_rig)
@@ -291,10 +294,21 @@ def loop_stability(
     return LoopStability(loop, model_rig.name, tuple(poses), amplification, smooth.central_step, smooth.h, lost_at, float(np.mean(errors)), conditions)
 
 
+class _Held:
+    """A network's activations held at one input (whatever it is called with)."""
+
+    def __init__(self, activations: np.ndarray) -> None:
+        self.activations = activations
+
+    def __call__(self, x) -> np.ndarray:
+        return self.activations
+
+
 def _smooth(rig):
-    """The plant linearised: without the friction the controllers do not model (breakaway, Coulomb and tendon
-    friction); viscous damping stays."""
-    return rig.replace(tau_s=0.0, tau_c=0.0, mu_c=0.0)
+    """The plant linearised: without the friction that switches with the sign of a velocity (breakaway and
+    Coulomb joint friction, Coulomb tendon friction); viscous damping and the tendons' constant loss stay."""
+    smooth = rig.replace(tau_s=0.0, tau_c=0.0)
+    return smooth.replace(mu_c=0.0) if rig.tendon_friction == "coulomb" else smooth
 
 
 def main(argv=None) -> int:
