@@ -87,9 +87,9 @@ def _summary(runs: list[dict | None]) -> dict:
     }
 
 
-def _admits(summary: dict, budget: float) -> bool:
+def _admits(summary: dict, budget: float, peak: float = PEAK_LIMIT) -> bool:
     """A summary (:func:`_summary`) of runs that all finished, are stable, within the voltage-noise budget (V) and the peak-voltage limit."""
-    return summary["ok"] and summary["error"] < UNSTABLE and summary["voltage_noise"] <= budget and summary["peak"] <= PEAK_LIMIT
+    return summary["ok"] and summary["error"] < UNSTABLE and summary["voltage_noise"] <= budget and summary["peak"] <= peak
 
 
 def admissible(runs: list[dict | None], budget: float) -> bool:
@@ -121,9 +121,9 @@ def objectives(summary: dict, budgets: Sequence[float] = BUDGETS) -> list[float]
     return [math.log10(max(summary["error"], 1e-12)), math.log10(max(summary["voltage_noise"], min(budgets)))]
 
 
-def constraints(summary: dict, budgets: Sequence[float] = BUDGETS) -> dict[str, float]:
-    """A trial's constraints, feasible when <= 0: peak ``|v|`` <= :data:`PEAK_LIMIT`, stable, voltage noise within the largest budget."""
-    return {"peak": summary["peak"] - PEAK_LIMIT, "stable": summary["error"] - UNSTABLE, "budget": summary["voltage_noise"] - max(budgets)}
+def constraints(summary: dict, budgets: Sequence[float] = BUDGETS, peak: float = PEAK_LIMIT) -> dict[str, float]:
+    """A trial's constraints, feasible when <= 0: peak ``|v|`` <= ``peak`` (V), stable, voltage noise within the largest budget."""
+    return {"peak": summary["peak"] - peak, "stable": summary["error"] - UNSTABLE, "budget": summary["voltage_noise"] - max(budgets)}
 
 
 def space_tag(space: dict[str, tuple[float, float]], budgets: Sequence[float] = BUDGETS) -> str:
@@ -158,6 +158,8 @@ class Search:
     defaults: dict | None = None
     startup: int = 20
     budgets: Sequence[float] = BUDGETS
+    #: The largest admissible peak ``|v|`` (V).
+    peak: float = PEAK_LIMIT
     study: object = field(init=False)
     inherited: str | None = field(init=False, default=None)
     inherited_trials: int = field(init=False, default=0)
@@ -196,7 +198,7 @@ class Search:
         for t in sorted(sources[k], key=lambda t: t.number):
             s = _summary(t.user_attrs["runs"])
             if s["ok"]:
-                copies.append(optuna.trial.create_trial(params=t.params, distributions=distributions, values=objectives(s, self.budgets), user_attrs={"runs": t.user_attrs["runs"]}, constraints=constraints(s, self.budgets)))
+                copies.append(optuna.trial.create_trial(params=t.params, distributions=distributions, values=objectives(s, self.budgets), user_attrs={"runs": t.user_attrs["runs"]}, constraints=constraints(s, self.budgets, self.peak)))
             else:
                 copies.append(optuna.trial.create_trial(state=TrialState.FAIL, params=t.params, distributions=distributions, user_attrs={"runs": t.user_attrs["runs"]}))
         self.study.add_trials(copies)
@@ -224,7 +226,7 @@ class Search:
         if not s["ok"]:
             self.study.tell(trial, state=TrialState.FAIL)
             return
-        for key, value in constraints(s, self.budgets).items():
+        for key, value in constraints(s, self.budgets, self.peak).items():
             trial.set_constraint(key, value)
         self.study.tell(trial, objectives(s, self.budgets))
 
@@ -242,7 +244,7 @@ class Search:
 
     def _ranked(self, budget: float) -> list[tuple[dict, dict]]:
         """The trials admissible at ``budget`` on the training seeds, best training error first: ``(gains, summary)``."""
-        return [(g, s) for _, g, s in sorted((t for t in self.trials() if _admits(t[2], budget)), key=lambda t: t[2]["error"])]
+        return [(g, s) for _, g, s in sorted((t for t in self.trials() if _admits(t[2], budget, self.peak)), key=lambda t: t[2]["error"])]
 
     def candidates(self, budget: float, k: int = 2) -> list[dict]:
         """The ``k`` best gain sets admissible at ``budget`` on the training seeds."""
@@ -257,7 +259,7 @@ class Search:
         """Best training error admissible at ``budget`` after each trial: ``(trials so far, error)``."""
         best, out = math.inf, []
         for n, (_, _, s) in enumerate(sorted(self.trials(), key=lambda t: t[0]), start=1):
-            if _admits(s, budget):
+            if _admits(s, budget, self.peak):
                 best = min(best, s["error"])
             out.append((n, best))
         return out
@@ -397,6 +399,9 @@ def screen(loop: str, friction: str, gains: dict, rig: str = "paper", stop_time:
 def tune(loop: str, friction: str, budget: float | None = None, out: str | Path | None = None, scheduler=None, workers: int = 2, stop_time: float = 15.0, samples: int = 24, rounds: int = 2, log=print, rig: str = "paper") -> dict:
     """The best gains of ``loop`` on ``rig``: the least tracking error under sensor noise, within a voltage-noise budget (V) if one is given.
 
+    With a budget a set is admissible as in the fair comparison (stable, within the budget, peak
+    ``|v|`` at most :data:`PEAK_LIMIT`); without one, every set whose runs keep their trajectory is.
+
     The search starts from the rig's defaults (:func:`controllers.gains.rig_gains`) and asks
     ``samples`` more trials in ``rounds`` batches, each gain within a factor :data:`LOCAL` of its
     default (and inside :data:`SPACES`); each trial is first checked
@@ -416,9 +421,10 @@ def tune(loop: str, friction: str, budget: float | None = None, out: str | Path 
     if loop not in SPACES:
         raise ValueError(f"loop must be one of {sorted(SPACES)}, got {loop!r}")
     bound = NO_BUDGET if budget is None else float(budget)
+    peak = NO_BUDGET if budget is None else PEAK_LIMIT  # without a budget only losing the trajectory refuses a set
     defaults = _defaults(loop, rig)
     space = {name: (max(lo, defaults[name] / LOCAL), min(hi, defaults[name] * LOCAL)) for name, (lo, hi) in SPACES[loop].items()}
-    search = Search(f"tune-{loop}-{friction}", space, None, 0, defaults, startup=max(1, samples // 2), budgets=(bound,))
+    search = Search(f"tune-{loop}-{friction}", space, None, 0, defaults, startup=max(1, samples // 2), budgets=(bound,), peak=peak)
     refused: list[dict] = []
     client, cluster = _client(scheduler, workers)
     try:
@@ -444,7 +450,7 @@ def tune(loop: str, friction: str, budget: float | None = None, out: str | Path 
         if cluster is not None:
             cluster.close()
     summaries = [_summary(runs) for runs in held]
-    admitted = [(g, s) for g, s in zip(sets, summaries) if _admits(s, bound)]
+    admitted = [(g, s) for g, s in zip(sets, summaries) if _admits(s, bound, peak)]
     best, best_summary = min(admitted, key=lambda gs: gs[1]["mean_error"]) if admitted else (None, None)
     default_summary = summaries[0]
     result = {
@@ -452,7 +458,7 @@ def tune(loop: str, friction: str, budget: float | None = None, out: str | Path 
         "gains": best,
         "mean_error": best_summary["mean_error"] if best_summary else None,
         "voltage_noise": best_summary["voltage_noise"] if best_summary else None,
-        "defaults": {"gains": defaults, "mean_error": default_summary.get("mean_error"), "voltage_noise": default_summary.get("voltage_noise"), "admissible": _admits(default_summary, bound)},
+        "defaults": {"gains": defaults, "mean_error": default_summary.get("mean_error"), "voltage_noise": default_summary.get("voltage_noise"), "admissible": _admits(default_summary, bound, peak)},
         "held_out_seeds": list(HELD_OUT_SEEDS),
         "refused_by_check": len(refused),
     }
