@@ -73,13 +73,19 @@ SPACES: dict[str, dict[str, tuple[float, float]]] = {
 }
 
 
+def _finished(row: dict) -> dict | None:
+    """A sweep row of a run that finished (kept its trajectory or lost it: status ok or diverged), or None for a failed one."""
+    return row if row["status"] in ("ok", "diverged") else None
+
+
 def _summary(runs: list[dict | None]) -> dict:
-    """Worst-case training objectives of one gain set's runs (one per seed)."""
-    ok = all(m is not None and m.get("status") == "ok" and math.isfinite(m["mean_error"]) for m in runs)
+    """Worst-case training objectives of one gain set's runs (one per seed); a run that lost its trajectory finished (``lost``)."""
+    ok = all(m is not None and m.get("status") in ("ok", "diverged") and math.isfinite(m["mean_error"]) for m in runs)
     if not ok:
         return {"ok": False}
     return {
         "ok": True,
+        "lost": any(m["status"] == "diverged" for m in runs),
         "error": float(np.max([m["mean_error"] for m in runs])),
         "mean_error": float(np.mean([m["mean_error"] for m in runs])),
         "voltage_noise": float(np.max([m["voltage_noise"] for m in runs])),
@@ -88,8 +94,8 @@ def _summary(runs: list[dict | None]) -> dict:
 
 
 def _admits(summary: dict, budget: float, peak: float = PEAK_LIMIT) -> bool:
-    """A summary (:func:`_summary`) of runs that all finished, are stable, within the voltage-noise budget (V) and the peak-voltage limit."""
-    return summary["ok"] and summary["error"] < UNSTABLE and summary["voltage_noise"] <= budget and summary["peak"] <= peak
+    """A summary (:func:`_summary`) of runs that all finished, kept their trajectory, are stable, within the voltage-noise budget (V) and the peak-voltage limit."""
+    return summary["ok"] and not summary.get("lost", False) and summary["error"] < UNSTABLE and summary["voltage_noise"] <= budget and summary["peak"] <= peak
 
 
 def admissible(runs: list[dict | None], budget: float) -> bool:
@@ -337,7 +343,7 @@ def _search_until(searches: dict, n_trials: int, batch: int, stop_time: float, c
         owners = [(key, trial) for key, trials in asked.items() for trial in trials]
         requests = [(key[1], key[0], trial.params, TRAIN_SEEDS) for key, trial in owners]  # key: (friction, loop, seed)
         for (key, trial), runs in zip(owners, _evaluate_all(requests, stop_time, client, rig)):
-            searches[key].tell(trial, [r if r["status"] == "ok" else None for r in runs])
+            searches[key].tell(trial, [_finished(r) for r in runs])
         if log:
             log(", ".join(f"{f} {l} {seed}: {s.done}" for (f, l, seed), s in searches.items()) + f" trials, {time.perf_counter() - start:.0f} s")
 
@@ -366,7 +372,7 @@ def reference_results(study: dict, references: Sequence[tuple[str, str, str, dic
     """
     out = []
     for (label, friction, loop, gains), rows in zip(references, runs):
-        rows = [r if r["status"] == "ok" else None for r in rows]
+        rows = [_finished(r) for r in rows]
         held = rows[len(TRAIN_SEEDS):]
         entry = {"label": label, "friction": friction, "loop": loop, "gains": gains, "budget": None, "mean_error": None, "study_best": None, "ratio": None}
         fits = [b for b in study["budgets"] if admissible(rows, b)]
@@ -439,7 +445,7 @@ def tune(loop: str, friction: str, budget: float | None = None, out: str | Path 
                     search.tell(trial, [None])
                     refused.append({"gains": trial.params, "check": verdict})
             for trial, runs in zip(accepted, _evaluate_all([(loop, friction, t.params, TRAIN_SEEDS) for t in accepted], stop_time, client, rig)):
-                search.tell(trial, [r if r["status"] == "ok" else None for r in runs])
+                search.tell(trial, [_finished(r) for r in runs])
             if log:
                 log(f"tune {loop} at {friction} friction: {search.done}/{samples + 1} trials, {len(refused)} refused by the check")
         candidates = [g for g in search.candidates(bound) if g != defaults]
@@ -552,7 +558,7 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
             chosen = None
             failed = []
             for gains in picks[friction, loop, seed][b]:
-                runs = [r if r["status"] == "ok" else None for r in held[friction, loop, json.dumps(gains, sort_keys=True)]]
+                runs = [_finished(r) for r in held[friction, loop, json.dumps(gains, sort_keys=True)]]
                 if admissible(runs, b):
                     errors = [r["mean_error"] for r in runs]
                     chosen = {
