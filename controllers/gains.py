@@ -191,12 +191,12 @@ def rig_gains(rig) -> RigGains:
     if rig.digest in _GAINS:
         return _GAINS[rig.digest]
     paper = _paper_gains()
-    scales = rig_scales(rig)
-    if scales.transmission <= 0.0:
-        raise ValueError(f"rig '{rig.name}': no muscle moves any joint along the default trajectory (the muscle Jacobian L is zero); gains cannot be derived")
     if rig.digest == paper.digest_of:
         result = paper.gains
     else:
+        scales = rig_scales(rig)
+        if scales.transmission <= 0.0:
+            raise ValueError(f"rig '{rig.name}': no muscle moves any joint along the default trajectory (the muscle Jacobian L is zero); gains cannot be derived")
         p = paper.gains.scales
         cfc, adaptive = CFCGains(), AdaptiveGains()
         adaptive = adaptive.replace(

@@ -46,7 +46,7 @@ def gains_study(out: str | Path = "docs/gains", rigs=None, scheduler=None, worke
     """Run the study (see the module) and write its files into ``out``; returns the rows."""
     from dask.distributed import Client, LocalCluster, as_completed
 
-    from plant import import_mjcf
+    from plant import import_mjcf, load_rig
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -68,17 +68,12 @@ def gains_study(out: str | Path = "docs/gains", rigs=None, scheduler=None, worke
                 log(f"gains study: {k}/{len(cases)} runs")
     if cluster is not None:
         cluster.close()
-    rows.sort(key=lambda r: (rigs.index(next(x for x in rigs if _name(x) == r["rig"])) if any(_name(x) == r["rig"] for x in rigs) else 0, LOOPS.index(r["loop"]), FRICTIONS.index(r["friction"]), r["which"]))
+    order = {load_rig(rig).name: k for k, rig in enumerate(rigs)}
+    rows.sort(key=lambda r: (order[r["rig"]], LOOPS.index(r["loop"]), FRICTIONS.index(r["friction"]), r["which"]))
     (out / "gains.json").write_text(json.dumps({"rows": rows}, indent=2) + "\n")
     (out / "gains.md").write_text(table(rows) + "\n")
     _plot(rows, out / "gains.png")
     return {"rows": rows}
-
-
-def _name(rig: str) -> str:
-    from plant import load_rig
-
-    return load_rig(rig).name
 
 
 def _cell(row: dict | None) -> str:
@@ -111,7 +106,8 @@ def _plot(rows: list[dict], path: Path) -> None:
     import numpy as np
 
     rigs = list(dict.fromkeys(r["rig"] for r in rows))
-    fig, axes = plt.subplots(1, len(FRICTIONS), figsize=(15, 4.5), sharey=True)
+    fig, axes = plt.subplots(1, len(FRICTIONS), figsize=(15, 4.5), sharey=True, squeeze=False)
+    axes = axes[0]
     for ax, friction in zip(axes, FRICTIONS):
         for k, (loop, colour) in enumerate(zip(LOOPS, ("tab:blue", "tab:orange", "tab:green"))):
             for which, hatch, shift in (("paper", "//", -0.14), ("derived", "", 0.0)):

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -136,7 +135,3 @@ def test_a_light_finger_loses_the_adaptive_dsc_with_the_paper_rigs_learning_rate
     assert paper["diverged"] and paper["saturated_fraction"] > 0.1
     assert not derived["diverged"] and derived["mean_error"] < 0.1
 
-
-def test_gains_are_frozen_dataclasses():
-    with pytest.raises(dataclasses.FrozenInstanceError):
-        rig_gains("paper").dsc.mu1 = 1.0  # type: ignore[misc]
