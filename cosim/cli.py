@@ -109,10 +109,10 @@ def faults_from(args):
 
 
 def _run(args) -> int:
+    from plant import load_rig
+
     from .api import run
     from .fmi import CosimError, Interrupted
-
-    from plant import load_rig
 
     try:
         rig = load_rig(args.rig)  # a bad rig file: its error, before anything is built or written
@@ -200,12 +200,12 @@ def _import_rig(args) -> int:
 
 
 def _export(args) -> int:
+    from plant import load_rig
+
     from .api import friction_overrides, load_system, split_overrides
     from .fmi import CosimError
     from .fmucache import project_fmu_dir
     from .osp import export_osp
-
-    from plant import load_rig
 
     try:
         rig = load_rig(args.rig)
@@ -366,6 +366,7 @@ def main(argv=None) -> int:
 
     args = parser.parse_args(argv)
     if args.command == "build":
+        from controllers.gains import rig_gains
         from fmus.build import build_all
 
         try:
@@ -374,6 +375,8 @@ def main(argv=None) -> int:
         except ValueError as error:
             print(f"error: {error}", file=sys.stderr)
             return 2
+        for note in rig_gains(args.rig).notes:  # derived for the build: the FMUs' start values
+            print(f"note: {note}")
         return 0
     if args.command == "run":
         return _run(args)

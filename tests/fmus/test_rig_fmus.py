@@ -3,6 +3,7 @@
 import subprocess
 import sys
 import zipfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -102,3 +103,24 @@ def test_a_bad_rig_fails_before_anything_is_built(tmp_path):
     assert main(["run", "dsc", "--rig", str(bad), "--stop-time", "0.1", "--out", str(tmp_path / "run")]) == 2
     assert not (tmp_path / "run").exists()
     assert main(["build", "--rig", str(bad), "--out", str(out)]) == 2 and not out.exists()
+
+
+def test_an_fmu_built_for_a_hard_rig_starts_at_the_rigs_derived_gains_and_carries_them(tmp_path):
+    import json
+
+    from fmpy import simulate_fmu
+
+    from controllers.gains import rig_gains
+    from fmus.build import build_fmu
+
+    rig = Path(__file__).resolve().parents[2] / "examples" / "rigs" / "finger.xml"
+    gains = rig_gains(rig)
+    assert gains.adaptive.Gamma_JF < 0.5 * 2.0 and gains.notes  # the finger learns slower than the paper rig, and is told so
+    fmu = build_fmu("AdaptiveDSC", tmp_path, rig=rig)
+    start = {v.name: float(v.start) for v in read_model_description(fmu).modelVariables if v.causality == "parameter" and v.start is not None}
+    assert start["Gamma_JF"] == pytest.approx(gains.adaptive.Gamma_JF) and start["Theta_max_MF"] == pytest.approx(gains.adaptive.Theta_max_MF)
+    with zipfile.ZipFile(fmu) as archive:
+        carried = json.loads(archive.read("resources/rig/gains.json"))
+    assert carried["adaptive"]["Gamma_MF"] == pytest.approx(gains.adaptive.Gamma_MF) and carried["notes"] == list(gains.notes)
+    result = simulate_fmu(fmu, stop_time=0.01, output=["tau_F_hat[1]"])  # instantiates from the carried gains, no derivation
+    assert len(result) >= 2
