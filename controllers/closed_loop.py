@@ -19,8 +19,10 @@ from plant import Plant, PlantDiverged, Rig
 
 from .adaptive import AdaptiveDSCCentral
 from .cfc import CFCCentral, ForceController
+from .divergence import Divergence, error_bounds
 from .dsc import DSCCentral, DSCMuscle
 from .gains import AdaptiveGains, CFCGains, DSCGains
+from .orientation import joint_errors
 
 __all__ = ["CENTRAL_EVERY", "LOOPS", "PLANT_STEP", "ClosedLoop"]
 
@@ -132,6 +134,26 @@ class ClosedLoop:
             except PlantDiverged:
                 return (k + 1) * self.h
         return None
+
+    def run_judged(self, ticks: int, before: Callable[[int], None] | None = None) -> tuple[float | None, list[float]]:
+        """:meth:`run` judged by the rule of a lost run (:class:`~controllers.divergence.Divergence` on the plant's
+        rig) at every central tick, stopping when it is lost.
+
+        Returns the time (s) at which the run lost its trajectory or its state became non-finite (or None),
+        and the position error ``e`` (rad) of every central tick it ran.
+        """
+        rig = self.plant.rig
+        rule = Divergence(error_bounds(rig), rig.muscle["V_max"])
+        errors: list[float] = []
+
+        def sample(t: float) -> bool:
+            error = joint_errors(rig.joints, self.plant.alpha[None], self.alpha_d[None])
+            errors.append(float(np.linalg.norm(error)))
+            rule.update([t], error, self.v[None])
+            return rule.at is not None
+
+        blew_up = self.run(ticks, sample, before)
+        return (rule.at if blew_up is None else (rule.at or blew_up)), errors
 
     def period(self, k0: int) -> None:
         """One central period from tick ``k0`` (a multiple of :attr:`every`)."""

@@ -267,24 +267,14 @@ def _learning_share(rig, dsc: DSCGains, adaptive: AdaptiveGains) -> tuple[float,
     nonlinearly, weights switching with the velocity through the narrow neurons near rest, and a linearisation
     does not see it)."""
     from .closed_loop import ClosedLoop
-    from .divergence import Divergence, error_bounds
     from .feasibility import default_trajectory
-    from .orientation import joint_errors
 
     trajectory = default_trajectory(rig).trajectory
     ticks = round(float(getattr(trajectory, "duration", 15.0)) / 1e-3)
 
     def keeps_track(gains: AdaptiveGains, friction: str) -> bool:
-        plant = rig.with_friction(friction)
-        closed = ClosedLoop("adsc", plant, rig, trajectory, dsc=dsc, adaptive=gains)
-        divergence = Divergence(error_bounds(rig), plant.muscle["V_max"])
-
-        def sample(t: float) -> bool:
-            error = joint_errors(rig.joints, closed.plant.alpha[None], closed.alpha_d[None])
-            divergence.update([t], error, closed.v[None])
-            return divergence.at is not None
-
-        return closed.run(ticks, sample) is None and divergence.at is None
+        closed = ClosedLoop("adsc", rig.with_friction(friction), rig, trajectory, dsc=dsc, adaptive=gains)
+        return closed.run_judged(ticks)[0] is None
 
     for share in LEARNING_LADDER:
         gains = adaptive.replace(Gamma_JF=adaptive.Gamma_JF * share, Gamma_MF=adaptive.Gamma_MF * share)

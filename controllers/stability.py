@@ -236,17 +236,17 @@ def loop_stability(
     near rest as the friction it learns does, and its learning with the dead zone, so that
     linearised they look like a huge velocity feedback and a learning loop that grows while the
     runs stay on track (the paper rig and the arm at both presets). The adaptive DSC is linearised
-    as the DSC loop it contains, at the states of its own run; the adaptive laws' nonlinear
-    failures (the switching driving the voltages into their limits) show in that run.
+    at the states of its own run with its learning off, its tendon networks as they are (smooth in
+    the force; they compensate the tendon loss) and its joint networks held at the run's velocity;
+    the adaptive laws' nonlinear failures (the switching driving the voltages into their limits)
+    show in that run.
     """
     from plant import load_rig
 
     from .closed_loop import ClosedLoop
-    from .divergence import Divergence, error_bounds
     from .feasibility import default_trajectory
     from .gains import loop_gains
     from .linearisation import period_jacobian, snapshot
-    from .orientation import joint_errors
 
     model_rig = load_rig(rig)
     plant_rig = model_rig.with_friction(friction)
@@ -259,21 +259,12 @@ def loop_stability(
     every = actual.every
     wanted = {every * round(t / central_step) for t in np.arange(0.0, duration + 1e-9, spacing)}
     nominal: dict[int, tuple] = {}
-    divergence = Divergence(error_bounds(model_rig), plant_rig.muscle["V_max"])
-    errors: list[float] = []
 
     def before(k: int) -> None:
         if k in wanted:
             nominal[k] = snapshot(actual)
 
-    def sample(t: float) -> bool:
-        error = joint_errors(model_rig.joints, actual.plant.alpha[None], actual.alpha_d[None])
-        errors.append(float(np.linalg.norm(error)))
-        divergence.update([t], error, actual.v[None])
-        return divergence.at is not None
-
-    blew_up = actual.run(round(duration / actual.h) + 1, sample, before)
-    lost_at = divergence.at if blew_up is None else (divergence.at or blew_up)
+    lost_at, errors = actual.run_judged(round(duration / actual.h) + 1, before)
     f_max = drive_force_limit(plant_rig)
     v_max = plant_rig.muscle["V_max"]
     poses = []
