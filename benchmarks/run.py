@@ -250,14 +250,16 @@ def _ring_rig(m: int):
 def checks(quick: bool) -> list[dict]:
     """Wall time of ``cosim check`` (:func:`controllers.stability.loop_stability`: a run and its Jacobians every 0.25 s)
     on the paper rig, the arm (4 dof, 9 muscles) and a ball joint with 10 muscles; target: under 10 s each."""
+    from controllers.gains import rig_gains
     from controllers.stability import loop_stability
 
     cases = [("paper", "paper", "dsc")] if quick else [("paper", "paper", "dsc"), ("paper", "paper", "adsc"), ("arm", "arm", "dsc"), ("arm", "arm", "adsc"), ("ball, 10 muscles", _ring_rig(10), "dsc")]
     rows = []
     for name, rig, loop in cases:
-        loop_stability(loop, rig, stop_time=0.1)  # the rig's default gains and model, derived once
+        gains = rig_gains(rig).for_loop(loop)  # the rig's default gains, derived once
+        loop_stability(loop, rig, stop_time=0.1, **gains)  # and its model
         start = time.perf_counter()
-        result = loop_stability(loop, rig, stop_time=1.0 if quick else None)
+        result = loop_stability(loop, rig, stop_time=1.0 if quick else None, **gains)
         rows.append({"rig": name, "loop": loop, "seconds": time.perf_counter() - start, "poses": len(result.poses), "stable": result.stable})
     return rows
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .dsc import DSCCentral
-from .gains import AdaptiveGains, DSCGains
+from .gain_sets import AdaptiveGains, DSCGains
 
 __all__ = ["AdaptiveDSCCentral", "RBFNetwork", "joint_friction_network", "tendon_friction_network"]
 
@@ -36,7 +36,7 @@ class RBFNetwork:
 
 
 def joint_friction_network() -> RBFNetwork:
-    """15 neurons on body rate (rad/s): 0 and +-logspace(1e-3, 1, 7), widths 0.8 |c| (1e-3 at 0).
+    """15 neurons on body rate (rad/s): 0 and +-logspace(1e-3, 1, 7), widths ``0.8 |c|`` (1e-3 at 0).
 
     Logarithmic spacing resolves the Stribeck peak near zero velocity.
     """

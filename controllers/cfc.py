@@ -9,7 +9,7 @@ import numpy as np
 
 from .compiled import CompiledLaw
 from .distribution import ForceDistribution
-from .gains import CFCGains
+from .gain_sets import CFCGains
 from .model import RigModel
 
 __all__ = ["CFCCentral", "ForceController", "per_muscle"]

@@ -21,7 +21,7 @@ from .adaptive import AdaptiveDSCCentral
 from .cfc import CFCCentral, ForceController
 from .divergence import Divergence, error_bounds
 from .dsc import DSCCentral, DSCMuscle
-from .gains import AdaptiveGains, CFCGains, DSCGains
+from .gain_sets import AdaptiveGains, CFCGains, DSCGains
 from .orientation import joint_errors
 
 __all__ = ["CENTRAL_EVERY", "LOOPS", "PLANT_STEP", "ClosedLoop"]

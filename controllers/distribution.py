@@ -25,7 +25,7 @@ class ForceDistribution:
         qpsolvers solver name; the reference is ``"quadprog"``.
     """
 
-    #: Regularisation of the relaxed problem, relative to |L|^2: picks the smallest forces among equal torque errors.
+    #: Regularisation of the relaxed problem, relative to ``|L|^2``: picks the smallest forces among equal torque errors.
     RELAXATION = 1e-6
 
     def __init__(self, f_min: float, solver: str = "quadprog") -> None:

@@ -9,7 +9,7 @@ import numpy as np
 from .cfc import per_muscle
 from .compiled import CompiledLaw
 from .distribution import ForceDistribution
-from .gains import DSCGains
+from .gain_sets import DSCGains
 from .model import RigModel
 
 __all__ = ["DSCCentral", "DSCMuscle"]

@@ -1,10 +1,8 @@
-"""Controller gains: one frozen, validated dataclass per controller, and the defaults of a rig.
+"""The default gains of a rig: the paper rig's, carried to any rig by a dimensionless protocol.
 
-The classes' defaults are the paper rig's gains. The joint level of CFC and DSC gets the
-closed-loop bandwidth ``w = 10 rad/s`` (CFC ``P = w^2``, ``D = 2 w``; DSC ``Lambda1 = w``,
-``K_d = 2 w H``), the muscle levels and the adaptive laws the paper rig's starting values, and
-the same gains serve both friction presets. :func:`rig_gains` carries them to any rig by the
-dimensionless protocol of the README ("Gains for your robot"); on the paper rig it returns
+The gain sets themselves (one frozen, validated dataclass per controller, their defaults the
+paper rig's gains) are in :mod:`controllers.gain_sets` and importable from here too; the same gains serve both friction presets. :func:`rig_gains` carries them to any rig by the
+dimensionless protocol of docs/controllers.md ("Gains for your robot"); on the paper rig it returns
 the classes' defaults exactly.
 """
 
@@ -13,71 +11,12 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
-from plant.parameters import NON_NEGATIVE, POSITIVE, Range, check_range
+from .gain_sets import BANDWIDTH, LOOP_GAINS, AdaptiveGains, CFCGains, DSCGains
 
-__all__ = ["BANDWIDTH", "AdaptiveGains", "CFCGains", "DSCGains", "RigGains", "RigScales", "loop_gains", "remember_gains", "rig_dsc_gains", "rig_gains", "rig_scales"]
-
-#: Joint-level closed-loop bandwidth of the default gains (rad/s).
-BANDWIDTH = 10.0
-
-
-def _gain(default: float, unit: str, description: str, allowed: Range = POSITIVE) -> Any:
-    return field(default=default, metadata={"unit": unit, "description": description, "range": allowed})
-
-
-class _Validated:
-    def __post_init__(self) -> None:
-        for f in dataclasses.fields(self):
-            object.__setattr__(self, f.name, check_range(f.name, getattr(self, f.name), f.metadata["range"], f.metadata["unit"]))
-
-    @classmethod
-    def field_info(cls) -> dict[str, dict[str, Any]]:
-        return {f.name: dict(f.metadata) for f in dataclasses.fields(cls)}
-
-    def replace(self, **changes: Any):
-        unknown = set(changes) - {f.name for f in dataclasses.fields(self)}
-        if unknown:
-            raise ValueError(f"unknown gain(s) {sorted(unknown)}; known: {[f.name for f in dataclasses.fields(self)]}")
-        return dataclasses.replace(self, **changes)
-
-
-@dataclass(frozen=True)
-class CFCGains(_Validated):
-    """Computed Force Control (eq. 13) and its PI force controllers."""
-
-    P: float = _gain(BANDWIDTH**2, "1/s2", "orientation gain of eq. 13 (w^2)")
-    D: float = _gain(2.0 * BANDWIDTH, "1/s", "velocity gain of eq. 13 (2 w)")
-    kp: float = _gain(1.0, "V/N", "proportional gain of the force controller")
-    ki: float = _gain(10.0, "V/(N.s)", "integral gain of the force controller", NON_NEGATIVE)
-    T_omega: float = _gain(0.0, "s", "time constant of the first-order filter on the measured body rate (0: none)", NON_NEGATIVE)
-    T_f: float = _gain(0.0, "s", "time constant of the first-order filter on the measured force (0: none)", NON_NEGATIVE)
-
-
-@dataclass(frozen=True)
-class DSCGains(_Validated):
-    """Dynamic Surface Control (eqs. 15-25). ``K_d`` multiplies the inertia: ``K_d H``."""
-
-    Lambda1: float = _gain(BANDWIDTH, "1/s", "orientation gain of the generalised error r (eq. 16)")
-    K_d: float = _gain(2.0 * BANDWIDTH, "1/s", "damping gain: the matrix K_d H of eq. 15")
-    Lambda2: float = _gain(50.0, "1/s", "force error gain (eq. 21)")
-    Lambda3: float = _gain(200.0, "1/s", "spindle velocity error gain (eq. 24)", NON_NEGATIVE)
-    mu1: float = _gain(0.01, "s", "time constant of the force filter s1 (eq. 17)")
-    mu2: float = _gain(0.005, "s", "time constant of the spindle velocity filter s2 (eq. 17)")
-
-
-@dataclass(frozen=True)
-class AdaptiveGains(_Validated):
-    """RBF friction compensation (eqs. 46-51) with sigma-modification and bounded weights."""
-
-    Gamma_JF: float = _gain(2.0, "1", "learning rate of the joint-friction network", NON_NEGATIVE)
-    Gamma_MF: float = _gain(2000.0, "1", "learning rate of the tendon-friction networks", NON_NEGATIVE)
-    Sigma: float = _gain(0.01, "1/s", "sigma-modification (weight leakage)", NON_NEGATIVE)
-    Theta_max_JF: float = _gain(1.0, "N.m", "bound on each joint-friction weight")
-    Theta_max_MF: float = _gain(200.0, "N", "bound on each tendon-friction weight")
-    r_dead: float = _gain(0.02, "rad/s", "dead zone: no adaptation while |r| is below it (robustness to sensor noise)", NON_NEGATIVE)
+__all__ = ["BANDWIDTH", "LOOP_GAINS", "AdaptiveGains", "CFCGains", "DSCGains", "RigGains", "RigScales", "loop_gains", "remember_gains", "rig_dsc_gains", "rig_gains", "rig_scales"]
 
 
 @dataclass(frozen=True)
@@ -119,7 +58,7 @@ class RigGains:
 
     def for_loop(self, loop: str) -> dict[str, Any]:
         """The gain objects a loop takes: ``{"cfc": ...}``, ``{"dsc": ...}`` or ``{"dsc": ..., "adaptive": ...}``."""
-        return {"cfc": {"cfc": self.cfc}, "dsc": {"dsc": self.dsc}, "adsc": {"dsc": self.dsc, "adaptive": self.adaptive}}[loop]
+        return {name: getattr(self, name) for name in LOOP_GAINS[loop]}
 
 
 #: Filter time-constant shares tried from the paper rig's down, largest first (:func:`rig_gains`).
@@ -164,7 +103,7 @@ def rig_scales(rig, trajectory=None) -> RigScales:
 def rig_gains(rig) -> RigGains:
     """The default gains of ``rig`` (a rig, name or path), memoised by the rig's digest.
 
-    The protocol (README, "Gains for your robot"), against the paper rig's values ``*_p`` and
+    The protocol (docs/controllers.md, "Gains for your robot"), against the paper rig's values ``*_p`` and
     scales (:func:`rig_scales`):
 
     - joint level: the bandwidth ``w`` of every degree of freedom, as on the paper rig
@@ -216,7 +155,7 @@ def rig_gains(rig) -> RigGains:
 def loop_gains(loop: str, rig, cfc: CFCGains | None = None, dsc: DSCGains | None = None, adaptive: AdaptiveGains | None = None) -> tuple:
     """``(cfc, dsc, adaptive)`` a loop runs with: those given, and the rig's defaults for the ones it needs and lacks
     (derived only then: deriving them runs the rig's loops)."""
-    if {"cfc": cfc is None, "dsc": dsc is None, "adsc": dsc is None or adaptive is None}[loop]:
+    if any({"cfc": cfc, "dsc": dsc, "adaptive": adaptive}[name] is None for name in LOOP_GAINS[loop]):
         defaults = rig_gains(rig)
         cfc, dsc, adaptive = cfc or defaults.cfc, dsc or defaults.dsc, adaptive or defaults.adaptive
     return cfc, dsc, adaptive

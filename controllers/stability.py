@@ -17,8 +17,8 @@ Lemma 1 for a DSC gain set on a rig:
 ``mu1 <= k_e / (c1 lambda_max(L L^T) + 1)`` (28), ``mu2 <= k_e / (c2 g1^2 + 1)`` (29),
 ``K_d H >= 1 / (4 c1)`` (30), ``Lambda2 >= 1 / (4 c2)`` (31), ``Lambda3 >= 0`` (32),
 for design constants ``c1, c2, k_e > 0``. ``L L^T`` and ``H`` are taken at their worst over
-the poses of the reference trajectory, ``g1 = K r_s`` at its largest over the muscles. Run
-``python -m controllers.stability [--rig R]`` to print the check for the default gains.
+the poses of the reference trajectory, ``g1 = K r_s`` at its largest over the muscles.
+``cosim check dsc [--rig R]`` prints the check for the rig's default gains.
 
 The conditions can always be met by a large enough ``k_e``: (30) and (31) fix
 the largest admissible ``c1, c2``, and (28)-(29) then give the smallest ``k_e``.
@@ -36,11 +36,11 @@ import numpy as np
 from plant import RigParameters
 from plant.statics import drive_force_limit
 
-from .gains import AdaptiveGains, CFCGains, DSCGains
+from .gain_sets import LOOP_GAINS, AdaptiveGains, CFCGains, DSCGains
 from .model import RigModel
 from .trajectory import RigTrajectory
 
-__all__ = ["AMPLIFICATION_LOST", "LoopStability", "PoseStability", "StabilityCheck", "check_stability", "loop_stability", "main"]
+__all__ = ["AMPLIFICATION_LOST", "LoopStability", "PoseStability", "StabilityCheck", "check_stability", "loop_stability"]
 
 #: The loop is lost when its worst mode would grow by more than this factor along the trajectory.
 AMPLIFICATION_LOST = 1000.0
@@ -220,8 +220,9 @@ def loop_stability(
     up to ``stop_time``, default its duration) from rest, judged by the rule of
     :class:`controllers.divergence.Divergence`; every ``spacing`` s of the run (until it is lost)
     its state is the nominal point of the Jacobian of one central period
-    (:func:`controllers.linearisation.period_jacobian`). Gains default to the rig's
-    (:func:`controllers.gains.rig_gains`); ``central_step`` and ``muscle_step`` (s) are the loop's
+    (:func:`controllers.linearisation.period_jacobian`). The gains the loop takes are required
+    (:data:`controllers.gain_sets.LOOP_GAINS`; the rig's defaults:
+    ``controllers.gains.rig_gains(rig).for_loop(loop)``); ``central_step`` and ``muscle_step`` (s) are the loop's
     rates (the system description's step sizes). Verdict: stable when the run keeps its trajectory
     and its worst mode, growing at each pose's rate for the time the run spends there, grows at
     most :data:`AMPLIFICATION_LOST`-fold.
@@ -245,12 +246,13 @@ def loop_stability(
 
     from .closed_loop import ClosedLoop
     from .feasibility import default_trajectory
-    from .gains import loop_gains
     from .linearisation import period_jacobian, snapshot
 
+    missing = [name for name, gains in {"cfc": cfc, "dsc": dsc, "adaptive": adaptive}.items() if gains is None and name in LOOP_GAINS.get(loop, ())]
+    if missing:
+        raise ValueError(f"loop_stability({loop!r}): give {', '.join(f'{m}=' for m in missing)} (the rig's defaults: controllers.gains.rig_gains(rig).for_loop({loop!r}))")
     model_rig = load_rig(rig)
     plant_rig = model_rig.with_friction(friction)
-    cfc, dsc, adaptive = loop_gains(loop, model_rig, cfc, dsc, adaptive)
     trajectory = trajectory or default_trajectory(model_rig).trajectory
     actual = ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc, dsc, adaptive, central_step=central_step, muscle_step=muscle_step)
     frozen = None if adaptive is None else adaptive.replace(Gamma_JF=0.0, Gamma_MF=0.0, Sigma=0.0)
@@ -300,24 +302,3 @@ def _smooth(rig):
     Coulomb joint friction, Coulomb tendon friction); viscous damping and the tendons' constant loss stay."""
     smooth = rig.replace(tau_s=0.0, tau_c=0.0)
     return smooth.replace(mu_c=0.0) if rig.tendon_friction == "coulomb" else smooth
-
-
-def main(argv=None) -> int:
-    """``python -m controllers.stability [--rig R] [--loop L] [--friction F]``: :func:`loop_stability` with the rig's default gains; exit 0 stable, 1 not."""
-    import argparse
-
-    parser = argparse.ArgumentParser(prog="python -m controllers.stability", description="Is a loop with the rig's default gains stable as it runs? (cosim check takes gains too)")
-    parser.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
-    parser.add_argument("--loop", default="dsc", choices=("cfc", "dsc", "adsc"))
-    parser.add_argument("--friction", default=None, choices=("low", "high", "none"), help="a preset (default: the rig file's values)")
-    args = parser.parse_args(argv)
-    try:
-        result = loop_stability(args.loop, args.rig, args.friction)
-    except ValueError as error:
-        parser.error(str(error))
-    print(result.report())
-    return 0 if result.stable else 1
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -3,7 +3,7 @@
 A joint's ``range`` in the rig file (hinge: lower and upper angle; ball: the largest rotation from
 the zero pose, MuJoCo's convention) is where trajectories may go; the plant computes no limit
 forces. Trajectories stay :func:`margin` inside it. The default motion of a joint is the paper's
-profile with 45 deg amplitude (:class:`~controllers.trajectory.JointMotion`); where that does not
+profile with 45 deg amplitude (:class:`~controllers.profile.JointMotion`); where that does not
 fit, :func:`fit_motions` turns the joint from its home pose toward the side with more room and
 shrinks the amplitude to that room. Joints without a range keep the paper's motion, so the paper
 rig and the arm move exactly as before.
@@ -16,6 +16,8 @@ import math
 import numpy as np
 
 from plant import quaternion as quat
+
+from .profile import JointMotion, ReferenceTrajectory
 
 __all__ = ["MARGIN_DEG", "MARGIN_SHARE", "ball_rotation", "fit_motions", "margin", "workspace_violation"]
 
@@ -37,7 +39,7 @@ def ball_rotation(q: np.ndarray) -> float:
 
 
 def fit_motions(rig, motions=None) -> dict:
-    """One :class:`~controllers.trajectory.JointMotion` per joint: ``motions``' where given, else the
+    """One :class:`~controllers.profile.JointMotion` per joint: ``motions``' where given, else the
     default motion fitted inside the joint's range (see the module docstring).
 
     Raises
@@ -45,8 +47,6 @@ def fit_motions(rig, motions=None) -> dict:
     ValueError
         When a joint's home pose lies outside its range.
     """
-    from .trajectory import JointMotion
-
     given = dict(motions or {})
     out = {}
     ranges = rig.joint_ranges
@@ -81,8 +81,6 @@ def fit_motions(rig, motions=None) -> dict:
 
 def _ball_room(home, axis_deg: float, limit: float, name: str, high: float) -> tuple[float, float]:
     """The largest turn (rad, up to pi) about the default axis from ``home`` that keeps the rotation within ``limit``, and its sign."""
-    from .trajectory import ReferenceTrajectory
-
     q0 = quat.normalize(np.asarray(home, dtype=float))
     if ball_rotation(q0) > high + _TOLERANCE:
         raise ValueError(f"ball joint '{name}': the home pose turns {math.degrees(ball_rotation(q0)):.4g} deg from the zero pose, beyond its range of {math.degrees(high):.4g} deg")

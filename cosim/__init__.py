@@ -1,10 +1,11 @@
-"""Co-simulation of the FMUs: the master, system descriptions, scenarios, metrics, plots and the command line."""
+"""Co-simulation of the FMUs: the master, system descriptions, the API, metrics, plots, the command line and the pytest plugin; studies of many runs in :mod:`cosim.studies`."""
 
 from .api import CosimResult, load_system, run
 from .faults import Faults
 from .fmi import CosimError
 from .master import Master
-from .sweep import as_table, friction_study, grid_points, sample_points, sweep
+from .studies.friction import friction_study
+from .studies.sweep import as_table, grid_points, sample_points, sweep
 from .system import SystemDescription, read_ssd, write_ssd
 
 __all__ = [

@@ -8,9 +8,9 @@ defaults (:func:`controllers.gains.rig_gains`).
 
 from __future__ import annotations
 
-from pathlib import Path
 
 from controllers.gains import AdaptiveGains, CFCGains, DSCGains, rig_gains
+from controllers.stability import LoopStability, loop_stability
 
 __all__ = ["check_loop", "gains_from_overrides"]
 
@@ -42,29 +42,11 @@ def gains_from_overrides(loop: str, overrides: dict[str, float], rig) -> dict:
     return {key: gain.replace(**changes[key]) for key, gain in gains.items()}
 
 
-def check_loop(args) -> int:
-    """``cosim check LOOP --rig R [--friction F] [--trajectory CSV] [--gains FILE] [--set C.P=V ...]``: exit 0 stable, 1 not, 2 bad input."""
-    import sys
+def check_loop(loop: str, rig, friction: str | None = None, overrides: dict[str, float] | None = None, trajectory=None, **options) -> tuple[dict, LoopStability]:
+    """The gains ``loop`` runs with on ``rig`` (:func:`gains_from_overrides`) and the verdict of
+    :func:`controllers.stability.loop_stability` on them (``options``: its ``spacing``, ``stop_time``, ...).
 
-    from controllers.stability import loop_stability
-    from controllers.trajectory import load_trajectory
-    from plant import load_rig
-
-    from .cli import load_gains, parse_set
-
-    try:
-        rig = load_rig(args.rig)
-        overrides = {**(load_gains(args.gains, "bank") if args.gains else {}), **parse_set(args.set)}
-        gains = gains_from_overrides(args.loop, overrides, rig)
-        trajectory = load_trajectory(rig, args.trajectory) if args.trajectory else None
-        friction = None if args.friction == "file" else args.friction
-        result = loop_stability(args.loop, rig, friction, trajectory=trajectory, **gains)
-    except (ValueError, FileNotFoundError) as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
-    notes = rig_gains(rig).notes
-    print(f"{args.loop} on {Path(str(args.rig)).name} at {args.friction} friction: " + ", ".join(f"{g}" for g in gains.values()))
-    for note in notes:
-        print(f"note: {note}")
-    print(result.report())
-    return 0 if result.stable else 1
+    ``friction`` is a preset (``"low"``, ``"high"``, ``"none"``) or None for the rig file's values.
+    """
+    gains = gains_from_overrides(loop, overrides or {}, rig)
+    return gains, loop_stability(loop, rig, friction, trajectory=trajectory, **options, **gains)

@@ -414,7 +414,7 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     if args.command == "import-rig":
         return _import_rig(args)
     if args.command == "reproduce":
-        from .reproduce import main as reproduce_main
+        from .studies.reproduce import main as reproduce_main
 
         return reproduce_main(args.out, args.stop_time, args.study, args.rig, args.tendon_friction)
     if args.command == "export-osp":
@@ -422,7 +422,7 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     if args.command == "export-ssp":
         return _export_ssp(args)
     if args.command == "sweep":
-        from .sweep import main_sweep
+        from .studies.sweep import main_sweep
 
         try:
             return main_sweep(args)
@@ -437,7 +437,8 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         except ValueError as error:
             print(f"error: {error}", file=sys.stderr)
             return 2
-        from .sweep import SweepInterrupted, friction_study
+        from .studies.friction import friction_study
+        from .studies.sweep import SweepInterrupted
 
         if args.name == "gains":
             from .studies.gains import gains_study
@@ -448,7 +449,7 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             return 0
         try:
             if args.name == "fairness":
-                from .tune import fairness_study
+                from .studies.fairness import fairness_study
 
                 fairness_study(args.out or "docs/fairness", args.quick, args.scheduler, args.workers, log=lambda s: print(s, file=sys.stderr, flush=True), rig=args.rig, trials=args.trials, max_trials=args.max_trials, minutes=args.minutes)
                 return 0
@@ -466,11 +467,9 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             return stopped.exit_code
         return 0
     if args.command == "check":
-        from .check import check_loop
-
-        return check_loop(args)
+        return _check(args)
     if args.command == "tune":
-        from .tune import describe_tune, tune
+        from .studies.tune import describe_tune, tune
 
         try:
             best = tune(args.loop, args.friction, args.budget, args.out, args.scheduler, args.workers, args.stop_time, args.samples, args.rounds, log=None, rig=args.rig)
@@ -499,6 +498,29 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         plant_demo(args.out, args.stop_time)
         return 0
     return 2
+
+
+def _check(args) -> int:
+    """``cosim check LOOP --rig R [--friction F] [--trajectory CSV] [--gains FILE] [--set C.P=V ...]``: exit 0 stable, 1 not, 2 bad input."""
+    from controllers.gains import rig_gains
+    from controllers.trajectory import load_trajectory
+    from plant import load_rig
+
+    from .check import check_loop
+
+    try:
+        rig = load_rig(args.rig)
+        overrides = {**(load_gains(args.gains, "bank") if args.gains else {}), **parse_set(args.set)}
+        trajectory = load_trajectory(rig, args.trajectory) if args.trajectory else None
+        gains, result = check_loop(args.loop, rig, None if args.friction == "file" else args.friction, overrides, trajectory)
+    except (ValueError, FileNotFoundError) as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    print(f"{args.loop} on {Path(str(args.rig)).name} at {args.friction} friction: " + ", ".join(f"{g}" for g in gains.values()))
+    for note in rig_gains(rig).notes:
+        print(f"note: {note}")
+    print(result.report())
+    return 0 if result.stable else 1
 
 
 if __name__ == "__main__":

@@ -2,7 +2,7 @@
 
 :func:`import_mjcf` reads any MJCF file with MuJoCo's model-editing API (includes, defaults and
 ``childclass`` resolved by MuJoCo), and writes a rig that :func:`plant.load_rig` loads, with a
-report of every element and what became of it (README, "Bring a published model"):
+report of every element and what became of it (docs/rigs.md, "Bring a published model"):
 
 - **translated**: joint ``damping`` -> the joint's viscous friction ``msk:mu_v``; ``frictionloss``
   -> its Coulomb and stiction torques ``msk:tau_c``, ``msk:tau_s`` (0 where the file has none: the

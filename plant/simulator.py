@@ -25,7 +25,7 @@ DEFAULT_STEP = 1e-3
 
 
 def check_alpha(alpha, name: str = "alpha0") -> np.ndarray:
-    """Return ``alpha`` as a unit quaternion, or raise ``ValueError`` if it is not one (|alpha| = 1 within 1e-6)."""
+    """Return ``alpha`` as a unit quaternion, or raise ``ValueError`` if it is not one (``|alpha| = 1`` within 1e-6)."""
     a = np.asarray(alpha, dtype=float)
     if a.shape != (4,) or not np.all(np.isfinite(a)):
         raise ValueError(f"{name} must be 4 finite numbers (a unit quaternion [eta, ex, ey, ez]), got {a.tolist()}")

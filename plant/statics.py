@@ -15,7 +15,7 @@ from .skeleton import SphericalJoint
 __all__ = ["minimum_norm_forces", "static_pretension", "rig_pretension", "check_pose_holdable", "HOLDING_SHARE", "drive_force_limit", "holding_forces", "Shortfall", "torque_shortfall"]
 
 #: Share of a drive's voltage limit that holding a pose at rest may take: the rest is the controllers'
-#: headroom for motion, friction and disturbances (README, "Any robot": "Feasible before it runs").
+#: headroom for motion, friction and disturbances (docs/rigs.md, "Any robot: rigs in MJCF": "Feasible before it runs").
 HOLDING_SHARE = 0.5
 
 

@@ -48,6 +48,32 @@ def test_no_file_names_a_document_the_repository_does_not_hold():
     assert "section 7" in (ROOT / "docs" / "model.md").read_text()  # the paper's slips
 
 
+def _slug(heading: str) -> str:
+    """A heading's anchor as GitHub renders it: lower case, punctuation dropped, spaces to hyphens."""
+    return re.sub(r"[^\w\- ]", "", heading.strip().lower()).replace(" ", "-")
+
+
+def test_the_readme_is_a_front_door_and_every_link_in_the_docs_resolves():
+    """The README is a page (at most 250 lines) that links every document of docs/; every relative link in
+    the README and docs/ names a file that exists and, with ``#anchor``, a heading in it."""
+    readme = (ROOT / "README.md").read_text()
+    assert len(readme.splitlines()) <= 250
+    documents = sorted(p.name for p in (ROOT / "docs").glob("*.md"))
+    assert {"model.md", "fmus.md", "master.md", "rigs.md", "studies.md", "performance.md", "reliability.md"} <= set(documents)
+    assert not [d for d in documents if f"](docs/{d})" not in readme]
+    broken = []
+    for page in [ROOT / "README.md", *(ROOT / "docs").glob("*.md")]:
+        for target, _, fragment in re.findall(r"\]\(([^)#\s]*)(#([^)\s]+))?\)", page.read_text()):
+            if target.startswith(("http://", "https://")):
+                continue
+            path = (page.parent / target) if target else page
+            if not path.is_file():
+                broken.append(f"{page.name}: {target}")
+            elif fragment and fragment not in {_slug(h) for h in re.findall(r"^#+ (.+)$", path.read_text(), re.M)}:
+                broken.append(f"{page.name}: {target}#{fragment}")
+    assert not broken, broken
+
+
 def test_plant_demo_writes_a_readable_csv_and_a_plot(tmp_path):
     from cosim.demo import plant_demo
 
@@ -58,12 +84,12 @@ def test_plant_demo_writes_a_readable_csv_and_a_plot(tmp_path):
     assert (out / "plant_demo.png").stat().st_size > 10_000
 
 
-def test_readmes_plain_fmpy_master_runs(fmu_dir, tmp_path):
+def test_the_docs_plain_fmpy_master_runs(fmu_dir, tmp_path):
     import shutil
     import subprocess
     import sys
 
-    code = re.findall(r"```python\n(from fmpy import extract.+?)```", (ROOT / "README.md").read_text(), re.S)[0]
+    code = re.findall(r"```python\n(from fmpy import extract.+?)```", (ROOT / "docs" / "fmus.md").read_text(), re.S)[0]
     shutil.copy(fmu_dir / "Plant.fmu", tmp_path)
     (tmp_path / "example.py").write_text(code)
     done = subprocess.run([sys.executable, "example.py"], cwd=tmp_path, capture_output=True, text=True, timeout=300)
@@ -72,22 +98,51 @@ def test_readmes_plain_fmpy_master_runs(fmu_dir, tmp_path):
     assert 0.99 < alpha1 < 1.0 and f1 > 10.0  # the extra volt on muscle 1 pulled the link
 
 
-def test_the_fmus_know_nothing_of_the_master_and_their_modules_do_not_import_each_other():
-    """``fmus`` (what every FMU carries) imports nothing from ``cosim``; the slave and its tables, and the
-    plant's kernel and its skeleton, no longer import each other."""
+def _import_graph() -> dict[str, set[str]]:
+    """Which of the project's modules each of its modules imports (at the top or inside a function), read from their source."""
     import ast
 
-    def imported(path: Path) -> set[str]:
-        names = set()
-        for node in ast.walk(ast.parse(path.read_text())):
-            if isinstance(node, ast.ImportFrom):
-                names.add(("." * node.level) + (node.module or ""))
-                names.update(f"{'.' * node.level}{node.module or ''}.{a.name}".replace("..", ".") for a in node.names)
-            elif isinstance(node, ast.Import):
-                names.update(a.name for a in node.names)
-        return names
+    modules = {}
+    for package in ("plant", "controllers", "fmus", "cosim", "benchmarks"):
+        for path in (ROOT / package).rglob("*.py"):
+            parts = list(path.relative_to(ROOT).with_suffix("").parts)
+            modules[".".join(parts[:-1] if parts[-1] == "__init__" else parts)] = path
 
-    fmus = {p: imported(p) for p in (ROOT / "fmus").glob("*.py")}
-    assert not {str(p.name): sorted(n for n in names if n.startswith("cosim")) for p, names in fmus.items() if any(n.startswith("cosim") for n in names)}
-    assert not any("tables" in n for n in imported(ROOT / "fmus" / "slave.py"))
-    assert not any("mjskeleton" in n for n in imported(ROOT / "plant" / "compiled.py"))
+    def targets(module: str, node) -> list[str]:
+        if isinstance(node, ast.Import):
+            return [a.name for a in node.names]
+        base = module.split(".")[: None if modules[module].name == "__init__.py" else -1]
+        prefix = ".".join(base[: len(base) - node.level + 1] + [node.module or ""]).strip(".") if node.level else node.module
+        return [prefix] + [f"{prefix}.{a.name}" for a in node.names]
+
+    graph = {}
+    for module, path in modules.items():
+        found = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, (ast.Import, ast.ImportFrom)):
+                for name in targets(module, node):
+                    while name and name not in modules:
+                        name = name.rpartition(".")[0]
+                    if name and name != module and not module.startswith(name + "."):
+                        found.add(name)
+        graph[module] = found
+    return graph
+
+
+def test_the_fmus_know_nothing_of_the_master_and_no_two_modules_import_each_other():
+    """``fmus`` (what every FMU carries) imports nothing from ``cosim``; no two modules import each other
+    (a package importing its own modules is not counted)."""
+    graph = _import_graph()
+    assert "fmus.build" in graph and "cosim.studies.sweep" in graph["cosim.studies.friction"]  # the graph is read
+    assert not {m: sorted(d for d in deps if d.split(".")[0] == "cosim") for m, deps in graph.items() if m.split(".")[0] == "fmus" and any(d.split(".")[0] == "cosim" for d in deps)}
+    assert sorted({tuple(sorted((a, b))) for a, deps in graph.items() for b in deps if a in graph.get(b, ())}) == []
+
+
+def test_the_studies_live_in_cosim_studies():
+    """``cosim`` itself holds the master, its system descriptions, the API, the command line and the plugin; studies of many runs are in ``cosim.studies``."""
+    import cosim
+
+    studies = {p.stem for p in (ROOT / "cosim" / "studies").glob("*.py")} - {"__init__"}
+    assert {"sweep", "friction", "tune", "fairness", "reproduce", "gains"} <= studies
+    assert not studies & {p.stem for p in (ROOT / "cosim").glob("*.py")}
+    assert cosim.sweep.__module__ == "cosim.studies.sweep" and cosim.friction_study.__module__ == "cosim.studies.friction"

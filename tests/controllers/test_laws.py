@@ -66,10 +66,10 @@ def test_stability_conditions_hold_for_the_defaults_and_fail_for_a_violating_set
     assert not check_stability(DSCGains(mu1=0.5), c1=10.0, c2=0.005, k_e=0.1).conditions["28"]
 
 
-def test_stability_command_prints_every_condition(capsys):
-    from controllers.stability import main
+def test_the_check_command_prints_every_condition(capsys):
+    from cosim.cli import main
 
     for rig in ("paper", "arm"):
-        assert main(["--rig", rig]) == 0
+        assert main(["check", "dsc", "--rig", rig]) == 0
         out = capsys.readouterr().out
         assert f"rig '{rig}'" in out and all(f"({n}) holds" in out for n in range(28, 33))

@@ -74,7 +74,7 @@ def test_the_period_jacobian_predicts_a_small_perturbation():
 
 
 def test_the_check_and_a_run_agree_on_a_stable_and_an_unstable_loop():
-    stable = loop_stability("dsc", "paper", "none", spacing=1.0)
+    stable = loop_stability("dsc", "paper", "none", dsc=DSCGains(), spacing=1.0)
     assert stable.stable and stable.worst.radius < 1.0
     fast = DSCGains(K_d=400.0)  # damping of 400/s at a 5 ms central step: the sampled loop overshoots
     unstable = loop_stability("dsc", "paper", "none", dsc=fast, spacing=1.0)
@@ -86,7 +86,7 @@ def test_the_check_and_a_run_agree_on_a_stable_and_an_unstable_loop():
 
 
 def test_the_check_reports_the_papers_conditions_as_what_they_are():
-    result = loop_stability("dsc", "paper", spacing=5.0)
+    result = loop_stability("dsc", "paper", dsc=DSCGains(), spacing=5.0)
     assert result.conditions is not None and result.conditions.holds
     assert "sufficient for the continuous, unsaturated loop" in result.report()
 

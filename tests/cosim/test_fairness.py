@@ -8,7 +8,7 @@ import pytest
 
 import cosim
 from cosim.faults import Faults
-from cosim.tune import Search, on_bound
+from cosim.studies.tune import Search, on_bound
 from plant.faults import SensorNoise
 
 
@@ -40,7 +40,7 @@ def test_the_search_finds_the_known_front_and_never_an_inadmissible_set():
 
 
 def test_a_widened_space_takes_over_the_trials_and_an_interrupted_batch_is_asked_again(tmp_path):
-    from cosim.tune import _storage, objectives, _summary
+    from cosim.studies.tune import _storage, objectives, _summary
 
     storage = _storage(tmp_path / "journal")
     first = Search("s", {"x": (0.1, 100.0)}, storage, seed=3, startup=4)
@@ -64,7 +64,7 @@ def test_a_widened_space_takes_over_the_trials_and_an_interrupted_batch_is_asked
 
 
 def test_training_agreement_compares_the_two_searches_at_every_budget():
-    from cosim.tune import training_agreement
+    from cosim.studies.fairness import training_agreement
 
     searches = {("low", "x", seed): Search(f"agree{seed}", {"x": (0.1, 100.0)}, seed=seed, startup=4) for seed in (0, 1)}
     for gains in ({"x": 3.0}, {"x": 0.5}):  # each search finds the optimum and one poor set
@@ -137,7 +137,7 @@ def test_cosim_tune_writes_every_run_and_gains_that_cosim_run_loads(tmp_path, ca
 
 def test_tune_without_a_budget_refuses_what_the_check_finds_unstable_and_reports_the_defaults(tmp_path, capsys):
     from cosim.cli import main as cli
-    from cosim.tune import screen
+    from cosim.studies.tune import screen
 
     assert screen("dsc", "none", {"dsc.K_d": 400.0}, "paper", 5.0).startswith("lost")  # refused before any FMU runs
     assert screen("dsc", "low", {}, "paper", 2.0) is None

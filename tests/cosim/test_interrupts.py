@@ -106,7 +106,7 @@ def test_a_worker_killed_during_a_sweep_becomes_a_failed_row_and_the_rest_finish
     import os
     import threading
 
-    from cosim.sweep import _client, grid_points, sweep
+    from cosim.studies.sweep import _client, grid_points, sweep
 
     client, cluster = _client(None, 2)
     try:

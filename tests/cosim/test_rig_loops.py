@@ -95,7 +95,7 @@ def test_a_users_own_rig_file_builds_runs_and_is_drawn(tmp_path):
 
 def test_a_sweep_on_the_arm_keeps_per_joint_errors(arm_fmu_dir, tmp_path):
     pytest.importorskip("dask.distributed")
-    from cosim.sweep import grid_points, sweep
+    from cosim.studies.sweep import grid_points, sweep
 
     points = grid_points("dsc", {"dsc.Lambda1": [6.0, 12.0]}, "low", stop_time=0.5, rig="arm")
     rows = sweep(points, tmp_path, workers=2, fmu_dir=arm_fmu_dir, log=None)

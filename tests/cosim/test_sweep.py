@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import cosim
-from cosim.sweep import Point, grid_points, parse_distribution, sample_points, sweep
+from cosim.studies.sweep import Point, grid_points, parse_distribution, sample_points, sweep
 
 pytest.importorskip("dask.distributed")
 

@@ -58,13 +58,13 @@ READINGS = ("high-cfc", "high-dsc", "high-adsc", "tendon-cfc", "tendon-dsc")
 
 
 def _with_reading(scenario: Scenario, reading: str, suffix: str = "") -> Scenario:
-    from .api import tendon_friction_overrides
+    from ..api import tendon_friction_overrides
 
     return Scenario(scenario.key + suffix, scenario.loop, scenario.friction, scenario.overrides + tuple(tendon_friction_overrides(reading).items()), scenario.label)
 
 
 def _run_one(scenario: Scenario, out: str, fmu_dir: str, stop_time: float, rig: str = "paper"):
-    from .api import run
+    from ..api import run
 
     start = time.perf_counter()
     result = run(scenario.loop, scenario.friction, dict(scenario.overrides), stop_time=stop_time, fmu_dir=fmu_dir, rig=rig)
@@ -79,14 +79,14 @@ def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int
     ``rig`` is ``"paper"`` (default), ``"arm"`` or an MJCF path; ``tendon_friction`` the reading
     of eq. 58 of the main table (the high-friction and tendon-only runs also run under the other
     reading, for the report's side-by-side section). With ``study``, also the friction study
-    (:func:`cosim.sweep.friction_study`) into ``out/friction``, its figure and tables appended to
+    (:func:`cosim.studies.friction.friction_study`) into ``out/friction``, its figure and tables appended to
     the report.
     """
     from plant import load_rig
 
-    from .draw import draw_rig
-    from .fmucache import project_fmu_dir
-    from .plots import plot_scenarios
+    from ..draw import draw_rig
+    from ..fmucache import project_fmu_dir
+    from ..plots import plot_scenarios
 
     rig_model = load_rig(rig)  # a bad rig file fails here, before anything is written
     rig = str(rig)
@@ -121,7 +121,7 @@ def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int
     n = len(SCENARIOS) + len(ATTRIBUTION)
     report = report.replace(f"{n} runs, ", f"{n} runs (and {len(extra)} under the other reading of eq. 58), ", 1)
     if study:
-        from .sweep import friction_study
+        from .friction import friction_study
 
         friction_study(out / "friction", workers=workers, stop_time=stop_time, log=log, rig=rig)
         body = (out / "friction" / "REPORT.md").read_text().replace("](friction.png)", "](friction/friction.png)").replace("# Friction study", "## Friction study", 1)
@@ -209,7 +209,7 @@ def _report(summary: dict, attribution: dict, stop_time: float, wall: float, ten
         "# The paper's Section VI, reproduced through the FMUs" + ("" if rig is None else f" on the rig '{rig.name}'"),
         "",
         *setting,
-        "controllers at 5 ms, Gauss-Seidel master, default gains by the bandwidth protocol of the README",
+        "controllers at 5 ms, Gauss-Seidel master, default gains by the bandwidth protocol of docs/controllers.md",
         f"(the same for every scenario). {len(SCENARIOS) + len(ATTRIBUTION)} runs, {wall:.0f} s wall time on two worker processes.",
         "",
         "## Results",
@@ -248,7 +248,7 @@ def _report(summary: dict, attribution: dict, stop_time: float, wall: float, ten
         "does not say how its Simulink model applied it.",
         _effort_text(hv, ae, {k: m['mean_effort'] for k, m in summary['low'].items()}),
         f"- **The adaptive DSC does {'better' if e['high']['adsc'] < PAPER['high']['adsc'] else 'worse'} than the paper's** ({e['high']['adsc']:.4f} rad against 0.009). Its networks learn what "
-        "the loop needs, not the friction functions themselves (README, \"The adaptive networks\").",
+        "the loop needs, not the friction functions themselves (docs/controllers.md, \"Controllers and their default gains\").",
         _tension_text(tensions),
         "",
         "## The rig",
@@ -291,7 +291,7 @@ def _readings_text(readings: dict, main: str) -> str:
         f"{min(d_loss, d_coulomb):.2f} against {max(d_loss, d_coulomb):.2f} for the {farther} reading "
         f"(CFC {coulomb['high-cfc']:.3f} against {loss['high-cfc']:.3f} rad, DSC {coulomb['high-dsc']:.3f} against {loss['high-dsc']:.3f}, "
         f"adaptive DSC {coulomb['high-adsc']:.4f} against {loss['high-adsc']:.4f}; coulomb against loss).",
-        f"- **Neither reaches the paper's 0.080 / 0.069 rad.** "
+        "- **Neither reaches the paper's 0.080 / 0.069 rad.** "
         + (
             f"The tendon friction alone already costs more than the paper's whole high-friction error under both readings ({', '.join(names[k] for k in above)}): "
             "with `mu_c = 0.4` the muscles that lift the link against gravity are the shortening ones, and both readings take 40 % of their force "
@@ -334,7 +334,7 @@ def _effort_text(hv: dict, ae: dict, low: dict) -> str:
     if max(low.values()) / min(low.values()) <= 1.1:
         why += " At low friction the efforts agree closely."
     return (
-        f"{head} {why} In a noise-free simulation effort does not constrain the gains (see the README); the comparison "
+        f"{head} {why} In a noise-free simulation effort does not constrain the gains (docs/studies.md, \"A fair comparison under sensor noise\"); the comparison "
         "under sensor noise and one voltage-noise budget is its own study."
     )
 
