@@ -28,6 +28,7 @@ import sys
 import tempfile
 import time
 import timeit
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -65,15 +66,22 @@ def loops(stop_time: float, repeats: int, rig: str = "paper", layouts=LAYOUTS) -
     rows = []
     for loop in ("cfc", "dsc", "adsc"):
         friction = "low" if loop != "adsc" else "high"
-        direct = _timed(lambda: run_direct(loop, friction, stop_time, rig=rig), repeats)
+        direct = _timed(partial(run_direct, loop, friction, stop_time, rig=rig), repeats)
         for layout, native in layouts:
             fmu_dir = project_fmu_dir(rig=rig, native=native)
             cosim.run(loop, friction, stop_time=min(stop_time, 0.2), fmu_dir=fmu_dir, layout=layout, rig=rig)  # warm
-            fmi = _timed(lambda: cosim.run(loop, friction, stop_time=stop_time, fmu_dir=fmu_dir, layout=layout, rig=rig), repeats)
+            fmi = _timed(partial(cosim.run, loop, friction, stop_time=stop_time, fmu_dir=fmu_dir, layout=layout, rig=rig), repeats)
             rows.append(
                 {
-                    "rig": rig, "loop": loop, "friction": friction, "layout": layout + (", native" if native else ""), "stop_time": stop_time, "wall": fmi,
-                    "real_time_factor": stop_time / fmi["median"], "direct": direct, "overhead_ratio": fmi["median"] / direct["median"],
+                    "rig": rig,
+                    "loop": loop,
+                    "friction": friction,
+                    "layout": layout + (", native" if native else ""),
+                    "stop_time": stop_time,
+                    "wall": fmi,
+                    "real_time_factor": stop_time / fmi["median"],
+                    "direct": direct,
+                    "overhead_ratio": fmi["median"] / direct["median"],
                 }
             )
     return rows
@@ -94,7 +102,7 @@ def libcosim(stop_time: float, repeats: int) -> list[dict]:
         friction = "low" if loop != "adsc" else "high"
         folder = Path(tempfile.mkdtemp(prefix=f"osp-{loop}-"))
         export_osp(load_system(loop), folder, fmu_dir, split_overrides(friction_overrides(friction)))
-        wall = _timed(lambda: run_libcosim(folder, stop_time, ["plant.alpha[1]"], 5e-3), repeats)
+        wall = _timed(partial(run_libcosim, folder, stop_time, ["plant.alpha[1]"], 5e-3), repeats)
         rows.append({"loop": loop, "friction": friction, "layout": "distributed", "wall": wall, "real_time_factor": stop_time / wall["median"]})
     return rows
 
@@ -105,7 +113,7 @@ def processes(stop_time: float, repeats: int) -> list[dict]:
         out = tempfile.mkdtemp(prefix="bench-run-")
         argv = [sys.executable, "-m", "cosim.cli", "run", "dsc", *options, "--stop-time", repr(stop_time), "--out", out]
         subprocess.run([*argv[:-4], "--stop-time", "0.1", "--out", out], check=True, capture_output=True)  # the FMUs built
-        wall = _timed(lambda: subprocess.run(argv, check=True, capture_output=True), repeats)
+        wall = _timed(partial(subprocess.run, argv, check=True, capture_output=True), repeats)
         rows.append({"command": "cosim run dsc " + " ".join(options), "stop_time": stop_time, "wall": wall, "real_time_factor": stop_time / wall["median"]})
     return rows
 
@@ -138,7 +146,7 @@ def latencies(number: int, repeats: int) -> dict:
         "DSC muscle step (1 muscle)": _latency_us(lambda: dsc1.step(*one, 1e-3), number, repeats),
         "DSC muscle step (bank of 5)": _latency_us(lambda: dsc5.step(*five, 1e-3), number, repeats),
         "PI force step (1 muscle)": _latency_us(lambda: pi1.step(one[0], one[2], 1e-3), number, repeats),
-        "plant step (1 ms, 2 RK4 substeps)": _latency_us(lambda: plant.step(hold, 1e-3), number, repeats),
+        "plant step (1 ms, 2 RK4 substeps)": _latency_us(partial(plant.step, hold, 1e-3), number, repeats),
     }
     out["no-op pythonfmu FMU cycle (set + doStep + get)"] = _noop_cycle(number, repeats)
     out.update(fmu_cycles(number, repeats))
@@ -171,12 +179,12 @@ def fmu_cycles(number: int, repeats: int) -> dict:
         instance.enter_initialization(0.0, 1e9)
         instance.exit_initialization()
         clock = iter(range(10**9))
-        out[f"{label} Plant FMU cycle (set + doStep + get, ctypes)"] = _latency_us(lambda: instance.do_step(next(clock) * 1e-3), number, repeats)
+        out[f"{label} Plant FMU cycle (set + doStep + get, ctypes)"] = _latency_us(lambda instance=instance, clock=clock: instance.do_step(next(clock) * 1e-3), number, repeats)
         if native:
             empty_vr, empty = (c_uint * 1)(), (c_double * 1)()
             get = instance.slave.fmi2GetReal
             component = instance.slave.component
-            out["empty FMI call (fmi2GetReal of nothing, ctypes)"] = _latency_us(lambda: get(component, empty_vr, 0, empty), number, repeats)
+            out["empty FMI call (fmi2GetReal of nothing, ctypes)"] = _latency_us(partial(get, component, empty_vr, 0, empty), number, repeats)
         instance.close()
     return out
 
@@ -197,7 +205,7 @@ def arm_latencies(number: int, repeats: int) -> dict:
     plant = Plant(rig)
     hold = plant.holding_voltage
     return {
-        "arm: plant step (1 ms, 2 RK4 substeps)": _latency_us(lambda: plant.step(hold, 1e-3), number, repeats),
+        "arm: plant step (1 ms, 2 RK4 substeps)": _latency_us(partial(plant.step, hold, 1e-3), number, repeats),
         "arm: CFC central step": _latency_us(lambda: cfc.step(alpha, omega, a_d, w_d, wd_d), number, repeats),
         "arm: DSC central step": _latency_us(lambda: dsc.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3), number, repeats),
         "arm: adaptive DSC central step": _latency_us(lambda: adsc.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3), number, repeats),
@@ -216,7 +224,7 @@ def _noop_cycle(number: int, repeats: int) -> dict:
     instance.enter_initialization(0.0, 1e9)
     instance.exit_initialization()
     clock = iter(range(10**9))
-    result = _latency_us(lambda: instance.do_step(next(clock) * 1e-3), number, repeats)
+    result = _latency_us(lambda instance=instance, clock=clock: instance.do_step(next(clock) * 1e-3), number, repeats)
     instance.close()
     return result
 
@@ -232,7 +240,7 @@ def plant_scaling(number: int, repeats: int) -> list[dict]:
         insertions = np.column_stack([0.04 * np.cos(az + twist), 0.04 * np.sin(az + twist), np.full(m, 0.10)])
         plant = Plant(RigParameters(origins=origins, insertions=insertions))
         hold = plant.holding_voltage
-        rows.append({"muscles": m, "step_us": _latency_us(lambda: plant.step(hold, 1e-3), number, repeats)})
+        rows.append({"muscles": m, "step_us": _latency_us(partial(plant.step, hold, 1e-3), number, repeats)})
     return rows
 
 
@@ -296,7 +304,11 @@ def targets(r: dict) -> list[dict]:
         if row["layout"] == "bank, native":
             target(f"native plant and muscle bank, {row['loop']}: in process >= 25x real time", row["real_time_factor"], "x", row["real_time_factor"] >= 25.0)
     lat = r["latency_us"]
-    added = lat["native Plant FMU cycle (set + doStep + get, ctypes)"]["median"] - lat["kernel step alone (msk_plant_step through ctypes)"]["median"] - 2 * lat["empty FMI call (fmi2GetReal of nothing, ctypes)"]["median"]
+    added = (
+        lat["native Plant FMU cycle (set + doStep + get, ctypes)"]["median"]
+        - lat["kernel step alone (msk_plant_step through ctypes)"]["median"]
+        - 2 * lat["empty FMI call (fmi2GetReal of nothing, ctypes)"]["median"]
+    )
     target("native Plant FMU: set + doStep + get beyond the kernel's step <= 2 us", added, "us", added <= 2.0)
     for row in r["processes"]:
         if "--native" in row["command"]:
@@ -367,7 +379,9 @@ def table(r: dict) -> str:
 
     lines = ["| rig | loop | layout | wall (s), median (min-max) | real-time factor | direct, no FMI (s) | master / direct |", "| --- | --- | --- | --- | --- | --- | --- |"]
     for row in r["loops"]:
-        lines.append(f"| {row.get('rig', 'paper')} | {row['loop']} ({row['friction']}) | {row['layout']} | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | {spread(row['direct'])} | {row['overhead_ratio']:.2f} |")
+        lines.append(
+            f"| {row.get('rig', 'paper')} | {row['loop']} ({row['friction']}) | {row['layout']} | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | {spread(row['direct'])} | {row['overhead_ratio']:.2f} |"
+        )
     for row in r["libcosim"]:
         lines.append(f"| paper | {row['loop']} ({row['friction']}) | libcosim, distributed | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | | |")
     lines += ["", "| whole process | wall (s) | real-time factor |", "| --- | --- | --- |"]

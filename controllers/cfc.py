@@ -42,7 +42,7 @@ class CFCCentral:
         self.distribution = ForceDistribution(self.model.f_min)
         #: Muscles known to have failed: they get no force and produce no torque.
         self.disabled = np.zeros(self.model.n_muscles, dtype=bool)
-        self.omega_filtered = None
+        self.omega_filtered: np.ndarray | None = None
 
     def reset(self) -> None:
         self.distribution.fallbacks = 0
@@ -67,10 +67,10 @@ class CFCCentral:
         T = self.gains.T_omega
         if T <= 0.0:
             return omega
-        if self.omega_filtered is None:
-            self.omega_filtered = omega.copy()
-        self.omega_filtered += (1.0 - math.exp(-h / T)) * (omega - self.omega_filtered)
-        return self.omega_filtered
+        filtered = omega.copy() if self.omega_filtered is None else self.omega_filtered
+        filtered += (1.0 - math.exp(-h / T)) * (omega - filtered)
+        self.omega_filtered = filtered
+        return filtered
 
 
 class ForceController(CompiledLaw):

@@ -66,13 +66,14 @@ class ClosedLoop:
         self.plant = Plant(plant_rig, alpha0=trajectory.at(0.0)[0] if alpha0 is None else alpha0)
         drives = [model_rig.muscle_parameters(i) for i in range(plant_rig.n_muscles)]
         self.central: CFCCentral | DSCCentral
-        self.muscles: list[ForceController] | list[DSCMuscle]
+        #: The muscle controllers of the loop: CFC's force controllers or DSC's muscle-level laws (the other list empty).
+        self.force_controllers = [ForceController(drive, cfc) for drive in drives] if loop == "cfc" else []
+        self.dsc_muscles = [DSCMuscle(drive, dsc) for drive in drives] if loop != "cfc" else []
+        self.muscles: list[ForceController] | list[DSCMuscle] = self.force_controllers or self.dsc_muscles
         if loop == "cfc":
             self.central = CFCCentral(model_rig, cfc)
-            self.muscles = [ForceController(drive, cfc) for drive in drives]
         else:
             self.central = DSCCentral(model_rig, dsc) if loop == "dsc" else AdaptiveDSCCentral(model_rig, dsc, adaptive)
-            self.muscles = [DSCMuscle(drive, dsc) for drive in drives]
         m = plant_rig.n_muscles
         #: The voltages the muscle controllers gave on the last tick (V).
         self.v = np.zeros(m)
@@ -86,23 +87,23 @@ class ClosedLoop:
 
     def central_tick(self, t: float) -> None:
         """The reference and the central controller at time ``t`` (s), from the plant's outputs."""
-        p = self.plant
+        p, central = self.plant, self.central
         self.alpha_d, self.omega_d, self.omega_dot_d = self.trajectory.at(t)
-        if self.loop == "cfc":
-            self.held = (self.central.step(p.alpha, p.omega, self.alpha_d, self.omega_d, self.omega_dot_d, self.central_step),)
+        if isinstance(central, CFCCentral):
+            self.held = (central.step(p.alpha, p.omega, self.alpha_d, self.omega_d, self.omega_dot_d, self.central_step),)
         else:
-            self.held = self.central.step(p.alpha, p.omega, p.f, self.alpha_d, self.omega_d, self.omega_dot_d, self.central_step)
+            self.held = central.step(p.alpha, p.omega, p.f, self.alpha_d, self.omega_d, self.omega_dot_d, self.central_step)
 
     def muscle_tick(self) -> np.ndarray:
         """The muscle controllers from the held central outputs and the plant's outputs: :attr:`v` (V)."""
         p, v, h = self.plant, self.v, self.h
-        if self.loop == "cfc":
+        if self.force_controllers:
             (f_d,) = self.held
-            for i, muscle in enumerate(self.muscles):
-                v[i] = muscle.step(f_d[i : i + 1], p.f[i : i + 1], h)[0]
+            for i, controller in enumerate(self.force_controllers):
+                v[i] = controller.step(f_d[i : i + 1], p.f[i : i + 1], h)[0]
         else:
             phi1, phi2_ffw = self.held
-            for i, muscle in enumerate(self.muscles):
+            for i, muscle in enumerate(self.dsc_muscles):
                 v[i] = muscle.step(phi1[i : i + 1], phi2_ffw[i : i + 1], p.f[i : i + 1], p.theta_dot[i : i + 1], h)[0]
         return v
 

@@ -11,6 +11,7 @@ import ctypes
 import functools
 from ctypes import c_double, c_int
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -64,8 +65,8 @@ class CompiledLaw:
     ``state`` and ``set_state``.
     """
 
-    params: object
-    gains: object
+    params: Any
+    gains: Any
     n: int
 
     @property

@@ -28,8 +28,8 @@ class ForceDistribution:
     #: Regularisation of the relaxed problem, relative to ``|L|^2``: picks the smallest forces among equal torque errors.
     RELAXATION = 1e-6
 
-    def __init__(self, f_min: float, solver: str = "quadprog") -> None:
-        self.f_min = np.array(f_min, dtype=float) if np.ndim(f_min) else float(f_min)
+    def __init__(self, f_min: float | np.ndarray, solver: str = "quadprog") -> None:
+        self.f_min: np.ndarray | float = np.array(f_min, dtype=float) if np.ndim(f_min) else float(f_min)
         self.solver = solver
         self.fallbacks = 0
 
@@ -44,7 +44,7 @@ class ForceDistribution:
         if disabled is not None and disabled.any():
             keep = ~disabled
             f = np.zeros(L.shape[0])
-            f[keep] = self._solve(L[keep], tau, f_min[keep] if np.ndim(f_min) else f_min)
+            f[keep] = self._solve(L[keep], tau, f_min[keep] if isinstance(f_min, np.ndarray) else f_min)
             return f
         return self._solve(L, tau, f_min)
 

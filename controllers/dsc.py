@@ -53,12 +53,7 @@ class DSCCentral:
         """The joint torque of eq. 15 that ``phi1`` must produce (N m), with the model ``terms`` at the pose."""
         g = self.gains
         H = terms.H
-        return (
-            H @ (omega_dot_d + g.Lambda1 * (omega_d - omega))
-            + self.model.coriolis(terms, omega) @ (omega_d + g.Lambda1 * dq)
-            + terms.tau_G
-            - g.K_d * (H @ r)
-        )
+        return H @ (omega_dot_d + g.Lambda1 * (omega_d - omega)) + self.model.coriolis(terms, omega) @ (omega_d + g.Lambda1 * dq) + terms.tau_G - g.K_d * (H @ r)
 
     def step(self, alpha, omega, f, alpha_d, omega_d, omega_dot_d, h: float) -> tuple[np.ndarray, np.ndarray]:
         """``phi1`` (N) and ``phi2_ffw`` (N/s) for every muscle; ``h`` is the central step (s)."""

@@ -20,6 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .trajectory import RigTrajectory
+
 __all__ = ["DefaultTrajectory", "InfeasibleTrajectory", "TrajectoryCheck", "check_trajectory", "default_trajectory"]
 
 
@@ -73,7 +75,9 @@ def check_trajectory(rig, trajectory) -> TrajectoryCheck:
     limit = drive_force_limit(rig)
     for name, f_max, f_min in zip(rig.muscle_names, limit, rig.muscle["f_min"]):
         if f_max < f_min:
-            raise InfeasibleTrajectory(f"muscle '{name}': its drive holds at most {f_max:.4g} N on half its voltage limit, below its f_min = {f_min:g} N; raise msk:N or msk:V_max, or lower msk:r_s, of that muscle")
+            raise InfeasibleTrajectory(
+                f"muscle '{name}': its drive holds at most {f_max:.4g} N on half its voltage limit, below its f_min = {f_min:g} N; raise msk:N or msk:V_max, or lower msk:r_s, of that muscle"
+            )
     times = np.asarray(trajectory.sample_times(), dtype=float)
     largest, share = 0.0, 0.0
     for t in times:
@@ -93,13 +97,15 @@ def check_trajectory(rig, trajectory) -> TrajectoryCheck:
 
 def _explain(rig, t: float, alpha, tau, shortfall, limit) -> str:
     """One line: when, where, the torque, what is missing, the muscles at their limits, what to change."""
-    pose = ", ".join(f"{j.name} {math.degrees(float(alpha[j.qpos])):.3g} deg" if j.kind == "hinge" else f"{j.name} {np.round(alpha[j.qpos:j.qpos + 4], 4).tolist()}" for j in rig.joints)
+    pose = ", ".join(f"{j.name} {math.degrees(float(alpha[j.qpos])):.3g} deg" if j.kind == "hinge" else f"{j.name} {np.round(alpha[j.qpos : j.qpos + 4], 4).tolist()}" for j in rig.joints)
     torque = ", ".join(f"{n} {x:.4g}" for n, x in zip(rig.dof_names, tau))
     missing = ", ".join(f"{n} {x:.3g}" for n, x in zip(rig.dof_names, shortfall.missing) if abs(x) > 1e-9 * max(1.0, float(np.abs(tau).max())))
     names = rig.muscle_names
     at_max = ", ".join(f"{names[i]} ({limit[i]:.4g} N)" for i in shortfall.at_max)
     at_min = ", ".join(names[i] for i in shortfall.at_min)
-    parts = [f"the muscles cannot follow the trajectory at t = {t:.3f} s (pose: {pose}): it needs the joint torques [{torque}] N m, and within the drives' limits they fall short by [{missing or 'rounding'}] N m"]
+    parts = [
+        f"the muscles cannot follow the trajectory at t = {t:.3f} s (pose: {pose}): it needs the joint torques [{torque}] N m, and within the drives' limits they fall short by [{missing or 'rounding'}] N m"
+    ]
     if at_max:
         parts.append(f"at their force limit (half the voltage limit): {at_max}; raise msk:N or msk:V_max, or lower msk:r_s, of those muscles")
     if at_min:
@@ -121,7 +127,7 @@ class DefaultTrajectory:
         One line saying that, and why, the amplitude was shrunk (None when it was not).
     """
 
-    trajectory: object
+    trajectory: RigTrajectory
     scale: float
     note: str | None
 
@@ -146,8 +152,6 @@ def default_trajectory(rig, duration: float = 15.0) -> DefaultTrajectory:
     InfeasibleTrajectory
         When even the home pose cannot be held (no factor works).
     """
-    from .trajectory import RigTrajectory
-
     key = _key(rig, duration)
     if key in _DEFAULTS:
         return _DEFAULTS[key]

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Self
 
 from plant.parameters import NON_NEGATIVE, POSITIVE, Range, check_range
 
@@ -28,16 +28,21 @@ def _gain(default: float, unit: str, description: str, allowed: Range = POSITIVE
     return field(default=default, metadata={"unit": unit, "description": description, "range": allowed})
 
 
+@dataclass(frozen=True)
 class _Validated:
+    """A gain set: every field checked against its range when the set is made."""
+
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
             object.__setattr__(self, f.name, check_range(f.name, getattr(self, f.name), f.metadata["range"], f.metadata["unit"]))
 
     @classmethod
     def field_info(cls) -> dict[str, dict[str, Any]]:
+        """Each gain's ``unit``, ``description`` and allowed ``range``."""
         return {f.name: dict(f.metadata) for f in dataclasses.fields(cls)}
 
-    def replace(self, **changes: Any):
+    def replace(self, **changes: Any) -> Self:
+        """A copy with ``changes``; an unknown gain or a value out of its range is refused, naming it."""
         unknown = set(changes) - {f.name for f in dataclasses.fields(self)}
         if unknown:
             raise ValueError(f"unknown gain(s) {sorted(unknown)}; known: {[f.name for f in dataclasses.fields(self)]}")

@@ -50,7 +50,14 @@ class RigGains:
     notes: tuple[str, ...] = ()
 
     def to_dict(self) -> dict[str, Any]:
-        return {"cfc": dataclasses.asdict(self.cfc), "dsc": dataclasses.asdict(self.dsc), "adaptive": dataclasses.asdict(self.adaptive), "filter_scale": self.filter_scale, "scales": dataclasses.asdict(self.scales), "notes": list(self.notes)}
+        return {
+            "cfc": dataclasses.asdict(self.cfc),
+            "dsc": dataclasses.asdict(self.dsc),
+            "adaptive": dataclasses.asdict(self.adaptive),
+            "filter_scale": self.filter_scale,
+            "scales": dataclasses.asdict(self.scales),
+            "notes": list(self.notes),
+        }
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> RigGains:
@@ -218,8 +225,12 @@ def _learning_share(rig, dsc: DSCGains, adaptive: AdaptiveGains) -> tuple[float,
     for share in LEARNING_LADDER:
         gains = adaptive.replace(Gamma_JF=adaptive.Gamma_JF * share, Gamma_MF=adaptive.Gamma_MF * share)
         if keeps_track(gains, "low") and keeps_track(gains, "high"):
-            return share, () if share == 1.0 else (f"the adaptive laws learn at {share:g} of the inertia-scaled rates: faster, the adaptive DSC loses its trajectory at the low or the high friction preset",)
-    return LEARNING_LADDER[-1], (f"the adaptive DSC loses its trajectory at the low or the high friction preset even at {LEARNING_LADDER[-1]:g} of the inertia-scaled learning rates; cosim tune adsc --rig RIG searches further",)
+            return share, () if share == 1.0 else (
+                f"the adaptive laws learn at {share:g} of the inertia-scaled rates: faster, the adaptive DSC loses its trajectory at the low or the high friction preset",
+            )
+    return LEARNING_LADDER[-1], (
+        f"the adaptive DSC loses its trajectory at the low or the high friction preset even at {LEARNING_LADDER[-1]:g} of the inertia-scaled learning rates; cosim tune adsc --rig RIG searches further",
+    )
 
 
 def _filter_share(rig, dsc: DSCGains) -> tuple[float, tuple[str, ...]]:
@@ -241,4 +252,6 @@ def _filter_share(rig, dsc: DSCGains) -> tuple[float, tuple[str, ...]]:
         if faster is not None
         else f"faster steps, down to {1e3 * FASTER_STEPS[-1][0]:g} ms central and {1e3 * FASTER_STEPS[-1][1]:g} ms muscle, do not keep it either"
     )
-    return FILTER_LADDER[0], (f"no DSC filter time constants down to {FILTER_LADDER[-1]:g} of the paper rig's keep the DSC loop on its trajectory at the 5 ms / 1 ms steps (with the paper rig's: {verdicts[0]}); {rate}; cosim check dsc --rig RIG shows where and how",)
+    return FILTER_LADDER[0], (
+        f"no DSC filter time constants down to {FILTER_LADDER[-1]:g} of the paper rig's keep the DSC loop on its trajectory at the 5 ms / 1 ms steps (with the paper rig's: {verdicts[0]}); {rate}; cosim check dsc --rig RIG shows where and how",
+    )

@@ -85,7 +85,8 @@ class _Coordinates:
         self.nq, self.nv, self.m = rig.nq, rig.nv, rig.n_muscles
         x, muscles, central_state = nominal
         self.muscle_slots = [np.flatnonzero(np.isfinite(s[:-1] if not isinstance(law, ForceController) else s)) for law, s in zip(closed.muscles, muscles)]
-        labels = [("pose", j) for j in range(self.nv)] + [("velocity", j) for j in range(self.nv)]
+        labels: list[tuple[str, int | tuple[str, int]]] = [("pose", j) for j in range(self.nv)]
+        labels += [("velocity", j) for j in range(self.nv)]
         labels += [("spindle", i) for i in range(self.m)] + [("spindle rate", i) for i in range(self.m)]
         labels += [(name, i) for i, (law, slots) in enumerate(zip(closed.muscles, self.muscle_slots)) for name in _muscle_state_names(law)[: slots.size]]
         central = closed.central

@@ -9,18 +9,18 @@ from .studies.sweep import as_table, grid_points, sample_points, sweep
 from .system import SystemDescription, read_ssd, write_ssd
 
 __all__ = [
-    "run",
-    "load_system",
-    "CosimResult",
     "CosimError",
+    "CosimResult",
     "Faults",
     "Master",
     "SystemDescription",
-    "read_ssd",
-    "write_ssd",
-    "sweep",
-    "grid_points",
-    "sample_points",
-    "friction_study",
     "as_table",
+    "friction_study",
+    "grid_points",
+    "load_system",
+    "read_ssd",
+    "run",
+    "sample_points",
+    "sweep",
+    "write_ssd",
 ]

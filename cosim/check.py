@@ -8,7 +8,6 @@ defaults (:func:`controllers.gains.rig_gains`).
 
 from __future__ import annotations
 
-
 from controllers.gains import AdaptiveGains, CFCGains, DSCGains, rig_gains
 from controllers.stability import LoopStability, loop_stability
 

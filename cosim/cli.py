@@ -138,11 +138,24 @@ def _run(args) -> int:
         overrides = {**load_gains(args.gains, args.layout, rig.n_muscles), **parse_set(args.set)} if args.gains else parse_set(args.set)
         faults = faults_from(args)
         result = run(
-            args.loop, friction, overrides, args.stop_time, args.algorithm, args.fmu_dir,
+            args.loop,
+            friction,
+            overrides,
+            args.stop_time,
+            args.algorithm,
+            args.fmu_dir,
             progress=Progress(f"{Path(args.loop).stem} {args.friction}"),
-            checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every, resume=args.resume, layout=args.layout,
-            faults=faults, stream_to=(out / "results.csv") if args.stream else None, rig=rig, tendon_friction=args.tendon_friction,
-            trajectory=args.trajectory, native=args.native, record_interval=args.record_interval,
+            checkpoint=args.checkpoint,
+            checkpoint_every=args.checkpoint_every,
+            resume=args.resume,
+            layout=args.layout,
+            faults=faults,
+            stream_to=(out / "results.csv") if args.stream else None,
+            rig=rig,
+            tendon_friction=args.tendon_friction,
+            trajectory=args.trajectory,
+            native=args.native,
+            record_interval=args.record_interval,
         )
     except Interrupted as error:  # Ctrl-C or SIGTERM: what was computed, one line, the shell's exit code
         wrote = ""
@@ -184,7 +197,7 @@ def _run(args) -> int:
         return 0
     if m.get("trajectory_note"):
         print(m["trajectory_note"])
-    if "qp_fallbacks" in m and m["qp_fallbacks"]:
+    if m.get("qp_fallbacks"):
         print(f"the force distribution fell back to the relaxed problem {m['qp_fallbacks']} times")
     print(f"mean error {m['mean_error']:.5f} rad, RMS {m['rms_error']:.5f} rad, max {m['max_error']:.5f} rad; mean |v| {m['mean_effort']:.3f} V, max |v| {m['max_effort']:.2f} V")
     print(f"wrote {out / 'results.csv'}, {out / 'metrics.json'} and {out / 'errors.png'}")
@@ -258,7 +271,11 @@ def main(argv=None) -> int:
     build.add_argument("--out", default="build/fmus", help="destination folder (default: build/fmus)")
     build.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
     build.add_argument("--trajectory", default=None, help="a CSV table of joint coordinates over time (time, then a column per joint coordinate) for the Reference FMU to carry and follow")
-    build.add_argument("--native", action="store_true", help="build the native FMUs: Plant and the muscle-level ones (ForceControl, CFCMuscles, DSCMuscle, DSCMuscles), C binaries with their sources; no Python at run time")
+    build.add_argument(
+        "--native",
+        action="store_true",
+        help="build the native FMUs: Plant and the muscle-level ones (ForceControl, CFCMuscles, DSCMuscle, DSCMuscles), C binaries with their sources; no Python at run time",
+    )
 
     import_rig = commands.add_parser("import-rig", help="translate a published MuJoCo model (MyoSuite, MuJoCo's model folder) into a rig, with a report")
     import_rig.add_argument("source", help="the MJCF file as published")
@@ -266,7 +283,9 @@ def main(argv=None) -> int:
 
     run = commands.add_parser("run", help="run a closed loop through its FMUs")
     run.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
-    run.add_argument("--friction", choices=FRICTION_CHOICES, default="file", help="friction of the plant: the rig file's own values (default; the paper rig's are the low preset) or a preset on top of them")
+    run.add_argument(
+        "--friction", choices=FRICTION_CHOICES, default="file", help="friction of the plant: the rig file's own values (default; the paper rig's are the low preset) or a preset on top of them"
+    )
     run.add_argument("--trajectory", default=None, help="a CSV table of joint coordinates over time to follow (default: the rig's default trajectory)")
     run.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
     run.add_argument("--stop-time", type=float, default=15.0, help="simulated time in s (default: 15)")
@@ -275,7 +294,12 @@ def main(argv=None) -> int:
     run.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
     run.add_argument("--tendon-friction", choices=("loss", "coulomb"), default=None, help="reading of eq. 58: a constant loss (the default) or Coulomb friction against the tendon's sliding")
     run.add_argument("--fmu-dir", default=None, help="folder of FMUs for sources not found beside the .ssd (default: the project's, built on demand)")
-    run.add_argument("--record-interval", type=float, default=None, help="sampling interval of the recorded series (s), a multiple of the base tick (default: 5 ms where that is one, else the smallest component step)")
+    run.add_argument(
+        "--record-interval",
+        type=float,
+        default=None,
+        help="sampling interval of the recorded series (s), a multiple of the base tick (default: 5 ms where that is one, else the smallest component step)",
+    )
     run.add_argument("--native", action="store_true", help="the native Plant and muscle-level FMUs (C, no Python; built on demand) instead of the Python ones")
     run.add_argument("--out", default=None, help="output folder (default: results/LOOP-FRICTION)")
     run.add_argument("--checkpoint", default=None, metavar="FILE", help="write the whole co-simulation to FILE as it runs")
@@ -357,7 +381,11 @@ def main(argv=None) -> int:
     tune.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
 
     study = commands.add_parser("study", help="studies of many runs on Dask")
-    study.add_argument("name", choices=("friction", "fairness", "gains"), help="friction: error over tendon friction and stiction; fairness: each controller at its best under noise, by budget; gains: the paper rig's gains against each rig's derived defaults, and the check against the runs")
+    study.add_argument(
+        "name",
+        choices=("friction", "fairness", "gains"),
+        help="friction: error over tendon friction and stiction; fairness: each controller at its best under noise, by budget; gains: the paper rig's gains against each rig's derived defaults, and the check against the runs",
+    )
     study.add_argument("--out", default=None, help="output folder (default: results/friction or docs/fairness)")
     study.add_argument("--scheduler", default=None, metavar="ADDRESS")
     study.add_argument("--workers", type=int, default=2)
@@ -451,11 +479,27 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             if args.name == "fairness":
                 from .studies.fairness import fairness_study
 
-                fairness_study(args.out or "docs/fairness", args.quick, args.scheduler, args.workers, log=lambda s: print(s, file=sys.stderr, flush=True), rig=args.rig, trials=args.trials, max_trials=args.max_trials, minutes=args.minutes)
+                fairness_study(
+                    args.out or "docs/fairness",
+                    args.quick,
+                    args.scheduler,
+                    args.workers,
+                    log=lambda s: print(s, file=sys.stderr, flush=True),
+                    rig=args.rig,
+                    trials=args.trials,
+                    max_trials=args.max_trials,
+                    minutes=args.minutes,
+                )
                 return 0
             friction_study(
-                args.out or "results/friction", args.scheduler, args.workers, args.stop_time, args.quick,
-                log=lambda s: print(s, end="" if s.startswith("\r") else "\n", file=sys.stderr, flush=True), rig=args.rig, tendon_friction=args.tendon_friction,
+                args.out or "results/friction",
+                args.scheduler,
+                args.workers,
+                args.stop_time,
+                args.quick,
+                log=lambda s: print(s, end="" if s.startswith("\r") else "\n", file=sys.stderr, flush=True),
+                rig=args.rig,
+                tendon_friction=args.tendon_friction,
                 resume=args.resume,
             )
         except SweepInterrupted as stopped:

@@ -49,9 +49,7 @@ def plant_demo(out: Path | str = "results/demo", stop_time: float = 3.0) -> Path
     fmu = build_fmu("Plant", out / "fmus")
     md = read_model_description(fmu)
     outputs = [f"alpha[{k}]" for k in range(1, 5)] + [f"omega[{k}]" for k in range(1, 4)] + [f"f[{i}]" for i in range(1, 6)]
-    result = simulate_fmu(
-        fmu, stop_time=stop_time, step_size=1e-3, output_interval=1e-3, input=_voltage_input(md, stop_time), output=outputs + [f"v[{i}]" for i in range(1, 6)]
-    )
+    result = simulate_fmu(fmu, stop_time=stop_time, step_size=1e-3, output_interval=1e-3, input=_voltage_input(md, stop_time), output=outputs + [f"v[{i}]" for i in range(1, 6)])
     write_csv(str(out / "plant_demo.csv"), result)
 
     t = result["time"]

@@ -65,7 +65,14 @@ class DirectResult:
         """Mean, RMS and max of :attr:`angle_error` (rad), the mean and max of each joint's error, mean and peak ``|v|`` (V),
         and whether the run lost its trajectory (``diverged``, ``diverged_at``, ``saturated_fraction``: :class:`cosim.metrics.Divergence`)."""
         e, v = self.angle_error, np.abs(self.v)
-        out = {"mean_error": float(e.mean()), "rms_error": float(np.sqrt(np.mean(e * e))), "max_error": float(e.max()), "mean_effort": float(v.mean()), "max_effort": float(v.max()), "trajectory_scale": self.trajectory_scale}
+        out = {
+            "mean_error": float(e.mean()),
+            "rms_error": float(np.sqrt(np.mean(e * e))),
+            "max_error": float(e.max()),
+            "mean_effort": float(v.mean()),
+            "max_effort": float(v.max()),
+            "trajectory_scale": self.trajectory_scale,
+        }
         per_joint = self.joint_errors
         for j, column in zip(self.rig.joints, per_joint.T):
             out[f"mean_error_{j.name}"] = float(column.mean())
@@ -146,7 +153,14 @@ def run_direct(
     if blew_up_at is None:
         closed.alpha_d, closed.omega_d, _ = trajectory.at(n_ticks * PLANT_STEP)
         record(n_ticks * PLANT_STEP)  # the stop time: recorded, nothing steps
-    return DirectResult(**{k: np.array(val) for k, val in rows.items()}, rig=plant_rig, controllers={"central": closed.central, "muscles": closed.muscles}, trajectory_scale=scale, trajectory_note=note, blew_up_at=blew_up_at)
+    return DirectResult(
+        **{k: np.array(val) for k, val in rows.items()},
+        rig=plant_rig,
+        controllers={"central": closed.central, "muscles": closed.muscles},
+        trajectory_scale=scale,
+        trajectory_note=note,
+        blew_up_at=blew_up_at,
+    )
 
 
 #: The runs of :func:`run_table`: each loop with default gains at both friction presets.
@@ -175,7 +189,9 @@ def run_table(rig: str | Rig, out: str | Path, stop_time: float = 15.0) -> Path:
     lines = ["| " + " | ".join(columns) + " |", "|" + " --- |" * len(columns)]
     for r in rows:
         per_joint = " | ".join(f"{r[f'mean_error_{j}']:.3g}" for j in joints)
-        lines.append(f"| {r['friction']} | {LOOP_NAMES[r['loop']]} | {r['mean_error']:.3g} | {r['max_error']:.3g} | {per_joint} | {r['mean_effort']:.2f} | {r['max_effort']:.2f} | {r['max_force']:.1f} |")
+        lines.append(
+            f"| {r['friction']} | {LOOP_NAMES[r['loop']]} | {r['mean_error']:.3g} | {r['max_error']:.3g} | {per_joint} | {r['mean_effort']:.2f} | {r['max_effort']:.2f} | {r['max_force']:.1f} |"
+        )
     (out / "direct.md").write_text("\n".join(lines) + "\n")
     plot_joint_errors(runs, out / "joint_errors.png", f"rig '{result.rig.name}': per-joint errors, default gains, direct runs")
     return out

@@ -18,7 +18,7 @@ from plant.parameters import FRICTION_PRESETS, POSITIVE, check_range
 
 from .system import SystemDescription, SystemError
 
-__all__ = ["Faults", "MISMATCH_KINDS"]
+__all__ = ["MISMATCH_KINDS", "Faults"]
 
 #: What a mismatch factor scales: the controllers' model (mass and inertia, spring stiffness),
 #: or the plant's friction against the preset the controllers were tuned for.

@@ -152,9 +152,7 @@ class Instance:
         self.log: list[str] = []
         #: String inputs fed from other components: (own value reference, source instance, its value reference).
         self.string_inputs: list[tuple[int, Instance, int]] = []
-        self.slave = FMU2Slave(
-            guid=fmu.md.guid, unzipDirectory=fmu.unzip_dir, modelIdentifier=fmu.md.coSimulation.modelIdentifier, instanceName=name
-        )
+        self.slave = FMU2Slave(guid=fmu.md.guid, unzipDirectory=fmu.unzip_dir, modelIdentifier=fmu.md.coSimulation.modelIdentifier, instanceName=name)
         callbacks = logging_callbacks(self.log)
         self._callbacks = callbacks  # must outlive the instance
         self.alive = False
@@ -171,9 +169,10 @@ class Instance:
         self._do_step = CFUNCTYPE(c_int, c_void_p, c_double, c_double, c_int)(("fmi2DoStep", dll))
         self.bind([], [])
 
-    def _call(self, what: str, fn, time: float | None = None):
+    def _call(self, what: str, fn, *args, time: float | None = None):
+        """``fn(*args)``, an FMI call; a failure becomes a :class:`CosimError` naming ``what``, the time and the FMU's log."""
         try:
-            return fn()
+            return fn(*args)
         except FMICallException as error:
             raise self._failed(what, error.status, time) from None
         except Exception as error:  # e.g. "Failed to instantiate model"
@@ -190,7 +189,7 @@ class Instance:
                 raise CosimError(f"{self.name}.{name} is a {v.causality}; only parameters and inputs can be set", self.name)
             kind = "Integer" if v.type == "Enumeration" else v.type
             if kind == "String":
-                self._call(f"setting {name}", lambda: self.slave.setString([v.valueReference], [str(value)]))
+                self._call(f"setting {name}", self.slave.setString, [v.valueReference], [str(value)])
                 continue
             if kind == "Boolean" and isinstance(value, str):
                 if value.lower() not in ("true", "false", "0", "1"):
@@ -205,11 +204,11 @@ class Instance:
             if kind == "Boolean" and number not in (0.0, 1.0):
                 raise CosimError(f"{self.name}.{name} is a Boolean (true/false or 1/0), got {value!r}", self.name)
             if kind == "Real":
-                self._call(f"setting {name}", lambda: self.slave.setReal([v.valueReference], [number]))
+                self._call(f"setting {name}", self.slave.setReal, [v.valueReference], [number])
             elif kind == "Integer":
-                self._call(f"setting {name}", lambda: self.slave.setInteger([v.valueReference], [int(number)]))
+                self._call(f"setting {name}", self.slave.setInteger, [v.valueReference], [int(number)])
             else:
-                self._call(f"setting {name}", lambda: self.slave.setBoolean([v.valueReference], [bool(number)]))
+                self._call(f"setting {name}", self.slave.setBoolean, [v.valueReference], [bool(number)])
 
     def bind(self, inputs: list[str], outputs: list[str], input_array: np.ndarray | None = None, output_array: np.ndarray | None = None) -> None:
         """Fix the inputs set and the outputs read every step (arrays :attr:`inputs`, :attr:`outputs`, floats).
@@ -219,6 +218,7 @@ class Instance:
         (as 0 and 1): one call per type per step. String variables are not carried (they are not
         numbers on the bus). ``input_array`` and ``output_array`` are contiguous views to use (a master's buses).
         """
+
         def refs(names):
             return (fmi2ValueReference * len(names))(*[self.fmu.variables[n].valueReference for n in names])
 
@@ -289,7 +289,7 @@ class Instance:
             return
         for kind, call, vr, count, pointer, buffer, index in self._typed_inputs:  # one call per type
             buffer[:] = self.inputs[index]
-            self._call(f"fmi2Set{kind}", lambda: call(self.slave.component, vr, count, pointer), time)
+            self._call(f"fmi2Set{kind}", call, self.slave.component, vr, count, pointer, time=time)
 
     def read_outputs(self, time: float | None = None) -> None:
         n = len(self._real_index)
@@ -300,7 +300,7 @@ class Instance:
             if not self._simple_outputs:
                 self.outputs[self._real_index] = self._reals
         for kind, call, vr, count, pointer, buffer, index in self._typed_outputs:
-            self._call(f"fmi2Get{kind}", lambda: call(self.slave.component, vr, count, pointer), time)
+            self._call(f"fmi2Get{kind}", call, self.slave.component, vr, count, pointer, time=time)
             self.outputs[index] = buffer
 
     def do_step(self, time: float) -> bool:
@@ -311,7 +311,7 @@ class Instance:
         if self.string_inputs:
             for vr, source, source_vr in self.string_inputs:
                 value = source.get_string(source_vr)
-                self._call("fmi2SetString", lambda: self.slave.setString([vr], [value]), time)
+                self._call("fmi2SetString", self.slave.setString, [vr], [value], time=time)
         if not self._simple_inputs:
             self.write_inputs(time)
         elif n and (status := self._set_real(component, self._in_vr, n, self._in_ptr)) > 1:
@@ -356,6 +356,7 @@ class Instance:
 
     def save_state(self) -> bytes:
         """The instance's whole state, serialised by the FMU (``fmi2SerializeFMUstate``)."""
+
         def save():
             state = self.slave.getFMUstate()
             try:
@@ -367,6 +368,7 @@ class Instance:
 
     def restore_state(self, data: bytes) -> None:
         """Put back a state from :meth:`save_state` and read the outputs it holds."""
+
         def restore():
             state = self.slave.deSerializeFMUstate(data)
             try:
@@ -393,4 +395,3 @@ class Instance:
         except Exception:
             pass
         release_log(self._callbacks)
-

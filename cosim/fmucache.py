@@ -10,8 +10,7 @@ from pathlib import Path
 
 from fmus.sources import source_hash
 
-__all__ = ["project_fmu_dir", "source_hash", "PROJECT_FMUS"]
-
+__all__ = ["PROJECT_FMUS", "project_fmu_dir", "source_hash"]
 
 
 def _fmus():

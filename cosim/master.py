@@ -33,16 +33,16 @@ import os
 import shutil
 import signal
 import tempfile
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Sequence
 
 import numpy as np
 
 from .fmi import CosimError, FMUFile, Instance, Interrupted
 from .system import SystemDescription
 
-__all__ = ["Master", "Recording", "ALGORITHMS", "CosimError", "Interrupted"]
+__all__ = ["ALGORITHMS", "CosimError", "Interrupted", "Master", "Recording"]
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
 _NS = 1e9  # step sizes are handled as integer nanoseconds
@@ -234,7 +234,7 @@ class Master:
         for (dst, var), (src, out) in strings.items():
             self.by_name[dst].string_inputs.append((self.by_name[dst].fmu.variables[var].valueReference, self.by_name[src], self.by_name[src].fmu.variables[out].valueReference))
         outputs = {i.name: [] for i in self.instances}
-        for (src, var) in sources.values():
+        for src, var in sources.values():
             if var not in outputs[src]:
                 outputs[src].append(var)
         self._extra_outputs = outputs
@@ -296,9 +296,7 @@ class Master:
             return self._out_offset[component] + self.by_name[component].output_names.index(variable)
 
         # per input: its source's place on the live bus
-        self._sources_flat = {
-            instance.name: np.array([flat(*self.sources[(instance.name, var)]) for var in instance.input_names], dtype=int) for instance in self.instances
-        }
+        self._sources_flat = {instance.name: np.array([flat(*self.sources[(instance.name, var)]) for var in instance.input_names], dtype=int) for instance in self.instances}
         self._recorded_flat = np.array([flat(n.partition(".")[0], n.partition(".")[2]) for n in record], dtype=int)
         self._record_names = record
 
@@ -401,7 +399,7 @@ class Master:
             for s, handler in previous.items():
                 signal.signal(s, handler)
 
-    def _check_stop(self, k: int, start: int, n_ticks: int, recorder: "_Recorder") -> None:
+    def _check_stop(self, k: int, start: int, n_ticks: int, recorder: _Recorder) -> None:
         if self.stop_requested is None:
             return
         if self._checkpoint is not None and k > start:
@@ -569,7 +567,7 @@ class Master:
             instance.close()
         shutil.rmtree(self._unzip_root, ignore_errors=True)
 
-    def __enter__(self) -> "Master":
+    def __enter__(self) -> Master:
         return self
 
     def __exit__(self, *exc) -> None:

@@ -28,7 +28,6 @@ METRIC_UNITS = {
 }
 
 
-
 def error_rotation_vectors(alpha: np.ndarray, alpha_d: np.ndarray) -> np.ndarray:
     """Body-frame rotation vectors (rad) from actual to desired orientation, shape (n, 3).
 

@@ -10,8 +10,8 @@ with libcosimpy (a test dependency) and records like the master.
 from __future__ import annotations
 
 import shutil
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 from lxml import etree
@@ -19,7 +19,7 @@ from lxml import etree
 from .master import Recording
 from .system import SystemDescription
 
-__all__ = ["export_osp", "run_libcosim", "OSP_NAMESPACE"]
+__all__ = ["OSP_NAMESPACE", "export_osp", "run_libcosim"]
 
 OSP_NAMESPACE = "http://opensimulationplatform.com/MSMI/OSPSystemStructure"
 _NS = 1e9
@@ -93,8 +93,8 @@ def run_libcosim(folder: str | Path, stop_time: float, record: Sequence[str], re
         index = execution.slave_index_from_instance_name(component)
         refs = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
         wanted.append((index, [refs[variable]]))
-    every = int(round(record_interval / base))
-    n_steps = int(round(stop_time / base))
+    every = round(record_interval / base)
+    n_steps = round(stop_time / base)
     times, rows = [], []
 
     def sample(step: int) -> None:
@@ -108,4 +108,3 @@ def run_libcosim(folder: str | Path, stop_time: float, record: Sequence[str], re
         if step % every == 0 or step == n_steps:
             sample(step)
     return Recording(np.array(times), list(record), np.array(rows))
-

@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
-
 
 __all__ = ["plot_errors", "plot_joint_errors", "plot_outputs", "plot_scenarios"]
 
@@ -91,7 +90,7 @@ def plot_joint_errors(runs: dict, path: str | Path, title: str = "") -> Path:
         ax.set_ylabel("error (rad)")
         ax.grid(alpha=0.3)
         ax.legend(loc="upper right", fontsize=8)
-    for ax in axes.flat[len(labels):]:
+    for ax in axes.flat[len(labels) :]:
         ax.set_visible(False)
     for ax in axes[-1]:
         ax.set_xlabel("time (s)")

@@ -1,12 +1,12 @@
 """pytest plugin installed with the package (entry point ``pytest11``): fixtures ``fmu_dir``, ``rig_fmu_dir`` and ``cosim_system``.
 
-    def test_dsc_tracks(cosim_system):
-        system = cosim_system("dsc", friction="high", overrides={"dsc.Lambda1": 8})
-        assert_metrics(system.run(stop_time=2.0), mean_error=0.2)
+def test_dsc_tracks(cosim_system):
+    system = cosim_system("dsc", friction="high", overrides={"dsc.Lambda1": 8})
+    assert_metrics(system.run(stop_time=2.0), mean_error=0.2)
 
-    def test_my_arm(cosim_system):
-        system = cosim_system("dsc", rig="path/to/my_arm.xml")   # FMUs built once per rig file content
-        assert_metrics(system.run(stop_time=2.0), mean_error=0.05)
+def test_my_arm(cosim_system):
+    system = cosim_system("dsc", rig="path/to/my_arm.xml")   # FMUs built once per rig file content
+    assert_metrics(system.run(stop_time=2.0), mean_error=0.05)
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-__all__ = ["ReadySystem", "fmu_dir", "rig_fmu_dir", "cosim_system"]
+__all__ = ["ReadySystem", "cosim_system", "fmu_dir", "rig_fmu_dir"]
 
 
 class ReadySystem:

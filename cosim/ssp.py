@@ -19,7 +19,7 @@ from pathlib import Path
 
 from .system import SystemDescription, SystemError, read_ssd, write_ssd
 
-__all__ = ["export_ssp", "read_ssp", "SSD_NAME"]
+__all__ = ["SSD_NAME", "export_ssp", "read_ssp"]
 
 SSD_NAME = "SystemStructure.ssd"
 

@@ -22,18 +22,18 @@ from pathlib import Path
 from lxml import etree
 
 __all__ = [
+    "LAYOUTS",
+    "LOOPS",
+    "SYSTEMS_DIR",
     "ComponentSpec",
     "Connection",
     "SystemDescription",
     "SystemError",
-    "read_ssd",
-    "write_ssd",
-    "loop_system",
     "loop_path",
+    "loop_system",
+    "read_ssd",
     "rig_system",
-    "LOOPS",
-    "LAYOUTS",
-    "SYSTEMS_DIR",
+    "write_ssd",
 ]
 
 SYSTEMS_DIR = Path(__file__).resolve().parent / "systems"
@@ -91,7 +91,7 @@ class SystemDescription:
         known = ", ".join(c.name for c in self.components)
         raise SystemError(f"{self._where()}no component {name!r}; components: {known}")
 
-    def with_parameters(self, overrides: dict[str, float | int]) -> "SystemDescription":
+    def with_parameters(self, overrides: dict[str, float | int]) -> SystemDescription:
         """A copy with ``{"component.parameter": value}`` applied (the component must exist)."""
         system = copy.deepcopy(self)
         for key, value in overrides.items():
@@ -211,9 +211,7 @@ def write_ssd(system: SystemDescription, path: str | Path) -> Path:
         etree.SubElement(info, _q("ssd", "FixedStepMaster"), description="communication step of this component", stepSize=repr(c.step))
     connections = etree.SubElement(sys_el, _q("ssd", "Connections")) if system.connections else None  # the schema wants one or more
     for k in system.connections:
-        etree.SubElement(
-            connections, _q("ssd", "Connection"), startElement=k.start_element, startConnector=k.start_connector, endElement=k.end_element, endConnector=k.end_connector
-        )
+        etree.SubElement(connections, _q("ssd", "Connection"), startElement=k.start_element, startConnector=k.start_connector, endElement=k.end_element, endConnector=k.end_connector)
     path = Path(path)
     path.write_bytes(etree.tostring(root, pretty_print=True, xml_declaration=True, encoding="UTF-8"))
     return path
@@ -255,7 +253,7 @@ def loop_system(loop: str, layout: str = "distributed", rig="paper") -> SystemDe
     measured = {n: n.replace("[", "_m[", 1) for n in pose + _indexed("f", M) + _indexed("theta_dot", M)}  # controllers see measurements
 
     def kinds(inputs, outputs):
-        return {**{n: "input" for n in inputs}, **{n: "output" for n in outputs}}
+        return {**dict.fromkeys(inputs, "input"), **dict.fromkeys(outputs, "output")}
 
     components = [
         ComponentSpec("reference", "Reference.fmu", 5e-3, {}, kinds([], reference_out)),

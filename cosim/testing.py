@@ -8,12 +8,12 @@ writes the project's 1 s regression references.
 from __future__ import annotations
 
 import argparse
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 
-__all__ = ["assert_trajectory_close", "assert_metrics", "to_structured", "REFERENCE_VARIABLES"]
+__all__ = ["REFERENCE_VARIABLES", "assert_metrics", "assert_trajectory_close", "to_structured"]
 
 
 def to_structured(result) -> np.ndarray:

@@ -14,8 +14,7 @@ system = loop_system("dsc", layout="bank")
 system.component("dsc").step = 10e-3  # the central controller at 100 Hz
 system.component("reference").step = 10e-3
 system.connections = [
-    Connection(c.start_element, c.start_connector.replace("_m[", "["), c.end_element, c.end_connector) if c.end_element == "dsc" else c
-    for c in system.connections
+    Connection(c.start_element, c.start_connector.replace("_m[", "["), c.end_element, c.end_connector) if c.end_element == "dsc" else c for c in system.connections
 ]  # the central controller reads the true pose and forces instead of the measured ones
 changed = cosim.run(system, "low", stop_time=stop)
 stock = cosim.run("dsc", "low", stop_time=stop, layout="bank")

@@ -46,7 +46,7 @@ ref_out = [f"{b}[{k}]" for b, n in (("alpha_d", 4), ("omega_d", 3), ("omega_dot_
 pose = [f"alpha[{k}]" for k in range(1, 5)] + [f"omega[{k}]" for k in range(1, 4)] + [f"f[{i}]" for i in range(1, 6)]
 measured = [n.replace("[", "_m[", 1) for n in pose]
 errors = []
-for k in range(int(round(stop / 1e-3))):
+for k in range(round(stop / 1e-3)):
     t = k * 1e-3
     y = get(plant, measured + [f"theta_dot_m[{i}]" for i in range(1, 6)])
     if k % 5 == 0:

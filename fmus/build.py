@@ -18,8 +18,8 @@ pythonfmu 0.7.0 leaves gaps:
 
 from __future__ import annotations
 
-import json
 import importlib.util
+import json
 import math
 import shutil
 import sys
@@ -32,7 +32,7 @@ from xml.etree import ElementTree as ET
 from . import FMUS
 from .sources import PACKAGES, ROOT
 
-__all__ = ["build_fmu", "build_script", "build_all", "fmu_rig_info", "UNITS", "TOOL", "main"]
+__all__ = ["TOOL", "UNITS", "build_all", "build_fmu", "build_script", "fmu_rig_info", "main"]
 
 #: The VendorAnnotations tool name under which an FMU names its rig.
 TOOL = "msk-cosim"
@@ -165,9 +165,8 @@ def build_script(script: Path, name: str, out: Path, rig="paper", trajectory=Non
     """
     from pythonfmu.builder import FmuBuilder
 
-    from plant import load_rig
-
     from controllers.gains import rig_gains
+    from plant import load_rig
 
     from .resources import GAINS_FILE, RIG_FILE
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 import copy
 
 import numpy as np
-
 from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.cfc import CFCCentral

@@ -5,7 +5,7 @@ from __future__ import annotations
 from .slave import Variable
 from .tables import signal_variables
 
-__all__ = ["plant_feedback", "reference_inputs", "muscle_index", "check_muscle_index", "failure_variables", "check_failure", "apply_failure"]
+__all__ = ["apply_failure", "check_failure", "check_muscle_index", "failure_variables", "muscle_index", "plant_feedback", "reference_inputs"]
 
 
 def plant_feedback(rig, with_forces: bool) -> list[Variable]:

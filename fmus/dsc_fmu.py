@@ -47,4 +47,3 @@ class DSC(CentralSlave):
     def _publish(self, law, h: float) -> None:
         self._phi1[:], self._phi2_ffw[:] = law.step(*self._inputs, h)
         self._fallbacks[:] = law.distribution.fallbacks
-

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import copy
-from typing import ClassVar, Sequence
+from collections.abc import Sequence
+from typing import ClassVar
 
 from fmus.controller_io import check_muscle_index, muscle_index
 from fmus.slave import TableSlave, Variable

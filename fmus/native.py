@@ -39,7 +39,16 @@ NATIVE_FMUS = {"Plant": None, "ForceControl": "MSK_LAW_FORCE", "CFCMuscles": "MS
 
 _OUTPUTS = ("alpha", "omega", "f", "theta_dot", "theta", "l", "alpha_m", "omega_m", "f_m", "theta_dot_m", "voltage_noise")
 _NOISE = ("force", "omega", "orientation", "spindle")
-_SCALARS = {"substeps": "MSK_ROLE_SUBSTEPS", "noise_seed": "MSK_ROLE_NOISE_SEED", "fail_muscle": "MSK_ROLE_FAIL_MUSCLE", "fail_time": "MSK_ROLE_FAIL_TIME", "fail_mode": "MSK_ROLE_FAIL_MODE", "tendon_friction": "MSK_ROLE_TENDON_FRICTION", "l_dot_eps": "MSK_ROLE_L_DOT_EPS", "g": "MSK_ROLE_GRAVITY"}
+_SCALARS = {
+    "substeps": "MSK_ROLE_SUBSTEPS",
+    "noise_seed": "MSK_ROLE_NOISE_SEED",
+    "fail_muscle": "MSK_ROLE_FAIL_MUSCLE",
+    "fail_time": "MSK_ROLE_FAIL_TIME",
+    "fail_mode": "MSK_ROLE_FAIL_MODE",
+    "tendon_friction": "MSK_ROLE_TENDON_FRICTION",
+    "l_dot_eps": "MSK_ROLE_L_DOT_EPS",
+    "g": "MSK_ROLE_GRAVITY",
+}
 
 
 def _c_double(x: float) -> str:
@@ -194,7 +203,14 @@ def _model_description(python_fmu: Path, guid: str, sources: list[str]) -> bytes
     for key in list(cs.attrib):
         if key != "modelIdentifier":
             del cs.attrib[key]
-    for key, value in (("needsExecutionTool", "false"), ("canHandleVariableCommunicationStepSize", "true"), ("canBeInstantiatedOnlyOncePerProcess", "false"), ("canNotUseMemoryManagementFunctions", "true"), ("canGetAndSetFMUstate", "true"), ("canSerializeFMUstate", "true")):
+    for key, value in (
+        ("needsExecutionTool", "false"),
+        ("canHandleVariableCommunicationStepSize", "true"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canNotUseMemoryManagementFunctions", "true"),
+        ("canGetAndSetFMUstate", "true"),
+        ("canSerializeFMUstate", "true"),
+    ):
         cs.set(key, value)
     for child in list(cs):
         cs.remove(child)
@@ -246,7 +262,13 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
         defines = {"MSK_RIG_MODEL": _c_string(RIG_MODEL), "MSK_NQ": rig.nq, "MSK_NV": rig.nv, "MSK_NM": rig.n_muscles}
         own = [*sorted(KERNEL_SOURCES.glob("*.[ch]")), *(NATIVE_SOURCES / f for f in ("plant_fmi2.c", "plant_fmu.h", "msk_sensors.c", "msk_sensors.h"))]
     else:
-        defines = {"MSK_LAW": NATIVE_FMUS[name], "MSK_PER_MUSCLE": int(slave.per_muscle), "MSK_RIG_MUSCLES": rig.n_muscles, "MSK_SLOTS": 1 if slave.per_muscle else rig.n_muscles, "MSK_STEP": repr(slave.default_experiment.step_size)}
+        defines = {
+            "MSK_LAW": NATIVE_FMUS[name],
+            "MSK_PER_MUSCLE": int(slave.per_muscle),
+            "MSK_RIG_MUSCLES": rig.n_muscles,
+            "MSK_SLOTS": 1 if slave.per_muscle else rig.n_muscles,
+            "MSK_STEP": repr(slave.default_experiment.step_size),
+        }
         own = [*sorted(LAW_SOURCES.glob("*.[ch]")), *(NATIVE_SOURCES / f for f in ("muscle_fmi2.c", "muscle_fmu.h"))]
     c_files = [*own, NATIVE_SOURCES / "msk_fmu.c", NATIVE_SOURCES / "msk_fmu.h", *_fmi_headers()]
     with tempfile.TemporaryDirectory(prefix="msk-native-") as tmp:

@@ -9,8 +9,8 @@ from fmus.slave import TableSlave, Variable
 from fmus.tables import rig_from_slave, rig_variables, signal_variables
 from plant import Plant as PlantModel
 from plant import RigParameters
-from plant.parameters import TENDON_FRICTION
 from plant.faults import FAILURE_MODES, MuscleFailure, SensorNoise, Sensors
+from plant.parameters import TENDON_FRICTION
 
 _MODES = {code: name for name, code in FAILURE_MODES.items()}
 
@@ -57,7 +57,16 @@ class Plant(TableSlave):
         table += signal_variables(rig, "theta_dot_m", "muscle", "output", "rad/s", "measured spindle velocity")
         table.append(Variable("voltage_noise", "output", "V", "rms over muscles and steps of the step-to-step change of the applied voltages so far"))
         # appended last, so that every earlier value reference stays as it was
-        table.append(Variable("tendon_friction", "parameter", "1", "reading of eq. 58: 1 loss (the link receives (1 - mu_c) f), 2 coulomb (f (1 + mu_c tanh(l_dot / l_dot_eps)), against the sliding)", TENDON_FRICTION[rig.tendon_friction], integer=True))
+        table.append(
+            Variable(
+                "tendon_friction",
+                "parameter",
+                "1",
+                "reading of eq. 58: 1 loss (the link receives (1 - mu_c) f), 2 coulomb (f (1 + mu_c tanh(l_dot / l_dot_eps)), against the sliding)",
+                TENDON_FRICTION[rig.tendon_friction],
+                integer=True,
+            )
+        )
         info = RigParameters.field_info()["l_dot_eps"]
         table.append(Variable("l_dot_eps", "parameter", info["unit"], info["description"], rig.l_dot_eps))
         return table

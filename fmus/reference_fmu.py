@@ -42,7 +42,13 @@ class Reference(TableSlave):
     def variables(cls, rig) -> list[Variable]:
         motions = default_trajectory(rig).trajectory.motions
         table = [
-            Variable(name, "parameter", "deg", f"azimuth of the rotation axis in the parent's X-Y plane, joint '{j.name}'" + ("" if j.kind == "ball" else " (unused: a hinge turns about its axis)"), motions[j.name].axis_deg)
+            Variable(
+                name,
+                "parameter",
+                "deg",
+                f"azimuth of the rotation axis in the parent's X-Y plane, joint '{j.name}'" + ("" if j.kind == "ball" else " (unused: a hinge turns about its axis)"),
+                motions[j.name].axis_deg,
+            )
             for name, j in zip(parameter_names(rig, "axis_deg"), rig.joints)
         ]
         table += [Variable(name, "parameter", "deg", f"peak angle (signed), joint '{j.name}'", motions[j.name].peak_deg) for name, j in zip(parameter_names(rig, "amplitude_deg"), rig.joints)]

@@ -23,15 +23,16 @@ import ctypes
 import math
 import sys
 import traceback
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import ClassVar, Sequence
+from typing import ClassVar
 
 import numpy as np
 from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real
 from pythonfmu.enums import Fmi2Initial, Fmi2Status
 
-__all__ = ["Variable", "TableSlave", "array_variables"]
+__all__ = ["TableSlave", "Variable", "array_variables"]
 
 
 @dataclass(frozen=True)

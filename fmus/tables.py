@@ -86,7 +86,9 @@ def rig_variables(rig: Rig, names: Sequence[str] | None = None) -> list[Variable
             elif name in MUSCLE_FIELDS:
                 table += [Variable(f"{name}[{i + 1}]", "parameter", info["unit"], f"{info['description']}, muscle '{m}'", float(v)) for i, (m, v) in enumerate(zip(rig.muscle_names, rig.muscle[name]))]
             else:
-                table += [Variable(f"{name}[{j + 1}]", "parameter", info["unit"], f"{info['description']}, dof '{d}'", float(v)) for j, (d, v) in enumerate(zip(rig.dof_names, rig.joint_friction[name]))]
+                table += [
+                    Variable(f"{name}[{j + 1}]", "parameter", info["unit"], f"{info['description']}, dof '{d}'", float(v)) for j, (d, v) in enumerate(zip(rig.dof_names, rig.joint_friction[name]))
+                ]
         elif name == "g":
             table.append(Variable("g", "parameter", "m/s2", _INFO["g"]["description"], float(-rig.gravity[2])))
         elif name in ("m", "c", "H"):
@@ -99,14 +101,21 @@ def rig_variables(rig: Rig, names: Sequence[str] | None = None) -> list[Variable
                 elif name == "c":
                     table += [Variable(f"c[{prefix}{k + 1}]", "parameter", "m", f"centre of mass{what}, body frame, axis {k + 1}", float(com[k])) for k in range(3)]
                 else:
-                    table += [Variable(f"H[{prefix}{j + 1},{k + 1}]", "parameter", "kg.m2", f"inertia{what} about its frame's origin, body axes, entry {j + 1},{k + 1}", float(H[j, k])) for j in range(3) for k in range(3)]
+                    table += [
+                        Variable(f"H[{prefix}{j + 1},{k + 1}]", "parameter", "kg.m2", f"inertia{what} about its frame's origin, body axes, entry {j + 1},{k + 1}", float(H[j, k]))
+                        for j in range(3)
+                        for k in range(3)
+                    ]
         elif name in ("origins", "insertions"):
             base, what = ("o", "origin") if name == "origins" else ("p", "insertion")
             for i in range(rig.n_muscles):
                 site = rig.muscle_sites(i)[0 if name == "origins" else -1]
                 body = rig.model.body(int(rig.model.site_bodyid[rig.model.site(site).id])).name or "world"
                 pos = rig.site_position(site)
-                table += [Variable(f"{base}[{i + 1},{k + 1}]", "parameter", "m", f"{what} of muscle '{rig.muscle_names[i]}' (site '{site}', frame of body '{body}'), axis {k + 1}", float(pos[k])) for k in range(3)]
+                table += [
+                    Variable(f"{base}[{i + 1},{k + 1}]", "parameter", "m", f"{what} of muscle '{rig.muscle_names[i]}' (site '{site}', frame of body '{body}'), axis {k + 1}", float(pos[k]))
+                    for k in range(3)
+                ]
         elif name == "via":
             for n, site in enumerate(_via_sites(rig), start=1):
                 pos = rig.site_position(site)

@@ -8,10 +8,10 @@ file (:func:`load_rig`); the paper's test bench is the shipped rig ``"paper"``, 
 
 from .dynamics import PlantState, muscle_forces, rk4_step, state_derivative, total_energy
 from .friction import joint_friction, tendon_transmission
+from .mjcf_import import ImportReport, import_mjcf
 from .mjskeleton import MuJoCoSkeleton, SkeletonTerms
 from .muscles import muscle_jacobian, muscle_lengths, spindle_acceleration, spring_extension, spring_force
 from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, MuscleParameters, RigParameters
-from .mjcf_import import ImportReport, import_mjcf
 from .rig import RIGS, Joint, Rig, RigFileError, load_rig
 from .simulator import Plant, PlantDiverged
 from .skeleton import Skeleton, SphericalJoint
@@ -19,16 +19,16 @@ from .statics import minimum_norm_forces, rig_pretension, static_pretension
 
 __all__ = [
     "FRICTION_PRESETS",
-    "ImportReport",
     "JOINT_FRICTION_FIELDS",
     "MUSCLE_FIELDS",
+    "RIGS",
+    "ImportReport",
     "Joint",
     "MuJoCoSkeleton",
     "MuscleParameters",
     "Plant",
     "PlantDiverged",
     "PlantState",
-    "RIGS",
     "Rig",
     "RigFileError",
     "RigParameters",

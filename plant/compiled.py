@@ -20,10 +20,12 @@ import os
 import shutil
 import subprocess
 import tempfile
+from collections.abc import Sequence
 from ctypes import POINTER, c_double, c_int, c_void_p
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 __all__ = ["CFLAGS", "NATIVE_SOURCES", "KernelError", "KernelPlant", "cache_root", "cached_library", "kernel_library", "least_norm_forces", "mujoco_include", "mujoco_library"]
 
@@ -86,7 +88,7 @@ def compiler() -> str:
     raise KernelError("no C compiler found: the plant's kernel is C, built on first use; install gcc or clang (e.g. apt install gcc), or set CC")
 
 
-def compile_shared(sources: list[Path], target: Path, include: list[Path], libraries: list[Path], rpath: str, extra: list[str] = ()) -> list[str]:
+def compile_shared(sources: list[Path], target: Path, include: list[Path], libraries: list[Path], rpath: str, extra: Sequence[str] = ()) -> list[str]:
     """Compile C ``sources`` into the shared library ``target`` linked against ``libraries`` (by file), with
     ``rpath`` and ``extra`` arguments; returns the command."""
     command = [compiler(), *CFLAGS, "-shared", *(f"-I{d}" for d in include), *map(str, sources), *extra, "-o", str(target)]
@@ -175,7 +177,7 @@ class KernelPlant:
     only needed for stepping; the skeleton's terms use the model alone.
     """
 
-    def __init__(self, rig, mus: np.ndarray | None = None, fr: np.ndarray | None = None) -> None:
+    def __init__(self, rig, mus: ArrayLike | None = None, fr: ArrayLike | None = None) -> None:
         import mujoco
 
         self.lib = kernel_library()

@@ -19,7 +19,7 @@ from .muscles import muscle_jacobian, muscle_lengths, spindle_acceleration, spri
 from .parameters import RigParameters
 from .skeleton import SphericalJoint
 
-__all__ = ["PlantState", "state_derivative", "rk4_step", "muscle_forces", "total_energy"]
+__all__ = ["PlantState", "muscle_forces", "rk4_step", "state_derivative", "total_energy"]
 
 
 @dataclass
@@ -47,7 +47,7 @@ class PlantState:
         return np.concatenate([self.alpha, self.omega, self.theta, self.theta_dot]).astype(float)
 
     @classmethod
-    def from_vector(cls, x: np.ndarray, n_muscles: int) -> "PlantState":
+    def from_vector(cls, x: np.ndarray, n_muscles: int) -> PlantState:
         m = n_muscles
         return cls(x[0:4].copy(), x[4:7].copy(), x[7 : 7 + m].copy(), x[7 + m : 7 + 2 * m].copy())
 
@@ -65,9 +65,7 @@ def muscle_forces(x: np.ndarray, params: RigParameters, l_rest: np.ndarray, skel
     return f if active is None else f * active
 
 
-def state_derivative(
-    x: np.ndarray, v: np.ndarray, params: RigParameters, l_rest: np.ndarray, skeleton: SphericalJoint | None = None, active: np.ndarray | None = None
-) -> np.ndarray:
+def state_derivative(x: np.ndarray, v: np.ndarray, params: RigParameters, l_rest: np.ndarray, skeleton: SphericalJoint | None = None, active: np.ndarray | None = None) -> np.ndarray:
     """Time derivative of the plant state.
 
     Parameters
@@ -94,12 +92,7 @@ def state_derivative(
     alpha = quat.normalize(q)
     L = muscle_jacobian(skeleton, alpha, params)
     f = muscle_forces(x, params, l_rest, skeleton, active)
-    torque = (
-        -L.T @ tendon_transmission(f, params, L @ omega)
-        - skeleton.coriolis(alpha, omega) @ omega
-        - skeleton.gravity_torque(alpha)
-        - joint_friction(omega, params)
-    )
+    torque = -L.T @ tendon_transmission(f, params, L @ omega) - skeleton.coriolis(alpha, omega) @ omega - skeleton.gravity_torque(alpha) - joint_friction(omega, params)
     omega_dot = np.linalg.solve(skeleton.mass_matrix(alpha), torque)
     alpha_dot = quat.multiply(q, np.concatenate(([0.0], omega))) / 2.0
     return np.concatenate([alpha_dot, omega_dot, theta_dot, spindle_acceleration(theta_dot, f, v, params)])
@@ -131,9 +124,4 @@ def total_energy(x: np.ndarray, params: RigParameters, l_rest: np.ndarray) -> fl
     alpha = quat.normalize(x[0:4])
     delta = muscle_lengths(skeleton, alpha, params) + params.r_s * x[7 : 7 + m] - l_rest
     theta_dot = x[7 + m : 7 + 2 * m]
-    return (
-        skeleton.kinetic_energy(x[4:7])
-        + skeleton.potential_energy(alpha)
-        + spring_energy(delta, params)
-        + 0.5 * params.J_T * float(theta_dot @ theta_dot)
-    )
+    return skeleton.kinetic_energy(x[4:7]) + skeleton.potential_energy(alpha) + spring_energy(delta, params) + 0.5 * params.J_T * float(theta_dot @ theta_dot)

@@ -14,7 +14,7 @@ import numpy as np
 from . import quaternion as quat
 from .parameters import NON_NEGATIVE, Range, check_range
 
-__all__ = ["SensorNoise", "Sensors", "MuscleFailure", "FAILURE_MODES"]
+__all__ = ["FAILURE_MODES", "MuscleFailure", "SensorNoise", "Sensors"]
 
 #: Integer codes of the failure modes (FMU parameter ``fail_mode``).
 FAILURE_MODES = {"snap": 1, "stuck": 2}
@@ -50,7 +50,7 @@ class SensorNoise:
             raise ValueError(f"noise_seed must be an integer >= 0, got {self.seed!r}")
 
     @classmethod
-    def realistic(cls, seed: int = 0) -> "SensorNoise":
+    def realistic(cls, seed: int = 0) -> SensorNoise:
         """The reference rig's sensors (see the class docstring for the reasons)."""
         return cls(force=0.1, omega=0.005, orientation=0.001, spindle=0.05, seed=seed)
 
@@ -152,4 +152,3 @@ class Sensors:
                 self.stuck_value = float(f_m[i])
             f_m[i] = self.stuck_value
         return alpha_m, omega_m, f_m, theta_dot_m
-

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .parameters import RigParameters
 
@@ -17,11 +18,11 @@ def joint_friction(omega: np.ndarray, params: RigParameters) -> np.ndarray:
     does not chatter (docs/model.md section 1).
     """
     w = np.asarray(omega, dtype=float)
-    stribeck = params.tau_c + (params.tau_s - params.tau_c) * np.exp(-np.abs(w / params.omega_s) ** params.delta_s)
+    stribeck = params.tau_c + (params.tau_s - params.tau_c) * np.exp(-(np.abs(w / params.omega_s) ** params.delta_s))
     return np.tanh(w / params.omega_eps) * stribeck + params.mu_v * w
 
 
-def tendon_transmission(f: np.ndarray, params: RigParameters, l_dot=None) -> np.ndarray:
+def tendon_transmission(f: ArrayLike, params: RigParameters, l_dot: ArrayLike | None = None) -> np.ndarray:
     """Force (N) that reaches the link of the measured muscle force ``f`` (eq. 58).
 
     The ``loss`` reading: ``(1 - mu_c) f``. The ``coulomb`` reading: friction against the

@@ -31,9 +31,7 @@ def paper_mjcf(params: RigParameters | None = None) -> str:
     full = [inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2]]
     origins = "\n".join(f'    <site name="o{i + 1}" pos="{_numbers(o)}" size="0.006"/>' for i, o in enumerate(p.origins))
     insertions = "\n".join(f'      <site name="p{i + 1}" pos="{_numbers(q)}" size="0.006"/>' for i, q in enumerate(p.insertions))
-    tendons = "\n".join(
-        f'    <spatial name="m{i + 1}" width="0.002"><site site="o{i + 1}"/><site site="p{i + 1}"/></spatial>' for i in range(p.n_muscles)
-    )
+    tendons = "\n".join(f'    <spatial name="m{i + 1}" width="0.002"><site site="o{i + 1}"/><site site="p{i + 1}"/></spatial>' for i in range(p.n_muscles))
     return f"""<!-- The paper's test bench (docs/model.md section 2): one link on a spherical joint, five muscles.
      Muscle, motor, spring and friction parameters are the reference rig's defaults (plant.rig). -->
 <mujoco model="paper">

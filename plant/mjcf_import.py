@@ -169,7 +169,9 @@ def _refuse_unmodelled(spec, source: Path) -> None:
     for joint in spec.joints:
         kind = _enum(joint.type)
         if kind in ("free", "slide"):
-            raise _refuse(source, f"joint '{joint.name or '(unnamed)'}' is a {kind} joint; a rig has ball and hinge joints only (a {kind} joint would move the skeleton in ways the muscles' model does not know)")
+            raise _refuse(
+                source, f"joint '{joint.name or '(unnamed)'}' is a {kind} joint; a rig has ball and hinge joints only (a {kind} joint would move the skeleton in ways the muscles' model does not know)"
+            )
         if np.any(np.asarray(joint.stiffness) != 0.0):
             raise _refuse(source, f"joint '{joint.name}' has a spring (stiffness = {_scalar(joint.stiffness):g}); the plant has no passive joint springs")
     if spec.equalities:
@@ -184,7 +186,9 @@ def _refuse_unmodelled(spec, source: Path) -> None:
     for tendon in spec.tendons:
         for attribute in ("stiffness", "damping", "frictionloss", "armature"):
             if np.any(np.asarray(getattr(tendon, attribute)) != 0.0):
-                raise _refuse(source, f"tendon '{tendon.name}' has {attribute} = {_scalar(getattr(tendon, attribute)):g}; the plant models the muscle's spring and tendon friction itself (msk:K, msk:mu_c)")
+                raise _refuse(
+                    source, f"tendon '{tendon.name}' has {attribute} = {_scalar(getattr(tendon, attribute)):g}; the plant models the muscle's spring and tendon friction itself (msk:K, msk:mu_c)"
+                )
 
 
 def _replace_actuators(spec, report: ImportReport, source: Path, spatial: set[str]) -> set[str]:
@@ -199,7 +203,9 @@ def _replace_actuators(spec, report: ImportReport, source: Path, spatial: set[st
         if actuator.target not in spatial:
             raise _refuse(source, f"actuator '{name}' acts on the fixed tendon '{actuator.target}'; muscles are spatial tendons")
         law = _force_law(actuator)
-        report.replaced.append(f"actuator `{name}` ({law}) on tendon `{actuator.target}`: the tendon is a muscle of this project's drive (motor, gearhead, spindle, series spring); the file's force law is dropped")
+        report.replaced.append(
+            f"actuator `{name}` ({law}) on tendon `{actuator.target}`: the tendon is a muscle of this project's drive (motor, gearhead, spindle, series spring); the file's force law is dropped"
+        )
         actuated.add(actuator.target)
         spec.delete(actuator)
     return actuated
@@ -229,8 +235,12 @@ def _drop(spec, report: ImportReport) -> None:
 
     planes = [g for g in spec.geoms if g.type == mujoco.mjtGeom.mjGEOM_PLANE]
     for kind, items in (
-        ("plane", planes), ("light", list(spec.lights)), ("camera", list(spec.cameras)), ("sensor", list(spec.sensors)),
-        ("contact pair", list(spec.pairs)), ("contact exclude", list(spec.excludes)),
+        ("plane", planes),
+        ("light", list(spec.lights)),
+        ("camera", list(spec.cameras)),
+        ("sensor", list(spec.sensors)),
+        ("contact pair", list(spec.pairs)),
+        ("contact exclude", list(spec.excludes)),
     ):
         if items:
             names = ", ".join(f"`{i.name}`" for i in items if i.name)
@@ -300,7 +310,9 @@ def _translate_joints(spec, report: ImportReport, source: Path) -> list[tuple[st
         if spec.compiler.degree:
             default.joint.range = np.radians(np.asarray(default.joint.range, dtype=float))
     numerics = [("msk:tau_s", 0.0), ("msk:tau_c", 0.0)] + sorted(numerics, key=lambda n: n[0].count(":"))
-    report.translated.append("joint Coulomb friction: " + ("0 where the file has no frictionloss" if not frictionless else "none in the file, so `msk:tau_s` = `msk:tau_c` = 0 (the `low`/`high` presets add the paper's)"))
+    report.translated.append(
+        "joint Coulomb friction: " + ("0 where the file has no frictionloss" if not frictionless else "none in the file, so `msk:tau_s` = `msk:tau_c` = 0 (the `low`/`high` presets add the paper's)")
+    )
     return numerics
 
 

@@ -77,7 +77,7 @@ class MuJoCoSkeleton:
         self._pose_pointer = self._pose.ctypes.data
         self._pointers = tuple(a.ctypes.data for a in (*self._out, *self._scratch))
 
-    def __deepcopy__(self, memo) -> "MuJoCoSkeleton":
+    def __deepcopy__(self, memo) -> MuJoCoSkeleton:
         """A skeleton of the same (immutable) rig on its own ``MjData``: the copy holds no state worth copying."""
         return MuJoCoSkeleton(self.rig)
 

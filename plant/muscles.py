@@ -7,19 +7,20 @@ Vectorised over muscles: the i-th row of every array belongs to muscle i.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from .parameters import RigParameters
+from .parameters import MotorDrive, RigParameters
 from .skeleton import SphericalJoint
 
 __all__ = [
-    "muscle_vectors",
-    "muscle_lengths",
     "muscle_jacobian",
-    "spring_force",
-    "spring_extension",
-    "spring_stiffness",
-    "spring_energy",
+    "muscle_lengths",
+    "muscle_vectors",
     "spindle_acceleration",
+    "spring_energy",
+    "spring_extension",
+    "spring_force",
+    "spring_stiffness",
 ]
 
 
@@ -48,13 +49,13 @@ def muscle_jacobian(skeleton: SphericalJoint, alpha: np.ndarray, params: RigPara
     return skeleton.projected_point_jacobians(alpha, params.insertions, w / np.linalg.norm(w, axis=1, keepdims=True), R)
 
 
-def spring_force(delta: np.ndarray, params: RigParameters) -> np.ndarray:
+def spring_force(delta: ArrayLike, params: MotorDrive) -> np.ndarray:
     """Muscle force (N) of spring extension ``delta`` (m): ``K delta + K_nl delta^2``, 0 when slack."""
     d = np.maximum(np.asarray(delta, dtype=float), 0.0)
     return params.K * d + params.K_nl * d * d
 
 
-def spring_extension(f: np.ndarray, params: RigParameters) -> np.ndarray:
+def spring_extension(f: ArrayLike, params: MotorDrive) -> np.ndarray:
     """Inverse of :func:`spring_force` for ``f >= 0`` (m)."""
     f = np.asarray(f, dtype=float)
     if params.K_nl == 0.0:
@@ -62,12 +63,12 @@ def spring_extension(f: np.ndarray, params: RigParameters) -> np.ndarray:
     return (np.sqrt(params.K**2 + 4.0 * params.K_nl * f) - params.K) / (2.0 * params.K_nl)
 
 
-def spring_stiffness(f: np.ndarray, params: RigParameters) -> np.ndarray:
+def spring_stiffness(f: ArrayLike, params: MotorDrive) -> np.ndarray:
     """Stiffness ``K(f) = df/ddelta`` (N/m) at force ``f`` (eq. 5): ``sqrt(K^2 + 4 K_nl f)``."""
     return np.sqrt(params.K**2 + 4.0 * params.K_nl * np.asarray(f, dtype=float))
 
 
-def spring_energy(delta: np.ndarray, params: RigParameters) -> float:
+def spring_energy(delta: ArrayLike, params: MotorDrive) -> float:
     """Elastic energy (J) stored in the springs at extensions ``delta``."""
     d = np.maximum(np.asarray(delta, dtype=float), 0.0)
     return float(np.sum(0.5 * params.K * d * d + params.K_nl * d**3 / 3.0))

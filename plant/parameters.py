@@ -10,26 +10,27 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
 __all__ = [
-    "RigParameters",
-    "TENDON_FRICTION",
-    "check_tendon_friction",
-    "MuscleParameters",
-    "MotorDrive",
-    "MUSCLE_FIELDS",
-    "JOINT_FRICTION_FIELDS",
     "FRICTION_PRESETS",
+    "JOINT_FRICTION_FIELDS",
+    "MUSCLE_FIELDS",
+    "TENDON_FRICTION",
+    "MotorDrive",
+    "MuscleParameters",
     "Range",
-    "reference_origins",
-    "reference_insertions",
+    "RigParameters",
+    "check_range",
+    "check_tendon_friction",
     "cylinder_inertia",
     "parallel_axis",
-    "check_range",
+    "reference_insertions",
+    "reference_origins",
 ]
 
 
@@ -123,8 +124,18 @@ FRICTION_PRESETS: dict[str, dict[str, float]] = {
 
 
 class MotorDrive:
-    """Derived quantities of the drive of eq. 4 (motor, gearhead, spindle, spring), for any object with
-    the fields ``K, r_s, N, eta_G, R_A, c_M, J_m``."""
+    """Derived quantities of the drive of eq. 4 (motor, gearhead, spindle, spring), for a dataclass with
+    the fields ``K, K_nl, r_s, N, eta_G, R_A, c_M, J_m, mu_c`` (SI; one value, or one per muscle)."""
+
+    K: Any
+    K_nl: Any
+    r_s: Any
+    N: Any
+    eta_G: Any
+    R_A: Any
+    c_M: Any
+    J_m: Any
+    mu_c: Any
 
     @property
     def J_T(self) -> float:
@@ -242,10 +253,7 @@ class RigParameters(MotorDrive):
         self._set_array("origins", (None, 3))
         self._set_array("insertions", (None, 3))
         if self.origins.shape != self.insertions.shape:
-            raise ValueError(
-                f"origins and insertions must have the same number of muscles, "
-                f"got {self.origins.shape[0]} and {self.insertions.shape[0]}"
-            )
+            raise ValueError(f"origins and insertions must have the same number of muscles, got {self.origins.shape[0]} and {self.insertions.shape[0]}")
         if self.origins.shape[0] < 1:
             raise ValueError("a rig needs at least one muscle, got 0 origins")
         if not np.allclose(self.H, self.H.T, rtol=1e-12, atol=1e-15):
@@ -267,13 +275,13 @@ class RigParameters(MotorDrive):
     # -- construction ---------------------------------------------------------------------
 
     @classmethod
-    def reference(cls, friction: str = "low", **overrides: Any) -> "RigParameters":
+    def reference(cls, friction: str = "low", **overrides: Any) -> RigParameters:
         """The reference rig of docs/model.md section 2 at a friction preset (``"low"`` or ``"high"``)."""
         if friction not in FRICTION_PRESETS:
             raise ValueError(f"friction must be one of {sorted(FRICTION_PRESETS)}, got {friction!r}")
         return cls(**{**FRICTION_PRESETS[friction], **overrides})
 
-    def replace(self, **changes: Any) -> "RigParameters":
+    def replace(self, **changes: Any) -> RigParameters:
         """A copy with some fields changed, validated again."""
         unknown = set(changes) - {f.name for f in dataclasses.fields(self)}
         if unknown:
@@ -310,7 +318,7 @@ class RigParameters(MotorDrive):
 
     def min_substeps(self, step: float) -> int:
         """Smallest number of RK4 substeps that keeps a communication step ``step`` (s) stable."""
-        return int(math.floor(step / self.max_stable_substep())) + 1
+        return math.floor(step / self.max_stable_substep()) + 1
 
 
 #: Real-axis extent of the RK4 stability region, rounded down (exact: 2.785...).
@@ -341,6 +349,13 @@ JOINT_FRICTION_FIELDS = ("tau_s", "tau_c", "mu_v", "omega_s", "delta_s", "omega_
 _RIG_FIELDS = {f.name: f for f in dataclasses.fields(RigParameters)}
 
 
+def _rig_default(name: str) -> float:
+    """The default of the scalar :class:`RigParameters` field ``name``."""
+    default = _RIG_FIELDS[name].default
+    assert isinstance(default, (int, float)), name
+    return float(default)
+
+
 @dataclass(frozen=True)
 class MuscleParameters(MotorDrive):
     """One muscle's drive: motor, gearhead, spindle, series spring and tendon friction (SI).
@@ -349,17 +364,17 @@ class MuscleParameters(MotorDrive):
     names; the defaults are the reference rig's.
     """
 
-    K: float = _RIG_FIELDS["K"].default
-    K_nl: float = _RIG_FIELDS["K_nl"].default
-    r_s: float = _RIG_FIELDS["r_s"].default
-    N: float = _RIG_FIELDS["N"].default
-    eta_G: float = _RIG_FIELDS["eta_G"].default
-    R_A: float = _RIG_FIELDS["R_A"].default
-    c_M: float = _RIG_FIELDS["c_M"].default
-    J_m: float = _RIG_FIELDS["J_m"].default
-    V_max: float = _RIG_FIELDS["V_max"].default
-    f_min: float = _RIG_FIELDS["f_min"].default
-    mu_c: float = _RIG_FIELDS["mu_c"].default
+    K: float = _rig_default("K")
+    K_nl: float = _rig_default("K_nl")
+    r_s: float = _rig_default("r_s")
+    N: float = _rig_default("N")
+    eta_G: float = _rig_default("eta_G")
+    R_A: float = _rig_default("R_A")
+    c_M: float = _rig_default("c_M")
+    J_m: float = _rig_default("J_m")
+    V_max: float = _rig_default("V_max")
+    f_min: float = _rig_default("f_min")
+    mu_c: float = _rig_default("mu_c")
 
     def __post_init__(self) -> None:
         info = RigParameters.field_info()
@@ -367,6 +382,6 @@ class MuscleParameters(MotorDrive):
             object.__setattr__(self, name, check_range(name, getattr(self, name), info[name]["range"], info[name]["unit"]))
 
     @classmethod
-    def of(cls, params: "RigParameters") -> "MuscleParameters":
+    def of(cls, params: RigParameters) -> MuscleParameters:
         """The muscle fields of a :class:`RigParameters` (every muscle of that rig)."""
         return cls(**{name: getattr(params, name) for name in MUSCLE_FIELDS})

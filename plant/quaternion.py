@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-__all__ = ["multiply", "conjugate", "to_matrix", "from_rotation_vector", "normalize", "skew", "rate_map", "cross_rows", "exp_map"]
+__all__ = ["conjugate", "cross_rows", "exp_map", "from_rotation_vector", "multiply", "normalize", "rate_map", "skew", "to_matrix"]
 
 
 def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -58,9 +58,7 @@ def to_matrix(q: np.ndarray) -> np.ndarray:
 
 def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Row-wise cross products of (k, 3) arrays (``np.cross`` costs ~40 us a call at this size)."""
-    return np.column_stack(
-        (a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2], a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0])
-    )
+    return np.column_stack((a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2], a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]))
 
 
 def from_rotation_vector(rv: np.ndarray) -> np.ndarray:

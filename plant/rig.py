@@ -37,15 +37,16 @@ from __future__ import annotations
 
 import hashlib
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
 from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, RK4_STABILITY_LIMIT, MotorDrive, MuscleParameters, RigParameters, check_range, check_tendon_friction, parallel_axis
 
-__all__ = ["Rig", "Joint", "load_rig", "RIGS", "RigFileError", "stable_substeps"]
+__all__ = ["RIGS", "Joint", "Rig", "RigFileError", "load_rig", "stable_substeps"]
 
 #: The rigs shipped with the package, by name.
 RIGS = {"paper": Path(__file__).with_name("rigs") / "paper.xml", "arm": Path(__file__).with_name("rigs") / "arm.xml"}
@@ -118,8 +119,18 @@ class Rig:
     """
 
     def __init__(
-        self, model, *, name: str, path: Path | None, text: str, muscle: Mapping[str, np.ndarray], joint_friction: Mapping[str, np.ndarray], home: np.ndarray,
-        tendon_friction: str = "loss", l_dot_eps: float = 0.005, assets: Mapping[str, bytes] | None = None,
+        self,
+        model,
+        *,
+        name: str,
+        path: Path | None,
+        text: str,
+        muscle: Mapping[str, np.ndarray],
+        joint_friction: Mapping[str, np.ndarray],
+        home: np.ndarray,
+        tendon_friction: str = "loss",
+        l_dot_eps: float = 0.005,
+        assets: Mapping[str, bytes] | None = None,
     ) -> None:
         self.model = model
         self.name = name
@@ -139,7 +150,7 @@ class Rig:
         self.tendon_friction = check_tendon_friction(tendon_friction)
         self.l_dot_eps = check_range("l_dot_eps", l_dot_eps, RigParameters.field_info()["l_dot_eps"]["range"], "m/s")
 
-    def __deepcopy__(self, memo) -> "Rig":
+    def __deepcopy__(self, memo) -> Rig:
         return self  # immutable, and its MuJoCo model is never modified
 
     # -- sizes and names ------------------------------------------------------------------------
@@ -187,7 +198,7 @@ class Rig:
         return {j.name: (float(m.jnt_range[k][0]), float(m.jnt_range[k][1])) if m.jnt_limited[k] else None for k, j in enumerate(self.joints)}
 
     @property
-    def drive(self) -> "MotorDrive":
+    def drive(self) -> MotorDrive:
         """The muscles' drive quantities as arrays over muscles (``drive.g2[i]`` is muscle i's ``g2``)."""
         return _Drive(self.muscle)
 
@@ -217,7 +228,7 @@ class Rig:
         """A site's position (m) in the frame of its body."""
         return np.array(self.model.site(site).pos)
 
-    def modified(self, gravity: float | None = None, bodies: Mapping[str, tuple] | None = None, sites: Mapping[str, Any] | None = None) -> "Rig":
+    def modified(self, gravity: float | None = None, bodies: Mapping[str, tuple] | None = None, sites: Mapping[str, Any] | None = None) -> Rig:
         """A copy of the rig with its MuJoCo model changed: gravity along -z (m/s^2), bodies' ``(mass, com, H)``
         (as :meth:`body_inertial` gives them), sites' positions (body frame, m). The muscle and friction
         parameters are kept. Each value is validated (mass > 0, ``H`` symmetric and its central inertia
@@ -256,7 +267,18 @@ class Rig:
                 raise ValueError(f"the position of site '{site}' must be 3 finite numbers (m), got {pos.tolist()}")
             model.site_pos[model.site(site).id] = pos
         mujoco.mj_setConst(model, mujoco.MjData(model))
-        return Rig(model, name=self.name, path=self.path, text=self.text, muscle=self.muscle, joint_friction=self.joint_friction, home=self.home, tendon_friction=self.tendon_friction, l_dot_eps=self.l_dot_eps, assets=self.assets)
+        return Rig(
+            model,
+            name=self.name,
+            path=self.path,
+            text=self.text,
+            muscle=self.muscle,
+            joint_friction=self.joint_friction,
+            home=self.home,
+            tendon_friction=self.tendon_friction,
+            l_dot_eps=self.l_dot_eps,
+            assets=self.assets,
+        )
 
     def muscle_parameters(self, i: int) -> MuscleParameters:
         """Muscle ``i``'s (0-based) drive parameters as one object."""
@@ -268,12 +290,12 @@ class Rig:
 
     # -- variants -------------------------------------------------------------------------------
 
-    def replace(self, **values: Any) -> "Rig":
+    def replace(self, **values: Any) -> Rig:
         """A copy with parameters changed for the whole rig (a scalar) or per muscle / per dof (an array);
         also ``tendon_friction`` and ``l_dot_eps``."""
         muscle = dict(self.muscle)
         friction = dict(self.joint_friction)
-        tendon = {"tendon_friction": self.tendon_friction, "l_dot_eps": self.l_dot_eps}
+        tendon: dict[str, Any] = {"tendon_friction": self.tendon_friction, "l_dot_eps": self.l_dot_eps}
         for name, value in values.items():
             if name in tendon:
                 tendon[name] = value
@@ -285,7 +307,7 @@ class Rig:
                 raise ValueError(f"unknown rig parameter {name!r}; known: {sorted(MUSCLE_FIELDS + JOINT_FRICTION_FIELDS + tuple(tendon))}")
         return Rig(self.model, name=self.name, path=self.path, text=self.text, muscle=muscle, joint_friction=friction, home=self.home, assets=self.assets, **tendon)
 
-    def with_friction(self, friction: str | None) -> "Rig":
+    def with_friction(self, friction: str | None) -> Rig:
         """The rig at a friction preset (``"low"`` or ``"high"``: ``tau_s``, ``tau_c`` for every dof and ``mu_c`` for every muscle); ``None`` or ``"file"`` keeps the file's values."""
         if friction in (None, "file"):
             return self
@@ -294,7 +316,7 @@ class Rig:
         return self.replace(**FRICTION_PRESETS[friction])
 
     @classmethod
-    def from_parameters(cls, params: RigParameters) -> "Rig":
+    def from_parameters(cls, params: RigParameters) -> Rig:
         """The paper rig with the parameters of a :class:`~plant.RigParameters` (geometry, inertia, every scalar)."""
         import mujoco
 
@@ -352,7 +374,7 @@ class Rig:
 
 def stable_substeps(step: float, rate: float) -> int:
     """Smallest number of RK4 substeps of a step ``step`` (s) with ``dt rate < 2.78`` (``rate`` of :meth:`Rig.friction_rate`)."""
-    return int(math.floor(step * rate / RK4_STABILITY_LIMIT)) + 1
+    return math.floor(step * rate / RK4_STABILITY_LIMIT) + 1
 
 
 class _Drive(MotorDrive):
@@ -412,7 +434,9 @@ def _validate_model(model, source: str) -> None:
         for attribute, field in (("damping", model.dof_damping), ("frictionloss", model.dof_frictionloss)):
             if any(np.any(field[d] != 0.0) for d in dofs):
                 value = float(np.ravel(field[dofs[0]])[0])
-                raise _refuse(source, f"joint '{name}' has {attribute} = {value:g}; the plant models joint friction itself (msk:tau_s, msk:tau_c, msk:mu_v ...), so MuJoCo's would count twice", hint=True)
+                raise _refuse(
+                    source, f"joint '{name}' has {attribute} = {value:g}; the plant models joint friction itself (msk:tau_s, msk:tau_c, msk:mu_v ...), so MuJoCo's would count twice", hint=True
+                )
     for b in range(1, model.nbody):
         if model.body_dofnum[b] > 0 and model.body_mass[b] <= 0.0:
             raise _refuse(source, f"body '{model.body(b).name}' moves but has no mass; give it an <inertial> or a geom with mass")
@@ -430,7 +454,9 @@ def _validate_model(model, source: str) -> None:
             raise _refuse(source, f"tendon '{name}' has a range (limit); tendon limits are not modelled", hint=True)
         for attribute, field in (("stiffness", model.tendon_stiffness), ("damping", model.tendon_damping), ("frictionloss", model.tendon_frictionloss), ("armature", model.tendon_armature)):
             if np.any(field[t] != 0.0):
-                raise _refuse(source, f"tendon '{name}' has {attribute} = {float(np.ravel(field[t])[0]):g}; the plant models the muscle's spring and tendon friction itself (msk:K, msk:mu_c ...)", hint=True)
+                raise _refuse(
+                    source, f"tendon '{name}' has {attribute} = {float(np.ravel(field[t])[0]):g}; the plant models the muscle's spring and tendon friction itself (msk:K, msk:mu_c ...)", hint=True
+                )
 
 
 def _asset_files(path: Path, source: str) -> dict[str, bytes]:
@@ -469,34 +495,35 @@ def _asset_files(path: Path, source: str) -> dict[str, bytes]:
 def _first_line(error: Exception) -> str:
     return " ".join(str(error).split())
 
-def _overrides(model, source: str, muscle_names, joints) -> tuple[dict, dict]:
+
+def _overrides(model, source: str, muscle_names, joints) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray], dict[str, Any]]:
     """Parameters of the file: reference defaults, then ``msk:NAME``, then ``msk:NAME:ELEMENT``."""
     info = RigParameters.field_info()
     default = RigParameters()
     m, nv = model.ntendon, model.nv
     muscle = {k: np.full(m, float(getattr(default, k))) for k in MUSCLE_FIELDS}
     friction = {k: np.full(nv, float(getattr(default, k))) for k in JOINT_FRICTION_FIELDS}
-    tendon = {"tendon_friction": default.tendon_friction, "l_dot_eps": default.l_dot_eps}
+    tendon: dict[str, Any] = {"tendon_friction": default.tendon_friction, "l_dot_eps": default.l_dot_eps}
     joint_dofs = {j.name: range(j.dof, j.dof + j.nv) for j in joints}
     entries = []
     for k in range(model.nnumeric):
         name = model.numeric(k).name
         if not name.startswith(_PREFIX):
             continue
-        parts = name[len(_PREFIX):].split(":")
+        parts = name[len(_PREFIX) :].split(":")
         field = parts[0]
         if field in ("tendon_friction", "l_dot_eps") and len(parts) == 1:
             data = model.numeric_data[model.numeric_adr[k] : model.numeric_adr[k] + model.numeric_size[k]]
             try:
                 tendon[field] = check_tendon_friction(data[0]) if field == "tendon_friction" else check_range(name, data[0], info[field]["range"], info[field]["unit"])
             except (ValueError, IndexError) as error:
-                raise _refuse(source, f"<numeric name=\"{name}\">: {error}") from None
+                raise _refuse(source, f'<numeric name="{name}">: {error}') from None
             continue
         if field not in MUSCLE_FIELDS + JOINT_FRICTION_FIELDS or len(parts) > 2:
-            raise _refuse(source, f"unknown parameter <numeric name=\"{name}\">; known: msk:NAME or msk:NAME:ELEMENT with NAME one of {', '.join(MUSCLE_FIELDS + JOINT_FRICTION_FIELDS)}")
+            raise _refuse(source, f'unknown parameter <numeric name="{name}">; known: msk:NAME or msk:NAME:ELEMENT with NAME one of {", ".join(MUSCLE_FIELDS + JOINT_FRICTION_FIELDS)}')
         data = model.numeric_data[model.numeric_adr[k] : model.numeric_adr[k] + model.numeric_size[k]]
         if data.size != 1:
-            raise _refuse(source, f"<numeric name=\"{name}\"> must hold one number, got {data.size}")
+            raise _refuse(source, f'<numeric name="{name}"> must hold one number, got {data.size}')
         try:
             value = check_range(name, data[0], info[field]["range"], info[field]["unit"])
         except ValueError as error:
@@ -522,7 +549,7 @@ def _overrides(model, source: str, muscle_names, joints) -> tuple[dict, dict]:
     return muscle, friction, tendon
 
 
-def load_rig(rig: "str | Path | Rig", check_home: bool = True) -> Rig:
+def load_rig(rig: str | Path | Rig, check_home: bool = True) -> Rig:
     """Load a rig: ``"paper"`` or ``"arm"`` (shipped with the package), or the path of an MJCF file.
 
     ``check_home`` refuses a home pose that the muscles cannot hold (the FMUs skip it for the

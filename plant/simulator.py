@@ -18,7 +18,7 @@ from .parameters import TENDON_FRICTION, RigParameters
 from .rig import Rig, load_rig, stable_substeps
 from .statics import rig_pretension
 
-__all__ = ["Plant", "PlantDiverged", "check_alpha", "check_pose", "DEFAULT_STEP"]
+__all__ = ["DEFAULT_STEP", "Plant", "PlantDiverged", "check_alpha", "check_pose"]
 
 #: The communication step (s) the default number of substeps is chosen for: the plant's 1 kHz.
 DEFAULT_STEP = 1e-3
@@ -97,7 +97,16 @@ class Plant:
         self.substeps = max(2, stable_substeps(DEFAULT_STEP, self.friction_rate)) if substeps is None else int(substeps)
         drive = rig.drive
         self._nq, self._nv, self._m = rig.nq, rig.nv, rig.n_muscles
-        muscle = {"K": drive.K, "K_nl": drive.K_nl, "r_s": drive.r_s, "mu_c": drive.mu_c, "motor_damping": drive.motor_damping, "r_s_over_J_T": drive.r_s / drive.J_T, "g2": drive.g2, "V_max": drive.V_max}
+        muscle = {
+            "K": drive.K,
+            "K_nl": drive.K_nl,
+            "r_s": drive.r_s,
+            "mu_c": drive.mu_c,
+            "motor_damping": drive.motor_damping,
+            "r_s_over_J_T": drive.r_s / drive.J_T,
+            "g2": drive.g2,
+            "V_max": drive.V_max,
+        }
         muscle |= {"tendon_mode": TENDON_FRICTION[rig.tendon_friction], "l_dot_eps": rig.l_dot_eps}
         friction = rig.joint_friction
         self._kernel = KernelPlant(rig, [np.broadcast_to(muscle[name], (rig.n_muscles,)) for name in MUSCLE_ROWS], [friction[name] for name in FRICTION_ROWS])
@@ -257,4 +266,3 @@ class Plant:
         if status == 2:
             raise PlantDiverged(f"the plant state became non-finite at t = {self.time + h:g} s (diverged)")
         self.time += h
-

@@ -64,7 +64,7 @@ class SphericalJoint:
         self.g_world = np.array([0.0, 0.0, -float(g)])
 
     @classmethod
-    def from_parameters(cls, params) -> "SphericalJoint":
+    def from_parameters(cls, params) -> SphericalJoint:
         """The joint of a :class:`~plant.parameters.RigParameters`."""
         return cls(params.H, params.m, params.c, params.g)
 

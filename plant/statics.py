@@ -12,7 +12,7 @@ from .muscles import muscle_jacobian
 from .parameters import RigParameters
 from .skeleton import SphericalJoint
 
-__all__ = ["minimum_norm_forces", "static_pretension", "rig_pretension", "check_pose_holdable", "HOLDING_SHARE", "drive_force_limit", "holding_forces", "Shortfall", "torque_shortfall"]
+__all__ = ["HOLDING_SHARE", "Shortfall", "check_pose_holdable", "drive_force_limit", "holding_forces", "minimum_norm_forces", "rig_pretension", "static_pretension", "torque_shortfall"]
 
 #: Share of a drive's voltage limit that holding a pose at rest may take: the rest is the controllers'
 #: headroom for motion, friction and disturbances (docs/rigs.md, "Any robot: rigs in MJCF": "Feasible before it runs").
@@ -97,10 +97,7 @@ def static_pretension(skeleton: SphericalJoint, alpha: np.ndarray, params: RigPa
     transmission = float(tendon_transmission(1.0, params))  # at rest: 1 - mu_c (loss) or 1 (coulomb)
     f_link = minimum_norm_forces(L, tau, transmission * params.f_min)
     if f_link is None:
-        raise ValueError(
-            f"no muscle forces >= f_min = {params.f_min} N hold the link at pose alpha = {np.round(alpha, 6).tolist()}; "
-            "the muscles cannot balance gravity there"
-        )
+        raise ValueError(f"no muscle forces >= f_min = {params.f_min} N hold the link at pose alpha = {np.round(alpha, 6).tolist()}; the muscles cannot balance gravity there")
     return f_link / transmission
 
 

@@ -21,9 +21,7 @@ class LoggedSlave:
         self.md = read_model_description(fmu)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.messages: list[str] = []
-        self.slave = FMU2Slave(
-            guid=self.md.guid, unzipDirectory=unzip_dir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name
-        )
+        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=unzip_dir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name)
         self._callbacks = logging_callbacks(self.messages)
         self.slave.instantiate(callbacks=self._callbacks, loggingOn=True)
 

@@ -60,5 +60,5 @@ def chain_rig(links: list[Link], upright: bool = False, K: float = 5000.0, ball_
     spatial = "".join(f'<spatial name="{name}" width="0.001">' + "".join(f'<site site="{p}"/>' for p in path) + "</spatial>" for name, path in tendons)
     return (
         f'<mujoco model="chain"><compiler angle="radian"/><option gravity="0 0 -9.81"/><custom><numeric name="msk:K" data="{K:.6g}"/></custom>'
-        f'<worldbody>{"".join(world)}{text}</worldbody><tendon>{spatial}</tendon></mujoco>'
+        f"<worldbody>{''.join(world)}{text}</worldbody><tendon>{spatial}</tendon></mujoco>"
     )

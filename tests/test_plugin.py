@@ -5,7 +5,7 @@ import pytest
 
 from cosim.testing import assert_metrics, assert_trajectory_close
 
-CHECKS = '''
+CHECKS = """
 import numpy as np
 from cosim.testing import assert_trajectory_close
 
@@ -24,7 +24,7 @@ def test_outside_the_band():
     result = reference()
     result["x"][120:] += 1.0
     assert_trajectory_close(result, reference(), rtol=0.1)
-'''
+"""
 
 
 def test_trajectory_assertion_passes_inside_the_band_and_names_the_first_exit(pytester):
@@ -34,7 +34,7 @@ def test_trajectory_assertion_passes_inside_the_band_and_names_the_first_exit(py
     outcome.stdout.fnmatch_lines(["*x leaves the band first at t = 0.6 s: * not in [[]*, *[]] (81 samples outside)*"])
 
 
-CLEANUP = '''
+CLEANUP = """
 import pytest
 
 made = []
@@ -45,7 +45,7 @@ def test_fails_after_making_a_system(cosim_system):
 
 def test_the_failed_tests_system_was_freed():
     assert made and not any(i.alive for i in made[0].master.instances)
-'''
+"""
 
 
 def test_cosim_system_frees_its_instances_when_the_test_fails(pytester, fmu_dir):

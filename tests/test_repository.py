@@ -94,7 +94,7 @@ def test_the_docs_plain_fmpy_master_runs(fmu_dir, tmp_path):
     (tmp_path / "example.py").write_text(code)
     done = subprocess.run([sys.executable, "example.py"], cwd=tmp_path, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
-    alpha1, omega1, f1 = eval(done.stdout.strip())
+    alpha1, _omega1, f1 = eval(done.stdout.strip())
     assert 0.99 < alpha1 < 1.0 and f1 > 10.0  # the extra volt on muscle 1 pulled the link
 
 

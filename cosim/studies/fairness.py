@@ -90,20 +90,33 @@ def reference_results(study: dict, references: Sequence[tuple[str, str, str, dic
     out = []
     for (label, friction, loop, gains), rows in zip(references, runs):
         rows = [_finished(r) for r in rows]
-        held = rows[len(TRAIN_SEEDS):]
+        held = rows[len(TRAIN_SEEDS) :]
         entry = {"label": label, "friction": friction, "loop": loop, "gains": gains, "budget": None, "mean_error": None, "study_best": None, "ratio": None}
         fits = [b for b in study["budgets"] if admissible(rows, b)]
         if fits:
             errors = [r["mean_error"] for r in held]
             best = study["best"][f"{friction}-{loop}"][study["budgets"].index(fits[0])]["best"]
-            entry.update(budget=fits[0], mean_error=float(np.mean(errors)), min_error=float(np.min(errors)), max_error=float(np.max(errors)), voltage_noise=float(max(r["voltage_noise"] for r in rows)))
+            entry.update(
+                budget=fits[0], mean_error=float(np.mean(errors)), min_error=float(np.min(errors)), max_error=float(np.max(errors)), voltage_noise=float(max(r["voltage_noise"] for r in rows))
+            )
             if best is not None:
                 entry.update(study_best=best["mean_error"], ratio=best["mean_error"] / entry["mean_error"])
         out.append(entry)
     return out
 
 
-def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, scheduler=None, workers: int = 2, log=print, rig: str = "paper", trials: int | None = None, max_trials: int | None = None, minutes: float | None = None, references: Sequence[tuple[str, str, str, dict]] = REFERENCES) -> dict:
+def fairness_study(
+    out: str | Path = "docs/fairness",
+    quick: bool = False,
+    scheduler=None,
+    workers: int = 2,
+    log=print,
+    rig: str = "paper",
+    trials: int | None = None,
+    max_trials: int | None = None,
+    minutes: float | None = None,
+    references: Sequence[tuple[str, str, str, dict]] = REFERENCES,
+) -> dict:
     """Each controller at its best under noise, by budget: CFC, DSC (low friction) and DSC, adaptive DSC (high friction).
 
     Two independent searches per pair (sampler seeds 0 and 1), ``trials`` each (default 300;
@@ -124,7 +137,9 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
     budgets = BUDGETS[1::2] if quick else BUDGETS
     out = Path(out)
     storage = _storage(out / "fairness.journal")
-    searches = {(f, l, seed): Search(f"{f}-{l}-seed{seed}-{stop_time:g}s", SPACES[l], storage, seed, _defaults(l, rig), startup=min(20, n_trials // 2), budgets=budgets) for f, l in PAIRS for seed in (0, 1)}
+    searches = {
+        (f, l, seed): Search(f"{f}-{l}-seed{seed}-{stop_time:g}s", SPACES[l], storage, seed, _defaults(l, rig), startup=min(20, n_trials // 2), budgets=budgets) for f, l in PAIRS for seed in (0, 1)
+    }
     for (f, l, seed), search in searches.items():
         if search.inherited and log:
             log(f"{f} {l} search {seed}: {search.done} trials taken over from {search.inherited}")
@@ -147,7 +162,7 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
         search_time = time.perf_counter() - start
         picks = {key: {b: s.candidates(b, 2) for b in budgets} for key, s in searches.items()}
         unique = {}
-        for (friction, loop, seed), by_budget in picks.items():
+        for (friction, loop, _seed), by_budget in picks.items():
             for gains in (g for gs in by_budget.values() for g in gs):
                 unique.setdefault((friction, loop, json.dumps(gains, sort_keys=True)), gains)
         keys = list(unique)
@@ -158,7 +173,19 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
         client.close()
         if cluster is not None:
             cluster.close()
-    study = {"budgets": list(budgets), "trials_per_search": n_trials, "max_trials": max_trials, "search_stopped": stopped, "training_agreement": {f"{f}-{l}": training_agreement(searches, (f, l), budgets) for f, l in PAIRS}, "train_seeds": list(TRAIN_SEEDS), "held_out_seeds": list(HELD_OUT_SEEDS), "stop_time": stop_time, "quick": quick, "searches": {}, "best": {}}
+    study = {
+        "budgets": list(budgets),
+        "trials_per_search": n_trials,
+        "max_trials": max_trials,
+        "search_stopped": stopped,
+        "training_agreement": {f"{f}-{l}": training_agreement(searches, (f, l), budgets) for f, l in PAIRS},
+        "train_seeds": list(TRAIN_SEEDS),
+        "held_out_seeds": list(HELD_OUT_SEEDS),
+        "stop_time": stop_time,
+        "quick": quick,
+        "searches": {},
+        "best": {},
+    }
     for (friction, loop, seed), search in searches.items():
         entry = {"trials": search.done, "inherited": search.inherited, "inherited_trials": search.inherited_trials, "points": [], "convergence": {f"{b:g}": search.best_so_far(b) for b in budgets}}
         for b in budgets:
@@ -169,8 +196,14 @@ def fairness_study(out: str | Path = "docs/fairness", quick: bool = False, sched
                 if admissible(runs, b):
                     errors = [r["mean_error"] for r in runs]
                     chosen = {
-                        "budget": b, "gains": gains, "mean_error": float(np.mean(errors)), "min_error": float(np.min(errors)), "max_error": float(np.max(errors)),
-                        "voltage_noise": float(max(r["voltage_noise"] for r in runs)), "peak": float(max(r["max_effort"] for r in runs)), "on_bound": on_bound(gains, SPACES[loop]),
+                        "budget": b,
+                        "gains": gains,
+                        "mean_error": float(np.mean(errors)),
+                        "min_error": float(np.min(errors)),
+                        "max_error": float(np.max(errors)),
+                        "voltage_noise": float(max(r["voltage_noise"] for r in runs)),
+                        "peak": float(max(r["max_effort"] for r in runs)),
+                        "on_bound": on_bound(gains, SPACES[loop]),
                     }
                     break
                 failed.append(gains)
@@ -276,7 +309,8 @@ def _report(study) -> str:
         f"A gain set is admissible at a budget when every run is stable (mean error < {UNSTABLE:g} rad), its voltage noise is within the budget and its peak |v| is at most {PEAK_LIMIT:g} V, on the training and on the held-out seeds.",
         f"Wall time {study['wall_time_s']:.0f} s on this machine (Dask, two workers), {study['search_time_s']:.0f} s of it searching.",
         f"Each search ran at least {study['trials_per_search']} trials; a pair whose two searches still disagreed on their training bests got {EXTEND} more at a time, up to {study['max_trials']}; the search ended by: {study['search_stopped']}. Trials per search: "
-        + ", ".join(f"{LABELS[f, l]} {' / '.join(str(study['searches'][f'{f}-{l}-{seed}']['trials']) for seed in (0, 1))}" for f, l in PAIRS) + ".",
+        + ", ".join(f"{LABELS[f, l]} {' / '.join(str(study['searches'][f'{f}-{l}-{seed}']['trials']) for seed in (0, 1))}" for f, l in PAIRS)
+        + ".",
         "",
         "![fairness](fairness.png)",
         "",
@@ -307,25 +341,37 @@ def _report(study) -> str:
         return text + ("" if row["agree"] is None else (" (agree)" if row["agree"] else " (**differ**)"))
 
     for k, b in enumerate(budgets):
-        lines.append(f"| {b:g} | " + " | ".join(pair(best[f'{f}-{l}'][k]) for f, l in PAIRS) + " |")
+        lines.append(f"| {b:g} | " + " | ".join(pair(best[f"{f}-{l}"][k]) for f, l in PAIRS) + " |")
     if study.get("references"):
-        lines += ["", "## Sets found by other searches, on the same seeds", "",
-                  "Each set counts at the smallest budget where it is admissible on all six seeds; the last column is the study's held-out best there over the set's held-out mean (below 1: the study found better).", "",
-                  "| set | pair | budget (V) | held-out mean error (rad) | voltage noise (V) | study's best (rad) | study / set |", "| --- | --- | --- | --- | --- | --- | --- |"]
+        lines += [
+            "",
+            "## Sets found by other searches, on the same seeds",
+            "",
+            "Each set counts at the smallest budget where it is admissible on all six seeds; the last column is the study's held-out best there over the set's held-out mean (below 1: the study found better).",
+            "",
+            "| set | pair | budget (V) | held-out mean error (rad) | voltage noise (V) | study's best (rad) | study / set |",
+            "| --- | --- | --- | --- | --- | --- | --- |",
+        ]
         for r in study["references"]:
             if r["budget"] is None:
                 lines.append(f"| {r['label']} | {LABELS[r['friction'], r['loop']]} | none admissible | - | - | - | - |")
                 continue
             ratio = f"{r['ratio']:.2f}" if r["ratio"] is not None else "-"
             best_text = f"{r['study_best']:.5f}" if r["study_best"] is not None else "none"
-            lines.append(f"| {r['label']} | {LABELS[r['friction'], r['loop']]} | {r['budget']:g} | {r['mean_error']:.5f} [{r['min_error']:.5f}-{r['max_error']:.5f}] | {r['voltage_noise']:.3f} | {best_text} | {ratio} |")
+            lines.append(
+                f"| {r['label']} | {LABELS[r['friction'], r['loop']]} | {r['budget']:g} | {r['mean_error']:.5f} [{r['min_error']:.5f}-{r['max_error']:.5f}] | {r['voltage_noise']:.3f} | {best_text} | {ratio} |"
+            )
     lines += ["", "![convergence](convergence.png)", ""]
     taken = sorted({e.get("inherited_trials", 0) for e in study["searches"].values()} - {0})
     if taken:
-        lines += [f"Dotted lines: the first {' or '.join(map(str, taken))} trials of a search were taken over from an earlier study of the same pair (other objectives or a narrower space), their objectives recomputed from the runs they kept.", ""]
+        lines += [
+            f"Dotted lines: the first {' or '.join(map(str, taken))} trials of a search were taken over from an earlier study of the same pair (other objectives or a narrower space), their objectives recomputed from the runs they kept.",
+            "",
+        ]
     lines += ["## The chosen gains", ""]
     for f, l in PAIRS:
-        lines.append(f"- {LABELS[f, l]}: " + "; ".join(
-            f"{r['budget']:g} V: " + (", ".join(f"{k.partition('.')[2]} {v:.4g}" for k, v in r["best"]["gains"].items()) if r["best"] else "none") for r in best[f"{f}-{l}"]
-        ))
+        lines.append(
+            f"- {LABELS[f, l]}: "
+            + "; ".join(f"{r['budget']:g} V: " + (", ".join(f"{k.partition('.')[2]} {v:.4g}" for k, v in r["best"]["gains"].items()) if r["best"] else "none") for r in best[f"{f}-{l}"])
+        )
     return "\n".join(lines) + "\n"

@@ -15,7 +15,7 @@ from plant.parameters import FRICTION_PRESETS
 
 from .sweep import Point, sweep, write_sweep
 
-__all__ = ["MU_C", "TAU_S", "TAU_C_RATIO", "friction_study"]
+__all__ = ["MU_C", "TAU_C_RATIO", "TAU_S", "friction_study"]
 
 MU_C = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
 TAU_S = (0.005, 0.01, 0.02, 0.05, 0.08)  # includes both of the paper's presets (0.01 and 0.05)
@@ -23,7 +23,13 @@ TAU_C_RATIO = FRICTION_PRESETS["high"]["tau_c"] / FRICTION_PRESETS["high"]["tau_
 
 
 def friction_study(
-    out: str | Path = "results/friction", scheduler: str | None = None, workers: int = 2, stop_time: float = 15.0, quick: bool = False, log=print, rig: str = "paper",
+    out: str | Path = "results/friction",
+    scheduler: str | None = None,
+    workers: int = 2,
+    stop_time: float = 15.0,
+    quick: bool = False,
+    log=print,
+    rig: str = "paper",
     tendon_friction: str = "loss",
     resume: bool = False,
 ) -> list[dict]:

@@ -21,7 +21,7 @@ import numpy as np
 
 from plant.parameters import FRICTION_PRESETS
 
-__all__ = ["SCENARIOS", "PAPER", "reproduce", "Scenario"]
+__all__ = ["PAPER", "SCENARIOS", "Scenario", "reproduce"]
 
 #: The paper's mean position errors (rad), Section VI.
 PAPER = {"low": {"cfc": 0.052, "dsc": 0.004}, "high": {"cfc": 0.080, "dsc": 0.069, "adsc": 0.009}}
@@ -246,9 +246,9 @@ def _report(summary: dict, attribution: dict, stop_time: float, wall: float, ten
         "lifted and shrinks on the way back down (panels (c), (d)). Joint friction alone costs far less, and gives errors of the paper's order. So the paper's "
         "numbers are consistent with a much weaker effect of its tendon friction than eq. 58 read as a loss of `mu_c f`; the paper "
         "does not say how its Simulink model applied it.",
-        _effort_text(hv, ae, {k: m['mean_effort'] for k, m in summary['low'].items()}),
+        _effort_text(hv, ae, {k: m["mean_effort"] for k, m in summary["low"].items()}),
         f"- **The adaptive DSC does {'better' if e['high']['adsc'] < PAPER['high']['adsc'] else 'worse'} than the paper's** ({e['high']['adsc']:.4f} rad against 0.009). Its networks learn what "
-        "the loop needs, not the friction functions themselves (docs/controllers.md, \"Controllers and their default gains\").",
+        'the loop needs, not the friction functions themselves (docs/controllers.md, "Controllers and their default gains").',
         _tension_text(tensions),
         "",
         "## The rig",
@@ -267,7 +267,13 @@ def _readings_text(readings: dict, main: str) -> str:
     coulomb = {k: m["mean_error"] for k, m in readings["coulomb"].items()}
     cm = readings["coulomb"]
     paper = {"high-cfc": PAPER["high"]["cfc"], "high-dsc": PAPER["high"]["dsc"], "high-adsc": PAPER["high"]["adsc"]}
-    names = {"high-cfc": "high preset, CFC", "high-dsc": "high preset, DSC", "high-adsc": "high preset, adaptive DSC", "tendon-cfc": "tendon friction only, CFC", "tendon-dsc": "tendon friction only, DSC"}
+    names = {
+        "high-cfc": "high preset, CFC",
+        "high-dsc": "high preset, DSC",
+        "high-adsc": "high preset, adaptive DSC",
+        "tendon-cfc": "tendon friction only, CFC",
+        "tendon-dsc": "tendon friction only, DSC",
+    }
     rows = ["| run | loss: link gets (1 - mu_c) f | coulomb: f (1 + mu_c tanh(l_dot / l_dot_eps)) | paper |", "| --- | --- | --- | --- |"]
     rows += [f"| {names[k]} | {loss[k]:.4f} | {coulomb[k]:.4f} | {paper[k]:.3f} |" if k in paper else f"| {names[k]} | {loss[k]:.4f} | {coulomb[k]:.4f} | - |" for k in READINGS]
 
@@ -280,7 +286,7 @@ def _readings_text(readings: dict, main: str) -> str:
     lines = [
         "## Two readings of eq. 58 (tendon friction)",
         "",
-        "The paper calls its tendon friction \"Coulomb friction which depends only on the transmitted force\", `f_F = mu_c f`. "
+        'The paper calls its tendon friction "Coulomb friction which depends only on the transmitted force", `f_F = mu_c f`. '
         f"Read as a constant loss, the link always receives `(1 - mu_c) f`, at rest too; read as Coulomb friction against the tendon's sliding, a "
         "shortening muscle delivers `(1 - mu_c) f`, a lengthening one `(1 + mu_c) f`, and a muscle at rest `f` (`l_dot_eps` = 5 mm/s regularises the sign). "
         f"Mean error (rad), default gains, {'the main table above uses ' + main}:",
@@ -297,7 +303,8 @@ def _readings_text(readings: dict, main: str) -> str:
             "with `mu_c = 0.4` the muscles that lift the link against gravity are the shortening ones, and both readings take 40 % of their force "
             "while they lift; the loss reading also at rest. So the paper's Simulink model most likely applied a weaker tendon effect than "
             "`mu_c = 0.4` on the transmitted force, under either reading, or one the controllers partly saw (a friction on the measured side)."
-            if above else "The tendon-only runs stay below the paper's errors, so the remaining difference is in the joint part or the gains."
+            if above
+            else "The tendon-only runs stay below the paper's errors, so the remaining difference is in the joint part or the gains."
         ),
     ]
     if coulomb["tendon-dsc"] > coulomb["high-dsc"]:
@@ -334,7 +341,7 @@ def _effort_text(hv: dict, ae: dict, low: dict) -> str:
     if max(low.values()) / min(low.values()) <= 1.1:
         why += " At low friction the efforts agree closely."
     return (
-        f"{head} {why} In a noise-free simulation effort does not constrain the gains (docs/studies.md, \"A fair comparison under sensor noise\"); the comparison "
+        f'{head} {why} In a noise-free simulation effort does not constrain the gains (docs/studies.md, "A fair comparison under sensor noise"); the comparison '
         "under sensor noise and one voltage-noise budget is its own study."
     )
 
@@ -349,8 +356,7 @@ def _tension_text(tensions: dict) -> str:
         f"- **But its velocity error oscillates** (panel (e)): peaks of {t['peak_velocity_error']:.3f} rad/s at about "
         f"{t['dominant_frequency']:.1f} Hz, where a muscle runs out of tension: {slack} (force below 0.5 N). The tendon-friction "
         "estimate is added to the distributed forces after the QP (eq. 46), so it can take a muscle's demand below `f_min` and the "
-        "tendon goes slack; the link then loses that muscle's pull and rings. "
-        + (f"Slack muscles in other runs: {', '.join(others)}." if others else "No muscle goes slack in any other scenario.")
+        "tendon goes slack; the link then loses that muscle's pull and rings. " + (f"Slack muscles in other runs: {', '.join(others)}." if others else "No muscle goes slack in any other scenario.")
     )
 
 

@@ -16,13 +16,13 @@ import math
 import re
 import sys
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Sequence
 
 import numpy as np
 
-__all__ = ["Point", "grid_points", "sample_points", "parse_distribution", "sweep", "run_point", "as_table", "write_sweep", "read_journal", "SweepInterrupted", "METRICS"]
+__all__ = ["METRICS", "Point", "SweepInterrupted", "as_table", "grid_points", "parse_distribution", "read_journal", "run_point", "sample_points", "sweep", "write_sweep"]
 
 METRICS = ("mean_error", "rms_error", "max_error", "mean_velocity_error", "mean_effort", "max_effort", "voltage_noise", "qp_fallbacks")
 
@@ -74,7 +74,9 @@ def parse_distribution(text: str) -> Callable[[np.random.Generator], float]:
     return lambda rng: float(rng.normal(a, b))
 
 
-def sample_points(loop: str, samples: int, vary: dict[str, str], seed: int = 0, friction: str = "low", stop_time: float = 15.0, layout: str = "bank", rig: str = "paper", trajectory: str | None = None) -> list[Point]:
+def sample_points(
+    loop: str, samples: int, vary: dict[str, str], seed: int = 0, friction: str = "low", stop_time: float = 15.0, layout: str = "bank", rig: str = "paper", trajectory: str | None = None
+) -> list[Point]:
     """``samples`` random points, each parameter drawn from its distribution with one seeded generator."""
     if samples < 1:
         raise ValueError(f"samples must be >= 1, got {samples}")
@@ -217,6 +219,7 @@ def sweep(
     stop: list[int] = []
     handlers = {}
     if threading.current_thread() is threading.main_thread():
+
         def request(signum, frame):
             stop.append(signum)
             raise KeyboardInterrupt

@@ -58,7 +58,15 @@ SPACES: dict[str, dict[str, tuple[float, float]]] = {
     "cfc": {"cfc.P": (1.0, 1e5), "cfc.D": (0.3, 1e3), "muscles.kp": (0.01, 100.0), "muscles.ki": (0.01, 1e3), "cfc.T_omega": (1e-4, 1.0), "muscles.T_f": (1e-5, 0.5)},
     "dsc": {"dsc.Lambda1": (0.3, 1e3), "dsc.K_d": (0.3, 1e4), "muscles.Lambda2": (0.05, 1e4), "muscles.Lambda3": (0.5, 1e4), "muscles.mu1": (1e-4, 10.0), "muscles.mu2": (1e-4, 10.0)},
     # K_d down to 1e-3 and r_dead down to 1e-7: the 200-trial study's bests sat on the earlier bounds 0.3 and 1e-4.
-    "adsc": {"adsc.Lambda1": (0.3, 1e3), "adsc.K_d": (1e-3, 1e4), "muscles.Lambda2": (0.05, 1e4), "muscles.Lambda3": (0.5, 1e4), "muscles.mu1": (1e-4, 10.0), "muscles.mu2": (1e-4, 10.0), "adsc.r_dead": (1e-7, 1.0)},
+    "adsc": {
+        "adsc.Lambda1": (0.3, 1e3),
+        "adsc.K_d": (1e-3, 1e4),
+        "muscles.Lambda2": (0.05, 1e4),
+        "muscles.Lambda3": (0.5, 1e4),
+        "muscles.mu1": (1e-4, 10.0),
+        "muscles.mu2": (1e-4, 10.0),
+        "adsc.r_dead": (1e-7, 1.0),
+    },
 }
 
 
@@ -166,7 +174,9 @@ class Search:
 
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         sampler = optuna.samplers.TPESampler(seed=self.seed, multivariate=True, constant_liar=True, n_startup_trials=self.startup)
-        self.study = optuna.create_study(study_name=f"{self.name}@{space_tag(self.space, self.budgets)}", storage=self.storage, directions=["minimize", "minimize"], sampler=sampler, load_if_exists=True)
+        self.study = optuna.create_study(
+            study_name=f"{self.name}@{space_tag(self.space, self.budgets)}", storage=self.storage, directions=["minimize", "minimize"], sampler=sampler, load_if_exists=True
+        )
         known = self.study.get_trials(deepcopy=False)
         self._pending = [t for t in known if t.state == TrialState.RUNNING]
         if self.storage is not None and not known:
@@ -184,7 +194,10 @@ class Search:
         from optuna.trial import TrialState
 
         names = [n for n in optuna.get_all_study_names(self.storage) if n != self.study.study_name and (n == self.name or n.startswith(self.name + "@"))]
-        fits = lambda t: set(t.params) == set(self.space) and all(self.space[k][0] <= v <= self.space[k][1] for k, v in t.params.items())
+
+        def fits(t):
+            return set(t.params) == set(self.space) and all(self.space[k][0] <= v <= self.space[k][1] for k, v in t.params.items())
+
         sources = [[t for t in optuna.load_study(study_name=n, storage=self.storage).trials if t.state in (TrialState.COMPLETE, TrialState.FAIL) and "runs" in t.user_attrs and fits(t)] for n in names]
         if not any(sources):
             return
@@ -193,7 +206,11 @@ class Search:
         for t in sorted(sources[k], key=lambda t: t.number):
             s = _summary(t.user_attrs["runs"])
             if s["ok"]:
-                copies.append(optuna.trial.create_trial(params=t.params, distributions=distributions, values=objectives(s, self.budgets), user_attrs={"runs": t.user_attrs["runs"]}, constraints=constraints(s, self.budgets, self.peak)))
+                copies.append(
+                    optuna.trial.create_trial(
+                        params=t.params, distributions=distributions, values=objectives(s, self.budgets), user_attrs={"runs": t.user_attrs["runs"]}, constraints=constraints(s, self.budgets, self.peak)
+                    )
+                )
             else:
                 copies.append(optuna.trial.create_trial(state=TrialState.FAIL, params=t.params, distributions=distributions, user_attrs={"runs": t.user_attrs["runs"]}))
         self.study.add_trials(copies)
@@ -263,7 +280,6 @@ class Search:
 NOISE = {"plant.noise_force": 0.1, "plant.noise_omega": 0.005, "plant.noise_orientation": 0.001, "plant.noise_spindle": 0.05}
 
 
-
 def _evaluate_all(requests: list[tuple[str, str, dict, Sequence[int]]], stop_time: float, client, rig: str = "paper") -> list[list[dict]]:
     """Run every ``(loop, friction, gains, seeds)`` on Dask at once (bank layout); return the metrics per seed of each."""
     from .sweep import Point, sweep
@@ -315,7 +331,19 @@ def screen(loop: str, friction: str, gains: dict, rig: str = "paper", stop_time:
     return None if result.stable else result.reason()
 
 
-def tune(loop: str, friction: str, budget: float | None = None, out: str | Path | None = None, scheduler=None, workers: int = 2, stop_time: float = 15.0, samples: int = 24, rounds: int = 2, log=print, rig: str = "paper") -> dict:
+def tune(
+    loop: str,
+    friction: str,
+    budget: float | None = None,
+    out: str | Path | None = None,
+    scheduler=None,
+    workers: int = 2,
+    stop_time: float = 15.0,
+    samples: int = 24,
+    rounds: int = 2,
+    log=print,
+    rig: str = "paper",
+) -> dict:
     """The best gains of ``loop`` on ``rig``: the least tracking error under sensor noise, within a voltage-noise budget (V) if one is given.
 
     With a budget a set is admissible as in the fair comparison (stable, within the budget, peak
@@ -397,13 +425,21 @@ def tune(loop: str, friction: str, budget: float | None = None, out: str | Path 
 def describe_tune(result: dict) -> str:
     """What ``cosim tune`` prints: the best set's held-out error beside the defaults', or why there is none."""
     d = result["defaults"]
-    lines = [f"defaults: mean error {d['mean_error']:.4g} rad, voltage noise {d['voltage_noise']:.3g} V on the held-out seeds" if d["mean_error"] is not None else "defaults: lost their trajectory (or failed) on the held-out seeds"]
+    lines = [
+        f"defaults: mean error {d['mean_error']:.4g} rad, voltage noise {d['voltage_noise']:.3g} V on the held-out seeds"
+        if d["mean_error"] is not None
+        else "defaults: lost their trajectory (or failed) on the held-out seeds"
+    ]
     if result["gains"] is not None:
-        lines.append(f"best: mean error {result['mean_error']:.4g} rad, voltage noise {result['voltage_noise']:.3g} V on the held-out seeds: " + ", ".join(f"{k}={v:.4g}" for k, v in result["gains"].items()))
+        lines.append(
+            f"best: mean error {result['mean_error']:.4g} rad, voltage noise {result['voltage_noise']:.3g} V on the held-out seeds: " + ", ".join(f"{k}={v:.4g}" for k, v in result["gains"].items())
+        )
     else:
         lines.append(result["note"])
         found = result.get("least_error_found")
         if found:
-            lines.append(f"least error found: {found['mean_error']:.4g} rad at voltage noise {found['voltage_noise']:.3g} V (training seeds): " + ", ".join(f"{k}={v:.4g}" for k, v in found["gains"].items()))
+            lines.append(
+                f"least error found: {found['mean_error']:.4g} rad at voltage noise {found['voltage_noise']:.3g} V (training seeds): " + ", ".join(f"{k}={v:.4g}" for k, v in found["gains"].items())
+            )
     lines.append(f"{result['refused_by_check']} gain set(s) refused by cosim check before running")
     return "\n".join(lines)

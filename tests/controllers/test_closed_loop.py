@@ -37,7 +37,7 @@ def test_dsc_muscle_level_tracks_a_ten_newton_force_step_within_50_ms():
     muscle = DSCMuscle(params, DSCGains(), n=params.n_muscles)
     target = plant.f0.copy()
     target[0] += 10.0
-    for k in range(50):
+    for _k in range(50):
         v = muscle.step(target, np.zeros(5), plant.f, plant.theta_dot, 1e-3)
         plant.step(v, 1e-3)
     assert abs(plant.f[0] - target[0]) < 1.0  # within 10 % of the step after 50 ms

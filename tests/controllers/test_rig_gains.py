@@ -134,4 +134,3 @@ def test_a_light_finger_loses_the_adaptive_dsc_with_the_paper_rigs_learning_rate
     derived = run_direct("adsc", "low", 15.0, rig=rig, **rig_gains(rig).for_loop("adsc")).metrics()
     assert paper["diverged"] and paper["saturated_fraction"] > 0.1
     assert not derived["diverged"] and derived["mean_error"] < 0.1
-

@@ -49,11 +49,16 @@ def test_velocity_and_acceleration_are_the_derivatives_of_the_pose(tmp_path):
     rig = load_rig("arm")
     table = load_trajectory(rig, _write_table(tmp_path / "m.csv", rig, RigTrajectory(rig), np.linspace(0.0, 15.0, 16)))
     h = 1e-5
+    elbow = next(j for j in rig.joints if j.kind == "hinge")
+
+    def q(s: float) -> float:
+        return table.at(s)[0][elbow.qpos]
+
+    def qd(s: float) -> float:
+        return table.at(s)[1][elbow.dof]
+
     for t in (2.2, 6.9):
-        elbow = next(j for j in rig.joints if j.kind == "hinge")
-        q = lambda s: table.at(s)[0][elbow.qpos]  # noqa: E731
         assert table.at(t)[1][elbow.dof] == pytest.approx((q(t + h) - q(t - h)) / (2 * h), rel=1e-6, abs=1e-9)
-        qd = lambda s: table.at(s)[1][elbow.dof]  # noqa: E731
         assert table.at(t)[2][elbow.dof] == pytest.approx((qd(t + h) - qd(t - h)) / (2 * h), rel=1e-5, abs=1e-8)
 
 

@@ -1,5 +1,6 @@
 """The tuner on a synthetic problem, noise and the adaptive law's robustness, the fairness study's quick run."""
 
+import itertools
 import json
 import math
 
@@ -32,7 +33,7 @@ def test_the_search_finds_the_known_front_and_never_an_inadmissible_set():
     for budget in (0.2, 0.5):
         assert all(g["x"] / 10.0 <= budget for g in search.candidates(budget, 5))
     curve = search.best_so_far(0.2)
-    assert len(curve) == 60 and all(a[1] >= b[1] for a, b in zip(curve, curve[1:]))  # best so far never rises
+    assert len(curve) == 60 and all(a[1] >= b[1] for a, b in itertools.pairwise(curve))  # best so far never rises
     nothing = Search("none", {"x": (5.0, 100.0)}, seed=0, startup=2, budgets=(0.2, 0.5))
     nothing.step(synthetic, 5)
     assert nothing.candidates(0.2) == []  # nothing admissible: none returned, not the least bad
@@ -40,7 +41,7 @@ def test_the_search_finds_the_known_front_and_never_an_inadmissible_set():
 
 
 def test_a_widened_space_takes_over_the_trials_and_an_interrupted_batch_is_asked_again(tmp_path):
-    from cosim.studies.tune import _storage, objectives, _summary
+    from cosim.studies.tune import _storage, _summary, objectives
 
     storage = _storage(tmp_path / "journal")
     first = Search("s", {"x": (0.1, 100.0)}, storage, seed=3, startup=4)

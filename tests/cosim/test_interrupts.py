@@ -16,9 +16,7 @@ ROOT = Path(__file__).resolve().parent.parent.parent
 
 def start_run(args, tmp_path, fmu_dir):
     """``cosim run`` in a subprocess; returns it once its progress shows that the loop runs."""
-    process = subprocess.Popen(
-        [sys.executable, "-m", "cosim.cli", "run", *args, "--fmu-dir", str(fmu_dir)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
-    )
+    process = subprocess.Popen([sys.executable, "-m", "cosim.cli", "run", *args, "--fmu-dir", str(fmu_dir)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     while process.poll() is None and "%" not in process.stderr.readline():  # the progress line: the loop has started
         pass
     time.sleep(1.5)  # well inside the loop
@@ -30,7 +28,7 @@ def test_a_signal_stops_the_run_between_ticks_and_keeps_what_was_computed(fmu_di
     out = tmp_path / "run"
     process = start_run(["dsc", "--stop-time", "60", "--layout", "bank", "--out", str(out)], tmp_path, fmu_dir)
     process.send_signal(signum)
-    stdout, stderr = process.communicate(timeout=120)
+    _stdout, stderr = process.communicate(timeout=120)
     assert process.returncode == code, stderr[-2000:]
     assert "Traceback" not in stderr and "interrupted at t = " in stderr
     metrics = json.loads((out / "metrics.json").read_text())

@@ -9,7 +9,7 @@ from cosim.master import Master
 
 pytest.importorskip("libcosimpy")
 
-from cosim.osp import run_libcosim  # noqa: E402
+from cosim.osp import run_libcosim
 
 POSE = [f"plant.alpha[{k}]" for k in range(1, 5)] + [f"plant.omega[{k}]" for k in range(1, 4)]
 

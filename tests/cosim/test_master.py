@@ -21,7 +21,10 @@ def expected_chain(n_ticks: int, jacobi: bool):
     a multiple of the lcm of the two periods: counter -> gain every 6 ticks, gain -> integrator every 2.
     """
     h = 1e-3
-    n = lambda k: math.ceil(k / 3)  # counter steps at 0, 3, 6, ...: steps taken before tick k
+
+    def n(k):
+        return math.ceil(k / 3)  # counter steps at 0, 3, 6, ...: steps taken before tick k
+
     y, x = 0.0, 0.0
     gain_u, integrator_u = 0.0, 0.0  # transferred at initialisation: counter 0, gain 10 * 0
     rows = []
@@ -82,7 +85,7 @@ def test_a_failing_step_names_the_component_and_time_frees_everything_and_keeps_
 def test_missing_fmu_file_is_named(tiny_dir):
     system = chain()
     system.components[1].source = "Nope.fmu"
-    with pytest.raises(CosimError, match="component 'gain': FMU file 'Nope.fmu' not found"):
+    with pytest.raises(CosimError, match=r"component 'gain': FMU file 'Nope\.fmu' not found"):
         Master(system, tiny_dir)
 
 
@@ -96,11 +99,11 @@ def test_unknown_variable_in_a_connection_is_named_with_close_matches(tiny_dir):
 def test_an_input_connected_twice_and_an_output_used_as_input_are_refused(tiny_dir):
     system = chain()
     system.connections.append(Connection("counter", "t_end", "gain", "u"))
-    with pytest.raises(CosimError, match="input gain.u is connected twice"):
+    with pytest.raises(CosimError, match=r"input gain\.u is connected twice"):
         Master(system, tiny_dir)
     system = chain()
     system.connections.append(Connection("gain", "y", "counter", "n"))
-    with pytest.raises(CosimError, match="counter.n is a output, not an input"):
+    with pytest.raises(CosimError, match=r"counter\.n is a output, not an input"):
         Master(system, tiny_dir)
 
 

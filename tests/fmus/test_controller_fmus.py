@@ -38,7 +38,7 @@ def test_five_dscmuscle_instances_keep_independent_state(open_slave):
     for k in range(200):
         t = k * 1e-3
         for i, (s, law) in enumerate(zip(slaves, laws)):
-            u = dict(phi1=10.0 + i + np.sin(5 * t), phi2_ffw=0.3 * i, f=9.0 + i, theta_dot=0.1 * np.cos(3 * t))
+            u = {"phi1": 10.0 + i + np.sin(5 * t), "phi2_ffw": 0.3 * i, "f": 9.0 + i, "theta_dot": 0.1 * np.cos(3 * t)}
             s.set(u)
             s.slave.doStep(t, 1e-3)
             expected = law.step(*[np.array([u[n]]) for n in ("phi1", "phi2_ffw", "f", "theta_dot")], 1e-3)

@@ -56,8 +56,15 @@ def test_c_host_runs_the_fmu_like_fmpy_and_exits_cleanly(fmu_dir, arm_fmu_dir, h
     with zipfile.ZipFile(fmu) as z:
         z.extractall(unzipped)
     argv = [
-        str(host), str(unzipped), md.coSimulation.modelIdentifier, md.guid, repr(step), str(n),
-        ",".join(str(vr[k]) for k in inputs), ",".join(repr(v) for v in inputs.values()), ",".join(str(vr[k]) for k in outputs),
+        str(host),
+        str(unzipped),
+        md.coSimulation.modelIdentifier,
+        md.guid,
+        repr(step),
+        str(n),
+        ",".join(str(vr[k]) for k in inputs),
+        ",".join(repr(v) for v in inputs.values()),
+        ",".join(str(vr[k]) for k in outputs),
     ]
     done = subprocess.run(argv, env=host_environment(), capture_output=True, text=True, timeout=300, cwd=tmp_path)
     assert done.returncode == 0, done.stderr[-2000:]
@@ -89,7 +96,11 @@ def test_fmus_run_with_fmpy_simulate_in_a_venv_holding_only_their_requirements(f
         out = tmp_path / f"{fmu.parent.name}-{fmu.stem}.csv"
         done = subprocess.run(
             [str(venv / "bin" / "fmpy"), "simulate", str(fmu), "--stop-time", "1", "--output-file", str(out)],
-            capture_output=True, text=True, env=env, cwd=tmp_path, timeout=600,
+            capture_output=True,
+            text=True,
+            env=env,
+            cwd=tmp_path,
+            timeout=600,
         )
         assert done.returncode == 0, f"{fmu}: {done.stdout[-1000:]} {done.stderr[-2000:]}"
         rows = out.read_text().strip().splitlines()

@@ -6,7 +6,7 @@ import pytest
 from plant import Plant, RigParameters, SphericalJoint, muscle_jacobian, rk4_step, state_derivative, total_energy
 from plant import quaternion as quat
 
-FRICTIONLESS = dict(tau_s=0.0, tau_c=0.0, mu_v=0.0, mu_c=0.0)
+FRICTIONLESS = {"tau_s": 0.0, "tau_c": 0.0, "mu_v": 0.0, "mu_c": 0.0}
 
 
 def rotation_angle(a, b):
@@ -152,5 +152,5 @@ def test_an_unstable_coulomb_regularisation_is_refused_with_the_smallest_substep
     automatic = Plant(params)
     assert automatic.substeps > 2
     automatic.step(automatic.holding_voltage, 1e-3)
-    with pytest.raises(ValueError, match="tendon_friction must be 'loss' .1. or 'coulomb' .2."):
+    with pytest.raises(ValueError, match=r"tendon_friction must be 'loss' \(1\) or 'coulomb' \(2\)"):
         RigParameters(tendon_friction="sticky")

@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from controllers.workspace import margin
 from controllers.feasibility import InfeasibleTrajectory, check_trajectory, default_trajectory
+from controllers.workspace import margin
 from plant import RigFileError, import_mjcf, load_rig
 from plant.mjskeleton import MuJoCoSkeleton
 

@@ -26,12 +26,7 @@ def rotate_body(alpha, rotation_vector):
 def test_muscle_jacobian_matches_central_differences_of_lengths(alpha):
     L = muscle_jacobian(JOINT, alpha, PARAMS)
     eps = 1e-5
-    fd = np.column_stack(
-        [
-            (muscle_lengths(JOINT, rotate_body(alpha, eps * e), PARAMS) - muscle_lengths(JOINT, rotate_body(alpha, -eps * e), PARAMS)) / (2 * eps)
-            for e in np.eye(3)
-        ]
-    )
+    fd = np.column_stack([(muscle_lengths(JOINT, rotate_body(alpha, eps * e), PARAMS) - muscle_lengths(JOINT, rotate_body(alpha, -eps * e), PARAMS)) / (2 * eps) for e in np.eye(3)])
     assert np.max(np.abs(L - fd)) < 1e-7
 
 
@@ -51,9 +46,7 @@ def test_muscle_torque_is_the_sum_of_moments_of_the_muscle_forces(alpha):
 @pytest.mark.parametrize("alpha", random_poses(5, seed=3))
 def test_gravity_torque_is_the_gradient_of_the_potential_energy(alpha):
     eps = 1e-6
-    grad = [
-        (JOINT.potential_energy(rotate_body(alpha, eps * e)) - JOINT.potential_energy(rotate_body(alpha, -eps * e))) / (2 * eps) for e in np.eye(3)
-    ]
+    grad = [(JOINT.potential_energy(rotate_body(alpha, eps * e)) - JOINT.potential_energy(rotate_body(alpha, -eps * e))) / (2 * eps) for e in np.eye(3)]
     np.testing.assert_allclose(JOINT.gravity_torque(alpha), grad, atol=1e-8)
 
 

@@ -1,7 +1,5 @@
 """Rigs described in MJCF: loading and refusing files, the generic skeleton and plant on the arm."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -12,7 +10,7 @@ from plant.mjcf import paper_mjcf
 from plant.rig import RIGS
 
 ARM = load_rig("arm")
-FRICTIONLESS = dict(tau_s=0.0, tau_c=0.0, mu_v=0.0, mu_c=0.0)
+FRICTIONLESS = {"tau_s": 0.0, "tau_c": 0.0, "mu_v": 0.0, "mu_c": 0.0}
 
 
 def random_poses(rig, n, seed=0):
@@ -65,9 +63,7 @@ def test_muscle_jacobian_matches_finite_differences_of_tendon_lengths_on_the_arm
     eps = 1e-6
     for pose in random_poses(ARM, 20):
         L = skeleton.terms(pose).L
-        fd = np.column_stack(
-            [(skeleton.tendon_lengths(moved(ARM, pose, k, eps)) - skeleton.tendon_lengths(moved(ARM, pose, k, -eps))) / (2 * eps) for k in range(ARM.nv)]
-        )
+        fd = np.column_stack([(skeleton.tendon_lengths(moved(ARM, pose, k, eps)) - skeleton.tendon_lengths(moved(ARM, pose, k, -eps))) / (2 * eps) for k in range(ARM.nv)])
         np.testing.assert_allclose(L, fd, rtol=0, atol=1e-8)
 
 
@@ -121,8 +117,10 @@ def test_the_arms_pretension_is_feasible_along_the_trajectory_under_150_N(fricti
 
 
 def test_a_rig_file_can_override_parameters_for_the_rig_and_per_muscle(tmp_path):
-    text = RIGS["arm"].read_text().replace(
-        "<worldbody>", '<custom><numeric name="msk:K" data="4000"/><numeric name="msk:K:flexor" data="6000"/><numeric name="msk:tau_s:elbow" data="0.03"/></custom>\n  <worldbody>', 1
+    text = (
+        RIGS["arm"]
+        .read_text()
+        .replace("<worldbody>", '<custom><numeric name="msk:K" data="4000"/><numeric name="msk:K:flexor" data="6000"/><numeric name="msk:tau_s:elbow" data="0.03"/></custom>\n  <worldbody>', 1)
     )
     path = tmp_path / "mine.xml"
     path.write_text(text)
@@ -151,7 +149,11 @@ BAD_FILES = {
     "a free joint": ('<joint name="shoulder" type="ball"/>', '<freejoint name="shoulder"/>', "joint 'shoulder' is a free joint"),
     "a slide joint": ('<joint name="elbow" type="hinge" axis="0 -1 0"/>', '<joint name="elbow" type="slide" axis="0 -1 0"/>', "joint 'elbow' is a slide joint"),
     "a joint frictionloss": ('<joint name="elbow" type="hinge" axis="0 -1 0"/>', '<joint name="elbow" type="hinge" axis="0 -1 0" frictionloss="0.1"/>', "joint 'elbow' has frictionloss"),
-    "a joint damping": ('<joint name="elbow" type="hinge" axis="0 -1 0"/>', '<joint name="elbow" type="hinge" axis="0 -1 0" damping="0.1"/>', "joint 'elbow' has damping = 0.1; the plant models joint friction itself (msk:tau_s, msk:tau_c, msk:mu_v ...), so MuJoCo's would count twice; cosim import-rig FILE --out RIG.xml translates a published model"),
+    "a joint damping": (
+        '<joint name="elbow" type="hinge" axis="0 -1 0"/>',
+        '<joint name="elbow" type="hinge" axis="0 -1 0" damping="0.1"/>',
+        "joint 'elbow' has damping = 0.1; the plant models joint friction itself (msk:tau_s, msk:tau_c, msk:mu_v ...), so MuJoCo's would count twice; cosim import-rig FILE --out RIG.xml translates a published model",
+    ),
     "a body without mass": ('<inertial pos="0 0 -0.125" mass="0.5" diaginertia="0.002717 0.002717 0.000225"/>', "", "forearm"),
     "a tendon stiffness": ('<spatial name="flexor" width="0.002">', '<spatial name="flexor" width="0.002" stiffness="100">', "tendon 'flexor' has stiffness"),
     "an unknown msk parameter": ("<worldbody>", '<custom><numeric name="msk:Kx" data="1"/></custom><worldbody>', 'unknown parameter <numeric name="msk:Kx">'),
@@ -203,8 +205,15 @@ def test_an_unknown_rig_name_is_refused():
 def test_a_muscle_wrapping_over_a_geom_has_the_jacobian_of_its_wrapped_length(tmp_path):
     # the extensor wraps over a cylinder at the elbow (axis along the hinge): MuJoCo computes the path
     text = RIGS["arm"].read_text()
-    text = text.replace('<site name="i_flexor"', '<geom name="trochlea" type="cylinder" size="0.028 0.03" quat="0.7071068 0.7071068 0 0" contype="0" conaffinity="0" mass="0"/>\n        <site name="side_elbow" pos="-0.05 0 0" size="0.004"/>\n        <site name="i_flexor"', 1)
-    text = text.replace('<spatial name="extensor" width="0.002"><site site="o_extensor"/><site site="i_extensor"/></spatial>', '<spatial name="extensor" width="0.002"><site site="o_extensor"/><geom geom="trochlea" sidesite="side_elbow"/><site site="i_extensor"/></spatial>')
+    text = text.replace(
+        '<site name="i_flexor"',
+        '<geom name="trochlea" type="cylinder" size="0.028 0.03" quat="0.7071068 0.7071068 0 0" contype="0" conaffinity="0" mass="0"/>\n        <site name="side_elbow" pos="-0.05 0 0" size="0.004"/>\n        <site name="i_flexor"',
+        1,
+    )
+    text = text.replace(
+        '<spatial name="extensor" width="0.002"><site site="o_extensor"/><site site="i_extensor"/></spatial>',
+        '<spatial name="extensor" width="0.002"><site site="o_extensor"/><geom geom="trochlea" sidesite="side_elbow"/><site site="i_extensor"/></spatial>',
+    )
     path = tmp_path / "wrapped.xml"
     path.write_text(text)
     rig = load_rig(path)
@@ -239,5 +248,8 @@ def test_point_jacobians_of_the_forearm_match_finite_differences():
     eps = 1e-6
     for pose in random_poses(ARM, 5, seed=8):
         J = skeleton.point_jacobians(pose, "forearm", points)
-        fd = np.stack([(skeleton.point_positions(moved(ARM, pose, k, eps), "forearm", points) - skeleton.point_positions(moved(ARM, pose, k, -eps), "forearm", points)) / (2 * eps) for k in range(ARM.nv)], axis=-1)
+        fd = np.stack(
+            [(skeleton.point_positions(moved(ARM, pose, k, eps), "forearm", points) - skeleton.point_positions(moved(ARM, pose, k, -eps), "forearm", points)) / (2 * eps) for k in range(ARM.nv)],
+            axis=-1,
+        )
         np.testing.assert_allclose(J, fd, atol=1e-8)
