@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .tune import BUDGETS, HELD_OUT_SEEDS, PEAK_LIMIT, SPACES, TRAIN_SEEDS, UNSTABLE, Search, _defaults, _evaluate_all, _finished, _storage, admissible, on_bound
+from .tune import BUDGETS, HELD_OUT_SEEDS, PEAK_LIMIT, SPACES, TRAIN_SEEDS, UNSTABLE, Search, admissible, default_trial, evaluate_all, finished, journal_storage, on_bound
 
 __all__ = ["EXTEND", "PAIRS", "REFERENCES", "fairness_study", "reference_results", "reference_runs", "training_agreement", "write_report"]
 
@@ -59,8 +59,8 @@ def _search_until(searches: dict, n_trials: int, batch: int, stop_time: float, c
             return False
         owners = [(key, trial) for key, trials in asked.items() for trial in trials]
         requests = [(key[1], key[0], trial.params, TRAIN_SEEDS) for key, trial in owners]  # key: (friction, loop, seed)
-        for (key, trial), runs in zip(owners, _evaluate_all(requests, stop_time, client, rig)):
-            searches[key].tell(trial, [_finished(r) for r in runs])
+        for (key, trial), runs in zip(owners, evaluate_all(requests, stop_time, client, rig)):
+            searches[key].tell(trial, [finished(r) for r in runs])
         if log:
             log(", ".join(f"{f} {l} {seed}: {s.done}" for (f, l, seed), s in searches.items()) + f" trials, {time.perf_counter() - start:.0f} s")
 
@@ -78,7 +78,7 @@ def training_agreement(searches: dict, pair: tuple[str, str], budgets: Sequence[
 
 def reference_runs(references: Sequence[tuple[str, str, str, dict]], stop_time: float, client, rig: str = "paper") -> list[list[dict]]:
     """Run each reference set (label, friction, loop, gains) on the training and then the held-out seeds."""
-    return _evaluate_all([(loop, friction, gains, (*TRAIN_SEEDS, *HELD_OUT_SEEDS)) for _, friction, loop, gains in references], stop_time, client, rig)
+    return evaluate_all([(loop, friction, gains, (*TRAIN_SEEDS, *HELD_OUT_SEEDS)) for _, friction, loop, gains in references], stop_time, client, rig)
 
 
 def reference_results(study: dict, references: Sequence[tuple[str, str, str, dict]], runs: list[list[dict]]) -> list[dict]:
@@ -89,7 +89,7 @@ def reference_results(study: dict, references: Sequence[tuple[str, str, str, dic
     """
     out = []
     for (label, friction, loop, gains), rows in zip(references, runs):
-        rows = [_finished(r) for r in rows]
+        rows = [finished(r) for r in rows]
         held = rows[len(TRAIN_SEEDS) :]
         entry = {"label": label, "friction": friction, "loop": loop, "gains": gains, "budget": None, "mean_error": None, "study_best": None, "ratio": None}
         fits = [b for b in study["budgets"] if admissible(rows, b)]
@@ -136,9 +136,11 @@ def fairness_study(
     max_trials = max(n_trials, max_trials or n_trials)
     budgets = BUDGETS[1::2] if quick else BUDGETS
     out = Path(out)
-    storage = _storage(out / "fairness.journal")
+    storage = journal_storage(out / "fairness.journal")
     searches = {
-        (f, l, seed): Search(f"{f}-{l}-seed{seed}-{stop_time:g}s", SPACES[l], storage, seed, _defaults(l, rig), startup=min(20, n_trials // 2), budgets=budgets) for f, l in PAIRS for seed in (0, 1)
+        (f, l, seed): Search(f"{f}-{l}-seed{seed}-{stop_time:g}s", SPACES[l], storage, seed, default_trial(l, rig), startup=min(20, n_trials // 2), budgets=budgets)
+        for f, l in PAIRS
+        for seed in (0, 1)
     }
     for (f, l, seed), search in searches.items():
         if search.inherited and log:
@@ -166,7 +168,7 @@ def fairness_study(
             for gains in (g for gs in by_budget.values() for g in gs):
                 unique.setdefault((friction, loop, json.dumps(gains, sort_keys=True)), gains)
         keys = list(unique)
-        held = dict(zip(keys, _evaluate_all([(k[1], k[0], unique[k], HELD_OUT_SEEDS) for k in keys], stop_time, client, rig)))  # k: (friction, loop, gains)
+        held = dict(zip(keys, evaluate_all([(k[1], k[0], unique[k], HELD_OUT_SEEDS) for k in keys], stop_time, client, rig)))  # k: (friction, loop, gains)
         references = () if str(rig) != "paper" else (references[:1] if quick else references)  # sets tuned on the paper rig
         known = reference_runs(references, stop_time, client, rig)
     finally:
@@ -192,7 +194,7 @@ def fairness_study(
             chosen = None
             failed = []
             for gains in picks[friction, loop, seed][b]:
-                runs = [_finished(r) for r in held[friction, loop, json.dumps(gains, sort_keys=True)]]
+                runs = [finished(r) for r in held[friction, loop, json.dumps(gains, sort_keys=True)]]
                 if admissible(runs, b):
                     errors = [r["mean_error"] for r in runs]
                     chosen = {

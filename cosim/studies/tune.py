@@ -35,11 +35,17 @@ __all__ = [
     "PEAK_LIMIT",
     "SPACES",
     "TRAIN_SEEDS",
+    "UNSTABLE",
     "Search",
     "constraints",
+    "default_trial",
     "describe_tune",
+    "evaluate_all",
+    "finished",
+    "journal_storage",
     "objectives",
     "on_bound",
+    "run_summary",
     "screen",
     "space_tag",
     "tune",
@@ -70,12 +76,12 @@ SPACES: dict[str, dict[str, tuple[float, float]]] = {
 }
 
 
-def _finished(row: dict) -> dict | None:
+def finished(row: dict) -> dict | None:
     """A sweep row of a run that finished (kept its trajectory or lost it: status ok or diverged), or None for a failed one."""
     return row if row["status"] in ("ok", "diverged") else None
 
 
-def _summary(runs: list[dict | None]) -> dict:
+def run_summary(runs: list[dict | None]) -> dict:
     """Worst-case training objectives of one gain set's runs (one per seed); a run that lost its trajectory finished (``lost``)."""
     ok = all(m is not None and m.get("status") in ("ok", "diverged") and math.isfinite(m["mean_error"]) for m in runs)
     if not ok:
@@ -91,13 +97,13 @@ def _summary(runs: list[dict | None]) -> dict:
 
 
 def _admits(summary: dict, budget: float, peak: float = PEAK_LIMIT) -> bool:
-    """A summary (:func:`_summary`) of runs that all finished, kept their trajectory, are stable, within the voltage-noise budget (V) and the peak-voltage limit."""
+    """A summary (:func:`run_summary`) of runs that all finished, kept their trajectory, are stable, within the voltage-noise budget (V) and the peak-voltage limit."""
     return summary["ok"] and not summary.get("lost", False) and summary["error"] < UNSTABLE and summary["voltage_noise"] <= budget and summary["peak"] <= peak
 
 
 def admissible(runs: list[dict | None], budget: float) -> bool:
     """Every run stable, within the voltage-noise budget (V) and the peak-voltage limit."""
-    return _admits(_summary(runs), budget)
+    return _admits(run_summary(runs), budget)
 
 
 def on_bound(gains: dict, space: dict[str, tuple[float, float]]) -> list[str]:
@@ -204,7 +210,7 @@ class Search:
         k = max(range(len(names)), key=lambda i: len(sources[i]))
         copies, distributions = [], self._distributions()
         for t in sorted(sources[k], key=lambda t: t.number):
-            s = _summary(t.user_attrs["runs"])
+            s = run_summary(t.user_attrs["runs"])
             if s["ok"]:
                 copies.append(
                     optuna.trial.create_trial(
@@ -233,7 +239,7 @@ class Search:
     def tell(self, trial, runs: list[dict | None]) -> None:
         from optuna.trial import TrialState
 
-        s = _summary(runs)
+        s = run_summary(runs)
         trial.set_user_attr("runs", runs)
         if not s["ok"]:
             self.study.tell(trial, state=TrialState.FAIL)
@@ -252,7 +258,7 @@ class Search:
         """Completed trials in order, each as ``(number, gains, training summary)``."""
         from optuna.trial import TrialState
 
-        return [(t.number, dict(t.params), _summary(t.user_attrs["runs"])) for t in self.study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))]
+        return [(t.number, dict(t.params), run_summary(t.user_attrs["runs"])) for t in self.study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))]
 
     def _ranked(self, budget: float) -> list[tuple[dict, dict]]:
         """The trials admissible at ``budget`` on the training seeds, best training error first: ``(gains, summary)``."""
@@ -280,7 +286,7 @@ class Search:
 NOISE = {"plant.noise_force": 0.1, "plant.noise_omega": 0.005, "plant.noise_orientation": 0.001, "plant.noise_spindle": 0.05}
 
 
-def _evaluate_all(requests: list[tuple[str, str, dict, Sequence[int]]], stop_time: float, client, rig: str = "paper") -> list[list[dict]]:
+def evaluate_all(requests: list[tuple[str, str, dict, Sequence[int]]], stop_time: float, client, rig: str = "paper") -> list[list[dict]]:
     """Run every ``(loop, friction, gains, seeds)`` on Dask at once (bank layout); return the metrics per seed of each."""
     from .sweep import Point, sweep
 
@@ -294,7 +300,7 @@ def _evaluate_all(requests: list[tuple[str, str, dict, Sequence[int]]], stop_tim
     return [rows[a:b] for a, b in spans]
 
 
-def _defaults(loop: str, rig="paper") -> dict:
+def default_trial(loop: str, rig="paper") -> dict:
     """The rig's default gains (:func:`controllers.gains.rig_gains`) as a first trial, clipped into the space."""
     from controllers.gains import rig_gains
 
@@ -309,7 +315,8 @@ def _defaults(loop: str, rig="paper") -> dict:
     return out
 
 
-def _storage(path: Path):
+def journal_storage(path: Path):
+    """An Optuna journal storage in the file ``path`` (its folder made): a study kept there resumes where it stopped."""
     import optuna
     from optuna.storages.journal import JournalFileBackend
 
@@ -369,7 +376,7 @@ def tune(
         raise ValueError(f"loop must be one of {sorted(SPACES)}, got {loop!r}")
     bound = NO_BUDGET if budget is None else float(budget)
     peak = NO_BUDGET if budget is None else PEAK_LIMIT  # without a budget only losing the trajectory refuses a set
-    defaults = _defaults(loop, rig)
+    defaults = default_trial(loop, rig)
     space = {name: (max(lo, defaults[name] / LOCAL), min(hi, defaults[name] * LOCAL)) for name, (lo, hi) in SPACES[loop].items()}
     search = Search(f"tune-{loop}-{friction}", space, None, 0, defaults, startup=max(1, samples // 2), budgets=(bound,), peak=peak)
     refused: list[dict] = []
@@ -385,18 +392,18 @@ def tune(
                     trial.set_user_attr("refused", verdict)
                     search.tell(trial, [None])
                     refused.append({"gains": trial.params, "check": verdict})
-            for trial, runs in zip(accepted, _evaluate_all([(loop, friction, t.params, TRAIN_SEEDS) for t in accepted], stop_time, client, rig)):
-                search.tell(trial, [_finished(r) for r in runs])
+            for trial, runs in zip(accepted, evaluate_all([(loop, friction, t.params, TRAIN_SEEDS) for t in accepted], stop_time, client, rig)):
+                search.tell(trial, [finished(r) for r in runs])
             if log:
                 log(f"tune {loop} at {friction} friction: {search.done}/{samples + 1} trials, {len(refused)} refused by the check")
         candidates = [g for g in search.candidates(bound) if g != defaults]
         sets = [defaults, *candidates]
-        held = _evaluate_all([(loop, friction, g, HELD_OUT_SEEDS) for g in sets], stop_time, client, rig)
+        held = evaluate_all([(loop, friction, g, HELD_OUT_SEEDS) for g in sets], stop_time, client, rig)
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
-    summaries = [_summary(runs) for runs in held]
+    summaries = [run_summary(runs) for runs in held]
     admitted = [(g, s) for g, s in zip(sets, summaries) if _admits(s, bound, peak)]
     best, best_summary = min(admitted, key=lambda gs: gs[1]["mean_error"]) if admitted else (None, None)
     default_summary = summaries[0]

@@ -41,9 +41,9 @@ def test_the_search_finds_the_known_front_and_never_an_inadmissible_set():
 
 
 def test_a_widened_space_takes_over_the_trials_and_an_interrupted_batch_is_asked_again(tmp_path):
-    from cosim.studies.tune import _storage, _summary, objectives
+    from cosim.studies.tune import journal_storage, objectives, run_summary
 
-    storage = _storage(tmp_path / "journal")
+    storage = journal_storage(tmp_path / "journal")
     first = Search("s", {"x": (0.1, 100.0)}, storage, seed=3, startup=4)
     for _ in range(3):
         first.step(synthetic, 4)
@@ -52,7 +52,7 @@ def test_a_widened_space_takes_over_the_trials_and_an_interrupted_batch_is_asked
     for old, new in zip(first.trials(), wide.trials()):
         assert old[1] == new[1] and old[2] == new[2]  # the same gains and runs: nothing evaluated again
     t = wide.study.trials[0]
-    assert t.values == pytest.approx(objectives(_summary(t.user_attrs["runs"])))  # log10 error, log10 voltage noise
+    assert t.values == pytest.approx(objectives(run_summary(t.user_attrs["runs"])))  # log10 error, log10 voltage noise
     narrow = Search("s", {"x": (1.0, 100.0)}, storage, seed=3, startup=4)
     assert narrow.done == sum(1 for _, g, _ in first.trials() if g["x"] >= 1.0)  # only the trials inside the new space
     left = wide.ask(2)  # asked, never told: the process stops here
