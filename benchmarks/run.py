@@ -133,8 +133,8 @@ def latencies(number: int, repeats: int) -> dict:
     omega, f = w_d + 0.01, np.full(5, 10.0)
     cfc, dsc, adsc = CFCCentral(p), DSCCentral(p), AdaptiveDSCCentral(p)
     L, qp = dsc.model.terms(alpha).L, ForceDistribution(p.f_min)
-    one = [np.array([12.0]), np.array([0.1]), np.array([10.0]), np.array([0.2])]
-    five = [np.full(5, x[0]) for x in one]
+    one = (np.array([12.0]), np.array([0.1]), np.array([10.0]), np.array([0.2]))
+    five = (np.full(5, 12.0), np.full(5, 0.1), np.full(5, 10.0), np.full(5, 0.2))
     dsc1, dsc5, pi1 = DSCMuscle(p), DSCMuscle(p, n=5), ForceController(p)
     plant = Plant(p)
     hold = plant.holding_voltage

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import json
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -20,7 +21,7 @@ from .metrics import (
     joint_errors,
     tracking_metrics,
 )
-from .system import LOOPS, SystemDescription, SystemError, read_ssd, rig_system
+from .system import LOOPS, SystemDescription, SystemError, Value, read_ssd, rig_system
 
 __all__ = ["CosimResult", "StreamingRecording", "friction_overrides", "load_system", "metric_outputs", "plant_overrides", "run", "run_on", "tendon_friction_overrides"]
 
@@ -48,10 +49,10 @@ class CosimResult:
     name: str
     time: np.ndarray
     series: dict[str, np.ndarray]
-    metrics: dict[str, float] = field(default_factory=dict)
+    metrics: dict[str, Any] = field(default_factory=dict)
     settings: dict = field(default_factory=dict)
     csv_path: Path | None = None
-    rig: object = None
+    rig: Any = None
     #: Recorded String outputs, one text per sample (``time``), by name; written to ``strings.csv``.
     strings: dict[str, list[str]] = field(default_factory=dict)
 
@@ -163,7 +164,7 @@ class StreamingRecording:
         joints = joints or PAPER_JOINTS
         nq, nv = sum(j.nq for j in joints), sum(j.nv for j in joints)
         col = {n: k for k, n in enumerate(self.names)}
-        self._columns = {
+        self._columns: dict[str, list] = {
             "alpha": [col.get(f"plant.alpha[{k}]") for k in range(1, nq + 1)],
             "omega": [col.get(f"plant.omega[{k}]") for k in range(1, nv + 1)],
             "alpha_d": [col.get(f"reference.alpha_d[{k}]") for k in range(1, nq + 1)],
@@ -172,8 +173,8 @@ class StreamingRecording:
         }
         self._fallbacks = [k for k, n in enumerate(self.names) if n.endswith(".qp_fallbacks")]
         self.metrics = StreamingMetrics(joints, divergence) if all(None not in c for c in self._columns.values()) else None
-        self.last_time = None
-        self._last_row = None
+        self.last_time: float | None = None
+        self._last_row: np.ndarray | None = None
 
     def write(self, times: np.ndarray, rows: np.ndarray) -> None:
         if not len(times):
@@ -194,7 +195,7 @@ class StreamingRecording:
             metrics["qp_fallbacks"] = int(sum(self._last_row[k] for k in self._fallbacks))
         if "plant.voltage_noise" in self.names and self._last_row is not None:
             metrics["voltage_noise"] = float(self._last_row[self.names.index("plant.voltage_noise")])
-        series = {}
+        series: dict[str, np.ndarray] = {}
         return CosimResult(name, np.array([] if self.last_time is None else [self.last_time]), series, metrics, settings, self.path)
 
 
@@ -252,9 +253,9 @@ def plant_overrides(values: dict[str, float], rig=None, component: str = "plant"
     return {f"{component}.{v.name}": value for k, value in values.items() for v in rig_variables(rig, (k,))}
 
 
-def split_overrides(overrides: dict[str, float]) -> dict[str, dict[str, float]]:
+def split_overrides(overrides: Mapping[str, Value]) -> dict[str, dict[str, Value]]:
     """``{"plant.mu_c": 0.2}`` -> ``{"plant": {"mu_c": 0.2}}``."""
-    by_component: dict[str, dict[str, float]] = {}
+    by_component: dict[str, dict[str, Value]] = {}
     for key, value in overrides.items():
         component, _, name = key.partition(".")
         if not name:
@@ -268,7 +269,7 @@ def effort_sources(system: SystemDescription) -> list[str]:
     return [f"{c.start_element}.{c.start_connector}" for c in system.connections if c.end_element == "plant" and c.end_connector.startswith("v[")]
 
 
-def divergence_rule(rig, parameters: dict[str, dict[str, float]] | None = None) -> Divergence | None:
+def divergence_rule(rig, parameters: Mapping[str, Mapping[str, Value]] | None = None) -> Divergence | None:
     """The rule that tells a lost run (:class:`~cosim.metrics.Divergence`) for a loop on ``rig``, with the plant's
     voltage limit as ``parameters`` set it (a lower supply voltage); None without a rig."""
     if rig is None:
@@ -314,7 +315,7 @@ def result_from(system: SystemDescription, recording: Recording, settings: dict,
 def run(
     loop: str | Path | SystemDescription = "dsc",
     friction: str | None = None,
-    overrides: dict[str, float] | None = None,
+    overrides: Mapping[str, Value] | None = None,
     stop_time: float = 15.0,
     algorithm: str = "gauss-seidel",
     fmu_dir: str | Path | None = None,
@@ -457,7 +458,7 @@ def check_before_run(master: Master, friction, overrides) -> tuple[float, str | 
 def run_on(
     master: Master,
     friction: str | None = None,
-    overrides: dict[str, float] | None = None,
+    overrides: Mapping[str, Value] | None = None,
     stop_time: float = 15.0,
     record_interval: float | None = None,
     progress: Callable[[float], None] | None = None,
@@ -476,7 +477,7 @@ def run_on(
 
     system = master.system
     musculoskeletal = is_musculoskeletal(master)
-    settings = {"loop": system.name, "friction": friction, "overrides": dict(overrides or {}), "algorithm": master.algorithm, "stop_time": stop_time}
+    settings: dict[str, Any] = {"loop": system.name, "friction": friction, "overrides": dict(overrides or {}), "algorithm": master.algorithm, "stop_time": stop_time}
     rig = master.rig_model
     if rig is not None:
         settings["rig"] = rig.name

@@ -8,13 +8,17 @@ defaults (:func:`controllers.gains.rig_gains`).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 from controllers.gains import AdaptiveGains, CFCGains, DSCGains, rig_gains
 from controllers.stability import LoopStability, loop_stability
+
+from .system import Value
 
 __all__ = ["check_loop", "gains_from_overrides"]
 
 
-def gains_from_overrides(loop: str, overrides: dict[str, float], rig) -> dict:
+def gains_from_overrides(loop: str, overrides: Mapping[str, Value], rig) -> dict:
     """The gain objects of ``loop`` (as :meth:`controllers.gains.RigGains.for_loop`) with ``overrides`` applied to the rig's defaults.
 
     Raises ``ValueError`` naming an override that is no gain of the loop, or muscle-level values that differ between muscles.
@@ -24,8 +28,12 @@ def gains_from_overrides(loop: str, overrides: dict[str, float], rig) -> dict:
     classes = {"cfc": CFCGains, "dsc": DSCGains, "adaptive": AdaptiveGains}
     changes: dict[str, dict[str, float]] = {key: {} for key in gains}
     muscle_values: dict[str, float] = {}
-    for key, value in overrides.items():
+    for key, given in overrides.items():
         component, _, name = key.partition(".")
+        try:
+            value = float(given)
+        except ValueError:
+            raise ValueError(f"{key} = {given!r}: a gain is a number") from None
         if component == "muscles" or (component.startswith("muscle") and component[6:].isdigit()):
             if name in muscle_values and muscle_values[name] != value:
                 raise ValueError(f"{key} = {value:g}: the check takes one value of {name} for every muscle, got {muscle_values[name]:g} too")
@@ -41,7 +49,7 @@ def gains_from_overrides(loop: str, overrides: dict[str, float], rig) -> dict:
     return {key: gain.replace(**changes[key]) for key, gain in gains.items()}
 
 
-def check_loop(loop: str, rig, friction: str | None = None, overrides: dict[str, float] | None = None, trajectory=None, **options) -> tuple[dict, LoopStability]:
+def check_loop(loop: str, rig, friction: str | None = None, overrides: Mapping[str, Value] | None = None, trajectory=None, **options) -> tuple[dict, LoopStability]:
     """The gains ``loop`` runs with on ``rig`` (:func:`gains_from_overrides`) and the verdict of
     :func:`controllers.stability.loop_stability` on them (``options``: its ``spacing``, ``stop_time``, ...).
 

@@ -43,7 +43,7 @@ class DirectResult:
     omega_d: np.ndarray
     v: np.ndarray
     f: np.ndarray
-    rig: Rig | None = None
+    rig: Rig
     controllers: dict = field(default_factory=dict)
     #: The share of the default amplitude used (1 unless the default trajectory had to shrink), and why it shrank.
     trajectory_scale: float = 1.0
@@ -143,7 +143,7 @@ def run_direct(
     closed = ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc, dsc, adaptive)
     plant = closed.plant
     n_ticks = round(stop_time / PLANT_STEP)
-    rows = {k: [] for k in ("time", "alpha", "omega", "alpha_d", "omega_d", "v", "f")}
+    rows: dict[str, list[np.ndarray]] = {k: [] for k in ("time", "alpha", "omega", "alpha_d", "omega_d", "v", "f")}
 
     def record(t):
         for name, value in (("time", t), ("alpha", plant.alpha), ("omega", plant.omega), ("alpha_d", closed.alpha_d), ("omega_d", closed.omega_d), ("v", closed.v), ("f", plant.f)):

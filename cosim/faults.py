@@ -65,7 +65,7 @@ class Faults:
             "mismatch": dict(self.mismatch),
         }
 
-    def overrides(self, system: SystemDescription, friction: str, rig="paper") -> dict[str, float | int]:
+    def overrides(self, system: SystemDescription, friction: str | None, rig="paper") -> dict[str, float | int]:
         """``{"component.parameter": value}`` that put this scenario into ``system`` of ``rig`` (its FMU parameter names)."""
         from fmus.tables import rig_variables
         from plant import load_rig

@@ -12,6 +12,7 @@ import itertools
 import math
 from ctypes import CFUNCTYPE, POINTER, byref, c_double, c_int, c_size_t, c_uint, c_void_p
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -79,7 +80,7 @@ class CosimError(RuntimeError):
         self.component = component
         self.time = time
         self.log = log or []
-        self.result = None
+        self.result: Any = None
 
 
 class Interrupted(CosimError):
@@ -223,7 +224,7 @@ class Instance:
             return (fmi2ValueReference * len(names))(*[self.fmu.variables[n].valueReference for n in names])
 
         def typed(names, what):
-            groups = {"Real": [], "Integer": [], "Boolean": []}
+            groups: dict[str, list] = {"Real": [], "Integer": [], "Boolean": []}
             for n in names:
                 kind = self.fmu.variables[n].type
                 kind = "Integer" if kind == "Enumeration" else kind

@@ -33,14 +33,14 @@ import os
 import shutil
 import signal
 import tempfile
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from .fmi import CosimError, FMUFile, Instance, Interrupted
-from .system import SystemDescription
+from .system import SystemDescription, Value
 
 __all__ = ["ALGORITHMS", "CosimError", "Interrupted", "Master", "Recording"]
 
@@ -233,14 +233,14 @@ class Master:
         self.sources = sources
         for (dst, var), (src, out) in strings.items():
             self.by_name[dst].string_inputs.append((self.by_name[dst].fmu.variables[var].valueReference, self.by_name[src], self.by_name[src].fmu.variables[out].valueReference))
-        outputs = {i.name: [] for i in self.instances}
+        outputs: dict[str, list[str]] = {i.name: [] for i in self.instances}
         for src, var in sources.values():
             if var not in outputs[src]:
                 outputs[src].append(var)
         self._extra_outputs = outputs
         # order: feedthrough components topologically, then the state-only ones
         feed = [i for i in self.instances if i.fmu.feedthrough]
-        after = {i.name: set() for i in feed}
+        after: dict[str, set[str]] = {i.name: set() for i in feed}
         for (dst, _), (src, _) in sources.items():
             if dst in after and src in after and src != dst:
                 after[dst].add(src)
@@ -261,7 +261,7 @@ class Master:
         ``self.bus`` holds the live outputs (``bus[:N]``) and the tick-start snapshot
         (``bus[N:]``), so an input of either kind is gathered with one ``take``.
         """
-        recorded = {i.name: [] for i in self.instances}
+        recorded: dict[str, list[str]] = {i.name: [] for i in self.instances}
         self._string_record = []  # (instance, value reference) of each String output recorded
         self._string_names: list[str] = []
         numeric = []
@@ -314,7 +314,7 @@ class Master:
         stop_time: float,
         record: Sequence[str] = (),
         record_interval: float | None = None,
-        parameters: dict[str, dict[str, float | int]] | None = None,
+        parameters: Mapping[str, Mapping[str, Value]] | None = None,
         progress: Callable[[float], None] | None = None,
         checkpoint: str | Path | None = None,
         checkpoint_every: float | None = None,
@@ -346,7 +346,7 @@ class Master:
         record = self._record_names  # the numbers; String outputs go beside them (Recording.strings)
         #: ``(component, time)`` when a component ended the simulation before ``stop_time`` (FMI 2.0: a
         #: completed step returning fmi2Discard with fmi2Terminated true), else None.
-        self.ended: tuple[str, float] | None = None
+        self.ended: tuple[str, float | None] | None = None
         for instance in self.instances:
             instance.ended_at = None
         if sink is not None and (checkpoint is not None or resume is not None):
@@ -416,13 +416,13 @@ class Master:
             return
         path, _, record = self._checkpoint
         meta = {"tick": k, "fingerprint": self._fingerprint(), "record": record}
-        arrays = {f"state_{n}": np.frombuffer(i.save_state(), dtype=np.uint8) for n, i in enumerate(self.instances)}
+        arrays: dict[str, np.ndarray] = {f"state_{n}": np.frombuffer(i.save_state(), dtype=np.uint8) for n, i in enumerate(self.instances)}
         arrays.update({f"inputs_{n}": i.inputs for n, i in enumerate(self.instances)})
         arrays["times"] = np.array(recorder.times)
         arrays["rows"] = recorder.values()
         tmp = path.with_name(path.name + ".tmp")
         with open(tmp, "wb") as f:
-            np.savez(f, meta=np.array(json.dumps(meta)), **arrays)
+            np.savez(f, meta=np.array(json.dumps(meta)), **arrays)  # type: ignore[arg-type]  # mypy matches the unpacked dict against allow_pickle: bool
         os.replace(tmp, path)
 
     def _resume(self, path: Path, record: list, recorder: _Recorder) -> int:
@@ -445,7 +445,7 @@ class Master:
         recorder.rows.extend(list(arrays["rows"]))
         return int(meta["tick"])
 
-    def _initialize(self, stop_time: float, overrides: dict) -> None:
+    def _initialize(self, stop_time: float, overrides: Mapping[str, Mapping[str, Value]]) -> None:
         specs = {c.name: c for c in self.system.components}
         for name in overrides:
             if name not in self.by_name:
@@ -510,8 +510,8 @@ class Master:
         by_lcm: dict[int, tuple[list, list]] = {}  # transfers grouped by the lcm of the two periods
         for instance in self.instances:
             for k, var in enumerate(instance.input_names):
-                src = self.sources[(instance.name, var)][0]
-                lcm = math.lcm(self.period[instance.name], self.period[src])
+                source = self.sources[(instance.name, var)][0]
+                lcm = math.lcm(self.period[instance.name], self.period[source])
                 dst_list, src_list = by_lcm.setdefault(lcm, ([], []))
                 dst_list.append(self._in_offset[instance.name] + k)
                 src_list.append(self._sources_flat[instance.name][k])

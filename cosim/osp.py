@@ -10,14 +10,14 @@ with libcosimpy (a test dependency) and records like the master.
 from __future__ import annotations
 
 import shutil
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
 from lxml import etree
 
 from .master import Recording
-from .system import SystemDescription
+from .system import SystemDescription, Value
 
 __all__ = ["OSP_NAMESPACE", "export_osp", "run_libcosim"]
 
@@ -29,7 +29,7 @@ def _q(tag: str) -> str:
     return f"{{{OSP_NAMESPACE}}}{tag}"
 
 
-def export_osp(system: SystemDescription, out: str | Path, fmu_dir: str | Path, parameters: dict[str, dict[str, float | int]] | None = None) -> Path:
+def export_osp(system: SystemDescription, out: str | Path, fmu_dir: str | Path, parameters: Mapping[str, Mapping[str, Value]] | None = None) -> Path:
     """Write ``out/OspSystemStructure.xml`` and copy the system's FMUs into ``out``.
 
     ``parameters`` (``{component: {name: value}}``) are written as initial values

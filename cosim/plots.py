@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 __all__ = ["plot_errors", "plot_joint_errors", "plot_outputs", "plot_scenarios"]
 
@@ -58,7 +59,7 @@ def plot_errors(result, path: str | Path, title: str | None = None) -> Path:
     return Path(path)
 
 
-def plot_scenarios(results: Sequence[tuple[str, object]], path: str | Path) -> Path:
+def plot_scenarios(results: Sequence[tuple[str, Any]], path: str | Path) -> Path:
     """Fig. 3 (a)-(e): one column per scenario, velocity errors above angle errors, each panel on its own scale."""
     plt = _pyplot()
     n = len(results)

@@ -15,16 +15,17 @@ import hashlib
 import shutil
 import tempfile
 import zipfile
+from collections.abc import Mapping
 from pathlib import Path
 
-from .system import SystemDescription, SystemError, read_ssd, write_ssd
+from .system import SystemDescription, SystemError, Value, read_ssd, write_ssd
 
 __all__ = ["SSD_NAME", "export_ssp", "read_ssp"]
 
 SSD_NAME = "SystemStructure.ssd"
 
 
-def export_ssp(system: SystemDescription, out: str | Path, fmu_dir: str | Path, parameters: dict[str, dict[str, float | int]] | None = None, step: float | None = None) -> Path:
+def export_ssp(system: SystemDescription, out: str | Path, fmu_dir: str | Path, parameters: Mapping[str, Mapping[str, Value]] | None = None, step: float | None = None) -> Path:
     """Write ``system`` with its FMUs (from ``fmu_dir``) and ``parameters`` (``{component: {name: value}}``) as an SSP archive.
 
     ``step`` (s), if given, becomes every component's communication step (a host that steps every

@@ -16,6 +16,7 @@ cosim.system`` writes those files again.
 from __future__ import annotations
 
 import copy
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -64,6 +65,10 @@ class Connection:
         return f"{self.start_element}.{self.start_connector} -> {self.end_element}.{self.end_connector}"
 
 
+#: A parameter's value as a system description or ``--set`` gives it: Real, Integer (and Enumeration), Boolean or String.
+Value = float | int | bool | str
+
+
 @dataclass
 class ComponentSpec:
     """One component instance: its FMU, communication step (s) and parameter values by variable name."""
@@ -71,7 +76,7 @@ class ComponentSpec:
     name: str
     source: str
     step: float
-    parameters: dict[str, float | int] = field(default_factory=dict)
+    parameters: dict[str, Value] = field(default_factory=dict)
     connectors: dict[str, str] = field(default_factory=dict)  # name -> "input" | "output"
 
 
@@ -91,7 +96,7 @@ class SystemDescription:
         known = ", ".join(c.name for c in self.components)
         raise SystemError(f"{self._where()}no component {name!r}; components: {known}")
 
-    def with_parameters(self, overrides: dict[str, float | int]) -> SystemDescription:
+    def with_parameters(self, overrides: Mapping[str, Value]) -> SystemDescription:
         """A copy with ``{"component.parameter": value}`` applied (the component must exist)."""
         system = copy.deepcopy(self)
         for key, value in overrides.items():
@@ -152,7 +157,7 @@ def read_ssd(path: str | Path) -> SystemDescription:
     parsed = handle_system(system, filename=str(path))
     components = []
     for element in parsed.elements:
-        parameters: dict[str, float | int] = {}
+        parameters: dict[str, Value] = {}
         for binding in element.parameterBindings:
             for parameter_set in binding.parameterValues:
                 for p in parameter_set.parameters:

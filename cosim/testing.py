@@ -48,13 +48,14 @@ def assert_trajectory_close(result, reference, variables: Sequence[str] | None =
     from fmpy.util import validate_signal
 
     res, ref = to_structured(result), to_structured(reference)
-    names = list(variables) if variables is not None else [n for n in ref.dtype.names if n != "time"]
+    ref_names, res_names = ref.dtype.names or (), res.dtype.names or ()
+    names = list(variables) if variables is not None else [n for n in ref_names if n != "time"]
     failures = []
     for name in names:
-        if name not in ref.dtype.names:
-            failures.append(f"{name}: not in the reference (it has {', '.join(ref.dtype.names[1:6])}, ...)")
+        if name not in ref_names:
+            failures.append(f"{name}: not in the reference (it has {', '.join(ref_names[1:6])}, ...)")
             continue
-        if name not in res.dtype.names:
+        if name not in res_names:
             failures.append(f"{name}: not in the result")
             continue
         t, y = res["time"], res[name]

@@ -66,9 +66,19 @@ UNITS: dict[str, dict[str, float]] = {
 }
 
 
+def child(parent: ET.Element, path: str) -> ET.Element:
+    """The element at ``path`` below ``parent`` in a model description; its absence is refused, naming it."""
+    found = parent.find(path)
+    if found is None:
+        raise ValueError(f"modelDescription.xml has no <{path}> in <{parent.tag}>")
+    return found
+
+
 def _load_slave_class(script: Path, name: str):
     """Import a slave script under its own module name and return its FMU class ``name``."""
     spec = importlib.util.spec_from_file_location(script.stem, script)
+    if spec is None or spec.loader is None:
+        raise ImportError(f"cannot import the slave script {script}")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return getattr(module, name)
@@ -89,7 +99,7 @@ def _complete_model_description(xml: bytes, table, feedthrough: bool, rig=None, 
         element.tail = None
     units = {v.name: v.unit for v in table}
     used: list[str] = []
-    variables = root.find("ModelVariables")
+    variables = child(root, "ModelVariables")
     output_indices = []
     for index, sv in enumerate(variables.findall("ScalarVariable"), start=1):
         real = sv.find("Real")
@@ -108,9 +118,9 @@ def _complete_model_description(xml: bytes, table, feedthrough: bool, rig=None, 
             element = ET.SubElement(definitions, "Unit", name=unit)
             ET.SubElement(element, "BaseUnit", {k: repr(float(v)) if k == "factor" else str(int(v)) for k, v in UNITS[unit].items()})
         # UnitDefinitions precede TypeDefinitions/LogCategories/DefaultExperiment/ModelVariables
-        position = list(root).index(root.find("CoSimulation")) + 1
+        position = list(root).index(child(root, "CoSimulation")) + 1
         root.insert(position, definitions)
-    structure = root.find("ModelStructure")
+    structure = child(root, "ModelStructure")
     if not feedthrough:
         for unknown in structure.findall("Outputs/Unknown"):
             unknown.set("dependencies", "")
@@ -123,7 +133,7 @@ def _complete_model_description(xml: bytes, table, feedthrough: bool, rig=None, 
         annotations = ET.Element("VendorAnnotations")
         tool = ET.SubElement(annotations, "Tool", name=TOOL)
         ET.SubElement(tool, "Rig", name=rig.name, sha256=rig.digest, joints=str(len(rig.joints)), muscles=str(rig.n_muscles))
-        root.insert(list(root).index(root.find("ModelVariables")), annotations)
+        root.insert(list(root).index(variables), annotations)
     return minidom.parseString(ET.tostring(root, encoding="UTF-8")).toprettyxml(indent="  ", encoding="UTF-8")
 
 
@@ -212,7 +222,7 @@ def build_script(script: Path, name: str, out: Path, rig="paper", trajectory=Non
             sys.path.remove(str(staging))
             sys.modules.pop(script.stem, None)
         slave = _load_slave_class(script, name)
-        table = slave.variables(rig) if getattr(slave, "uses_rig", False) else slave.variables()
+        table = slave.variables(rig if getattr(slave, "uses_rig", False) else None)
         requirements = "\n".join(slave.requirements) + "\n"
         with zipfile.ZipFile(built) as source, zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as sink:
             for item in source.infolist():

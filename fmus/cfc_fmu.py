@@ -37,7 +37,7 @@ class CFC(CentralSlave):
         check_failure(self, self.rig.n_muscles)
         self.gains = GainReader(self, CFCGains)
         self.law = CFCCentral(rig_from_slave(self, self.rig, CONTROLLER_RIG), self.gains.read())
-        self._inputs = [self.group(n) for n in ("alpha", "omega", "alpha_d", "omega_d", "omega_dot_d")]
+        self._inputs = (self.group("alpha"), self.group("omega"), self.group("alpha_d"), self.group("omega_d"), self.group("omega_dot_d"))
         self._f_d, self._fallbacks = self.group("f_d"), self.group("qp_fallbacks")
         self._publish(copy.deepcopy(self.law))
 

@@ -28,6 +28,8 @@ from pathlib import Path
 from xml.dom import minidom
 from xml.etree import ElementTree as ET
 
+from .build import child
+
 __all__ = ["NATIVE_FMUS", "NATIVE_SOURCES", "build_native", "layout_header"]
 
 #: The FMI wrapper's sources.
@@ -199,7 +201,7 @@ def _model_description(python_fmu: Path, guid: str, sources: list[str]) -> bytes
     root.set("guid", guid)
     root.set("generationTool", "msk-cosim (native C, fmus/native)")
     root.set("description", root.get("description", "") + ", native C binary")
-    cs = root.find("CoSimulation")
+    cs = child(root, "CoSimulation")
     for key in list(cs.attrib):
         if key != "modelIdentifier":
             del cs.attrib[key]
@@ -212,8 +214,8 @@ def _model_description(python_fmu: Path, guid: str, sources: list[str]) -> bytes
         ("canSerializeFMUstate", "true"),
     ):
         cs.set(key, value)
-    for child in list(cs):
-        cs.remove(child)
+    for element in list(cs):
+        cs.remove(element)
     files = ET.SubElement(cs, "SourceFiles")
     for name in sources:
         ET.SubElement(files, "File", name=name)

@@ -77,7 +77,7 @@ class Plant(TableSlave):
         if mode not in _MODES:
             raise ValueError(f"fail_mode must be 1 (snap) or 2 (stuck sensor), got {mode}")
         failure = MuscleFailure(int(self.value("fail_muscle")), self.value("fail_time"), _MODES[mode])
-        noise = SensorNoise(*(self.value(f"noise_{k}") for k in ("force", "omega", "orientation", "spindle")), seed=int(self.value("noise_seed")))
+        noise = SensorNoise(**{k: self.value(f"noise_{k}") for k in ("force", "omega", "orientation", "spindle")}, seed=int(self.value("noise_seed")))
         substeps = int(self.value("substeps"))
         if substeps < 0:
             raise ValueError(f"substeps must be an integer >= 0 (0: automatic), got {substeps}")

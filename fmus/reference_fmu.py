@@ -15,7 +15,7 @@ from pathlib import Path
 from pythonfmu.default_experiment import DefaultExperiment
 
 from controllers.feasibility import check_trajectory, default_trajectory
-from controllers.trajectory import JointMotion, RigTrajectory, load_trajectory
+from controllers.trajectory import JointMotion, RigTrajectory, TableTrajectory, load_trajectory
 from fmus.slave import TableSlave, Variable
 from fmus.tables import signal_variables
 
@@ -61,6 +61,7 @@ class Reference(TableSlave):
     def initialize(self) -> None:
         rig = self.rig
         table = Path(self.resources or ".") / TRAJECTORY_FILE
+        self.trajectory: RigTrajectory | TableTrajectory
         if table.is_file():
             self.trajectory = load_trajectory(rig, table)
         else:

@@ -143,9 +143,7 @@ class TableSlave(Fmi2Slave):
             from fmus.resources import fmu_rig
 
             self.rig = fmu_rig(kwargs.get("resources"))
-            table = self.variables(self.rig)
-        else:
-            table = self.variables()
+        table = self.variables(self.rig if self.uses_rig else None)
         self._table = table
         self._buffer = np.array([v.start for v in table], dtype=float)
         self._index = {v.name: k for k, v in enumerate(table)}
@@ -181,10 +179,10 @@ class TableSlave(Fmi2Slave):
             variability = Fmi2Variability.discrete if var.integer else Fmi2Variability.continuous
             initial = Fmi2Initial.calculated
         description = var.description if var.unit in ("", "1") else f"{var.description} ({var.unit})"
-        if var.integer:
-            cls, getter = Integer, (lambda: int(buffer[k]))
-        else:
-            cls, getter = Real, (lambda: float(buffer[k]))
+        cls = Integer if var.integer else Real
+
+        def getter() -> float | int:
+            return int(buffer[k]) if var.integer else float(buffer[k])
 
         def setter(value) -> None:
             buffer[k] = value
@@ -208,8 +206,8 @@ class TableSlave(Fmi2Slave):
     # -- to be provided by each FMU ---------------------------------------------------------
 
     @classmethod
-    def variables(cls, rig=None) -> list[Variable]:
-        """The FMU's variables in value-reference order (for ``rig`` when :attr:`uses_rig`)."""
+    def variables(cls, rig) -> list[Variable]:
+        """The FMU's variables in value-reference order, for ``rig`` when :attr:`uses_rig` (else None)."""
         raise NotImplementedError
 
     def initialize(self) -> None:

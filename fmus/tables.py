@@ -182,7 +182,8 @@ def signal_variables(rig: Rig, base: str, kind: str, causality: str, unit: str, 
     For ``"pose"`` the unit is ``1`` for quaternion components and ``rad`` for hinge angles (``unit`` is ignored).
     """
     if kind == "pose":
-        labels, units = zip(*(_pose_label(rig, k) for k in range(rig.nq)))
+        pairs = [_pose_label(rig, k) for k in range(rig.nq)]
+        labels, units = [label for label, _ in pairs], [unit for _, unit in pairs]
     elif kind == "dof":
         labels, units = [_dof_label(rig, k) for k in range(rig.nv)], [unit] * rig.nv
     elif kind == "muscle":
@@ -238,7 +239,7 @@ class GainReader:
         self.default = rig_default(slave.rig, cls)
         self.names = [n for n in cls.field_info() if slave.declares(n)]
         self.slave = slave
-        self._last = None
+        self._last: np.ndarray | None = None
         self._generation = -1
         self.gains = None
 

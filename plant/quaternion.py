@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 __all__ = ["conjugate", "cross_rows", "exp_map", "from_rotation_vector", "multiply", "normalize", "rate_map", "skew", "to_matrix"]
 
@@ -61,7 +62,7 @@ def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.column_stack((a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2], a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]))
 
 
-def from_rotation_vector(rv: np.ndarray) -> np.ndarray:
+def from_rotation_vector(rv: ArrayLike) -> np.ndarray:
     """Quaternion ``exp(rv / 2)`` of a rotation vector (rad)."""
     from scipy.spatial.transform import Rotation
 

@@ -17,6 +17,7 @@ import math
 import time
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -68,10 +69,8 @@ def _search_until(searches: dict, n_trials: int, batch: int, stop_time: float, c
 def training_agreement(searches: dict, pair: tuple[str, str], budgets: Sequence[float], tolerance: float = 1.2) -> bool:
     """Whether the two searches of ``pair`` agree at every budget on their best training error (within ``tolerance`` x), or both find nothing."""
     for b in budgets:
-        best = [found[1]["error"] if found else None for found in (searches[(*pair, seed)].best(b) for seed in (0, 1))]
-        if (best[0] is None) != (best[1] is None):
-            return False
-        if best[0] is not None and max(best) / min(best) > tolerance:
+        errors = [found[1]["error"] for found in (searches[(*pair, seed)].best(b) for seed in (0, 1)) if found]
+        if len(errors) == 1 or (len(errors) == 2 and max(errors) / min(errors) > tolerance):
             return False
     return True
 
@@ -89,15 +88,16 @@ def reference_results(study: dict, references: Sequence[tuple[str, str, str, dic
     """
     out = []
     for (label, friction, loop, gains), rows in zip(references, runs):
-        rows = [finished(r) for r in rows]
-        held = rows[len(TRAIN_SEEDS) :]
-        entry = {"label": label, "friction": friction, "loop": loop, "gains": gains, "budget": None, "mean_error": None, "study_best": None, "ratio": None}
-        fits = [b for b in study["budgets"] if admissible(rows, b)]
+        kept = [finished(r) for r in rows]
+        done = [r for r in kept if r is not None]  # every run, where the set is admissible
+        held = done[len(TRAIN_SEEDS) :]
+        entry: dict[str, Any] = {"label": label, "friction": friction, "loop": loop, "gains": gains, "budget": None, "mean_error": None, "study_best": None, "ratio": None}
+        fits = [b for b in study["budgets"] if admissible(kept, b)]
         if fits:
             errors = [r["mean_error"] for r in held]
             best = study["best"][f"{friction}-{loop}"][study["budgets"].index(fits[0])]["best"]
             entry.update(
-                budget=fits[0], mean_error=float(np.mean(errors)), min_error=float(np.min(errors)), max_error=float(np.max(errors)), voltage_noise=float(max(r["voltage_noise"] for r in rows))
+                budget=fits[0], mean_error=float(np.mean(errors)), min_error=float(np.min(errors)), max_error=float(np.max(errors)), voltage_noise=float(max(r["voltage_noise"] for r in done))
             )
             if best is not None:
                 entry.update(study_best=best["mean_error"], ratio=best["mean_error"] / entry["mean_error"])
@@ -163,7 +163,7 @@ def fairness_study(
                 stopped = "time limit"
         search_time = time.perf_counter() - start
         picks = {key: {b: s.candidates(b, 2) for b in budgets} for key, s in searches.items()}
-        unique = {}
+        unique: dict[tuple[str, str, str], dict] = {}
         for (friction, loop, _seed), by_budget in picks.items():
             for gains in (g for gs in by_budget.values() for g in gs):
                 unique.setdefault((friction, loop, json.dumps(gains, sort_keys=True)), gains)
@@ -175,7 +175,7 @@ def fairness_study(
         client.close()
         if cluster is not None:
             cluster.close()
-    study = {
+    study: dict[str, Any] = {
         "budgets": list(budgets),
         "trials_per_search": n_trials,
         "max_trials": max_trials,
@@ -189,13 +189,20 @@ def fairness_study(
         "best": {},
     }
     for (friction, loop, seed), search in searches.items():
-        entry = {"trials": search.done, "inherited": search.inherited, "inherited_trials": search.inherited_trials, "points": [], "convergence": {f"{b:g}": search.best_so_far(b) for b in budgets}}
+        entry: dict[str, Any] = {
+            "trials": search.done,
+            "inherited": search.inherited,
+            "inherited_trials": search.inherited_trials,
+            "points": [],
+            "convergence": {f"{b:g}": search.best_so_far(b) for b in budgets},
+        }
         for b in budgets:
             chosen = None
             failed = []
             for gains in picks[friction, loop, seed][b]:
-                runs = [finished(r) for r in held[friction, loop, json.dumps(gains, sort_keys=True)]]
-                if admissible(runs, b):
+                kept = [finished(r) for r in held[friction, loop, json.dumps(gains, sort_keys=True)]]
+                if admissible(kept, b):
+                    runs = [r for r in kept if r is not None]  # all of them: the set is admissible
                     errors = [r["mean_error"] for r in runs]
                     chosen = {
                         "budget": b,
@@ -358,10 +365,10 @@ def _report(study) -> str:
             if r["budget"] is None:
                 lines.append(f"| {r['label']} | {LABELS[r['friction'], r['loop']]} | none admissible | - | - | - | - |")
                 continue
-            ratio = f"{r['ratio']:.2f}" if r["ratio"] is not None else "-"
+            ratio_text = f"{r['ratio']:.2f}" if r["ratio"] is not None else "-"
             best_text = f"{r['study_best']:.5f}" if r["study_best"] is not None else "none"
             lines.append(
-                f"| {r['label']} | {LABELS[r['friction'], r['loop']]} | {r['budget']:g} | {r['mean_error']:.5f} [{r['min_error']:.5f}-{r['max_error']:.5f}] | {r['voltage_noise']:.3f} | {best_text} | {ratio} |"
+                f"| {r['label']} | {LABELS[r['friction'], r['loop']]} | {r['budget']:g} | {r['mean_error']:.5f} [{r['min_error']:.5f}-{r['max_error']:.5f}] | {r['voltage_noise']:.3f} | {best_text} | {ratio_text} |"
             )
     lines += ["", "![convergence](convergence.png)", ""]
     taken = sorted({e.get("inherited_trials", 0) for e in study["searches"].values()} - {0})

@@ -49,7 +49,7 @@ def friction_study(
     reading = tendon_friction_overrides(tendon_friction)
     model = load_rig(rig).replace(tendon_friction=tendon_friction)
     mu_c, tau_s = (MU_C[::2], TAU_S[::2]) if quick else (MU_C, TAU_S)
-    points = []
+    points: list[Point] = []
     for loop in ("cfc", "dsc", "adsc"):
         for m, t in itertools.product(mu_c, tau_s):
             values = {"mu_c": m, "tau_s": t, "tau_c": TAU_C_RATIO * t}

@@ -37,9 +37,8 @@ def run_case(rig: str, loop: str, friction: str, which: str) -> dict:
     if which == "check":
         result = loop_stability(loop, model, friction, **rig_gains(model).for_loop(loop))
         return {**row, "stable": result.stable, "lost_at": result.lost_at, "amplification": result.amplification, "radius": result.worst.radius, "verdict": result.reason()}
-    gains: dict[str, Any] = (
-        rig_gains(model).for_loop(loop) if which == "derived" else {"cfc": {"cfc": CFCGains()}, "dsc": {"dsc": DSCGains()}, "adsc": {"dsc": DSCGains(), "adaptive": AdaptiveGains()}}[loop]
-    )
+    paper: dict[str, dict[str, Any]] = {"cfc": {"cfc": CFCGains()}, "dsc": {"dsc": DSCGains()}, "adsc": {"dsc": DSCGains(), "adaptive": AdaptiveGains()}}
+    gains = rig_gains(model).for_loop(loop) if which == "derived" else paper[loop]
     metrics = run_direct(loop, friction, 15.0, rig=model, **gains).metrics()
     return {**row, **{k: metrics[k] for k in ("mean_error", "max_error", "diverged", "diverged_at", "saturated_fraction", "max_effort")}}
 

@@ -106,7 +106,7 @@ def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int
             results[scenario.key] = result
             log(f"[{n}/{len(scenarios)}] {scenario.label}: mean error {result.metrics['mean_error']:.4f} rad, mean |v| {result.metrics['mean_effort']:.2f} V ({seconds:.1f} s)")
     wall = time.perf_counter() - start
-    summary = {"low": {}, "high": {}}
+    summary: dict[str, dict] = {"low": {}, "high": {}}
     for s in SCENARIOS:
         summary[s.friction][s.loop] = results[s.key].metrics
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
@@ -327,7 +327,7 @@ def _effort_text(hv: dict, ae: dict, low: dict) -> str:
         head = f"- **Efforts.** The mean voltages at high friction are within a factor 1.5 of each other ({ratio:.2f}): {listed}."
     else:
         head = f"- **Efforts.** The mean voltages are not within a factor 1.5 of each other at high friction when the target says they should be: {listed}."
-    most = max(hv, key=hv.get)
+    most = max(hv, key=lambda loop: hv[loop])
     if most == "cfc":
         why = (
             "The gains are the same for every scenario by protocol and were not retuned to equalise effort; the extra voltage is CFC fighting its large "

@@ -16,7 +16,7 @@ import math
 import re
 import sys
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -42,7 +42,7 @@ class Point:
     trajectory: str | None = None
 
 
-def grid_points(loop: str, grid: dict[str, Sequence[float]], friction: str = "low", stop_time: float = 15.0, layout: str = "bank", rig: str = "paper", trajectory: str | None = None) -> list[Point]:
+def grid_points(loop: str, grid: Mapping[str, Sequence[float]], friction: str = "low", stop_time: float = 15.0, layout: str = "bank", rig: str = "paper", trajectory: str | None = None) -> list[Point]:
     """Every combination of the grid's values (``{"dsc.Lambda1": [5, 10, 20], ...}``)."""
     names = list(grid)
     combos = itertools.product(*(list(grid[n]) for n in names)) if names else [()]

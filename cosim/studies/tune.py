@@ -25,8 +25,12 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    import optuna
 
 __all__ = [
     "BUDGETS",
@@ -81,18 +85,18 @@ def finished(row: dict) -> dict | None:
     return row if row["status"] in ("ok", "diverged") else None
 
 
-def run_summary(runs: list[dict | None]) -> dict:
+def run_summary(runs: Sequence[dict | None]) -> dict:
     """Worst-case training objectives of one gain set's runs (one per seed); a run that lost its trajectory finished (``lost``)."""
-    ok = all(m is not None and m.get("status") in ("ok", "diverged") and math.isfinite(m["mean_error"]) for m in runs)
-    if not ok:
+    done = [m for m in runs if m is not None and m.get("status") in ("ok", "diverged") and math.isfinite(m["mean_error"])]
+    if len(done) < len(runs):
         return {"ok": False}
     return {
         "ok": True,
-        "lost": any(m["status"] == "diverged" for m in runs),
-        "error": float(np.max([m["mean_error"] for m in runs])),
-        "mean_error": float(np.mean([m["mean_error"] for m in runs])),
-        "voltage_noise": float(np.max([m["voltage_noise"] for m in runs])),
-        "peak": float(np.max([m["max_effort"] for m in runs])),
+        "lost": any(m["status"] == "diverged" for m in done),
+        "error": float(np.max([m["mean_error"] for m in done])),
+        "mean_error": float(np.mean([m["mean_error"] for m in done])),
+        "voltage_noise": float(np.max([m["voltage_noise"] for m in done])),
+        "peak": float(np.max([m["max_effort"] for m in done])),
     }
 
 
@@ -101,7 +105,7 @@ def _admits(summary: dict, budget: float, peak: float = PEAK_LIMIT) -> bool:
     return summary["ok"] and not summary.get("lost", False) and summary["error"] < UNSTABLE and summary["voltage_noise"] <= budget and summary["peak"] <= peak
 
 
-def admissible(runs: list[dict | None], budget: float) -> bool:
+def admissible(runs: Sequence[dict | None], budget: float) -> bool:
     """Every run stable, within the voltage-noise budget (V) and the peak-voltage limit."""
     return _admits(run_summary(runs), budget)
 
@@ -162,14 +166,14 @@ class Search:
 
     name: str
     space: dict[str, tuple[float, float]]
-    storage: object = None
+    storage: optuna.storages.BaseStorage | None = None
     seed: int = 0
     defaults: dict | None = None
     startup: int = 20
     budgets: Sequence[float] = BUDGETS
     #: The largest admissible peak ``|v|`` (V).
     peak: float = PEAK_LIMIT
-    study: object = field(init=False)
+    study: optuna.Study = field(init=False)
     inherited: str | None = field(init=False, default=None)
     inherited_trials: int = field(init=False, default=0)
     _pending: list = field(init=False, default_factory=list, repr=False)
@@ -196,15 +200,18 @@ class Search:
         return {k: FloatDistribution(lo, hi, log=True) for k, (lo, hi) in self.space.items()}
 
     def _inherit(self) -> None:
+        """Take over the runs of the largest earlier study of the same name in :attr:`storage` (see the class)."""
         import optuna
         from optuna.trial import TrialState
 
-        names = [n for n in optuna.get_all_study_names(self.storage) if n != self.study.study_name and (n == self.name or n.startswith(self.name + "@"))]
+        storage = self.storage
+        assert storage is not None  # called only for a study kept in a storage
+        names = [n for n in optuna.get_all_study_names(storage) if n != self.study.study_name and (n == self.name or n.startswith(self.name + "@"))]
 
         def fits(t):
             return set(t.params) == set(self.space) and all(self.space[k][0] <= v <= self.space[k][1] for k, v in t.params.items())
 
-        sources = [[t for t in optuna.load_study(study_name=n, storage=self.storage).trials if t.state in (TrialState.COMPLETE, TrialState.FAIL) and "runs" in t.user_attrs and fits(t)] for n in names]
+        sources = [[t for t in optuna.load_study(study_name=n, storage=storage).trials if t.state in (TrialState.COMPLETE, TrialState.FAIL) and "runs" in t.user_attrs and fits(t)] for n in names]
         if not any(sources):
             return
         k = max(range(len(names)), key=lambda i: len(sources[i]))
@@ -286,11 +293,12 @@ class Search:
 NOISE = {"plant.noise_force": 0.1, "plant.noise_omega": 0.005, "plant.noise_orientation": 0.001, "plant.noise_spindle": 0.05}
 
 
-def evaluate_all(requests: list[tuple[str, str, dict, Sequence[int]]], stop_time: float, client, rig: str = "paper") -> list[list[dict]]:
+def evaluate_all(requests: Sequence[tuple[str, str, dict, Sequence[int]]], stop_time: float, client, rig: str = "paper") -> list[list[dict]]:
     """Run every ``(loop, friction, gains, seeds)`` on Dask at once (bank layout); return the metrics per seed of each."""
     from .sweep import Point, sweep
 
-    points, spans = [], []
+    points: list[Point] = []
+    spans: list[tuple[int, int]] = []
     for loop, friction, gains, seeds in requests:
         first = len(points)
         for seed in seeds:

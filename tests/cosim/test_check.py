@@ -38,6 +38,11 @@ def test_check_refuses_a_gain_the_loop_does_not_have(capsys):
     assert "Lambda9 is not a gain of DSCGains" in capsys.readouterr().err
 
 
+def test_check_refuses_a_gain_that_is_not_a_number(capsys):
+    assert cli(["check", "dsc", "--set", "dsc.K_d=abc"]) == 2
+    assert "dsc.K_d = 'abc': a gain is a number" in capsys.readouterr().err
+
+
 def test_check_takes_a_tuned_gain_file(tmp_path, capsys):
     path = tmp_path / "best_gains.json"
     path.write_text(json.dumps({"adsc.Lambda1": 12.0, "muscles.mu1": 0.008, "adsc.Gamma_JF": 1.0}))

@@ -16,7 +16,7 @@ class Counter(TableSlave):
     feedthrough = False
 
     @classmethod
-    def variables(cls):
+    def variables(cls, rig=None):
         return [Variable("n", "output", "1", "number of steps taken"), Variable("t_end", "output", "s", "end time of the last step")]
 
     def initialize(self):

@@ -15,7 +15,7 @@ class Gain(TableSlave):
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=1.0, step_size=1e-3)
 
     @classmethod
-    def variables(cls):
+    def variables(cls, rig=None):
         return [
             Variable("k", "parameter", "1", "gain", 1.0),
             Variable("fail_at", "parameter", "s", "time from which steps are refused", 1e9),

@@ -16,7 +16,7 @@ class Integrator(TableSlave):
     feedthrough = False
 
     @classmethod
-    def variables(cls):
+    def variables(cls, rig=None):
         return [Variable("u", "input", "1", "input"), Variable("x", "output", "1", "integral of u")]
 
     def initialize(self):
