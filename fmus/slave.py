@@ -23,7 +23,7 @@ import ctypes
 import math
 import sys
 import traceback
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import ClassVar
@@ -180,9 +180,7 @@ class TableSlave(Fmi2Slave):
             initial = Fmi2Initial.calculated
         description = var.description if var.unit in ("", "1") else f"{var.description} ({var.unit})"
         cls = Integer if var.integer else Real
-
-        def getter() -> float | int:
-            return int(buffer[k]) if var.integer else float(buffer[k])
+        getter: Callable[[], float | int] = (lambda: int(buffer[k])) if var.integer else (lambda: float(buffer[k]))
 
         def setter(value) -> None:
             buffer[k] = value
