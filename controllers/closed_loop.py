@@ -69,7 +69,6 @@ class ClosedLoop:
         #: The muscle controllers of the loop: CFC's force controllers or DSC's muscle-level laws (the other list empty).
         self.force_controllers = [ForceController(drive, cfc) for drive in drives] if loop == "cfc" else []
         self.dsc_muscles = [DSCMuscle(drive, dsc) for drive in drives] if loop != "cfc" else []
-        self.muscles: list[ForceController] | list[DSCMuscle] = self.force_controllers or self.dsc_muscles
         if loop == "cfc":
             self.central = CFCCentral(model_rig, cfc)
         else:
@@ -80,6 +79,11 @@ class ClosedLoop:
         #: The central controller's held outputs: ``f_d`` (CFC) or ``phi1`` and ``phi2_ffw`` (DSC).
         self.held: tuple[np.ndarray, ...] = (np.zeros(m),) if loop == "cfc" else (np.zeros(m), np.zeros(m))
         self.alpha_d, self.omega_d, self.omega_dot_d = trajectory.at(0.0)
+
+    @property
+    def muscles(self) -> list[ForceController] | list[DSCMuscle]:
+        """The loop's muscle controllers, one per muscle (:attr:`force_controllers` or :attr:`dsc_muscles`)."""
+        return self.force_controllers or self.dsc_muscles
 
     @property
     def central_step(self) -> float:

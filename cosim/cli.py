@@ -7,6 +7,10 @@ import json
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .system import Value
 
 __all__ = ["main", "parse_set"]
 
@@ -15,13 +19,13 @@ FRICTION_PRESETS_ONLY = ("low", "high", "none")
 FRICTION_CHOICES = ("file", *FRICTION_PRESETS_ONLY)
 
 
-def parse_set(items: list[str]) -> dict[str, float | int | str]:
+def parse_set(items: list[str]) -> dict[str, Value]:
     """``["dsc.Lambda1=8", "muscle1.muscle=1", "ft.String_parameter=text"]`` -> ``{"dsc.Lambda1": 8, ...}``.
 
     A number becomes an int or a float; anything else stays text, for a Boolean (true/false) or
     String parameter: the FMU's type decides, and a text for a number is refused when it is set.
     """
-    out: dict[str, float | int | str] = {}
+    out: dict[str, Value] = {}
     for item in items or []:
         key, sep, value = item.partition("=")
         component, dot, name = key.partition(".")

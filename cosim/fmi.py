@@ -10,9 +10,10 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Mapping
 from ctypes import CFUNCTYPE, POINTER, byref, c_double, c_int, c_size_t, c_uint, c_void_p
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -30,6 +31,9 @@ from fmpy.fmi2 import (
     free,
 )
 from fmpy.logging import addLoggerProxy
+
+if TYPE_CHECKING:
+    from .system import Value
 
 __all__ = ["CosimError", "FMUFile", "Instance", "logging_callbacks", "release_log"]
 
@@ -181,7 +185,7 @@ class Instance:
 
     # -- set-up ---------------------------------------------------------------------------------
 
-    def set_parameters(self, values: dict[str, float | int | str]) -> None:
+    def set_parameters(self, values: Mapping[str, Value]) -> None:
         """Set parameters (and input start values) by name, typed as the model description declares:
         Real, Integer and Enumeration (integers), Boolean (0/1, true/false) and String."""
         for name, value in values.items():

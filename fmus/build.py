@@ -74,7 +74,7 @@ def child(parent: ET.Element, path: str) -> ET.Element:
     return found
 
 
-def _load_slave_class(script: Path, name: str):
+def load_slave_class(script: Path, name: str):
     """Import a slave script under its own module name and return its FMU class ``name``."""
     spec = importlib.util.spec_from_file_location(script.stem, script)
     if spec is None or spec.loader is None:
@@ -178,7 +178,7 @@ def build_script(script: Path, name: str, out: Path, rig="paper", trajectory=Non
     from controllers.gains import rig_gains
     from plant import load_rig
 
-    from .resources import GAINS_FILE, RIG_FILE
+    from .resources import GAINS_FILE, RIG_FILE, write_rig
 
     rig = load_rig(rig)
     script = Path(script)
@@ -191,12 +191,8 @@ def build_script(script: Path, name: str, out: Path, rig="paper", trajectory=Non
             shutil.copytree(ROOT / package, staging / package, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
         staged_script = staging / script.name
         shutil.copy2(script, staged_script)
-        (staging / RIG_FILE).mkdir()
-        (staging / RIG_FILE / f"{_file_name(rig)}.xml").write_text(rig.text)
+        write_rig(staging / RIG_FILE, rig)
         (staging / RIG_FILE / GAINS_FILE).write_text(json.dumps(rig_gains(rig).to_dict(), indent=2) + "\n")
-        for relative, data in rig.assets.items():
-            (staging / RIG_FILE / relative).parent.mkdir(parents=True, exist_ok=True)
-            (staging / RIG_FILE / relative).write_bytes(data)
         extra = []
         digest = ""
         if trajectory is not None:
@@ -221,7 +217,7 @@ def build_script(script: Path, name: str, out: Path, rig="paper", trajectory=Non
         finally:
             sys.path.remove(str(staging))
             sys.modules.pop(script.stem, None)
-        slave = _load_slave_class(script, name)
+        slave = load_slave_class(script, name)
         table = slave.variables(rig if getattr(slave, "uses_rig", False) else None)
         requirements = "\n".join(slave.requirements) + "\n"
         with zipfile.ZipFile(built) as source, zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as sink:
@@ -232,11 +228,6 @@ def build_script(script: Path, name: str, out: Path, rig="paper", trajectory=Non
                 sink.writestr(item, data)
             sink.writestr("resources/requirements.txt", requirements)
     return target
-
-
-def _file_name(rig) -> str:
-    """A file-system-safe form of the rig's name."""
-    return "".join(c if c.isalnum() or c in "-_" else "_" for c in rig.name) or "rig"
 
 
 def build_all(out: Path, names=None, rig="paper", trajectory=None) -> list[Path]:

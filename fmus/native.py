@@ -252,11 +252,12 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
     from plant.compiled import compile_shared, mujoco_include, mujoco_library
 
     from . import FMUS
-    from .build import _file_name, _load_slave_class, build_fmu
+    from .build import build_fmu, load_slave_class
+    from .resources import RIG_FILE, write_rig
     from .sources import source_hash
 
     out.mkdir(parents=True, exist_ok=True)
-    slave = _load_slave_class(Path(__file__).with_name(FMUS[name]), name)
+    slave = load_slave_class(Path(__file__).with_name(FMUS[name]), name)
     plant = name == "Plant"
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"msk-cosim:{name} (native):{rig.digest}:{source_hash()}")) + "}"
     table = slave.variables(rig)
@@ -294,12 +295,8 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
             library = mujoco_library()
             shutil.copy2(library, binaries / library.name)
             libraries, extra = [binaries / library.name], [*extra, str(sources / npyrandom.name), "-Wl,--exclude-libs,ALL"]
-            resources = fmu / "resources" / "rig"
-            resources.mkdir(parents=True)
-            (resources / f"{_file_name(rig)}.xml").write_text(rig.text)
-            for relative, data in rig.assets.items():
-                (resources / relative).parent.mkdir(parents=True, exist_ok=True)
-                (resources / relative).write_bytes(data)
+            resources = fmu / "resources" / RIG_FILE
+            write_rig(resources, rig)
             mujoco.mj_saveModel(rig.model, str(resources / "model.mjb"), None)
         compiled = [sources / p.name for p in c_files if p.suffix == ".c"]
         command = compile_shared(compiled, binaries / f"{name}.so", [sources], libraries, "$ORIGIN", extra=extra)

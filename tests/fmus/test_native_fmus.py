@@ -120,22 +120,28 @@ def test_a_c_host_with_no_python_runs_the_paper_loop_plant_like_the_python_fmu(n
     voltages = np.column_stack([loop.series[f"muscles.v[{i}]"] for i in range(1, 6)])[:n]
     rows = tmp_path / "v.csv"
     rows.write_text("\n".join(",".join(repr(float(x)) for x in row) for row in voltages) + "\n")
-    fmu = native_dirs["paper"] / "Plant.fmu"
-    md = read_model_description(fmu)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    unzipped = tmp_path / "Plant"
-    with zipfile.ZipFile(fmu) as archive:
-        archive.extractall(unzipped)
     outputs = [f"alpha[{k}]" for k in range(1, 5)] + [f"omega[{k}]" for k in range(1, 4)]
-    argv = [str(c_host), str(unzipped), "Plant", md.guid, "0.001", str(n), ",".join(str(vr[f"v[{i}]"]) for i in range(1, 6)), ",".join(["0"] * 5), ",".join(str(vr[o]) for o in outputs), str(rows)]
-    done = subprocess.run(argv, env={"PATH": "/usr/bin:/bin"}, check=False, capture_output=True, text=True, timeout=600, cwd=tmp_path)
-    assert done.returncode == 0, done.stderr[-2000:]
-    from_host = np.array([[float(x) for x in line.split(",")] for line in done.stdout.strip().splitlines()])
+    out, mapped = _run_in_c_host(c_host, native_dirs["paper"] / "Plant.fmu", tmp_path / "Plant", n, {f"v[{i}]": 0.0 for i in range(1, 6)}, outputs, rows)
+    from_host = np.array([[float(x) for x in line.split(",")] for line in out.strip().splitlines()])
     expected = np.column_stack([loop.series[f"plant.{o}"] for o in outputs])[1:]
     np.testing.assert_allclose(from_host, expected, rtol=0, atol=1e-12)
+    assert any(m.name.startswith("libmujoco") and m.parent == tmp_path / "Plant" / "binaries" / "linux64" for m in mapped)  # MuJoCo from the FMU itself
+
+
+def _run_in_c_host(c_host: Path, fmu: Path, folder: Path, steps: int, inputs: dict[str, float], outputs: list[str], rows: Path | None = None, timeout: float = 600) -> tuple[str, list[Path]]:
+    """Extract ``fmu`` into ``folder`` and step it ``steps`` times by 1 ms in the C host, in an environment that
+    names no Python: ``inputs`` held (or replayed from ``rows``, one line of values per step), ``outputs``
+    printed. Asserts that it succeeded and that no libpython was mapped; returns its output and the libraries mapped."""
+    md = read_model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    with zipfile.ZipFile(fmu) as archive:
+        archive.extractall(folder)
+    argv = [str(c_host), str(folder), fmu.stem, md.guid, "0.001", str(steps), ",".join(str(vr[k]) for k in inputs), ",".join(repr(v) for v in inputs.values()), ",".join(str(vr[o]) for o in outputs)]
+    done = subprocess.run([*argv, *([str(rows)] if rows else [])], env={"PATH": "/usr/bin:/bin"}, check=False, capture_output=True, text=True, timeout=timeout, cwd=folder.parent)
+    assert done.returncode == 0, done.stderr[-2000:]
     mapped = [Path(line.split(" ", 1)[1].strip()) for line in done.stderr.splitlines() if line.startswith("mapped ")]
     assert mapped and not [m for m in mapped if "python" in m.name.lower()]
-    assert any(m.name.startswith("libmujoco") and m.parent == unzipped / "binaries" / "linux64" for m in mapped)  # MuJoCo from the FMU itself
+    return done.stdout, mapped
 
 
 def test_fmu_container_runs_the_loop_with_the_native_plant_like_this_master(native_dirs, tmp_path):
@@ -219,22 +225,13 @@ def test_cosim_run_native_through_the_cli(tmp_path):
 
 def test_a_c_host_with_no_python_runs_the_native_dsc_muscle_like_the_python_fmu(native_dirs, fmu_dir, c_host, tmp_path, open_slave):
     inputs = {"phi1": 12.0, "phi2_ffw": 0.1, "f": 10.0, "theta_dot": 0.2}
-    fmu = native_dirs["paper"] / "DSCMuscle.fmu"
-    md = read_model_description(fmu)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    unzipped = tmp_path / "DSCMuscle"
-    with zipfile.ZipFile(fmu) as archive:
-        archive.extractall(unzipped)
-    argv = [str(c_host), str(unzipped), "DSCMuscle", md.guid, "0.001", "200", ",".join(str(vr[k]) for k in inputs), ",".join(repr(v) for v in inputs.values()), str(vr["v"])]
-    done = subprocess.run(argv, env={"PATH": "/usr/bin:/bin"}, check=False, capture_output=True, text=True, timeout=300, cwd=tmp_path)
-    assert done.returncode == 0, done.stderr[-2000:]
+    out, _ = _run_in_c_host(c_host, native_dirs["paper"] / "DSCMuscle.fmu", tmp_path / "DSCMuscle", 200, inputs, ["v"], timeout=300)
     s = open_slave("DSCMuscle", folder=fmu_dir)
     s.initialize(inputs)
     for k in range(200):
         s.set(inputs)
         s.slave.doStep(k * 1e-3, 1e-3)
-    assert float(done.stdout) == s.get(["v"])[0]
-    assert not [line for line in done.stderr.splitlines() if line.startswith("mapped ") and "python" in Path(line[7:].strip()).name.lower()]
+    assert float(out) == s.get(["v"])[0]
 
 
 def test_a_native_muscle_fmu_refuses_a_bad_gain_at_its_step_and_a_bad_muscle_at_initialisation(native_dirs, open_slave):

@@ -142,9 +142,9 @@ def test_model_description_has_units_descriptions_and_the_fmus_step(fmu_dir, nam
     assert float(md.defaultExperiment.stepSize) == STEPS[name]
     assert md.coSimulation.canHandleVariableCommunicationStepSize
     from fmus import FMUS
-    from fmus.build import ROOT, _load_slave_class
+    from fmus.build import ROOT, load_slave_class
 
-    declared = {v.name: v.unit for v in _load_slave_class(ROOT / "fmus" / FMUS[name], name).variables(load_rig("paper"))}
+    declared = {v.name: v.unit for v in load_slave_class(ROOT / "fmus" / FMUS[name], name).variables(load_rig("paper"))}
     assert {v.name for v in md.modelVariables} == set(declared)
     for v in md.modelVariables:
         assert v.description, f"{name}.{v.name} has no description"
