@@ -7,6 +7,7 @@ from __future__ import annotations
 import shutil
 import subprocess
 import sys
+import warnings
 import zipfile
 from pathlib import Path
 from xml.etree import ElementTree
@@ -55,7 +56,8 @@ def _first_difference(a, b) -> str:
     if not at:
         return "the runs are equal"
     first = min(at.values())
-    return f"they first differ at t = {a.time[first]:g} s in {', '.join(sorted(k for k, i in at.items() if i == first))}"
+    names = sorted(k for k, i in at.items() if i == first)
+    return f"they first differ at t = {a.time[first]:g} s in {', '.join(names[:6])}" + (f" and {len(names) - 6} more" if len(names) > 6 else "")
 
 
 #: How far beyond the Python loop's own spread under one rounding the native loop may lie.
@@ -72,6 +74,8 @@ def _assert_alike(python, native, run_nudged) -> None:
     tendon friction, measured) tells the two apart only by how they round, which an instruction set,
     a library build or a compiler may change; a wrong formula moves the loop far more."""
     worst = _worst(python, native)
+    if worst > 0.0:  # not bit for bit: said in the run's warnings, where it starts, for whoever looks into the machine
+        warnings.warn(f"native and Python loops differ by {worst:.3g} on this machine; {_first_difference(python, native)}", stacklevel=2)
     if worst <= 1e-9:
         return
     spread = _worst(python, run_nudged())
