@@ -72,7 +72,8 @@ def _assert_alike(python, native, run_nudged) -> None:
     ``NUDGE``, is run only then). Both sets of FMUs run the same compiled code; a closed loop that
     grows a change of 1e-16 rad at the start to 1e-5 over 15 s (the arm's adaptive DSC under Coulomb
     tendon friction, measured) tells the two apart only by how they round, which an instruction set,
-    a library build or a compiler may change; a wrong formula moves the loop far more."""
+    a library build or a compiler may change. A change of 1e-9 rad in the initial pose already moves
+    the arm's DSC loop seven times beyond what this allows (measured)."""
     worst = _worst(python, native)
     if worst > 0.0:  # not bit for bit: said in the run's warnings, where it starts, for whoever looks into the machine
         warnings.warn(f"native and Python loops differ by {worst:.3g} on this machine; {_first_difference(python, native)}", stacklevel=2)
