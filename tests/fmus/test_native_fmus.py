@@ -65,7 +65,7 @@ ROUNDING_MARGIN = 10.0
 NUDGE = 1e-16  # rad: one rounding of the initial pose
 
 
-def _assert_alike(python, native, run_nudged) -> None:
+def _assert_alike(python, native, run_nudged) -> float:
     """The native loop runs the Python loop's numbers: equal within 1e-9, or, where a loop amplifies
     rounding beyond that, within ``ROUNDING_MARGIN`` times the difference one rounding of the initial
     pose makes to the Python loop itself (``run_nudged()``, the Python loop from a pose moved by
@@ -73,16 +73,17 @@ def _assert_alike(python, native, run_nudged) -> None:
     grows a change of 1e-16 rad at the start to 1e-5 over 15 s (the arm's adaptive DSC under Coulomb
     tendon friction, measured) tells the two apart only by how they round, which an instruction set,
     a library build or a compiler may change. A change of 1e-9 rad in the initial pose already moves
-    the arm's DSC loop seven times beyond what this allows (measured)."""
+    the arm's DSC loop seven times beyond what this allows (measured). Returns the allowance applied."""
     worst = _worst(python, native)
     if worst > 0.0:  # not bit for bit: said in the run's warnings, where it starts, for whoever looks into the machine
         warnings.warn(f"native and Python loops differ by {worst:.3g} on this machine; {_first_difference(python, native)}", stacklevel=2)
     if worst <= 1e-9:
-        return
+        return 1e-9
     spread = _worst(python, run_nudged())
     assert worst <= ROUNDING_MARGIN * spread, (
         f"native and Python loops differ by {worst:.3g} (the Python loop moves by {spread:.3g} when its initial pose moves by {NUDGE:g} rad); {_first_difference(python, native)}"
     )
+    return ROUNDING_MARGIN * spread
 
 
 def _nudged(rig: str) -> dict[str, float]:
@@ -99,7 +100,8 @@ def test_native_fmus_run_every_15_s_loop_like_the_python_fmus(native_dirs, fmu_d
     python_fmus = fmu_dir if rig == "paper" else arm_fmu_dir
     python = cosim.run(loop, friction, stop_time=15.0, fmu_dir=python_fmus, layout="bank", rig=rig, tendon_friction=tendon)
     native = cosim.run(loop, friction, stop_time=15.0, fmu_dir=native_dirs[rig], layout="bank", rig=rig, tendon_friction=tendon)
-    _assert_alike(python, native, lambda: cosim.run(loop, friction, _nudged(rig), stop_time=15.0, fmu_dir=python_fmus, layout="bank", rig=rig, tendon_friction=tendon))
+    allowed = _assert_alike(python, native, lambda: cosim.run(loop, friction, _nudged(rig), stop_time=15.0, fmu_dir=python_fmus, layout="bank", rig=rig, tendon_friction=tendon))
+    assert native.metrics["mean_error"] == pytest.approx(python.metrics["mean_error"], abs=allowed)
     assert not native.metrics["diverged"]
 
 
