@@ -58,22 +58,57 @@ class AdaptiveDSCCentral(DSCCentral):
     one tendon network per muscle. Each step the weights follow
     ``Theta_dot = -Gamma Phi r_i - Sigma Theta`` with ``r_JF = r``, ``r_MF = -L r``
     (eqs. 50, 51), integrated by explicit Euler over the step and clipped to
-    ``+-Theta_max`` (bounded weights). Weights start at 0.
+    ``+-Theta_max`` (bounded weights), outside a dead zone ``|r| <= r_dead`` only (inside it the
+    error is noise, and adapting to it makes the weights drift). Weights start at 0. The law is
+    compiled (``controllers/native/msk_central.c``, ``msk_adsc_step``): the code the native
+    AdaptiveDSC FMU runs.
     """
 
+    law = "msk_adsc_step"
+
     def __init__(self, rig, gains: DSCGains | None = None, adaptive: AdaptiveGains | None = None) -> None:
-        super().__init__(rig, gains)
-        self.adaptive = adaptive or AdaptiveGains()
         self.joint_net = joint_friction_network()
         self.tendon_net = tendon_friction_network()
+        super().__init__(rig, gains, (self.joint_net, self.tendon_net))
+        self.adaptive = adaptive or AdaptiveGains()
         self.reset()
+
+    def gain_sets(self) -> tuple:
+        return (self.gains, self.adaptive)
 
     def reset(self) -> None:
         super().reset()
-        self.theta_jf = np.zeros((self.model.n_dof, self.joint_net.size))
-        self.theta_mf = np.zeros((self.model.n_muscles, self.tendon_net.size))
-        self.tau_F_hat = np.zeros(self.model.n_dof)
-        self.f_F_hat = np.zeros(self.model.n_muscles)
+        r = self.record
+        r.theta_jf[:], r.theta_mf[:] = 0.0, 0.0
+        r.outputs["tau_F_hat"][:], r.outputs["f_F_hat"][:] = 0.0, 0.0
+
+    @property
+    def theta_jf(self) -> np.ndarray:
+        """The joint-friction networks' weights (nv, neurons), N m (the law's own array)."""
+        return self.record.theta_jf
+
+    @property
+    def theta_mf(self) -> np.ndarray:
+        """The tendon-friction networks' weights (m, neurons), N (the law's own array)."""
+        return self.record.theta_mf
+
+    @property
+    def tau_F_hat(self) -> np.ndarray:
+        """The last step's joint friction estimate (nv), N m."""
+        return self.record.outputs["tau_F_hat"]
+
+    @tau_F_hat.setter
+    def tau_F_hat(self, value) -> None:
+        self.record.outputs["tau_F_hat"][:] = value
+
+    @property
+    def f_F_hat(self) -> np.ndarray:
+        """The last step's tendon friction estimate (m), N."""
+        return self.record.outputs["f_F_hat"]
+
+    @f_F_hat.setter
+    def f_F_hat(self, value) -> None:
+        self.record.outputs["f_F_hat"][:] = value
 
     @property
     def state(self) -> np.ndarray:
@@ -85,30 +120,9 @@ class AdaptiveDSCCentral(DSCCentral):
         self.theta_mf[:] = state[self.theta_jf.size :].reshape(self.theta_mf.shape)
 
     def joint_friction_estimate(self, omega) -> np.ndarray:
-        """``tau_F_hat`` (N m) at body rate ``omega`` with the current weights."""
+        """``tau_F_hat`` (N m) at body rate ``omega`` with the current weights (eq. 48, for analysis)."""
         return np.sum(self.theta_jf * self.joint_net(omega), axis=-1)
 
     def tendon_friction_estimate(self, f) -> np.ndarray:
-        """``f_F_hat`` (N) at muscle forces ``f`` with the current weights."""
+        """``f_F_hat`` (N) at muscle forces ``f`` with the current weights (eq. 48, for analysis)."""
         return np.sum(self.theta_mf * self.tendon_net(f), axis=-1)
-
-    def step(self, alpha, omega, f, alpha_d, omega_d, omega_dot_d, h: float) -> tuple[np.ndarray, np.ndarray]:
-        a = self.adaptive
-        dq, r = self.errors(alpha, omega, alpha_d, omega_d)
-        terms = self.model.terms(alpha)
-        L = terms.L
-        phi_jf, phi_mf = self.joint_net(omega), self.tendon_net(f)
-        self.tau_F_hat = np.sum(self.theta_jf * phi_jf, axis=-1)
-        self.f_F_hat = np.sum(self.theta_mf * phi_mf, axis=-1)
-        tau = self.torque(omega, omega_d, omega_dot_d, dq, r, terms) + self.tau_F_hat
-        phi1 = np.where(self.disabled, 0.0, self.distribution(L, tau, self.disabled) + self.f_F_hat)
-        phi2_ffw = self.feedforward(L, omega, r)
-        r_mf = -L @ r
-        # dead zone (Peterson and Narendra): inside it the error is noise, and adapting to it makes
-        # the weights drift; outside it the gradient laws of eq. 50 run unchanged
-        learn = 1.0 if float(np.linalg.norm(r)) > a.r_dead else 0.0
-        self.theta_jf += h * (-learn * a.Gamma_JF * phi_jf * r[:, None] - a.Sigma * self.theta_jf)
-        self.theta_mf += h * (-learn * a.Gamma_MF * phi_mf * r_mf[:, None] - a.Sigma * self.theta_mf)
-        np.clip(self.theta_jf, -a.Theta_max_JF, a.Theta_max_JF, out=self.theta_jf)
-        np.clip(self.theta_mf, -a.Theta_max_MF, a.Theta_max_MF, out=self.theta_mf)
-        return phi1, phi2_ffw

@@ -7,10 +7,9 @@ import math
 
 import numpy as np
 
+from .central import CentralController
 from .compiled import CompiledLaw
-from .distribution import ForceDistribution
 from .gain_sets import CFCGains
-from .model import RigModel
 
 __all__ = ["CFCCentral", "ForceController", "per_muscle"]
 
@@ -24,10 +23,13 @@ def per_muscle(params, n: int) -> list:
     return [params] * n
 
 
-class CFCCentral:
+class CFCCentral(CentralController):
     """Central CFC law, 200 Hz: ``tau_d = H (omega_dot_d + D (omega_d - omega) + P dq) + C omega + tau_G``, ``f_d = QP(tau_d)``.
 
-    For any rig: ``omega`` is the velocity ``q_dot`` (nv), ``dq`` the pose error per joint.
+    For any rig: ``omega`` is the velocity ``q_dot`` (nv), ``dq`` the pose error per joint. The
+    measured rate is first filtered with the time constant ``T_omega`` (none when 0). The law is
+    compiled (``controllers/native/msk_central.c``, ``msk_cfc_step``): the code the native CFC
+    FMU runs.
 
     Parameters
     ----------
@@ -36,41 +38,30 @@ class CFCCentral:
     gains : CFCGains, optional
     """
 
+    law = "msk_cfc_step"
+
     def __init__(self, rig, gains: CFCGains | None = None) -> None:
-        self.model = RigModel(rig)
+        super().__init__(rig)
         self.gains = gains or CFCGains()
-        self.distribution = ForceDistribution(self.model.f_min)
-        #: Muscles known to have failed: they get no force and produce no torque.
-        self.disabled = np.zeros(self.model.n_muscles, dtype=bool)
-        self.omega_filtered: np.ndarray | None = None
 
-    def reset(self) -> None:
-        self.distribution.fallbacks = 0
-        self.disabled[:] = False
-        self.omega_filtered = None
+    def gain_sets(self) -> tuple:
+        return (self.gains,)
 
-    def torque(self, alpha, omega, alpha_d, omega_d, omega_dot_d, terms=None) -> np.ndarray:
-        """Desired joint torque ``tau_d`` (N m) of eq. 13 (``terms``: the model at ``alpha``, if already evaluated)."""
-        g, m = self.gains, self.model
-        terms = terms or m.terms(alpha)
-        dq = m.pose_error(alpha, alpha_d)
-        return terms.H @ (omega_dot_d + g.D * (omega_d - omega) + g.P * dq) + m.coriolis(terms, omega) @ omega + terms.tau_G
+    @property
+    def omega_filtered(self) -> np.ndarray | None:
+        """The filtered rate (nv), or None before the filter's first step (it starts at the measurement)."""
+        return self.record.omega_filtered.copy() if self.record.struct.filtered else None
+
+    @omega_filtered.setter
+    def omega_filtered(self, value) -> None:
+        self.record.struct.filtered = int(value is not None)
+        if value is not None:
+            self.record.omega_filtered[:] = value
 
     def step(self, alpha, omega, alpha_d, omega_d, omega_dot_d, h: float = 5e-3) -> np.ndarray:
-        """Desired muscle forces ``f_d`` (N); ``h`` (s) discretises the body-rate filter exactly."""
-        omega = self._filter(np.asarray(omega, dtype=float), h)
-        terms = self.model.terms(alpha)
-        return self.distribution(terms.L, self.torque(alpha, omega, alpha_d, omega_d, omega_dot_d, terms), self.disabled)
-
-    def _filter(self, omega: np.ndarray, h: float) -> np.ndarray:
-        """First-order filter on the measured body rate (``T_omega``; none when 0)."""
-        T = self.gains.T_omega
-        if T <= 0.0:
-            return omega
-        filtered = omega.copy() if self.omega_filtered is None else self.omega_filtered
-        filtered += (1.0 - math.exp(-h / T)) * (omega - filtered)
-        self.omega_filtered = filtered
-        return filtered
+        """Desired muscle forces ``f_d`` (N); ``h`` (s) discretises the rate filter exactly."""
+        self._run(h, alpha, omega, None, alpha_d, omega_d, omega_dot_d)
+        return self.record.outputs["f_d"].copy()
 
 
 class ForceController(CompiledLaw):

@@ -6,16 +6,15 @@ import ctypes
 
 import numpy as np
 
+from .central import CentralController
 from .cfc import per_muscle
 from .compiled import CompiledLaw
-from .distribution import ForceDistribution
 from .gain_sets import DSCGains
-from .model import RigModel
 
 __all__ = ["DSCCentral", "DSCMuscle"]
 
 
-class DSCCentral:
+class DSCCentral(CentralController):
     """Central DSC, 200 Hz: the virtual force ``phi1`` and the feed-forward ``phi2_ffw`` of each muscle.
 
     ``r = omega - omega_d - Lambda1 dq`` (eq. 16);
@@ -24,7 +23,8 @@ class DSCCentral:
 
     For any rig: ``omega`` is the velocity ``q_dot`` (nv), ``dq`` the pose error per joint, ``C``
     the Coriolis matrix of :meth:`plant.MuJoCoSkeleton.coriolis` (eq. 15 multiplies it with
-    ``omega_d + Lambda1 dq``).
+    ``omega_d + Lambda1 dq``). The law is compiled (``controllers/native/msk_central.c``,
+    ``msk_dsc_step``): the code the native DSC FMU runs.
 
     Parameters
     ----------
@@ -33,38 +33,20 @@ class DSCCentral:
     gains : DSCGains, optional
     """
 
-    def __init__(self, rig, gains: DSCGains | None = None) -> None:
-        self.model = RigModel(rig)
+    law = "msk_dsc_step"
+
+    def __init__(self, rig, gains: DSCGains | None = None, networks=None) -> None:
+        super().__init__(rig, networks)
         self.gains = gains or DSCGains()
-        self.distribution = ForceDistribution(self.model.f_min)
-        #: Muscles known to have failed: they get no force and produce no torque.
-        self.disabled = np.zeros(self.model.n_muscles, dtype=bool)
 
-    def reset(self) -> None:
-        self.distribution.fallbacks = 0
-        self.disabled[:] = False
-
-    def errors(self, alpha, omega, alpha_d, omega_d) -> tuple[np.ndarray, np.ndarray]:
-        """Orientation error ``dq`` and generalised error ``r`` (eq. 16)."""
-        dq = self.model.pose_error(alpha, alpha_d)
-        return dq, omega - omega_d - self.gains.Lambda1 * dq
-
-    def torque(self, omega, omega_d, omega_dot_d, dq, r, terms) -> np.ndarray:
-        """The joint torque of eq. 15 that ``phi1`` must produce (N m), with the model ``terms`` at the pose."""
-        g = self.gains
-        H = terms.H
-        return H @ (omega_dot_d + g.Lambda1 * (omega_d - omega)) + self.model.coriolis(terms, omega) @ (omega_d + g.Lambda1 * dq) + terms.tau_G - g.K_d * (H @ r)
+    def gain_sets(self) -> tuple:
+        return (self.gains,)
 
     def step(self, alpha, omega, f, alpha_d, omega_d, omega_dot_d, h: float) -> tuple[np.ndarray, np.ndarray]:
         """``phi1`` (N) and ``phi2_ffw`` (N/s) for every muscle; ``h`` is the central step (s)."""
-        dq, r = self.errors(alpha, omega, alpha_d, omega_d)
-        terms = self.model.terms(alpha)
-        phi1 = self.distribution(terms.L, self.torque(omega, omega_d, omega_dot_d, dq, r, terms), self.disabled)
-        return phi1, self.feedforward(terms.L, omega, r)
-
-    def feedforward(self, L: np.ndarray, omega: np.ndarray, r: np.ndarray) -> np.ndarray:
-        """``phi2_ffw = L r - f1`` with ``f1 = K l_dot = K L omega`` (eq. 59), ``K`` per muscle."""
-        return L @ r - self.model.K * (L @ omega)
+        self._run(h, alpha, omega, f, alpha_d, omega_d, omega_dot_d)
+        out = self.record.outputs
+        return out["phi1"].copy(), out["phi2_ffw"].copy()
 
 
 class DSCMuscle(CompiledLaw):

@@ -182,7 +182,7 @@ def run_table(rig: str | Rig, out: str | Path, stop_time: float = 15.0) -> Path:
         print(f"  {loop} ({friction} friction), {stop_time:g} s", flush=True)
         result = run_direct(loop, friction, stop_time, rig=rig)
         runs[f"{LOOP_NAMES[loop]}, {friction} friction"] = result
-        rows.append({"loop": loop, "friction": friction, "max_force": float(result.f.max()), "qp_fallbacks": result.controllers["central"].distribution.fallbacks, **result.metrics()})
+        rows.append({"loop": loop, "friction": friction, "max_force": float(result.f.max()), "qp_fallbacks": result.controllers["central"].fallbacks, **result.metrics()})
     joints = [j.name for j in result.rig.joints]
     (out / "direct.json").write_text(json.dumps({"rig": result.rig.name, "stop_time": stop_time, "runs": rows}, indent=2) + "\n")
     columns = ["friction", "controller", "mean error (rad)", "max error (rad)"] + [f"mean {j} (rad)" for j in joints] + ["mean \\|v\\| (V)", "max \\|v\\| (V)", "max f (N)"]

@@ -22,8 +22,8 @@ class CentralSlave(TableSlave):
         self._publish(self.law, h)
 
     def internal_state(self) -> dict:
-        return {"fallbacks": self.law.distribution.fallbacks, "disabled": self.law.disabled.tolist()}
+        return {"fallbacks": self.law.fallbacks, "disabled": self.law.disabled.tolist()}
 
     def restore_internal_state(self, state: dict) -> None:
-        self.law.distribution.fallbacks = state["fallbacks"]
+        self.law.fallbacks = state["fallbacks"]
         self.law.disabled[:] = state["disabled"]

@@ -43,7 +43,7 @@ class CFC(CentralSlave):
 
     def _publish(self, law: CFCCentral, h: float = STEP) -> None:
         self._f_d[:] = law.step(*self._inputs, h)
-        self._fallbacks[:] = law.distribution.fallbacks
+        self._fallbacks[:] = law.fallbacks
 
     def internal_state(self) -> dict:
         omega = self.law.omega_filtered

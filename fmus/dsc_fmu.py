@@ -46,4 +46,4 @@ class DSC(CentralSlave):
 
     def _publish(self, law, h: float) -> None:
         self._phi1[:], self._phi2_ffw[:] = law.step(*self._inputs, h)
-        self._fallbacks[:] = law.distribution.fallbacks
+        self._fallbacks[:] = law.fallbacks

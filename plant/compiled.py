@@ -103,12 +103,17 @@ def compile_shared(sources: list[Path], target: Path, include: list[Path], libra
     return command
 
 
-def cached_library(sources_folder: Path, name: str, signatures, mujoco: bool) -> ctypes.CDLL:
-    """The C sources of ``sources_folder`` compiled into ``lib<name>.so`` in the cache (once per source
-    hash, compiler flags and, when linked against MuJoCo, MuJoCo version), loaded, with the functions'
-    ``(name, argtypes, restype)`` of ``signatures`` declared."""
-    sources = sorted(sources_folder.glob("*.[ch]"))
-    key = b"".join(p.read_bytes() for p in sources) + " ".join(CFLAGS).encode()
+def cached_library(sources: Path | Sequence[Path], name: str, signatures, mujoco: bool) -> ctypes.CDLL:
+    """C sources compiled into ``lib<name>.so`` in the cache (once per source hash, compiler flags and,
+    when linked against MuJoCo, MuJoCo version), loaded, with the functions' ``(name, argtypes,
+    restype)`` of ``signatures`` declared.
+
+    ``sources`` is a folder (every ``.c`` and ``.h`` in it) or a list of files; their folders are the
+    include path.
+    """
+    files = sorted(sources.glob("*.[ch]")) if isinstance(sources, Path) else list(sources)
+    folders = list(dict.fromkeys(p.parent for p in files))
+    key = b"".join(p.read_bytes() for p in files) + " ".join(CFLAGS).encode()
     if mujoco:
         import mujoco as mj
 
@@ -120,12 +125,12 @@ def cached_library(sources_folder: Path, name: str, signatures, mujoco: bool) ->
     if not target.is_file():
         folder.mkdir(parents=True, exist_ok=True)
         partial = folder / f".lib{name}.{os.getpid()}.so"
-        c_files = [p for p in sources if p.suffix == ".c"]
+        c_files = [p for p in files if p.suffix == ".c"]
         if mujoco:
             library = mujoco_library()
-            compile_shared(c_files, partial, [sources_folder, mujoco_include()], [library], str(library.parent))
+            compile_shared(c_files, partial, [*folders, mujoco_include()], [library], str(library.parent))
         else:
-            compile_shared(c_files, partial, [sources_folder], [], "$ORIGIN")
+            compile_shared(c_files, partial, folders, [], "$ORIGIN")
         os.replace(partial, target)
     lib = ctypes.CDLL(str(target))
     for function_name, args, result in signatures:

@@ -64,8 +64,9 @@ class MuJoCoSkeleton:
 
         self.rig = rig
         self.model = rig.model
-        self._kernel = KernelPlant(rig)
-        self.data = self._kernel.data
+        #: The kernel struct on this skeleton's MjData (the compiled central laws evaluate the model through it).
+        self.kernel = KernelPlant(rig)
+        self.data = self.kernel.data
         self._mujoco = mujoco
         self.balls = tuple(j.dof for j in rig.joints if j.kind == "ball")
         self.n_pose, self.n_dof = rig.nq, rig.nv
@@ -83,7 +84,7 @@ class MuJoCoSkeleton:
 
     def terms(self, pose: np.ndarray) -> SkeletonTerms:
         """``H``, ``dH/dq``, ``tau_G``, ``l`` and ``L`` at ``pose`` (one compiled call)."""
-        k = self._kernel
+        k = self.kernel
         self._pose[:] = pose
         k.lib.msk_model_terms(k.ref, self._pose_pointer, DH_STEP, *self._pointers)
         return SkeletonTerms(*(a.copy() for a in self._out))

@@ -222,7 +222,7 @@ void msk_model_terms(const msk_plant *p, const double *pose, double eps, double 
 /* -- the static pretension (eq. 14) ---------------------------------------------------------- */
 
 /* Cholesky factor (lower, in place) of the n x n matrix A; 1 if A is not positive definite. */
-static int cholesky(int n, double *A)
+int msk_cholesky(int n, double *A)
 {
     for (int j = 0; j < n; j++) {
         double s = A[j * n + j];
@@ -240,7 +240,7 @@ static int cholesky(int n, double *A)
 }
 
 /* Solve (R R^T) x = b in place with the lower factor R. */
-static void cholesky_solve(int n, const double *R, double *b)
+void msk_cholesky_solve(int n, const double *R, double *b)
 {
     for (int i = 0; i < n; i++) {
         double s = b[i];
@@ -284,8 +284,8 @@ static void polish(int m, int nv, const double *L, const double *tau, const doub
             for (int j = 0; j < nv; j++) c[j] -= L[i * nv + j] * lo[i];
         }
     }
-    if (cholesky(nv, M)) return;
-    cholesky_solve(nv, M, c);
+    if (msk_cholesky(nv, M)) return;
+    msk_cholesky_solve(nv, M, c);
     for (int i = 0; i < m; i++) {
         if (!(f[i] > lo[i])) continue;
         double g = 0.0;
@@ -341,10 +341,10 @@ int msk_least_norm_forces(int m, int nv, const double *L, const double *tau, con
         }
         for (int a = 0; a < nv; a++) trace += M[a * nv + a];
         for (int a = 0; a < nv; a++) M[a * nv + a] += 1e-14 * (trace > 0.0 ? trace : 1.0);
-        if (cholesky(nv, M)) return 1;
+        if (msk_cholesky(nv, M)) return 1;
         /* the Newton (ascent) direction -M^-1 r, and the dual's slope along it */
         for (int j = 0; j < nv; j++) step[j] = r[j];
-        cholesky_solve(nv, M, step);
+        msk_cholesky_solve(nv, M, step);
         for (int j = 0; j < nv; j++) {
             step[j] = -step[j];
             slope += -r[j] * step[j];
@@ -372,7 +372,7 @@ double msk_largest_generalized_eigenvalue(int nv, const double *H, const double 
     /* H = R R^T, C = R^-1 B R^-T (symmetric, the same eigenvalues as H^-1 B), cyclic Jacobi on C. */
     double *R = work, *C = R + nv * nv, *T = C + nv * nv;
     memcpy(R, H, nv * nv * sizeof(double));
-    if (cholesky(nv, R)) return -1.0;
+    if (msk_cholesky(nv, R)) return -1.0;
     for (int col = 0; col < nv; col++) { /* T = R^-1 B */
         for (int i = 0; i < nv; i++) {
             double s = B[i * nv + col];

@@ -65,6 +65,11 @@ void msk_model_terms(const msk_plant *p, const double *pose, double eps, double 
  * work: at least 3 nv + nv nv + 2 m doubles. */
 int msk_least_norm_forces(int m, int nv, const double *L, const double *tau, const double *lo, double *f, double *work);
 
+/* Cholesky factor (lower, in place) of the n x n symmetric matrix A; 1 if A is not positive definite. */
+int msk_cholesky(int n, double *A);
+/* Solve (R R^T) x = b in place with the lower factor R of msk_cholesky. */
+void msk_cholesky_solve(int n, const double *R, double *b);
+
 /* Largest eigenvalue (1/s) of H^-1 B for symmetric positive definite H and symmetric B (nv x nv);
  * work: 3 nv nv doubles. Returns -1 when H is not positive definite. */
 double msk_largest_generalized_eigenvalue(int nv, const double *H, const double *B, double *work);

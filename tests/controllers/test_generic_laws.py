@@ -44,14 +44,12 @@ def test_rig_trajectory_rates_are_the_derivative_of_its_poses():
     assert trajectory.at(7.5)[0][4] == pytest.approx(-np.radians(30.0))
 
 
-def test_cfc_torque_at_rest_on_target_is_the_gravity_torque_on_the_arm():
+def test_cfc_forces_at_rest_on_target_make_the_gravity_torque_on_the_arm():
     pose = RigTrajectory(ARM).at(5.0)[0]
     cfc = CFCCentral(ARM)
-    tau = cfc.torque(pose, np.zeros(4), pose, np.zeros(4), np.zeros(4))
-    np.testing.assert_allclose(tau, MuJoCoSkeleton(ARM).gravity_torque(pose), atol=1e-12)
     f = cfc.step(pose, np.zeros(4), pose, np.zeros(4), np.zeros(4))
     L = MuJoCoSkeleton(ARM).muscle_jacobian(pose)
-    np.testing.assert_allclose(-L.T @ f, tau, atol=1e-8)  # the forces make the torque
+    np.testing.assert_allclose(-L.T @ f, MuJoCoSkeleton(ARM).gravity_torque(pose), atol=1e-8)  # eq. 13 at rest on target is tau_G
     assert np.all(f >= ARM.muscle["f_min"] - 1e-9)
 
 
@@ -59,8 +57,10 @@ def test_dsc_feedforward_uses_each_muscles_own_stiffness():
     rig = ARM.replace(K=np.linspace(4000.0, 6000.0, 9))
     dsc = DSCCentral(rig)
     L = MuJoCoSkeleton(rig).muscle_jacobian(rig.home)
-    omega, r = np.array([0.1, 0.2, 0.0, 0.3]), np.zeros(4)
-    np.testing.assert_allclose(dsc.feedforward(L, omega, r), -rig.muscle["K"] * (L @ omega))
+    omega = np.array([0.1, 0.2, 0.0, 0.3])
+    # on target and at the desired rate the generalised error r is 0: phi2_ffw = -K L omega (eq. 59)
+    _, phi2_ffw = dsc.step(rig.home, omega, np.full(9, 10.0), rig.home, omega, np.zeros(4), 5e-3)
+    np.testing.assert_allclose(phi2_ffw, -rig.muscle["K"] * (L @ omega), rtol=1e-12, atol=1e-12)
 
 
 def test_stability_check_runs_on_the_arm():

@@ -9,6 +9,7 @@ from controllers.orientation import orientation_error, rotation_angle
 from controllers.stability import check_stability
 from plant import RigParameters, SphericalJoint, muscle_jacobian
 from plant import quaternion as quat
+from plant.statics import minimum_norm_forces
 
 PARAMS = RigParameters()
 JOINT = SphericalJoint.from_parameters(PARAMS)
@@ -24,14 +25,35 @@ def feasible_instances(n, seed=0):
         yield L, -L.T @ f
 
 
-def test_qp_meets_the_torque_and_the_bounds_and_agrees_with_a_second_solver():
-    quadprog, daqp = ForceDistribution(PARAMS.f_min, "quadprog"), ForceDistribution(PARAMS.f_min, "daqp")
+def test_qp_meets_the_torque_and_the_bounds_and_agrees_with_quadprog_and_daqp():
+    distribution = ForceDistribution(PARAMS.f_min)
     for L, tau in feasible_instances(100):
-        f = quadprog(L, tau)
+        f = distribution(L, tau)
         np.testing.assert_allclose(-L.T @ f, tau, atol=1e-8)
         assert np.all(f >= PARAMS.f_min - 1e-9)
-        np.testing.assert_allclose(daqp(L, tau), f, atol=1e-6)
-    assert quadprog.fallbacks == 0
+        np.testing.assert_allclose(f, minimum_norm_forces(L, tau, PARAMS.f_min, "quadprog"), rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(f, minimum_norm_forces(L, tau, PARAMS.f_min, "daqp"), atol=1e-6)
+    assert distribution.fallbacks == 0
+
+
+def test_relaxed_fallback_is_the_bounded_least_squares_solution_of_quadprog_on_random_infeasible_torques():
+    """Muscles that only pull, asked for torques they cannot make: the compiled active-set solution equals quadprog's."""
+    import qpsolvers
+
+    rng = np.random.default_rng(7)
+    distribution = ForceDistribution(2.0)
+    for trial in range(60):
+        m, n = int(rng.integers(2, 12)), int(rng.integers(1, 5))
+        L = rng.normal(size=(m, n))
+        L[:, 0] = np.abs(L[:, 0]) + 0.01  # every muscle pulls -x: +x torque is out of reach
+        tau = rng.normal(size=n)
+        tau[0] = abs(tau[0]) + 0.1
+        before = distribution.fallbacks
+        f = distribution(L, tau)
+        assert distribution.fallbacks == before + 1, trial
+        eps = 1e-6 * max(float(np.sum(L * L)), 1e-12)
+        expected = qpsolvers.solve_qp(P=L @ L.T + eps * np.eye(m), q=L @ tau, lb=np.full(m, 2.0), solver="quadprog")
+        np.testing.assert_allclose(f, expected, rtol=1e-7, atol=1e-7 * max(1.0, float(np.abs(expected).max())), err_msg=f"trial {trial}")
 
 
 def test_infeasible_torque_takes_the_counted_fallback_and_gives_finite_forces():

@@ -49,7 +49,7 @@ def test_each_controller_follows_the_default_trajectory_on_the_arm(loop, bound):
     assert result.joint_errors.shape == (len(result.time), 2)
     reached = result.alpha[-1, 4]  # the elbow really flexes: 45 deg at 7.5 s, 25 deg at 4 s
     assert reached > 0.9 * RigTrajectory(load_rig("arm")).at(4.0)[0][4]
-    assert result.controllers["central"].distribution.fallbacks == 0
+    assert result.controllers["central"].fallbacks == 0
 
 
 def test_the_adaptive_dsc_has_one_joint_network_per_dof_and_one_tendon_network_per_muscle():
