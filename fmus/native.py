@@ -247,7 +247,7 @@ def build_native(out: Path, rig="paper", names=tuple(NATIVE_FMUS), python_fmus: 
 def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
     import mujoco
 
-    from controllers.compiled import NATIVE_SOURCES as LAW_SOURCES
+    from controllers.compiled import MUSCLE_SOURCES
     from plant.compiled import NATIVE_SOURCES as KERNEL_SOURCES
     from plant.compiled import compile_shared, mujoco_include, mujoco_library
 
@@ -272,7 +272,7 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
             "MSK_SLOTS": 1 if slave.per_muscle else rig.n_muscles,
             "MSK_STEP": repr(slave.default_experiment.step_size),
         }
-        own = [*sorted(LAW_SOURCES.glob("*.[ch]")), *(NATIVE_SOURCES / f for f in ("muscle_fmi2.c", "muscle_fmu.h"))]
+        own = [*MUSCLE_SOURCES, *(NATIVE_SOURCES / f for f in ("muscle_fmi2.c", "muscle_fmu.h"))]
     c_files = [*own, NATIVE_SOURCES / "msk_fmu.c", NATIVE_SOURCES / "msk_fmu.h", *_fmi_headers()]
     with tempfile.TemporaryDirectory(prefix="msk-native-") as tmp:
         staging = Path(tmp)
