@@ -37,7 +37,18 @@ NATIVE_SOURCES = Path(__file__).with_name("native")
 #: The rig's compiled model inside the Plant FMU's resources.
 RIG_MODEL = "rig/model.mjb"
 #: The FMUs built natively: their wrapper and their laws (``None``: the plant).
-NATIVE_FMUS = {"Plant": None, "ForceControl": "MSK_LAW_FORCE", "CFCMuscles": "MSK_LAW_FORCE", "DSCMuscle": "MSK_LAW_DSC", "DSCMuscles": "MSK_LAW_DSC"}
+NATIVE_FMUS = {
+    "Plant": None,
+    "CFC": "MSK_LAW_CFC",
+    "DSC": "MSK_LAW_DSC",
+    "AdaptiveDSC": "MSK_LAW_ADSC",
+    "ForceControl": "MSK_LAW_FORCE",
+    "CFCMuscles": "MSK_LAW_FORCE",
+    "DSCMuscle": "MSK_LAW_DSC",
+    "DSCMuscles": "MSK_LAW_DSC",
+}
+#: The central controllers among them, and the gain sets each declares.
+CENTRAL_FMUS = ("CFC", "DSC", "AdaptiveDSC")
 
 _OUTPUTS = ("alpha", "omega", "f", "theta_dot", "theta", "l", "alpha_m", "omega_m", "f_m", "theta_dot_m", "voltage_noise")
 _NOISE = ("force", "omega", "orientation", "spindle")
@@ -49,7 +60,6 @@ _SCALARS = {
     "fail_mode": "MSK_ROLE_FAIL_MODE",
     "tendon_friction": "MSK_ROLE_TENDON_FRICTION",
     "l_dot_eps": "MSK_ROLE_L_DOT_EPS",
-    "g": "MSK_ROLE_GRAVITY",
 }
 
 
@@ -67,8 +77,8 @@ def _indices(name: str) -> list[int]:
     return [int(k) for k in name[name.index("[") + 1 : -1].split(",")] if "[" in name else []
 
 
-def _plant_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, str]:
-    """Role, a, b and the message label of one Plant FMU variable (see ``fmus/native/plant_fmu.h``)."""
+def _rig_meaning(rig, name: str, base: str) -> tuple[str, int, int, str] | None:
+    """Role, a, b and the message label of a rig parameter (see ``fmus/native/rig_fmu.h``), or None."""
     from plant import JOINT_FRICTION_FIELDS, MUSCLE_FIELDS
 
     from .tables import _via_sites
@@ -97,6 +107,17 @@ def _plant_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, str
     if base == "via":
         n, k = index
         return "MSK_ROLE_SITE", rig.model.site(_via_sites(rig)[n - 1]).id, k - 1, f"via[{n},*]"
+    if base == "g":
+        return "MSK_ROLE_GRAVITY", 0, 0, base
+    return None
+
+
+def _plant_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, str]:
+    """Role, a, b and the message label of one Plant FMU variable (see ``fmus/native/plant_fmu.h``)."""
+    meaning = _rig_meaning(rig, name, base)
+    if meaning is not None:
+        return meaning
+    index = _indices(name)
     if base == "alpha0":
         return "MSK_ROLE_ALPHA0", index[0] - 1, 0, name
     if base.startswith("noise_") and base[6:] in _NOISE:
@@ -108,6 +129,38 @@ def _plant_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, str
     if base in _OUTPUTS:
         return "MSK_ROLE_OUTPUT", _OUTPUTS.index(base), index[0] - 1 if index else 0, name
     raise ValueError(f"the native Plant FMU does not know the variable {name!r}: add it to fmus/native.py and plant_fmi2.c")
+
+
+#: The central laws' gains, inputs and outputs in the order of ``fmus/native/central_fmu.h``.
+_CENTRAL_GAINS = ("P", "D", "T_omega", "Lambda1", "K_d", "Gamma_JF", "Gamma_MF", "Sigma", "Theta_max_JF", "Theta_max_MF", "r_dead")
+_CENTRAL_INPUTS = ("alpha", "omega", "f", "alpha_d", "omega_d", "omega_dot_d")
+_CENTRAL_OUTPUTS = ("f_d", "phi1", "phi2_ffw", "tau_F_hat", "f_F_hat")
+
+
+def _central_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, str]:
+    """Role, a, b and the message label of one central controller FMU variable (see ``fmus/native/central_fmu.h``)."""
+    meaning = _rig_meaning(rig, name, base)
+    if meaning is not None:
+        return meaning
+    index = _indices(name)
+    if base in _CENTRAL_GAINS:
+        return "MSK_ROLE_GAIN", _CENTRAL_GAINS.index(base), 0, base
+    if base in ("fail_muscle", "fail_time"):
+        return f"MSK_ROLE_{base.upper()}", 0, 0, base
+    if base in _CENTRAL_INPUTS:
+        return "MSK_ROLE_INPUT", _CENTRAL_INPUTS.index(base), index[0] - 1, name
+    if base in _CENTRAL_OUTPUTS:
+        return "MSK_ROLE_OUTPUT", _CENTRAL_OUTPUTS.index(base), index[0] - 1, name
+    if base == "qp_fallbacks":
+        return "MSK_ROLE_FALLBACKS", 0, 0, name
+    raise ValueError(f"the native {slave.__name__} FMU does not know the variable {name!r}: add it to fmus/native.py and central_fmi2.c")
+
+
+def _central_gains(name: str) -> tuple:
+    """The gain classes a central controller FMU declares gains of."""
+    from controllers.gain_sets import AdaptiveGains, CFCGains, DSCGains
+
+    return {"CFC": (CFCGains,), "DSC": (DSCGains,), "AdaptiveDSC": (DSCGains, AdaptiveGains)}[name]
 
 
 def _muscle_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, str]:
@@ -129,12 +182,12 @@ def _muscle_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, st
     raise ValueError(f"the native {slave.__name__} FMU does not know the variable {name!r}: add it to fmus/native.py and muscle_fmi2.c")
 
 
-def _allowed(base: str, gains=None):
-    """The range a parameter is checked against and its unit, or None."""
+def _allowed(base: str, gains=()):
+    """The range a parameter is checked against and its unit, or None (``gains``: the FMU's gain classes)."""
     from plant import RigParameters
     from plant.parameters import NON_NEGATIVE, Range
 
-    for info in ([gains.field_info()] if gains is not None else []) + [RigParameters.field_info()]:
+    for info in [g.field_info() for g in gains] + [RigParameters.field_info()]:
         if "range" in info.get(base, {}):  # the rig's scalars (muscle and friction fields, m, g, l_dot_eps), the gains
             return info[base]["range"], info[base]["unit"]
     if base.startswith("noise_") and base != "noise_seed":
@@ -146,12 +199,13 @@ def _allowed(base: str, gains=None):
 
 def layout_header(rig, slave, table, guid: str, defines: dict[str, object]) -> str:
     """The FMU's ``*_layout.h``: its sizes (``defines``), GUID and the meaning of every value reference."""
-    plant = slave.__name__ == "Plant"
-    meaning = _plant_meaning if plant else _muscle_meaning
+    kind = _kind(slave.__name__)
+    meaning = {"plant": _plant_meaning, "central": _central_meaning, "muscle": _muscle_meaning}[kind]
+    gains = {"plant": (), "central": _central_gains(slave.__name__) if kind == "central" else (), "muscle": (getattr(slave, "gain_class", None),)}[kind]
     rows = []
     for var in table:
         role, a, b, label = meaning(rig, slave, var.name, var.base)
-        allowed = _allowed(var.base, None if plant else slave.gain_class) if var.causality == "parameter" else None
+        allowed = _allowed(var.base, gains) if var.causality == "parameter" else None
         if allowed is None:
             check = '0, 0.0, 0.0, 1, 1, ""'
         else:
@@ -160,13 +214,13 @@ def layout_header(rig, slave, table, guid: str, defines: dict[str, object]) -> s
             check = f"1, {_c_double(r.low)}, {_c_double(r.high)}, {int(r.low_closed)}, {int(r.high_closed)}, {_c_string(text)}"
         causality = {"parameter": "MSK_PARAMETER", "input": "MSK_INPUT", "output": "MSK_OUTPUT"}[var.causality]
         rows.append(f"    {{{_c_string(var.name)}, {_c_string(label)}, {causality}, {int(var.tunable)}, {role}, {a}, {b}, {int(var.integer)}, {_c_double(var.start)}, {check}}},")
-    guard = "PLANT_LAYOUT_H" if plant else "MUSCLE_LAYOUT_H"
+    guard = f"{kind.upper()}_LAYOUT_H"
     return "\n".join(
         [
             f"/* Generated by fmus/native.py for {slave.__name__} on the rig '{rig.name}' (sha256 {rig.digest}): do not edit. */",
             f"#ifndef {guard}",
             f"#define {guard}",
-            f'#include "{"plant_fmu.h" if plant else "muscle_fmu.h"}"',
+            f'#include "{kind}_fmu.h"',
             "#include <math.h>",
             f"#define MSK_GUID {_c_string(guid)}",
             *(f"#define {k} {v}" for k, v in defines.items()),
@@ -178,6 +232,20 @@ def layout_header(rig, slave, table, guid: str, defines: dict[str, object]) -> s
             "",
         ]
     )
+
+
+def _kind(name: str) -> str:
+    """Which wrapper a native FMU has: ``"plant"``, ``"central"`` or ``"muscle"``."""
+    return "plant" if name == "Plant" else "central" if name in CENTRAL_FMUS else "muscle"
+
+
+def _networks_initializer() -> str:
+    """The adaptive law's networks as a C initialiser: joint centres, joint widths, tendon centres, tendon widths (padded)."""
+    from controllers.adaptive import joint_friction_network, tendon_friction_network
+
+    joint, tendon = joint_friction_network(), tendon_friction_network()
+    rows = (joint.centres, joint.widths, tendon.centres, tendon.widths)
+    return "{" + ", ".join("{" + ", ".join(_c_double(float(x)) for x in row) + "}" for row in rows) + "}"
 
 
 def _numpy_random() -> tuple[Path, Path]:
@@ -247,8 +315,10 @@ def build_native(out: Path, rig="paper", names=tuple(NATIVE_FMUS), python_fmus: 
 def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
     import mujoco
 
-    from controllers.compiled import MUSCLE_SOURCES
+    from controllers.adaptive import joint_friction_network, tendon_friction_network
+    from controllers.compiled import CENTRAL_SOURCES, MUSCLE_SOURCES
     from plant.compiled import NATIVE_SOURCES as KERNEL_SOURCES
+    from plant.mjskeleton import DH_STEP
     from plant.compiled import compile_shared, mujoco_include, mujoco_library
 
     from . import FMUS
@@ -258,12 +328,27 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
 
     out.mkdir(parents=True, exist_ok=True)
     slave = load_slave_class(Path(__file__).with_name(FMUS[name]), name)
-    plant = name == "Plant"
+    kind = _kind(name)
+    plant, with_model = kind == "plant", kind in ("plant", "central")
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"msk-cosim:{name} (native):{rig.digest}:{source_hash()}")) + "}"
     table = slave.variables(rig)
     if plant:
         defines = {"MSK_RIG_MODEL": _c_string(RIG_MODEL), "MSK_NQ": rig.nq, "MSK_NV": rig.nv, "MSK_NM": rig.n_muscles}
-        own = [*sorted(KERNEL_SOURCES.glob("*.[ch]")), *(NATIVE_SOURCES / f for f in ("plant_fmi2.c", "plant_fmu.h", "msk_sensors.c", "msk_sensors.h"))]
+        own = [*sorted(KERNEL_SOURCES.glob("*.[ch]")), *(NATIVE_SOURCES / f for f in ("plant_fmi2.c", "plant_fmu.h", "rig_fmu.c", "rig_fmu.h", "msk_sensors.c", "msk_sensors.h"))]
+    elif kind == "central":
+        defines = {
+            "MSK_LAW": NATIVE_FMUS[name],
+            "MSK_RIG_MODEL": _c_string(RIG_MODEL),
+            "MSK_NQ": rig.nq,
+            "MSK_NV": rig.nv,
+            "MSK_NM": rig.n_muscles,
+            "MSK_NJF": joint_friction_network().size,
+            "MSK_NMF": tendon_friction_network().size,
+            "MSK_NETWORKS": _networks_initializer() if name == "AdaptiveDSC" else "{{0.0}, {0.0}, {0.0}, {0.0}}",
+            "MSK_STEP": repr(slave.default_experiment.step_size),
+            "MSK_DH_STEP": repr(DH_STEP),
+        }
+        own = [*sorted(KERNEL_SOURCES.glob("*.[ch]")), *CENTRAL_SOURCES, *(NATIVE_SOURCES / f for f in ("central_fmi2.c", "central_fmu.h", "rig_fmu.c", "rig_fmu.h"))]
     else:
         defines = {
             "MSK_LAW": NATIVE_FMUS[name],
@@ -283,18 +368,20 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
             folder.mkdir(parents=True)
         for path in c_files:
             shutil.copy2(path, sources / path.name)
-        (sources / ("plant_layout.h" if plant else "muscle_layout.h")).write_text(layout_header(rig, slave, table, guid, defines))
+        (sources / f"{kind}_layout.h").write_text(layout_header(rig, slave, table, guid, defines))
         libraries, extra = [], ["-fvisibility=hidden"]
-        if plant:
+        if with_model:
             (sources / "mujoco").mkdir()
             for header in (mujoco_include() / "mujoco").glob("*.h"):
                 shutil.copy2(header, sources / "mujoco" / header.name)
-            npyrandom, licence = _numpy_random()
-            shutil.copy2(npyrandom, sources / npyrandom.name)
-            shutil.copy2(licence, sources / "LICENSE-numpy-random.md")
             library = mujoco_library()
             shutil.copy2(library, binaries / library.name)
-            libraries, extra = [binaries / library.name], [*extra, str(sources / npyrandom.name), "-Wl,--exclude-libs,ALL"]
+            libraries, extra = [binaries / library.name], [*extra, "-Wl,--exclude-libs,ALL"]
+            if plant:
+                npyrandom, licence = _numpy_random()
+                shutil.copy2(npyrandom, sources / npyrandom.name)
+                shutil.copy2(licence, sources / "LICENSE-numpy-random.md")
+                extra.insert(1, str(sources / npyrandom.name))
             resources = fmu / "resources" / RIG_FILE
             write_rig(resources, rig)
             mujoco.mj_saveModel(rig.model, str(resources / "model.mjb"), None)
@@ -302,7 +389,8 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
         command = compile_shared(compiled, binaries / f"{name}.so", [sources], libraries, "$ORIGIN", extra=extra)
         (sources / "BUILD.txt").write_text(
             "Rebuild the binary from this folder, sources/ (a C99 compiler"
-            + ("; MuJoCo's shared library of the same version beside the result; libnpyrandom.a is numpy's distributions library, its licence LICENSE-numpy-random.md" if plant else "")
+            + ("; MuJoCo's shared library of the same version beside the result" if with_model else "")
+            + ("; libnpyrandom.a is numpy's distributions library, its licence LICENSE-numpy-random.md" if plant else "")
             + "):\n\n"
             + " ".join(str(a).replace(str(sources) + "/", "").replace(str(fmu) + "/", "../") for a in command)
             + "\n"

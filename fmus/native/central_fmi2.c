@@ -1,0 +1,245 @@
+/* The native central controller FMUs (CFC, DSC, AdaptiveDSC): FMI 2.0 Co-Simulation over the compiled
+ * central laws (controllers/native/msk_central.c), the code the library's CFCCentral, DSCCentral and
+ * AdaptiveDSCCentral run; no Python.
+ *
+ * As the Python FMUs (fmus/cfc_fmu.py, dsc_fmu.py, adaptivedsc_fmu.py): the controller's model of the
+ * rig is the rig's MuJoCo model with the FMU's rig parameters applied (rig_fmu.c, each checked against
+ * its allowed range; a mismatch is a change of these parameters); the gains tunable, re-read and
+ * checked at every step; a known muscle failure excludes that muscle from fail_time on; the outputs
+ * after initialisation are one step of a copy of the law from the initial inputs.
+ * fmi2Error for a bad parameter or call, fmi2Discard for a refused step, each with one message.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "central_fmu.h"
+#include "msk_central.h"
+#include "msk_plant.h"
+#include "rig_fmu.h"
+#include "central_layout.h"
+
+#if MSK_LAW == MSK_LAW_ADSC
+#define NJF MSK_NJF
+#define NMF MSK_NMF
+#else
+#define NJF 0
+#define NMF 0
+#endif
+/* arrays of at least one element */
+#define AT_LEAST_ONE(n) ((n) > 0 ? (n) : 1)
+
+/* What an FMU state holds: everything that changes after instantiation. */
+typedef struct {
+    int mode, ready, stale; /* mode first: msk_fmu.c reads it */
+    double values[MSK_NVARS];
+    double omega_filtered[MSK_NV], theta_jf[AT_LEAST_ONE(MSK_NV * NJF)], theta_mf[AT_LEAST_ONE(MSK_NM * NMF)];
+    unsigned char disabled[MSK_NM];
+    int filtered, fallbacks;
+} snapshot;
+
+typedef struct {
+    msk_instance base; /* first: the FMI functions of msk_fmu.c work on it */
+    mjModel *pristine, *model;
+    mjData *data;
+    snapshot s;
+    int joints[3 * (MSK_NQ + 1)], njoint;
+    msk_plant skeleton;
+    msk_central law;
+    double K[MSK_NM], f_min[MSK_NM], gains[MSK_GAINS];
+    double alpha[MSK_NQ], omega[MSK_NV], f[MSK_NM], alpha_d[MSK_NQ], omega_d[MSK_NV], omega_dot_d[MSK_NV];
+    double f_d[MSK_NM], phi1[MSK_NM], phi2_ffw[MSK_NM], tau_F_hat[MSK_NV], f_F_hat[MSK_NM];
+    double H[MSK_NV * MSK_NV], dH[MSK_NV * MSK_NV * MSK_NV], tau_G[MSK_NV], l[MSK_NM], L[MSK_NM * MSK_NV];
+    double *work;
+    double *targets[MSK_NVARS];       /* where each input's value goes */
+    const double *sources[MSK_NVARS]; /* where each output's value comes from */
+    int fail_muscle;
+    double fail_time;
+} instance;
+
+/* -- gains, state and the law -------------------------------------------------------------------- */
+
+/* The gains from the variables, each checked, into the law; 0, or 1 (logged with `status`). */
+static int read_gains(instance *c, fmi2Status status)
+{
+    for (int k = 0; k < MSK_NVARS; k++) {
+        const msk_variable *v = &MSK_VARIABLES[k];
+        if (v->role != MSK_ROLE_GAIN) continue;
+        if (!msk_in_range(v, c->s.values[k])) return msk_log(&c->base.host, status, "%s must be %s, got %.17g", v->label, v->allowed, c->s.values[k]), 1;
+        c->gains[v->a] = c->s.values[k];
+    }
+    msk_central *law = &c->law;
+    const double *g = c->gains;
+    law->P = g[MSK_G_P], law->D = g[MSK_G_D], law->T_omega = g[MSK_G_T_OMEGA], law->Lambda1 = g[MSK_G_LAMBDA1], law->K_d = g[MSK_G_K_D];
+    law->Gamma_JF = g[MSK_G_GAMMA_JF], law->Gamma_MF = g[MSK_G_GAMMA_MF], law->Sigma = g[MSK_G_SIGMA];
+    law->Theta_max_JF = g[MSK_G_THETA_MAX_JF], law->Theta_max_MF = g[MSK_G_THETA_MAX_MF], law->r_dead = g[MSK_G_R_DEAD];
+    return 0;
+}
+
+/* One step of the law at the current inputs, on the state `s`: 0, or 1 (the model or the torque is not finite). */
+static int law_step(instance *c, snapshot *s, double h)
+{
+    msk_central *law = &c->law;
+    for (int k = 0; k < MSK_NVARS; k++)
+        if (c->targets[k]) *c->targets[k] = c->s.values[k];
+    law->omega_filtered = s->omega_filtered, law->theta_jf = s->theta_jf, law->theta_mf = s->theta_mf, law->disabled = s->disabled;
+    law->filtered = s->filtered, law->fallbacks = s->fallbacks;
+#if MSK_LAW == MSK_LAW_CFC
+    int failed = msk_cfc_step(law, h);
+#elif MSK_LAW == MSK_LAW_DSC
+    int failed = msk_dsc_step(law, h);
+#else
+    int failed = msk_adsc_step(law, h);
+#endif
+    s->filtered = law->filtered, s->fallbacks = law->fallbacks;
+    return failed;
+}
+
+static void publish(instance *c, const snapshot *s)
+{
+    for (int k = 0; k < MSK_NVARS; k++) {
+        if (c->sources[k]) c->s.values[k] = *c->sources[k];
+        else if (MSK_VARIABLES[k].role == MSK_ROLE_FALLBACKS) c->s.values[k] = s->fallbacks;
+    }
+}
+
+static double value_of(const instance *c, int role)
+{
+    for (int k = 0; k < MSK_NVARS; k++)
+        if (MSK_VARIABLES[k].role == role) return c->s.values[k];
+    return 0.0;
+}
+
+/* Initialise from the variables' values and publish the first outputs; 0, or 1 (logged unless quiet). */
+static int start(msk_instance *base, int quiet)
+{
+    instance *c = (instance *)base;
+    fmi2CallbackLogger logger = c->base.host.callbacks.logger;
+    if (quiet) c->base.host.callbacks.logger = NULL;
+    static const double network[4][AT_LEAST_ONE(NJF > NMF ? NJF : NMF)] = MSK_NETWORKS;
+    double raw[MSK_MUSCLE_FIELDS][MSK_NM], friction[MSK_FRICTION_FIELDS][MSK_NV];
+    memset(raw, 0, sizeof raw);
+    int failed = msk_apply_rig(&c->base.host, c->pristine, c->model, c->data, MSK_VARIABLES, MSK_NVARS, c->s.values, MSK_NM, MSK_NV, raw, friction);
+    if (!failed) {
+        c->fail_muscle = (int)value_of(c, MSK_ROLE_FAIL_MUSCLE), c->fail_time = value_of(c, MSK_ROLE_FAIL_TIME);
+        if (c->fail_muscle < 0 || c->fail_muscle > MSK_NM) failed = (msk_log(&c->base.host, fmi2Error, "fail_muscle must be an integer in [0, %d] (0: none), got %d", MSK_NM, c->fail_muscle), 1);
+    }
+    if (!failed) failed = read_gains(c, fmi2Error);
+    if (!failed) {
+        for (int i = 0; i < MSK_NM; i++) c->K[i] = raw[MSK_F_K][i], c->f_min[i] = raw[MSK_F_F_MIN][i];
+        c->skeleton = (msk_plant){c->model, c->data, MSK_NQ, MSK_NV, MSK_NM, c->njoint, c->joints};
+        msk_central *law = &c->law;
+        law->skeleton = &c->skeleton, law->K = c->K, law->f_min = c->f_min, law->dh_step = MSK_DH_STEP;
+        law->n_jf = NJF, law->n_mf = NMF, law->c_jf = network[0], law->w_jf = network[1], law->c_mf = network[2], law->w_mf = network[3];
+        law->alpha = c->alpha, law->omega = c->omega, law->f = c->f, law->alpha_d = c->alpha_d, law->omega_d = c->omega_d, law->omega_dot_d = c->omega_dot_d;
+        law->f_d = c->f_d, law->phi1 = c->phi1, law->phi2_ffw = c->phi2_ffw, law->tau_F_hat = c->tau_F_hat, law->f_F_hat = c->f_F_hat;
+        law->H = c->H, law->dH = c->dH, law->tau_G = c->tau_G, law->l = c->l, law->L = c->L, law->work = c->work;
+        memset(c->s.omega_filtered, 0, sizeof c->s.omega_filtered), memset(c->s.theta_jf, 0, sizeof c->s.theta_jf), memset(c->s.theta_mf, 0, sizeof c->s.theta_mf);
+        memset(c->s.disabled, 0, sizeof c->s.disabled);
+        c->s.filtered = 0, c->s.fallbacks = 0;
+        /* the first outputs: one step of a copy of the law from the initial inputs */
+        snapshot copy = c->s;
+        if (law_step(c, &copy, MSK_STEP)) failed = (msk_log(&c->base.host, fmi2Error, "force distribution got a non-finite muscle Jacobian or torque at the initial inputs"), 1);
+        else publish(c, &copy);
+    }
+    if (!failed) c->s.ready = 1, c->s.stale = 0;
+    c->base.host.callbacks.logger = logger;
+    return failed;
+}
+
+/* -- FMI 2.0 ------------------------------------------------------------------------------------- */
+
+static void bind(instance *c)
+{
+    double *inputs[MSK_INPUTS] = {c->alpha, c->omega, c->f, c->alpha_d, c->omega_d, c->omega_dot_d};
+    const double *outputs[MSK_OUTPUTS] = {c->f_d, c->phi1, c->phi2_ffw, c->tau_F_hat, c->f_F_hat};
+    for (int k = 0; k < MSK_NVARS; k++) {
+        const msk_variable *v = &MSK_VARIABLES[k];
+        c->targets[k] = v->role == MSK_ROLE_INPUT ? inputs[v->a] + v->b : NULL;
+        c->sources[k] = v->role == MSK_ROLE_OUTPUT ? outputs[v->a] + v->b : NULL;
+    }
+}
+
+fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources, const fmi2CallbackFunctions *callbacks, fmi2Boolean visible, fmi2Boolean logging)
+{
+    (void)visible;
+    msk_host probe = {*callbacks, (char *)name, logging};
+    if (type != fmi2CoSimulation) return msk_log(&probe, fmi2Error, "this FMU implements Co-Simulation only"), NULL;
+    if (!guid || strcmp(guid, MSK_GUID) != 0) return msk_log(&probe, fmi2Error, "GUID %s does not match this FMU's %s", guid ? guid : "(null)", MSK_GUID), NULL;
+    char *path = msk_resource_path(resources, MSK_RIG_MODEL);
+    mjModel *model = mj_loadModel(path, NULL);
+    if (!model) {
+        msk_log(&probe, fmi2Error, "cannot load the rig's MuJoCo model %s", path);
+        free(path);
+        return NULL;
+    }
+    free(path);
+    instance *c = calloc(1, sizeof(instance));
+    msk_host_init(&c->base.host, name, callbacks, logging);
+    c->base.table = MSK_VARIABLES, c->base.nvars = MSK_NVARS, c->base.state = &c->s, c->base.state_size = sizeof c->s;
+    c->base.mode = &c->s.mode, c->base.stale = &c->s.stale, c->base.values = c->s.values, c->base.start = start, c->base.guid = MSK_GUID, c->base.time = NULL;
+    c->pristine = model;
+    c->model = mj_copyModel(NULL, model);
+    c->data = mj_makeData(model);
+    for (int r = 0; r < model->njnt; r++) c->joints[3 * r] = model->jnt_type[r], c->joints[3 * r + 1] = model->jnt_qposadr[r], c->joints[3 * r + 2] = model->jnt_dofadr[r];
+    c->njoint = model->njnt;
+    c->work = calloc(msk_central_work_size(MSK_NQ, MSK_NV, MSK_NM, NJF, NMF), sizeof(double));
+    for (int k = 0; k < MSK_NVARS; k++) c->s.values[k] = MSK_VARIABLES[k].start;
+    c->s.stale = 1;
+    bind(c);
+    return c;
+}
+
+void fmi2FreeInstance(fmi2Component component)
+{
+    instance *c = component;
+    if (!c) return;
+    mj_deleteData(c->data);
+    mj_deleteModel(c->model);
+    mj_deleteModel(c->pristine);
+    free(c->work);
+    msk_host_free(&c->base.host);
+    free(c);
+}
+
+fmi2Status fmi2DoStep(fmi2Component component, fmi2Real t, fmi2Real h, fmi2Boolean no_set_prior)
+{
+    (void)no_set_prior;
+    instance *c = component;
+    if (c->s.mode != MSK_STEPPING) return msk_log(&c->base.host, fmi2Error, "fmi2DoStep called %s", c->s.mode == MSK_FAILED ? "after a failure" : "outside step mode"), fmi2Error;
+    char bad[600] = "";
+    for (int k = 0; k < MSK_NVARS; k++)
+        if (MSK_VARIABLES[k].causality == MSK_INPUT && !isfinite(c->s.values[k])) snprintf(bad + strlen(bad), sizeof bad - strlen(bad), "%s%s = %g", bad[0] ? ", " : "", MSK_VARIABLES[k].name, c->s.values[k]);
+    int refused = bad[0] != 0;
+    if (refused) msk_log(&c->base.host, fmi2Discard, "%s: step at t = %g s refused: non-finite input %s", c->base.host.name, t, bad);
+    else if (read_gains(c, fmi2Discard)) refused = 1;
+    if (!refused) {
+        /* a muscle known to fail gets no force from fail_time on */
+        if (c->fail_muscle > 0 && t >= c->fail_time - 1e-12) c->s.disabled[c->fail_muscle - 1] = 1;
+        if (law_step(c, &c->s, h)) {
+            msk_log(&c->base.host, fmi2Discard, "%s: step at t = %g s refused: force distribution got a non-finite muscle Jacobian or torque", c->base.host.name, t);
+            refused = 1;
+        }
+    }
+    if (refused) {
+        c->s.mode = MSK_FAILED;
+        return fmi2Discard;
+    }
+    publish(c, &c->s);
+    return fmi2OK;
+}
+
+/* -- FMU state ---------------------------------------------------------------------------------- */
+
+fmi2Status fmi2SetFMUstate(fmi2Component component, fmi2FMUstate state)
+{
+    instance *c = component;
+    const snapshot *s = state;
+    if (s->ready) { /* the parameters of the saved state (the model), then its state exactly */
+        memcpy(c->s.values, s->values, sizeof s->values);
+        if (start(&c->base, 0)) return fmi2Error;
+    }
+    c->s = *s;
+    return fmi2OK;
+}
