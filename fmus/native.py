@@ -318,8 +318,8 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
     from controllers.adaptive import joint_friction_network, tendon_friction_network
     from controllers.compiled import CENTRAL_SOURCES, MUSCLE_SOURCES
     from plant.compiled import NATIVE_SOURCES as KERNEL_SOURCES
-    from plant.mjskeleton import DH_STEP
     from plant.compiled import compile_shared, mujoco_include, mujoco_library
+    from plant.mjskeleton import DH_STEP
 
     from . import FMUS
     from .build import build_fmu, load_slave_class
