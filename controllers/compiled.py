@@ -18,7 +18,20 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["CENTRAL_SOURCES", "MUSCLE_SOURCES", "NATIVE_SOURCES", "CentralLaw", "CentralRecord", "CompiledLaw", "DSCLaw", "ForceLaw", "central_library", "muscle_library", "pointer"]
+__all__ = [
+    "CENTRAL_SOURCES",
+    "MUSCLE_SOURCES",
+    "NATIVE_SOURCES",
+    "TRAJECTORY_SOURCES",
+    "CentralLaw",
+    "CentralRecord",
+    "CompiledLaw",
+    "DSCLaw",
+    "ForceLaw",
+    "central_library",
+    "muscle_library",
+    "pointer",
+]
 
 #: The control laws' C sources (shipped inside every FMU that runs them).
 NATIVE_SOURCES = Path(__file__).with_name("native")
@@ -26,6 +39,8 @@ NATIVE_SOURCES = Path(__file__).with_name("native")
 MUSCLE_SOURCES = (NATIVE_SOURCES / "msk_muscle.c", NATIVE_SOURCES / "msk_muscle.h")
 #: The central laws' own sources (compiled with the plant's kernel, whose model terms and eq. 14 they use).
 CENTRAL_SOURCES = (NATIVE_SOURCES / "msk_central.c", NATIVE_SOURCES / "msk_central.h")
+#: The reference trajectories' sources (the native Reference FMU's).
+TRAJECTORY_SOURCES = (NATIVE_SOURCES / "msk_trajectory.c", NATIVE_SOURCES / "msk_trajectory.h")
 
 
 _D = ctypes.POINTER(c_double)

@@ -16,7 +16,12 @@ import numpy as np
 
 from plant.parameters import Range, check_range
 
-__all__ = ["JointMotion", "ReferenceTrajectory"]
+__all__ = ["AMPLITUDE_RANGE", "AXIS_RANGE", "DURATION_RANGE", "JointMotion", "ReferenceTrajectory"]
+
+#: What the profile's parameters allow: any finite azimuth (deg), a peak in [-180, 180] deg, a period > 0 s.
+AXIS_RANGE = Range()
+AMPLITUDE_RANGE = Range(-180.0, 180.0)
+DURATION_RANGE = Range(0.0, low_closed=False)
 
 
 @dataclass(frozen=True)
@@ -38,9 +43,9 @@ class ReferenceTrajectory:
     duration: float = 15.0
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "axis_deg", check_range("axis_deg", self.axis_deg, Range(), "deg"))
-        object.__setattr__(self, "amplitude_deg", check_range("amplitude_deg", self.amplitude_deg, Range(-180.0, 180.0), "deg"))
-        object.__setattr__(self, "duration", check_range("duration", self.duration, Range(0.0, low_closed=False), "s"))
+        object.__setattr__(self, "axis_deg", check_range("axis_deg", self.axis_deg, AXIS_RANGE, "deg"))
+        object.__setattr__(self, "amplitude_deg", check_range("amplitude_deg", self.amplitude_deg, AMPLITUDE_RANGE, "deg"))
+        object.__setattr__(self, "duration", check_range("duration", self.duration, DURATION_RANGE, "s"))
 
     @property
     def axis(self) -> np.ndarray:

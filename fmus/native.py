@@ -24,9 +24,12 @@ import shutil
 import tempfile
 import uuid
 import zipfile
+from collections.abc import Sequence
 from pathlib import Path
 from xml.dom import minidom
 from xml.etree import ElementTree as ET
+
+import numpy as np
 
 from .build import child
 
@@ -39,6 +42,7 @@ RIG_MODEL = "rig/model.mjb"
 #: The FMUs built natively: their wrapper and their laws (``None``: the plant).
 NATIVE_FMUS = {
     "Plant": None,
+    "Reference": None,
     "CFC": "MSK_LAW_CFC",
     "DSC": "MSK_LAW_DSC",
     "AdaptiveDSC": "MSK_LAW_ADSC",
@@ -47,7 +51,7 @@ NATIVE_FMUS = {
     "DSCMuscle": "MSK_LAW_DSC",
     "DSCMuscles": "MSK_LAW_DSC",
 }
-#: The central controllers among them, and the gain sets each declares.
+#: The central controllers among them.
 CENTRAL_FMUS = ("CFC", "DSC", "AdaptiveDSC")
 
 _OUTPUTS = ("alpha", "omega", "f", "theta_dot", "theta", "l", "alpha_m", "omega_m", "f_m", "theta_dot_m", "voltage_noise")
@@ -156,6 +160,93 @@ def _central_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, s
     raise ValueError(f"the native {slave.__name__} FMU does not know the variable {name!r}: add it to fmus/native.py and central_fmi2.c")
 
 
+def _reference_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, str]:
+    """Role, a, b and the message label of one Reference FMU variable (see ``fmus/native/reference_fmu.h``)."""
+    index = _indices(name)
+    if base in ("axis_deg", "amplitude_deg"):
+        return "MSK_ROLE_AXIS" if base == "axis_deg" else "MSK_ROLE_AMPLITUDE", index[0] - 1 if index else 0, 0, name
+    if base == "duration":
+        return "MSK_ROLE_DURATION", 0, 0, name
+    if base in ("alpha_d", "omega_d", "omega_dot_d"):
+        return "MSK_ROLE_OUTPUT", ("alpha_d", "omega_d", "omega_dot_d").index(base), index[0] - 1, name
+    raise ValueError(f"the native Reference FMU does not know the variable {name!r}: add it to fmus/native.py and reference_fmi2.c")
+
+
+def _reference_trajectory(rig, python_fmu: Path) -> tuple[dict[str, object], list[str]]:
+    """The Reference's joints, home, ranges and (when its Python twin carries a table) the table's fitted
+    polynomials, as the defines and declarations of ``reference_layout.h``."""
+    from controllers.trajectory import load_trajectory
+
+    from .reference_fmu import TRAJECTORY_FILE
+
+    with zipfile.ZipFile(python_fmu) as archive:
+        carried = f"resources/{TRAJECTORY_FILE}" in archive.namelist()
+        text = archive.read(f"resources/{TRAJECTORY_FILE}") if carried else None
+    declarations: list[str] = []
+    pointers = {}
+    table = None
+    if text is not None:
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / TRAJECTORY_FILE
+            path.write_bytes(text)
+            table = load_trajectory(rig, path)
+        for k, j in enumerate(rig.joints):
+            if j.name in table._splines:
+                coefficients, rotations = table._splines[j.name].c, None
+            elif j.name in table._rotations:
+                spline = table._rotations[j.name]
+                coefficients, rotations = spline.interpolator.c, spline.rotations.as_quat()[:, [3, 0, 1, 2]]
+            else:
+                pointers[k] = ("NULL", "NULL")
+                continue
+            declarations.append(f"static const double MSK_COEFFICIENTS_{k}[] = {_c_array(coefficients)};")
+            if rotations is not None:
+                declarations.append(f"static const double MSK_ROTATIONS_{k}[] = {_c_array(rotations)};")
+            pointers[k] = (f"MSK_COEFFICIENTS_{k}", f"MSK_ROTATIONS_{k}" if rotations is not None else "NULL")
+    kinds = {"ball": "MSK_TRAJECTORY_BALL", "hinge": "MSK_TRAJECTORY_HINGE"}
+    joints = [f"{{{kinds[j.kind]}, {j.qpos}, {j.dof}, 0.0, 0.0, {', '.join(pointers.get(k, ('NULL', 'NULL')))}}}" for k, j in enumerate(rig.joints)]
+    ranges = [f"{{1, {_c_double(r[0])}, {_c_double(r[1])}}}" if r is not None else "{0, 0.0, 0.0}" for r in (rig.joint_ranges[j.name] for j in rig.joints)]
+    defines: dict[str, object] = {
+        "MSK_NQ": rig.nq,
+        "MSK_NV": rig.nv,
+        "MSK_NJOINT": len(rig.joints),
+        "MSK_JOINTS": "{" + ", ".join(joints) + "}",
+        "MSK_JOINT_NAMES": "{" + ", ".join(_c_string(j.name) for j in rig.joints) + "}",
+        "MSK_RANGES": "{" + ", ".join(ranges) + "}",
+        "MSK_HOME": _c_array(rig.home),
+        "MSK_ROWS": 0 if table is None else len(table.time),
+    }
+    if table is not None:
+        defines["MSK_TIMES"] = _c_array(table.time)
+    return defines, declarations
+
+
+def _table_digest(python_fmu: Path) -> str:
+    """``:<sha256>`` of the table a Python Reference FMU carries (part of its native twin's GUID), else ``""``."""
+    import hashlib
+
+    from .reference_fmu import TRAJECTORY_FILE
+
+    with zipfile.ZipFile(python_fmu) as archive:
+        names = archive.namelist()
+        return f":{hashlib.sha256(archive.read(f'resources/{TRAJECTORY_FILE}')).hexdigest()[:12]}" if f"resources/{TRAJECTORY_FILE}" in names else ""
+
+
+def _carry_table(python_fmu: Path, resources: Path) -> None:
+    """The table a Python Reference FMU carries, into the native one's resources (the master checks a loop's table from there)."""
+    from .reference_fmu import TRAJECTORY_FILE
+
+    with zipfile.ZipFile(python_fmu) as archive:
+        if f"resources/{TRAJECTORY_FILE}" in archive.namelist():
+            resources.mkdir(parents=True, exist_ok=True)
+            (resources / TRAJECTORY_FILE).write_bytes(archive.read(f"resources/{TRAJECTORY_FILE}"))
+
+
+def _c_array(values) -> str:
+    """A C initialiser of every value of an array, row-major, exactly (hexadecimal floats)."""
+    return "{" + ", ".join(_c_double(float(x)) for x in np.asarray(values, dtype=float).ravel()) + "}"
+
+
 def _central_gains(name: str) -> tuple:
     """The gain classes a central controller FMU declares gains of."""
     from controllers.gain_sets import AdaptiveGains, CFCGains, DSCGains
@@ -184,9 +275,13 @@ def _muscle_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, st
 
 def _allowed(base: str, gains=()):
     """The range a parameter is checked against and its unit, or None (``gains``: the FMU's gain classes)."""
+    from controllers.profile import AMPLITUDE_RANGE, AXIS_RANGE, DURATION_RANGE
     from plant import RigParameters
     from plant.parameters import NON_NEGATIVE, Range
 
+    profile = {"axis_deg": (AXIS_RANGE, "deg"), "amplitude_deg": (AMPLITUDE_RANGE, "deg"), "duration": (DURATION_RANGE, "s")}
+    if base in profile and not gains:
+        return profile[base]
     for info in [g.field_info() for g in gains] + [RigParameters.field_info()]:
         if "range" in info.get(base, {}):  # the rig's scalars (muscle and friction fields, m, g, l_dot_eps), the gains
             return info[base]["range"], info[base]["unit"]
@@ -197,11 +292,12 @@ def _allowed(base: str, gains=()):
     return None
 
 
-def layout_header(rig, slave, table, guid: str, defines: dict[str, object]) -> str:
-    """The FMU's ``*_layout.h``: its sizes (``defines``), GUID and the meaning of every value reference."""
+def layout_header(rig, slave, table, guid: str, defines: dict[str, object], declarations: Sequence[str] = ()) -> str:
+    """The FMU's ``*_layout.h``: its sizes (``defines``), constant arrays (``declarations``), GUID and the
+    meaning of every value reference."""
     kind = _kind(slave.__name__)
-    meaning = {"plant": _plant_meaning, "central": _central_meaning, "muscle": _muscle_meaning}[kind]
-    gains = {"plant": (), "central": _central_gains(slave.__name__) if kind == "central" else (), "muscle": (getattr(slave, "gain_class", None),)}[kind]
+    meaning = {"plant": _plant_meaning, "central": _central_meaning, "muscle": _muscle_meaning, "reference": _reference_meaning}[kind]
+    gains = _central_gains(slave.__name__) if kind == "central" else (slave.gain_class,) if kind == "muscle" else ()
     rows = []
     for var in table:
         role, a, b, label = meaning(rig, slave, var.name, var.base)
@@ -224,6 +320,7 @@ def layout_header(rig, slave, table, guid: str, defines: dict[str, object]) -> s
             "#include <math.h>",
             f"#define MSK_GUID {_c_string(guid)}",
             *(f"#define {k} {v}" for k, v in defines.items()),
+            *declarations,
             f"#define MSK_NVARS {len(table)}",
             "static const msk_variable MSK_VARIABLES[MSK_NVARS] = {",
             *rows,
@@ -235,8 +332,8 @@ def layout_header(rig, slave, table, guid: str, defines: dict[str, object]) -> s
 
 
 def _kind(name: str) -> str:
-    """Which wrapper a native FMU has: ``"plant"``, ``"central"`` or ``"muscle"``."""
-    return "plant" if name == "Plant" else "central" if name in CENTRAL_FMUS else "muscle"
+    """Which wrapper a native FMU has: ``"plant"``, ``"reference"``, ``"central"`` or ``"muscle"``."""
+    return "plant" if name == "Plant" else "reference" if name == "Reference" else "central" if name in CENTRAL_FMUS else "muscle"
 
 
 def _networks_initializer() -> str:
@@ -316,7 +413,7 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
     import mujoco
 
     from controllers.adaptive import joint_friction_network, tendon_friction_network
-    from controllers.compiled import CENTRAL_SOURCES, MUSCLE_SOURCES
+    from controllers.compiled import CENTRAL_SOURCES, MUSCLE_SOURCES, TRAJECTORY_SOURCES
     from plant.compiled import NATIVE_SOURCES as KERNEL_SOURCES
     from plant.compiled import compile_shared, mujoco_include, mujoco_library
     from plant.mjskeleton import DH_STEP
@@ -330,11 +427,13 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
     slave = load_slave_class(Path(__file__).with_name(FMUS[name]), name)
     kind = _kind(name)
     plant, with_model = kind == "plant", kind in ("plant", "central")
-    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"msk-cosim:{name} (native):{rig.digest}:{source_hash()}")) + "}"
     table = slave.variables(rig)
     if plant:
         defines = {"MSK_RIG_MODEL": _c_string(RIG_MODEL), "MSK_NQ": rig.nq, "MSK_NV": rig.nv, "MSK_NM": rig.n_muscles}
         own = [*sorted(KERNEL_SOURCES.glob("*.[ch]")), *(NATIVE_SOURCES / f for f in ("plant_fmi2.c", "plant_fmu.h", "rig_fmu.c", "rig_fmu.h", "msk_sensors.c", "msk_sensors.h"))]
+    elif kind == "reference":
+        defines = {}  # from the Python twin (the table it carries), below
+        own = [*TRAJECTORY_SOURCES, *(NATIVE_SOURCES / f for f in ("reference_fmi2.c", "reference_fmu.h"))]
     elif kind == "central":
         defines = {
             "MSK_LAW": NATIVE_FMUS[name],
@@ -368,7 +467,12 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
             folder.mkdir(parents=True)
         for path in c_files:
             shutil.copy2(path, sources / path.name)
-        (sources / f"{kind}_layout.h").write_text(layout_header(rig, slave, table, guid, defines))
+        guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"msk-cosim:{name} (native):{rig.digest}:{source_hash()}{_table_digest(python_fmu)}")) + "}"
+        declarations: list[str] = []
+        if kind == "reference":
+            defines, declarations = _reference_trajectory(rig, python_fmu)
+            _carry_table(python_fmu, fmu / "resources")
+        (sources / f"{kind}_layout.h").write_text(layout_header(rig, slave, table, guid, defines, declarations))
         libraries, extra = [], ["-fvisibility=hidden"]
         if with_model:
             (sources / "mujoco").mkdir()

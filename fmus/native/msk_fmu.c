@@ -71,7 +71,8 @@ fmi2Status fmi2SetDebugLogging(fmi2Component component, fmi2Boolean on, size_t n
 
 fmi2Status fmi2SetupExperiment(fmi2Component component, fmi2Boolean tolerance_defined, fmi2Real tolerance, fmi2Real start, fmi2Boolean stop_defined, fmi2Real stop)
 {
-    (void)component, (void)tolerance_defined, (void)tolerance, (void)start, (void)stop_defined, (void)stop;
+    (void)tolerance_defined, (void)tolerance, (void)stop_defined, (void)stop;
+    if (HEAD(component)->start_time) *HEAD(component)->start_time = start;
     return fmi2OK;
 }
 

@@ -52,6 +52,7 @@ typedef struct msk_instance {
     double *values;
     const char *guid;
     const double *time; /* the last successful communication point, or NULL */
+    double *start_time; /* where fmi2SetupExperiment puts the start time, or NULL */
     int (*start)(struct msk_instance *instance, int quiet);
 } msk_instance;
 
