@@ -151,6 +151,7 @@ def kernel_library() -> ctypes.CDLL:
             ("msk_plant_step", [p, c_void_p, c_void_p, c_double, c_int], c_int),
             ("msk_model_terms", [p, c_void_p, c_double, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p], None),
             ("msk_least_norm_forces", [c_int, c_int, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p], c_int),
+            ("msk_least_norm_forces_work_size", [c_int, c_int], ctypes.c_size_t),
             ("msk_largest_generalized_eigenvalue", [c_int, c_void_p, c_void_p, c_void_p], c_double),
         ),
         mujoco=True,
@@ -208,6 +209,6 @@ def least_norm_forces(L: np.ndarray, tau: np.ndarray, lo: np.ndarray) -> np.ndar
     m, n = L.shape
     L, tau = np.ascontiguousarray(L, dtype=float), np.ascontiguousarray(tau, dtype=float)
     lo = np.ascontiguousarray(np.broadcast_to(np.asarray(lo, dtype=float), (m,)))
-    f, work = np.zeros(m), np.zeros(3 * n + n * n + 2 * m)
+    f, work = np.zeros(m), np.zeros(kernel_library().msk_least_norm_forces_work_size(m, n))
     status = kernel_library().msk_least_norm_forces(m, n, L.ctypes.data, tau.ctypes.data, lo.ctypes.data, f.ctypes.data, work.ctypes.data)
     return None if status else f

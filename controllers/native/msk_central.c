@@ -215,12 +215,12 @@ static void relaxed(int m, int nv, const double *L, const double *tau, const dou
     for (int i = 0; i < m; i++) f[i] = lo[i] + g[i];
 }
 
-size_t msk_force_distribution_work_size(int m, int nv) { return (size_t)(m * nv + 2 * m + (3 * nv + nv * nv + 2 * m) + (2 * m * m + 6 * m + nv)); }
+size_t msk_force_distribution_work_size(int m, int nv) { return (size_t)(m * nv + 2 * m + (2 * m * m + 6 * m + nv)) + msk_least_norm_forces_work_size(m, nv); }
 
 int msk_force_distribution(int m, int nv, const double *L, const double *tau, const double *f_min, const unsigned char *disabled, double *f, double *work)
 {
     if (!all_finite(m * nv, L) || !all_finite(nv, tau)) return -1;
-    double *kept_L = work, *kept_lo = kept_L + m * nv, *kept_f = kept_lo + m, *least_norm = kept_f + m, *qp = least_norm + 3 * nv + nv * nv + 2 * m;
+    double *kept_L = work, *kept_lo = kept_L + m * nv, *kept_f = kept_lo + m, *qp = kept_f + m, *least_norm = qp + 2 * m * m + 6 * m + nv;
     int k = 0, relaxed_used = 0;
     for (int i = 0; i < m; i++) {
         if (disabled && disabled[i]) continue;

@@ -113,7 +113,7 @@ static int initialise(instance *c)
     }
     /* the pretension of eq. 14 at alpha0: -L^T ((1 - mu_c) f_0) = tau_G under the loss reading, -L^T f_0 = tau_G under the coulomb one */
     double H[MSK_NV * MSK_NV], dH[MSK_NV * MSK_NV * MSK_NV], tau_G[MSK_NV], scratch[MSK_NQ], Hs[MSK_NV * MSK_NV];
-    double transmission[MSK_NM], lo[MSK_NM], f0[MSK_NM], work[3 * MSK_NV + MSK_NV * MSK_NV + 2 * MSK_NM];
+    double transmission[MSK_NM], lo[MSK_NM], f0[MSK_NM], work[2 * MSK_NM * MSK_NM + 6 * MSK_NM + MSK_NV + 1];
     msk_model_terms(p, x, DH_STEP, H, dH, tau_G, c->l, c->L, scratch, Hs);
     for (int i = 0; i < MSK_NM; i++) {
         transmission[i] = tendon == 1 ? 1.0 - raw[MSK_F_MU_C][i] : 1.0;

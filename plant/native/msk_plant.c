@@ -254,113 +254,190 @@ void msk_cholesky_solve(int n, const double *R, double *b)
     }
 }
 
-/* The forces of multipliers lam: f = max(lo, -L lam) (the minimiser of the Lagrangian over f >= lo),
- * and the dual function's value 1/2 |f|^2 + (L lam) . f + tau . lam. */
-static double dual(int m, int nv, const double *L, const double *tau, const double *lo, const double *lam, double *f)
+/* Goldfarb and Idnani's dual active-set method for eq. 14, the algorithm of quadprog: from the
+ * unconstrained minimiser f = 0, constraints are added one at a time (the torque equalities first, then
+ * the most violated force bound), each by a step along the primal direction z (the new constraint's
+ * normal projected off the active ones) and the dual direction r (the active multipliers' change), a
+ * bound whose multiplier would turn negative leaving the active set on the way. The active normals
+ * N = Q [R; 0] are kept as an orthogonal Q and an upper triangular R, updated by Givens rotations.
+ *
+ * Constraint c < nv is the torque equality -L[:, c] . f = tau[c], c >= nv the bound f[c - nv] >= lo. */
+
+typedef struct {
+    int m, nv, q;
+    const double *L, *tau, *lo;
+    double *Q, *R, *d, *z, *r, *u, *active; /* active: the constraints in the active set, as doubles */
+} dual_set;
+
+/* the normal of constraint c, signed: -L[:, c] for an equality, e_i for a bound */
+static void normal(const dual_set *a, int c, double sign, double *n)
 {
-    double value = 0.0;
-    for (int i = 0; i < m; i++) {
-        double g = 0.0;
-        for (int j = 0; j < nv; j++) g -= L[i * nv + j] * lam[j];
-        f[i] = g > lo[i] ? g : lo[i];
-        value += 0.5 * f[i] * f[i] - g * f[i];
-    }
-    for (int j = 0; j < nv; j++) value += tau[j] * lam[j];
-    return value;
+    for (int i = 0; i < a->m; i++) n[i] = c < a->nv ? -sign * a->L[i * a->nv + c] : (i == c - a->nv ? sign : 0.0);
 }
 
-/* The least-norm forces of the muscles above their bound (f > lo) for the torque the others leave,
- * f_F = L_F mu with (L_F^T L_F) mu = -tau - L_B^T lo_B: the exact solution once the set is right.
- * Kept when they stay above their bounds. */
-static void polish(int m, int nv, const double *L, const double *tau, const double *lo, double *f, double *M, double *c)
+/* (x, y) <- (c x + s y, -s x + c y) */
+static void rotate(double *x, double *y, double c, double s)
 {
-    for (int j = 0; j < nv; j++) c[j] = -tau[j];
-    memset(M, 0, nv * nv * sizeof(double));
-    for (int i = 0; i < m; i++) {
-        if (f[i] > lo[i]) {
-            for (int a = 0; a < nv; a++)
-                for (int b = 0; b < nv; b++) M[a * nv + b] += L[i * nv + a] * L[i * nv + b];
-        } else {
-            for (int j = 0; j < nv; j++) c[j] -= L[i * nv + j] * lo[i];
-        }
-    }
-    if (msk_cholesky(nv, M)) return;
-    msk_cholesky_solve(nv, M, c);
-    for (int i = 0; i < m; i++) {
-        if (!(f[i] > lo[i])) continue;
-        double g = 0.0;
-        for (int j = 0; j < nv; j++) g += L[i * nv + j] * c[j];
-        if (!(g >= lo[i])) return;
-    }
-    for (int i = 0; i < m; i++) {
-        if (!(f[i] > lo[i])) continue;
-        double g = 0.0;
-        for (int j = 0; j < nv; j++) g += L[i * nv + j] * c[j];
-        f[i] = g;
-    }
+    double t = c * *x + s * *y;
+    *y = -s * *x + c * *y;
+    *x = t;
 }
+
+/* Q's columns j and j + 1 turned so that Q^T n changes by the rotation (c, s) of its entries j, j + 1 */
+static void rotate_q(dual_set *a, int j, double c, double s)
+{
+    for (int i = 0; i < a->m; i++) rotate(&a->Q[i * a->m + j], &a->Q[i * a->m + j + 1], c, s);
+}
+
+/* d = Q^T n, z = Q[:, q:] d[q:], r = R^-1 d[:q]; returns |d[q:]|^2 = z . n */
+static double directions(dual_set *a, const double *n)
+{
+    const int m = a->m, q = a->q;
+    double zz = 0.0;
+    for (int k = 0; k < m; k++) {
+        double s = 0.0;
+        for (int i = 0; i < m; i++) s += a->Q[i * m + k] * n[i];
+        a->d[k] = s;
+        if (k >= q) zz += s * s;
+    }
+    for (int i = 0; i < m; i++) {
+        double s = 0.0;
+        for (int k = q; k < m; k++) s += a->Q[i * m + k] * a->d[k];
+        a->z[i] = s;
+    }
+    for (int j = q - 1; j >= 0; j--) {
+        double s = a->d[j];
+        for (int k = j + 1; k < q; k++) s -= a->R[j * m + k] * a->r[k];
+        a->r[j] = s / a->R[j * m + j];
+    }
+    return zz;
+}
+
+/* constraint c joins the active set with multiplier u (d = Q^T n from directions) */
+static void add(dual_set *a, int c, double u)
+{
+    const int m = a->m, q = a->q;
+    for (int k = m - 1; k > q; k--) { /* zero d[q+1:] from the bottom up */
+        double h = hypot(a->d[k - 1], a->d[k]);
+        if (h == 0.0) continue;
+        double cs = a->d[k - 1] / h, sn = a->d[k] / h;
+        a->d[k - 1] = h, a->d[k] = 0.0;
+        rotate_q(a, k - 1, cs, sn);
+    }
+    for (int j = 0; j <= q; j++) a->R[j * m + q] = a->d[j];
+    a->active[q] = c, a->u[q] = u;
+    a->q = q + 1;
+}
+
+/* the active constraint at position k leaves; R made triangular again */
+static void drop(dual_set *a, int k)
+{
+    const int m = a->m, q = a->q;
+    for (int j = k; j < q - 1; j++) {
+        a->active[j] = a->active[j + 1], a->u[j] = a->u[j + 1];
+        for (int i = 0; i < q; i++) a->R[i * m + j] = a->R[i * m + j + 1];
+    }
+    for (int j = k; j < q - 1; j++) { /* the subdiagonal entry R[j+1][j] */
+        double h = hypot(a->R[j * m + j], a->R[(j + 1) * m + j]);
+        if (h == 0.0) continue;
+        double cs = a->R[j * m + j] / h, sn = a->R[(j + 1) * m + j] / h;
+        for (int col = j; col < q - 1; col++) rotate(&a->R[j * m + col], &a->R[(j + 1) * m + col], cs, sn);
+        a->R[(j + 1) * m + j] = 0.0;
+        rotate_q(a, j, cs, sn);
+    }
+    a->q = q - 1;
+}
+
+static int is_active(const dual_set *a, int c)
+{
+    for (int j = 0; j < a->q; j++)
+        if ((int)a->active[j] == c) return 1;
+    return 0;
+}
+
+/* slack of constraint c at f (its normal with the sign +1) */
+static double slack(const dual_set *a, int c, const double *f)
+{
+    if (c >= a->nv) return f[c - a->nv] - a->lo[c - a->nv];
+    double s = -a->tau[c];
+    for (int i = 0; i < a->m; i++) s -= a->L[i * a->nv + c] * f[i];
+    return s;
+}
+
+/* the torques' scale at f (N m): the largest of |tau_c| + sum_i |L_ic| max(|f_i|, |lo_i|) over the degrees of
+ * freedom (the forces are at least their bounds), against which a torque residual is judged: moment arms of
+ * 1e-25 m on a degree of freedom that other muscles move are rounding, and so is the torque they would make */
+static double torque_scale(const dual_set *a, const double *f)
+{
+    double scale = 0.0;
+    for (int c = 0; c < a->nv; c++) {
+        double size = fabs(a->tau[c]);
+        for (int i = 0; i < a->m; i++) size += fabs(a->L[i * a->nv + c]) * fmax(fabs(f[i]), fabs(a->lo[i]));
+        scale = fmax(scale, size);
+    }
+    return scale;
+}
+
+/* Whether f meets every constraint within rounding (whatever the active set says: steps of huge length lose
+ * the active constraints' precision) and is finite. */
+static int admissible(const dual_set *a, const double *f)
+{
+    double torques = torque_scale(a, f);
+    if (!isfinite(torques)) return 0;
+    for (int c = 0; c < a->nv; c++)
+        if (!(fabs(slack(a, c, f)) <= 1e-9 * torques)) return 0;
+    for (int i = 0; i < a->m; i++)
+        if (!(f[i] - a->lo[i] >= -1e-9 * fmax(1.0, fabs(a->lo[i])))) return 0;
+    return 1;
+}
+
+size_t msk_least_norm_forces_work_size(int m, int nv) { return (size_t)(2 * m * m + 6 * m + nv + 1); }
 
 int msk_least_norm_forces(int m, int nv, const double *L, const double *tau, const double *lo, double *f, double *work)
 {
-    /* The dual of min 1/2 |f|^2 s.t. -L^T f = tau, f >= lo is the concave, piecewise quadratic
-     * d(lam) = min_{f >= lo} 1/2 |f|^2 - lam . (-L^T f - tau), maximised by a semismooth Newton
-     * method with backtracking; its gradient is -r, r = -L^T f - tau the torque residual, and its
-     * generalised Hessian -M, M = sum of L_i^T L_i over the muscles above their bound. At the
-     * maximiser's active set the Newton step is exact, so it ends at rounding level. */
-    double *lam = work, *r = lam + nv, *step = r + nv, *M = step + nv, *trial = M + nv * nv, *f_trial = trial + m;
-    double bound = 1.0;
-    for (int j = 0; j < nv; j++) bound = fmax(bound, fabs(tau[j]));
-    for (int i = 0; i < m; i++) bound = fmax(bound, fabs(lo[i]));
-    memset(lam, 0, nv * sizeof(double));
-    double value = dual(m, nv, L, tau, lo, lam, f);
-    for (int iter = 0; iter < 200; iter++) {
-        /* done when the residual is at the rounding level of the torques the forces make */
-        double worst = 0.0, slope = 0.0, scale = fmax(1.0, bound);
-        for (int j = 0; j < nv; j++) {
-            double s = -tau[j];
-            for (int i = 0; i < m; i++) {
-                s -= L[i * nv + j] * f[i];
-                scale += fabs(L[i * nv + j] * f[i]);
+    dual_set a = {m, nv, 0, L, tau, lo, work, work + m * m, work + 2 * m * m, 0, 0, 0, 0};
+    a.z = a.d + m, a.r = a.z + m, a.u = a.r + m, a.active = a.u + m;
+    double *n = a.active + m;
+    for (int i = 0; i < m * m; i++) a.Q[i] = i % (m + 1) == 0 ? 1.0 : 0.0;
+    for (int i = 0; i < m; i++) f[i] = 0.0;
+    const double tol = 1e-12;
+    for (int iteration = 0; iteration < 10 * (m + nv) + 20; iteration++) {
+        /* the constraint to add: the first torque equality not met, else the most violated bound */
+        int p = -1;
+        double s = 0.0, torques = torque_scale(&a, f);
+        for (int c = 0; c < nv && p < 0; c++) {
+            double sl = slack(&a, c, f);
+            if (fabs(sl) > tol * torques && !is_active(&a, c)) p = c, s = sl;
+        }
+        for (int c = nv; c < nv + m && (p < 0 || p >= nv); c++) {
+            double sl = slack(&a, c, f);
+            if (sl < -tol * fmax(1.0, fabs(lo[c - nv])) && (p < 0 || sl < s) && !is_active(&a, c)) p = c, s = sl;
+        }
+        if (p < 0) return admissible(&a, f) ? 0 : 1;
+        double sign = s > 0.0 ? -1.0 : 1.0, up = 0.0; /* an equality above its value is met from the other side */
+        s *= sign;
+        normal(&a, p, sign, n);
+        double nn = 0.0;
+        for (int i = 0; i < m; i++) nn += n[i] * n[i];
+        for (int drops = 0; drops <= m + 1; drops++) {
+            double zz = directions(&a, n), t1 = INFINITY;
+            int k = -1;
+            for (int j = 0; j < a.q; j++)
+                if (a.active[j] >= nv && a.r[j] > 0.0 && a.u[j] / a.r[j] < t1) t1 = a.u[j] / a.r[j], k = j;
+            int dependent = zz <= 1e-20 * nn;
+            double t2 = dependent ? INFINITY : -s / zz, t = fmin(t1, t2);
+            if (!isfinite(t)) return 1; /* no step: the constraints cannot all hold */
+            if (!dependent)
+                for (int i = 0; i < m; i++) f[i] += t * a.z[i];
+            for (int j = 0; j < a.q; j++) a.u[j] -= t * a.r[j];
+            up += t;
+            if (!dependent) s += t * zz;
+            if (t2 <= t1) {
+                add(&a, p, up);
+                break;
             }
-            r[j] = s;
-            worst = fmax(worst, fabs(s));
+            drop(&a, k);
         }
-        if (worst <= 1e-12 * scale) {
-            polish(m, nv, L, tau, lo, f, M, r);
-            return 0;
-        }
-        /* M = sum over the muscles above their bound of L_i^T L_i (the generalised Hessian's negative) */
-        double trace = 0.0;
-        memset(M, 0, nv * nv * sizeof(double));
-        for (int i = 0; i < m; i++) {
-            double g = 0.0;
-            for (int j = 0; j < nv; j++) g -= L[i * nv + j] * lam[j];
-            if (g <= lo[i] && iter > 0) continue;
-            for (int a = 0; a < nv; a++)
-                for (int b = 0; b < nv; b++) M[a * nv + b] += L[i * nv + a] * L[i * nv + b];
-        }
-        for (int a = 0; a < nv; a++) trace += M[a * nv + a];
-        for (int a = 0; a < nv; a++) M[a * nv + a] += 1e-14 * (trace > 0.0 ? trace : 1.0);
-        if (msk_cholesky(nv, M)) return 1;
-        /* the Newton (ascent) direction -M^-1 r, and the dual's slope along it */
-        for (int j = 0; j < nv; j++) step[j] = r[j];
-        msk_cholesky_solve(nv, M, step);
-        for (int j = 0; j < nv; j++) {
-            step[j] = -step[j];
-            slope += -r[j] * step[j];
-        }
-        double t = 1.0, trial_value = value;
-        for (int k = 0; k < 60; k++, t *= 0.5) {
-            for (int j = 0; j < nv; j++) trial[j] = lam[j] + t * step[j];
-            trial_value = dual(m, nv, L, tau, lo, trial, f_trial);
-            if (trial_value >= value + 1e-4 * t * slope) break;
-        }
-        memcpy(lam, trial, nv * sizeof(double));
-        memcpy(f, f_trial, m * sizeof(double));
-        value = trial_value;
-        double norm = 0.0;
-        for (int j = 0; j < nv; j++) norm = fmax(norm, fabs(lam[j]));
-        if (!isfinite(norm) || norm > 1e15 * bound) return 1; /* the dual is unbounded: infeasible */
     }
     return 1;
 }

@@ -12,6 +12,8 @@
 #ifndef MSK_PLANT_H
 #define MSK_PLANT_H
 
+#include <stddef.h>
+
 #include <mujoco/mujoco.h>
 
 #ifdef __cplusplus
@@ -60,10 +62,11 @@ int msk_plant_step(const msk_plant *p, double *x, const double *v_in, double h, 
  * a ball), tau_G (nv), l and L at `pose`. scratch: nq, Hs: nv x nv. Uses p's skeleton fields only. */
 void msk_model_terms(const msk_plant *p, const double *pose, double eps, double *H, double *dH, double *tau_G, double *l, double *L, double *scratch, double *Hs);
 
-/* Eq. 14 without upper bounds: min 1/2 |f|^2 s.t. -L^T f = tau, f >= lo (L: m x nv row-major).
- * Returns 0 and f, or 1 when no admissible f exists (or it was not found in `max_iter` steps).
- * work: at least 3 nv + nv nv + 2 m doubles. */
+/* Eq. 14 without upper bounds: min 1/2 |f|^2 s.t. -L^T f = tau, f >= lo (L: m x nv row-major), by
+ * Goldfarb and Idnani's dual active-set method (quadprog's). Returns 0 and f, or 1 when no admissible
+ * f exists (or it was not found). work: msk_least_norm_forces_work_size(m, nv) doubles. */
 int msk_least_norm_forces(int m, int nv, const double *L, const double *tau, const double *lo, double *f, double *work);
+size_t msk_least_norm_forces_work_size(int m, int nv);
 
 /* Cholesky factor (lower, in place) of the n x n symmetric matrix A; 1 if A is not positive definite. */
 int msk_cholesky(int n, double *A);

@@ -34,6 +34,39 @@ def test_the_kernels_least_norm_forces_equal_quadprogs(seed):
     assert np.all(got >= lo - 1e-12)
 
 
+DEGENERATE = ("a degree of freedom moved by rounding only", "two muscles alike", "one-sided arms, some of rounding size", "half the muscles off a joint")
+
+
+@pytest.mark.parametrize("kind", range(4))
+def test_the_kernels_least_norm_forces_equal_quadprogs_on_degenerate_jacobians(kind):
+    """What imported models give: moment arms of 1e-25 m where a muscle does not cross a joint (the published
+    finger's abduction: a torque of 1.9e-17 N m from rounding once made the polished solution 1.4e7 N), muscles
+    that pull alike, fewer muscles than degrees of freedom. Torques from admissible forces (or rounding off
+    them): the forces quadprog finds to 1e-7 relative, or both find none."""
+    rng = np.random.default_rng(kind)
+    solved = 0
+    for _ in range(400):
+        m, n = int(rng.integers(2, 10)), int(rng.integers(2, 5))
+        L = rng.normal(size=(m, n)) * 0.03
+        if kind == 0:
+            L[:, rng.integers(n)] *= 1e-22
+        elif kind == 1:
+            L[rng.integers(m)] = L[rng.integers(m)]
+        elif kind == 2:
+            L[:, 0] = np.abs(L[:, 0]) * rng.choice([1e-25, 1.0], size=m)
+        else:
+            L[: m // 2, 0] = 0.0
+        used = rng.random(m) < 0.6
+        tau = -L.T @ np.where(used, rng.uniform(5.0, 80.0, m), 5.0) + rng.normal(size=n) * rng.choice([0.0, 1e-17])
+        expected, got = minimum_norm_forces(L, tau, 5.0), least_norm_forces(L, tau, np.full(m, 5.0))
+        if expected is None or np.abs(expected).max() > 1e6:  # none, or forces no drive makes
+            continue
+        assert got is not None, (DEGENERATE[kind], L, tau)
+        np.testing.assert_allclose(got, expected, rtol=0, atol=1e-7 * max(1.0, np.abs(expected).max()), err_msg=DEGENERATE[kind])
+        solved += 1
+    assert solved > 200
+
+
 def test_the_kernel_finds_no_forces_where_muscles_cannot_pull_the_needed_way():
     L = np.array([[0.02], [0.03], [0.01]])  # every muscle pulls the joint the same way
     assert minimum_norm_forces(L, np.array([1.0]), np.zeros(3)) is None
