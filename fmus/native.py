@@ -472,6 +472,7 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
         if kind == "reference":
             defines, declarations = _reference_trajectory(rig, python_fmu)
             _carry_table(python_fmu, fmu / "resources")
+            write_rig(fmu / "resources" / RIG_FILE, rig)  # the rig it was built for, as its Python twin carries it
         (sources / f"{kind}_layout.h").write_text(layout_header(rig, slave, table, guid, defines, declarations))
         libraries, extra = [], ["-fvisibility=hidden"]
         if with_model:
