@@ -1,6 +1,5 @@
-"""The native FMUs (cosim build --native: the Plant and the muscle-level FMUs): equal to the Python FMUs,
-valid, at home in a C host with no Python, in FMU Container and through the master; their state, their
-refusals and their messages."""
+"""The native FMUs (cosim build --native: all nine): equal to the Python FMUs, valid, at home in a C host
+with no Python, in FMU Container and through the master; their state, their refusals and their messages."""
 
 from __future__ import annotations
 
@@ -42,7 +41,8 @@ def c_host(tmp_path_factory) -> Path:
     return exe
 
 
-NATIVE = ("Plant", "ForceControl", "CFCMuscles", "DSCMuscle", "DSCMuscles")
+NATIVE = ("Plant", "Reference", "CFC", "DSC", "AdaptiveDSC", "ForceControl", "CFCMuscles", "DSCMuscle", "DSCMuscles")
+CENTRAL = ("CFC", "DSC", "AdaptiveDSC")
 
 
 def _worst(a, b) -> float:
@@ -154,7 +154,17 @@ def test_the_native_plant_fmu_carries_its_sources_mujoco_and_its_rig(native_dirs
     assert any(n.startswith("binaries/linux64/libmujoco.so") for n in names)
     with zipfile.ZipFile(fmu) as archive:
         root = ElementTree.fromstring(archive.read("modelDescription.xml"))
-    assert {f.get("name") for f in root.findall("CoSimulation/SourceFiles/File")} == {"msk_plant.c", "msk_sensors.c", "plant_fmi2.c", "msk_fmu.c"}
+    assert {f.get("name") for f in root.findall("CoSimulation/SourceFiles/File")} == {"msk_plant.c", "msk_sensors.c", "plant_fmi2.c", "rig_fmu.c", "msk_fmu.c"}
+
+
+@pytest.mark.parametrize("name", CENTRAL)
+def test_a_native_central_controller_carries_the_kernel_its_laws_mujoco_and_its_rig(native_dirs, name):
+    with zipfile.ZipFile(native_dirs["arm"] / f"{name}.fmu") as archive:
+        names = set(archive.namelist())
+        root = ElementTree.fromstring(archive.read("modelDescription.xml"))
+    assert {f"binaries/linux64/{name}.so", "sources/msk_central.c", "sources/msk_plant.c", "sources/central_fmi2.c", "sources/central_layout.h", "resources/rig/model.mjb"} <= names
+    assert any(n.startswith("binaries/linux64/libmujoco.so") for n in names)
+    assert {f.get("name") for f in root.findall("CoSimulation/SourceFiles/File")} == {"msk_plant.c", "msk_central.c", "central_fmi2.c", "rig_fmu.c", "msk_fmu.c"}
 
 
 def test_a_c_host_with_no_python_runs_the_paper_loop_plant_like_the_python_fmu(native_dirs, c_host, tmp_path):
@@ -345,3 +355,147 @@ def test_the_native_plant_equals_the_python_plant_on_rigs_written_to_be_hard(rig
     python, native = (np.array(s.get(outputs)) for s in slaves)
     np.testing.assert_allclose(native, python, rtol=1e-9, atol=1e-12)
     assert np.abs(np.array(slaves[0].get(poses)) - start).max() > 1e-4  # the rig moved
+
+
+def _desired_and_lagging(rig, t: float, lag: float = 0.15) -> dict[str, float]:
+    """A central controller's inputs at ``t``: the rig's default motion as desired, the same motion ``lag`` s
+    earlier as measured (a pose, rate and forces a loop would give)."""
+    from controllers.feasibility import default_trajectory
+
+    trajectory = default_trajectory(rig).trajectory
+    desired, measured = trajectory.at(t), trajectory.at(t - lag)
+    values: dict[str, float] = {}
+    for base, series in zip(("alpha_d", "omega_d", "omega_dot_d"), desired):
+        values.update({f"{base}[{k}]": float(x) for k, x in enumerate(series, start=1)})
+    for base, series in zip(("alpha", "omega"), measured[:2]):
+        values.update({f"{base}[{k}]": float(x) for k, x in enumerate(series, start=1)})
+    values.update({f"f[{i}]": 10.0 + 3.0 * np.sin(t * i) for i in range(1, rig.n_muscles + 1)})
+    return values
+
+
+@pytest.mark.parametrize("rig_file", ["finger", "upright", "stiff", "ball_light"])
+def test_the_native_central_controllers_equal_the_python_ones_on_rigs_written_to_be_hard(rig_file, tmp_path, open_slave):
+    """CFC, DSC and the adaptive DSC on hinges, an upright chain, stiff springs on small moment arms and a light
+    body on a ball joint, their model of the rig off by a fifth in mass and a tenth in stiffness (--mismatch):
+    the native FMUs' outputs (forces, feed-forward, friction estimates, relaxed distributions) are the Python
+    FMUs' over 200 central steps of a lagging pose."""
+    from fmus.build import build_fmu
+    from fmus.native import build_native
+    from plant import load_rig
+
+    path = Path(__file__).resolve().parents[2] / "examples" / "rigs" / f"{rig_file}.xml"
+    rig = load_rig(path)
+    for name in CENTRAL:
+        build_fmu(name, tmp_path / "python", path)
+    build_native(tmp_path / "native", path, names=CENTRAL, python_fmus=tmp_path / "python")
+    for name in CENTRAL:
+        slaves = [open_slave(name, label, folder=tmp_path / label) for label in ("python", "native")]
+        declared = {v.name for v in slaves[0].md.modelVariables}
+        masses = {n: v.start for n, v in ((v.name, v) for v in slaves[0].md.modelVariables) if n == "m" or n.startswith("m[")}
+        mismatch = {**{n: 1.2 * float(start) for n, start in masses.items()}, **({"K": 0.9 * rig.muscle["K"][0]} if "K" in declared else {})}
+        outputs = [v.name for v in slaves[0].md.modelVariables if v.causality == "output" and v.type == "Real"]
+        for s in slaves:
+            s.initialize({**mismatch, **{k: v for k, v in _desired_and_lagging(rig, 0.0).items() if k in declared}})
+        first = [np.array(s.get(outputs)) for s in slaves]
+        np.testing.assert_allclose(first[1], first[0], rtol=1e-9, atol=1e-9, err_msg=f"{name}: initial outputs")
+        for k in range(200):
+            inputs = {n: v for n, v in _desired_and_lagging(rig, 0.3 + k * 5e-3).items() if n in declared}
+            for s in slaves:
+                s.set(inputs)
+                s.slave.doStep(k * 5e-3, 5e-3)
+        python, native = (np.array(s.get(outputs)) for s in slaves)
+        np.testing.assert_allclose(native, python, rtol=1e-9, atol=1e-9, err_msg=name)
+        fallbacks = [s.slave.getInteger([s.vr["qp_fallbacks"]])[0] for s in slaves]
+        assert fallbacks[0] == fallbacks[1], name
+        assert np.abs(python).max() > 1.0  # forces of newtons
+
+
+def test_a_native_central_controller_refuses_bad_values_naming_them(native_dirs, open_slave):
+    s = open_slave("DSC", folder=native_dirs["paper"])
+    with pytest.raises(FMICallException) as raised:
+        s.initialize({"K": -1.0})
+    assert raised.value.status == 3 and "K must be > 0 N/m, got -1" in s.log_text()
+    t = open_slave("AdaptiveDSC", "adsc", folder=native_dirs["paper"])
+    t.initialize()
+    t.slave.doStep(0.0, 5e-3)
+    t.set({"Gamma_JF": -2.0})
+    with pytest.raises(FMICallException) as raised:
+        t.slave.doStep(5e-3, 5e-3)
+    assert raised.value.status == 2 and "Gamma_JF must be >= 0, got -2" in t.log_text()
+    u = open_slave("CFC", "cfc", folder=native_dirs["paper"])
+    u.initialize()
+    u.set({"omega[2]": float("nan")})
+    with pytest.raises(FMICallException) as raised:
+        u.slave.doStep(0.0, 5e-3)
+    assert raised.value.status == 2 and "non-finite input omega[2] = nan" in u.log_text()
+    w = open_slave("CFC", "failing", folder=native_dirs["paper"])
+    w.slave.setupExperiment(startTime=0.0)
+    w.slave.enterInitializationMode()
+    w.slave.setInteger([w.vr["fail_muscle"]], [7])
+    with pytest.raises(FMICallException):
+        w.slave.exitInitializationMode()
+    assert "fail_muscle must be an integer in [0, 5] (0: none), got 7" in w.log_text()
+
+
+def test_a_native_adaptive_dscs_state_replays_bit_for_bit_and_a_known_failure_takes_effect(native_dirs, open_slave):
+    from plant import load_rig
+
+    rig = load_rig("paper")
+    s = open_slave("AdaptiveDSC", folder=native_dirs["paper"])
+    s.initialize({"fail_muscle": 0})
+    names = [f"phi1[{i}]" for i in range(1, 6)] + [f"tau_F_hat[{j}]" for j in range(1, 4)] + [f"f_F_hat[{i}]" for i in range(1, 6)]
+
+    def run(steps: int, start: int) -> list[float]:
+        for k in range(start, start + steps):
+            s.set(_desired_and_lagging(rig, 0.5 + k * 5e-3))
+            s.slave.doStep(k * 5e-3, 5e-3)
+        return s.get(names)
+
+    run(40, 0)
+    state = s.slave.getFMUstate()
+    data = s.slave.serializeFMUstate(state)
+    first = run(40, 40)
+    assert np.abs(first[5:8]).max() > 0.0  # it learnt
+    restored = s.slave.deSerializeFMUstate(data)
+    s.slave.setFMUstate(restored)
+    s.slave.freeFMUstate(restored)
+    s.slave.freeFMUstate(state)
+    assert run(40, 40) == first
+    t = open_slave("DSC", "failing", folder=native_dirs["paper"])
+    t.slave.setupExperiment(startTime=0.0)
+    t.slave.enterInitializationMode()
+    t.slave.setInteger([t.vr["fail_muscle"]], [2])
+    t.set({"fail_time": 0.01})
+    t.slave.exitInitializationMode()
+    before = None
+    for k in range(4):
+        t.set(_desired_and_lagging(rig, 0.5 + k * 5e-3))
+        t.slave.doStep(k * 5e-3, 5e-3)
+        before = before if before is not None else t.get(["phi1[2]"])[0]
+    assert before > 1.0 and t.get(["phi1[2]"])[0] == 0.0  # from fail_time on, muscle 2 gets no force
+
+
+def test_the_native_reference_refuses_what_the_python_one_refuses(native_dirs, fmu_dir, tmp_path, open_slave):
+    """A peak beyond 180 deg, and a motion that leaves a joint's range (MyoSuite's finger, imported): the same
+    one-line messages, fmi2Error."""
+    from fmus.build import build_fmu
+    from fmus.native import build_native
+    from plant import import_mjcf
+
+    for folder in (fmu_dir, native_dirs["paper"]):
+        s = open_slave("Reference", str(folder.name), folder=folder)
+        with pytest.raises(FMICallException):
+            s.initialize({"amplitude_deg": 200.0})
+        assert "amplitude_deg must be in [-180, 180] deg, got 200" in s.log_text()
+    finger = tmp_path / "finger.xml"
+    import_mjcf(Path(__file__).resolve().parents[1] / "data" / "myosuite" / "finger" / "myofinger_v0.xml", finger)
+    build_fmu("Reference", tmp_path / "python", finger)
+    build_native(tmp_path / "native", finger, names=("Reference",), python_fmus=tmp_path / "python")
+    messages = []
+    for label in ("python", "native"):
+        s = open_slave("Reference", f"finger-{label}", folder=tmp_path / label)
+        with pytest.raises(FMICallException):
+            s.initialize({"amplitude_deg[2]": 170.0})
+        messages.append(next(line for line in s.log_text().splitlines() if "leaves the workspace" in line))
+    assert "the trajectory leaves the workspace at t = " in messages[1] and "is outside its range" in messages[1]
+    assert messages[0].split("refused")[-1].split("failed:")[-1].strip().endswith(messages[1].split(": ", 1)[-1].strip())
