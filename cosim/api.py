@@ -379,8 +379,8 @@ def run(
         :class:`~controllers.trajectory.RigTrajectory` sets the Reference FMU's profile parameters.
         Default: the rig's default trajectory.
     native : bool
-        Without ``fmu_dir``: the Plant and muscle-level FMUs are the native ones (C, no Python;
-        ``cosim build --native``), the central controller and the reference Python.
+        Without ``fmu_dir``: the native FMUs (C, no Python at run time; ``cosim build --native``)
+        instead of the Python ones.
 
     Raises
     ------

@@ -239,7 +239,7 @@ def _export(args) -> int:
         rig = load_rig(args.rig)
         system = load_system(args.loop, rig=rig)
         preset = friction_overrides(args.friction, rig) if any(c.name == "plant" for c in system.components) else {}
-        path = export_osp(system, args.dir, args.fmu_dir or project_fmu_dir(rig=rig), split_overrides({**preset, **parse_set(args.set)}))
+        path = export_osp(system, args.dir, args.fmu_dir or project_fmu_dir(rig=rig, native=args.native), split_overrides({**preset, **parse_set(args.set)}))
     except (CosimError, ValueError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 1
@@ -259,7 +259,7 @@ def _export_ssp(args) -> int:
         rig = load_rig(args.rig)
         system = load_system(args.loop, args.layout, rig)
         preset = friction_overrides(args.friction, rig) if any(c.name == "plant" for c in system.components) else {}
-        path = export_ssp(system, args.out, args.fmu_dir or project_fmu_dir(rig=rig), split_overrides({**preset, **parse_set(args.set)}), args.step)
+        path = export_ssp(system, args.out, args.fmu_dir or project_fmu_dir(rig=rig, native=args.native), split_overrides({**preset, **parse_set(args.set)}), args.step)
     except (CosimError, ValueError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
@@ -278,7 +278,7 @@ def main(argv=None) -> int:
     build.add_argument(
         "--native",
         action="store_true",
-        help="build the native FMUs: Plant and the muscle-level ones (ForceControl, CFCMuscles, DSCMuscle, DSCMuscles), C binaries with their sources; no Python at run time",
+        help="build every FMU native (Plant, Reference, CFC, DSC, AdaptiveDSC and the muscle-level ones): C binaries with their sources; no Python at run time",
     )
 
     import_rig = commands.add_parser("import-rig", help="translate a published MuJoCo model (MyoSuite, MuJoCo's model folder) into a rig, with a report")
@@ -304,7 +304,7 @@ def main(argv=None) -> int:
         default=None,
         help="sampling interval of the recorded series (s), a multiple of the base tick (default: 5 ms where that is one, else the smallest component step)",
     )
-    run.add_argument("--native", action="store_true", help="the native Plant and muscle-level FMUs (C, no Python; built on demand) instead of the Python ones")
+    run.add_argument("--native", action="store_true", help="the native FMUs (C, no Python; built on demand) instead of the Python ones")
     run.add_argument("--out", default=None, help="output folder (default: results/LOOP-FRICTION)")
     run.add_argument("--checkpoint", default=None, metavar="FILE", help="write the whole co-simulation to FILE as it runs")
     run.add_argument("--checkpoint-every", type=float, default=None, metavar="S", help="checkpoint interval in simulated seconds (default: half the stop time)")
@@ -336,6 +336,7 @@ def main(argv=None) -> int:
     export.add_argument("--friction", choices=FRICTION_CHOICES, default="file", help="friction of the plant: the rig file's own values (default) or a preset")
     export.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
     export.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's, built on demand)")
+    export.add_argument("--native", action="store_true", help="the project's native FMUs (C, no Python at run time) instead of the Python ones")
     export.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
 
     ssp = commands.add_parser("export-ssp", help="write a loop and its FMUs as an SSP archive (.ssp) for other tools")
@@ -347,6 +348,7 @@ def main(argv=None) -> int:
     ssp.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="a parameter value, written as a parameter binding (repeatable)")
     ssp.add_argument("--step", type=float, default=None, metavar="S", help="one communication step for every component (default: each its own)")
     ssp.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's for the rig, built on demand)")
+    ssp.add_argument("--native", action="store_true", help="the project's native FMUs (C, no Python at run time) instead of the Python ones")
 
     sweep = commands.add_parser("sweep", help="many independent runs on Dask: a grid or Monte Carlo samples")
     sweep.add_argument("loop", help="cfc, dsc or adsc")
@@ -430,7 +432,7 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             if args.native:
                 from fmus.native import build_native
 
-                for path in build_native(Path(args.out), args.rig):
+                for path in build_native(Path(args.out), args.rig, trajectory=args.trajectory):
                     print(path)
                 return 0
             for path in build_all(Path(args.out), rig=args.rig, trajectory=args.trajectory):

@@ -27,8 +27,8 @@ def project_fmu_dir(progress=None, rig="paper", trajectory=None, native: bool = 
 
     ``rig`` is a rig, its name or an MJCF path; a bad rig file raises its error before anything is built.
     ``trajectory``, the path of a CSV table: the Reference FMU carries it (the other FMUs are the rig's).
-    ``native``: the Plant and muscle-level FMUs are the native ones (:func:`fmus.native.build_native`), the
-    central controllers and the reference as without.
+    ``native``: every FMU is the native one (:func:`fmus.native.build_native`; C, no Python at run time),
+    built from the Python FMUs of this folder (their model descriptions, and the table their Reference carries).
     """
     from fmus.build import build_all, build_fmu, check_table
     from plant import load_rig

@@ -1,20 +1,31 @@
-"""Native FMUs: ``cosim build --native [--rig R]`` writes the Plant FMU and the muscle-level FMUs
-(ForceControl, CFCMuscles, DSCMuscle, DSCMuscles) with C binaries; no Python at run time.
+"""Native FMUs: ``cosim build --native [--rig R] [--trajectory T]`` writes all nine FMUs with C
+binaries (Plant, Reference, CFC, DSC, AdaptiveDSC, ForceControl, CFCMuscles, DSCMuscle, DSCMuscles);
+no Python at run time.
 
 Each has its Python FMU's model description (the same variables, value references, units and start
 values; its GUID by the same rule under the name ``<FMU> (native)``) and runs the library's own
-compiled code through a thin FMI wrapper: the plant's kernel (``plant/native/msk_plant.c``, what
-:class:`plant.Plant` runs) under ``fmus/native/plant_fmi2.c``, the muscle laws
-(``controllers/native/msk_muscle.c``, what :class:`~controllers.cfc.ForceController` and
-:class:`~controllers.dsc.DSCMuscle` run) under ``fmus/native/muscle_fmi2.c``. An FMU carries:
+compiled code through a thin FMI wrapper:
 
-- ``binaries/linux64/<FMU>.so`` (and, for the plant, MuJoCo's shared library beside it, found
-  through the library's ``$ORIGIN`` run path: no environment variables);
-- the Plant FMU: ``resources/rig/``, the rig file (and its assets) and its compiled MuJoCo model;
-- ``sources/``: every C source and header it was built from, the generated variable table
-  (``*_layout.h``), the FMI headers (and, for the plant, MuJoCo's headers and numpy's distributions
-  library, its normal draws) and ``BUILD.txt``, the command that built it, so that another tool
-  can rebuild it.
+- the plant's kernel (``plant/native/msk_plant.c``, what :class:`plant.Plant` runs) under
+  ``fmus/native/plant_fmi2.c``;
+- the central laws (``controllers/native/msk_central.c`` over the kernel's model terms and eq. 14,
+  what :class:`~controllers.cfc.CFCCentral`, :class:`~controllers.dsc.DSCCentral` and
+  :class:`~controllers.adaptive.AdaptiveDSCCentral` run) under ``fmus/native/central_fmi2.c``, the
+  controller's model of the rig the rig's MuJoCo model with the FMU's rig parameters applied by the
+  code the Plant uses for its own (``fmus/native/rig_fmu.c``);
+- the muscle laws (``controllers/native/msk_muscle.c``, what :class:`~controllers.cfc.ForceController`
+  and :class:`~controllers.dsc.DSCMuscle` run) under ``fmus/native/muscle_fmi2.c``;
+- the trajectories (``controllers/native/msk_trajectory.c``: the profile, and a table's piecewise
+  polynomials as the library fitted them when the FMU was built, carried in its layout) under
+  ``fmus/native/reference_fmi2.c``; the tests hold its samples equal to the library's.
+
+An FMU carries ``binaries/linux64/<FMU>.so`` (and, for the Plant and the central controllers,
+MuJoCo's shared library beside it, found through the library's ``$ORIGIN`` run path: no environment
+variables); ``resources/rig/``, the rig file (and its assets; the Plant's and the central controllers'
+with its compiled MuJoCo model); ``sources/``: every C source and header it was built from, the
+generated variable table (``*_layout.h``), the FMI headers (and MuJoCo's headers, and for the plant
+numpy's distributions library, its normal draws) and ``BUILD.txt``, the command that built it, so that
+another tool can rebuild it.
 """
 
 from __future__ import annotations
@@ -390,13 +401,14 @@ def _model_description(python_fmu: Path, guid: str, sources: list[str]) -> bytes
     return minidom.parseString(ET.tostring(root, encoding="UTF-8")).toprettyxml(indent="  ", encoding="UTF-8")
 
 
-def build_native(out: Path, rig="paper", names=tuple(NATIVE_FMUS), python_fmus: Path | None = None) -> list[Path]:
+def build_native(out: Path, rig="paper", names=tuple(NATIVE_FMUS), python_fmus: Path | None = None, trajectory=None) -> list[Path]:
     """Build the native FMUs ``names`` (default: all of :data:`NATIVE_FMUS`) for ``rig`` (a rig, its
     name or an MJCF path) into ``out/<name>.fmu``.
 
     Each takes its Python twin's model description: from ``python_fmus`` (a folder of the Python
     FMUs built for this rig from these sources, as :func:`cosim.fmucache.project_fmu_dir` holds
-    them), else from a Python FMU built for the purpose.
+    them), else from a Python FMU built for the purpose (the Reference with ``trajectory``, a CSV
+    table, when given: the native Reference then follows the table's fitted polynomials).
 
     Raises :class:`plant.compiled.KernelError` when there is no C compiler or it fails.
     """
@@ -406,10 +418,10 @@ def build_native(out: Path, rig="paper", names=tuple(NATIVE_FMUS), python_fmus: 
     unknown = [n for n in names if n not in NATIVE_FMUS]
     if unknown:
         raise ValueError(f"no native build of {', '.join(unknown)}; native FMUs: {', '.join(NATIVE_FMUS)}")
-    return [_build_one(name, Path(out), rig, python_fmus) for name in names]
+    return [_build_one(name, Path(out), rig, python_fmus, trajectory) for name in names]
 
 
-def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
+def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory=None) -> Path:
     import mujoco
 
     from controllers.adaptive import joint_friction_network, tendon_friction_network
@@ -460,7 +472,7 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None) -> Path:
     c_files = [*own, NATIVE_SOURCES / "msk_fmu.c", NATIVE_SOURCES / "msk_fmu.h", *_fmi_headers()]
     with tempfile.TemporaryDirectory(prefix="msk-native-") as tmp:
         staging = Path(tmp)
-        python_fmu = python_fmus / f"{name}.fmu" if python_fmus is not None else build_fmu(name, staging / "python", rig)
+        python_fmu = python_fmus / f"{name}.fmu" if python_fmus is not None else build_fmu(name, staging / "python", rig, trajectory)
         fmu = staging / "fmu"
         sources, binaries = fmu / "sources", fmu / "binaries" / "linux64"
         for folder in (sources, binaries):

@@ -35,3 +35,19 @@ def test_jacobi_and_gauss_seidel_schedules_differ_and_both_track(fmu_dir):
     jacobi = cosim.run("dsc", stop_time=1.0, fmu_dir=fmu_dir, algorithm="jacobi", record_interval=1e-3)
     assert np.max(np.abs(gs.alpha - jacobi.alpha)) > 1e-6  # the schedules really differ
     assert jacobi.metrics["max_error"] < 2 * gs.metrics["max_error"]  # and both track
+
+
+def test_libcosim_runs_the_all_native_loop_like_this_master(tmp_path):
+    """Every FMU native (export-osp --native): libcosim and this master's Jacobi mode step the same FMUs alike."""
+    from cosim.fmucache import project_fmu_dir
+
+    native = project_fmu_dir(native=True)
+    assert cli(["export-osp", "adsc", str(tmp_path), "--friction", "high", "--native"]) == 0
+    from fmpy import read_model_description
+
+    assert all("native" in read_model_description(str(f)).generationTool for f in tmp_path.glob("*.fmu"))
+    theirs = run_libcosim(tmp_path, 2.0, POSE, 5e-3)
+    with Master(load_system("adsc"), native, "jacobi") as master:
+        assert all("native" in i.fmu.md.generationTool for i in master.instances)
+        ours = master.run(2.0, POSE, 5e-3, split_overrides(friction_overrides("high")))
+    assert np.max(np.abs(ours.values[1:, :4] - theirs.values[:, :4])) < 1e-9

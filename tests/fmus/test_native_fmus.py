@@ -499,3 +499,13 @@ def test_the_native_reference_refuses_what_the_python_one_refuses(native_dirs, f
         messages.append(next(line for line in s.log_text().splitlines() if "leaves the workspace" in line))
     assert "the trajectory leaves the workspace at t = " in messages[1] and "is outside its range" in messages[1]
     assert messages[0].split("refused")[-1].split("failed:")[-1].strip().endswith(messages[1].split(": ", 1)[-1].strip())
+
+
+def test_export_ssp_native_packs_the_native_fmus(tmp_path):
+    ssp = tmp_path / "dsc.ssp"
+    assert main(["export-ssp", "dsc", str(ssp), "--layout", "bank", "--native"]) == 0
+    with zipfile.ZipFile(ssp) as archive:
+        fmus = [n for n in archive.namelist() if n.endswith(".fmu")]
+        for name in fmus:
+            (tmp_path / Path(name).name).write_bytes(archive.read(name))
+    assert len(fmus) == 4 and all("native" in read_model_description(str(tmp_path / Path(n).name)).generationTool for n in fmus)
