@@ -1,13 +1,16 @@
 """What the co-simulation costs, measured: ``python -m benchmarks [--quick] [--out FILE]``.
 
 - each 15 s loop (CFC, DSC, adaptive DSC) through the FMPy master, distributed and bank
-  layouts, with the Python FMUs and with the native Plant and muscle-level FMUs, as wall time
-  and real-time factor; the same loop with the library called
-  directly (no FMI), giving the master's overhead ratio; the distributed loops under libcosim;
+  layouts, with the Python FMUs and with every FMU native (``cosim build --native``), as wall time
+  and real-time factor; the same loop with the library called directly (no FMI), giving the
+  master's overhead ratio; the all-native bank loops stepped by a C master with no Python
+  (``tests/fmus/host/loop_host.c``, the whole process); the distributed loops under libcosim, Python
+  and native FMUs; the all-native bank DSC loop as an FMU Container run by ``fmpy.simulate_fmu``;
 - whole ``cosim run`` processes (start-up, FMUs, run, CSV, figure);
 - per-call latency of each central controller step, the muscle-level steps, the QP and one
-  plant step (library calls), of one no-op pythonfmu FMU cycle (set + doStep + get), and of one
-  Plant FMU cycle, Python and native, beside the kernel's step alone;
+  plant step (library calls), of one no-op pythonfmu FMU cycle (set + doStep + get), of one
+  Plant FMU cycle, Python and native, beside the kernel's step alone, and of one central
+  controller FMU cycle, Python and native;
 - the speed targets, measured against (``targets``);
 - with ``--against REV``, the 15 s loops at an earlier commit beside this tree's, in this run;
 - the plant step's cost for 5, 10, 20 and 40 muscles on generated rigs;
@@ -53,8 +56,8 @@ def _latency_us(fn, number: int, repeats: int) -> dict:
     return _stats([t / number * 1e6 for t in timeit.repeat(fn, number=number, repeat=repeats)])
 
 
-#: The layouts a loop is measured in: the muscle controllers' layout and whether the Plant and
-#: muscle-level FMUs are the native ones (C, ``cosim build --native``).
+#: The layouts a loop is measured in: the muscle controllers' layout and whether the FMUs are the
+#: native ones (C, ``cosim build --native``: all nine).
 LAYOUTS = (("distributed", False), ("bank", False), ("bank", True), ("distributed", True))
 
 
@@ -88,6 +91,7 @@ def loops(stop_time: float, repeats: int, rig: str = "paper", layouts=LAYOUTS) -
 
 
 def libcosim(stop_time: float, repeats: int) -> list[dict]:
+    """The distributed loops exported for libcosim (``cosim export-osp``), with the Python FMUs and the native ones."""
     try:
         import libcosimpy  # noqa: F401
     except ImportError:
@@ -96,21 +100,67 @@ def libcosim(stop_time: float, repeats: int) -> list[dict]:
     from cosim.fmucache import project_fmu_dir
     from cosim.osp import export_osp, run_libcosim
 
-    fmu_dir = project_fmu_dir()
+    rows = []
+    for native in (False, True):
+        fmu_dir = project_fmu_dir(native=native)
+        for loop in ("cfc", "dsc", "adsc"):
+            friction = "low" if loop != "adsc" else "high"
+            folder = Path(tempfile.mkdtemp(prefix=f"osp-{loop}-"))
+            export_osp(load_system(loop), folder, fmu_dir, split_overrides(friction_overrides(friction)))
+            wall = _timed(partial(run_libcosim, folder, stop_time, ["plant.alpha[1]"], 5e-3), repeats)
+            rows.append({"loop": loop, "friction": friction, "layout": "distributed" + (", native" if native else ""), "wall": wall, "real_time_factor": stop_time / wall["median"]})
+    return rows
+
+
+def c_host(stop_time: float, repeats: int) -> list[dict]:
+    """The all-native bank loops stepped by the C master of the tests (no Python in its process), each run a
+    whole process (start, load the FMUs, run, print the recording), beside this master's run of the same FMUs."""
+    from cosim.fmucache import project_fmu_dir
+    from tests.fmus.host.plan import build_loop_host, run_capturing_the_master, write_plan
+
+    work = Path(tempfile.mkdtemp(prefix="bench-c-host-"))
+    host = build_loop_host(work)
     rows = []
     for loop in ("cfc", "dsc", "adsc"):
         friction = "low" if loop != "adsc" else "high"
-        folder = Path(tempfile.mkdtemp(prefix=f"osp-{loop}-"))
-        export_osp(load_system(loop), folder, fmu_dir, split_overrides(friction_overrides(friction)))
-        wall = _timed(partial(run_libcosim, folder, stop_time, ["plant.alpha[1]"], 5e-3), repeats)
-        rows.append({"loop": loop, "friction": friction, "layout": "distributed", "wall": wall, "real_time_factor": stop_time / wall["median"]})
+        _, master, seen = run_capturing_the_master(loop=loop, friction=friction, stop_time=stop_time, fmu_dir=project_fmu_dir(native=True), layout="bank")
+        plan, _ = write_plan(master, seen, work / loop)
+        wall = _timed(partial(subprocess.run, [str(host), str(plan)], env={"PATH": "/usr/bin:/bin"}, check=True, capture_output=True), repeats)
+        rows.append({"loop": loop, "friction": friction, "layout": "C host, bank, native", "wall": wall, "real_time_factor": stop_time / wall["median"]})
     return rows
+
+
+def fmu_container(stop_time: float, repeats: int) -> list[dict]:
+    """The all-native bank DSC loop as one FMU (FMU Container of fmu-manipulation-toolbox, from ``cosim
+    export-ssp --native``), run by ``fmpy.simulate_fmu``; empty when the tool is not installed."""
+    import shutil
+
+    from fmpy import simulate_fmu
+
+    from cosim.cli import main as cli
+
+    beside = Path(sys.executable).parent / "fmucontainer"
+    tool = str(beside) if beside.exists() else shutil.which("fmucontainer")
+    if tool is None:
+        return []
+    work = Path(tempfile.mkdtemp(prefix="bench-container-"))
+    ssp = work / "dsc_native.ssp"
+    cli(["export-ssp", "dsc", str(ssp), "--layout", "bank", "--step", "0.001", "--native"])
+    subprocess.run([tool, "-container", f"{ssp.name}:0.001", "-auto-local"], cwd=work, check=True, capture_output=True)
+    container = str(work / "dsc_native.fmu")
+    wall = _timed(partial(simulate_fmu, container, stop_time=stop_time, output_interval=0.005, output=["plant.alpha_m[1]"]), repeats)
+    return [{"loop": "dsc", "friction": "low", "layout": "FMU Container, bank, native", "wall": wall, "real_time_factor": stop_time / wall["median"]}]
 
 
 def processes(stop_time: float, repeats: int) -> list[dict]:
     rows = []
-    for options in (["--layout", "distributed"], ["--layout", "bank"], ["--layout", "bank", "--native"]):
+    for options in (["--layout", "distributed"], ["--layout", "bank"], ["--layout", "bank", "--native"], ["--version"]):
         out = tempfile.mkdtemp(prefix="bench-run-")
+        if options == ["--version"]:  # start-up alone: the interpreter and the packages a run imports
+            argv = [sys.executable, "-c", "import cosim.cli, cosim.api, fmpy, numpy, scipy, mujoco"]
+            wall = _timed(partial(subprocess.run, argv, check=True, capture_output=True), repeats)
+            rows.append({"command": "python -c 'import cosim.cli, cosim.api, fmpy, numpy, scipy, mujoco'", "stop_time": 0.0, "wall": wall, "real_time_factor": 0.0})
+            continue
         argv = [sys.executable, "-m", "cosim.cli", "run", "dsc", *options, "--stop-time", repr(stop_time), "--out", out]
         subprocess.run([*argv[:-4], "--stop-time", "0.1", "--out", out], check=True, capture_output=True)  # the FMUs built
         wall = _timed(partial(subprocess.run, argv, check=True, capture_output=True), repeats)
@@ -150,6 +200,7 @@ def latencies(number: int, repeats: int) -> dict:
     }
     out["no-op pythonfmu FMU cycle (set + doStep + get)"] = _noop_cycle(number, repeats)
     out.update(fmu_cycles(number, repeats))
+    out.update(central_cycles(number // 4, repeats))
     out.update(arm_latencies(number, repeats))
     return out
 
@@ -186,6 +237,34 @@ def fmu_cycles(number: int, repeats: int) -> dict:
             component = instance.slave.component
             out["empty FMI call (fmi2GetReal of nothing, ctypes)"] = _latency_us(partial(get, component, empty_vr, 0, empty), number, repeats)
         instance.close()
+    return out
+
+
+def central_cycles(number: int, repeats: int) -> dict:
+    """One central controller FMU cycle (fmi2SetReal of its inputs, fmi2DoStep of 5 ms, fmi2GetReal of its
+    outputs) through ctypes, the Python FMU and the native one, on the paper rig at a pose off its trajectory."""
+    from controllers.trajectory import ReferenceTrajectory
+    from cosim.fmi import FMUFile, Instance
+    from cosim.fmucache import project_fmu_dir
+    from plant import quaternion as quat
+
+    a_d, w_d, wd_d = ReferenceTrajectory().at(3.0)
+    alpha = quat.multiply(a_d, quat.from_rotation_vector([0.01, -0.02, 0.005]))
+    values = {"alpha": alpha, "omega": w_d + 0.01, "f": np.full(5, 10.0), "alpha_d": a_d, "omega_d": w_d, "omega_dot_d": wd_d}
+    out = {}
+    for name in ("CFC", "DSC", "AdaptiveDSC"):
+        for label, native in (("Python", False), ("native", True)):
+            fmu = FMUFile(project_fmu_dir(native=native) / f"{name}.fmu", Path(tempfile.mkdtemp(prefix="bench-central-")))
+            inputs = [v.name for v in fmu.md.modelVariables if v.causality == "input"]
+            instance = Instance(name.lower(), fmu, 5e-3)
+            instance.bind(inputs, [v.name for v in fmu.md.modelVariables if v.causality == "output" and v.type == "Real"])
+            instance.inputs[:] = [values[n.split("[")[0]][int(n.split("[")[1][:-1]) - 1] for n in inputs]
+            instance.enter_initialization(0.0, 1e9)
+            instance.write_inputs()
+            instance.exit_initialization()
+            clock = iter(range(10**9))
+            out[f"{label} {name} FMU cycle (set + doStep + get, ctypes)"] = _latency_us(lambda instance=instance, clock=clock: instance.do_step(next(clock) * 5e-3), number, repeats)
+            instance.close()
     return out
 
 
@@ -279,6 +358,8 @@ def measure(quick: bool = False) -> dict:
         "quick": quick,
         "loops": loops(stop, repeats) + loops(stop, repeats, "arm", LAYOUTS[:3]),
         "libcosim": libcosim(stop, repeats),
+        "c_host": c_host(stop, repeats),
+        "fmu_container": fmu_container(stop, repeats),
         "processes": processes(stop, 1 if quick else repeats),
         "latency_us": latencies(number, 3 if not quick else 1),
         "plant_scaling": plant_scaling(number, 3 if not quick else 1),
@@ -289,12 +370,16 @@ def measure(quick: bool = False) -> dict:
 
 
 def targets(r: dict) -> list[dict]:
-    """The speed targets, each with what was measured and whether it is met (paper rig, 15 s scenario)."""
+    """The speed targets, each with what was measured and whether it is met (paper rig, 15 s scenario).
+
+    Where a target compares two ways of running, both were measured in this run: the machine's speed
+    drifts by a factor of two between days, a ratio within one run does not."""
     rows = []
 
     def target(what: str, value: float, unit: str, met: bool) -> None:
         rows.append({"target": what, "value": value, "unit": unit, "met": bool(met)})
 
+    paper = {(row["loop"], row["layout"]): row for row in r["loops"] if row["rig"] == "paper"}
     for row in r["loops"]:
         if row["rig"] != "paper":
             continue
@@ -302,7 +387,15 @@ def targets(r: dict) -> list[dict]:
             target(f"Python FMUs, {row['loop']}: bank / direct <= 1.3", row["overhead_ratio"], "", row["overhead_ratio"] <= 1.3)
             target(f"Python FMUs, {row['loop']}: in process, bank >= 15x real time", row["real_time_factor"], "x", row["real_time_factor"] >= 15.0)
         if row["layout"] == "bank, native":
-            target(f"native plant and muscle bank, {row['loop']}: in process >= 25x real time", row["real_time_factor"], "x", row["real_time_factor"] >= 25.0)
+            share = row["wall"]["median"] / paper[(row["loop"], "bank")]["wall"]["median"]
+            target(f"all native, {row['loop']}: in process, bank <= 1/3 of the Python FMUs' bank loop", share, "", share <= 1 / 3)
+    for row in r.get("c_host", []):
+        share = row["wall"]["median"] / paper[(row["loop"], "bank")]["wall"]["median"]
+        target(f"all native, {row['loop']}: the C host's whole process <= 1/5 of the Python FMUs' bank loop", share, "", share <= 0.2)
+    for row in r["libcosim"]:
+        if row["layout"] == "distributed, native":
+            ratio = row["wall"]["median"] / paper[(row["loop"], "distributed, native")]["wall"]["median"]
+            target(f"all native, {row['loop']}: libcosim / this master (distributed) <= 1.5", ratio, "", ratio <= 1.5)
     lat = r["latency_us"]
     added = (
         lat["native Plant FMU cycle (set + doStep + get, ctypes)"]["median"]
@@ -310,9 +403,15 @@ def targets(r: dict) -> list[dict]:
         - 2 * lat["empty FMI call (fmi2GetReal of nothing, ctypes)"]["median"]
     )
     target("native Plant FMU: set + doStep + get beyond the kernel's step <= 2 us", added, "us", added <= 2.0)
-    for row in r["processes"]:
-        if "--native" in row["command"]:
-            target(f"`{row['command']}` as a whole process >= 8x real time", row["real_time_factor"], "x", row["real_time_factor"] >= 8.0)
+    plant = lat["native Plant FMU cycle (set + doStep + get, ctypes)"]["median"]
+    for name in ("CFC", "DSC", "AdaptiveDSC"):
+        ratio = lat[f"native {name} FMU cycle (set + doStep + get, ctypes)"]["median"] / plant
+        target(f"native {name} FMU cycle within 3x of the native Plant's 1 ms cycle", ratio, "", ratio <= 3.0)
+    whole = {row["command"]: row for row in r["processes"]}
+    if "cosim run dsc --layout bank --native" in whole:
+        native, python = whole["cosim run dsc --layout bank --native"], whole["cosim run dsc --layout bank"]
+        share = native["wall"]["median"] / python["wall"]["median"]
+        target("`cosim run dsc --layout bank --native` / `cosim run dsc --layout bank`, whole processes, <= 1/2", share, "", share <= 0.5)
     return rows
 
 
@@ -330,6 +429,26 @@ for _ in range(repeats):
     cosim.run(loop, friction, stop_time=stop, fmu_dir=fmu_dir, layout="bank")
     walls.append(time.perf_counter() - start)
 print(" ".join(map(repr, walls)))
+"""
+
+_TIMED_CENTRAL = """
+import sys, timeit
+sys.meta_path[:] = [f for f in sys.meta_path if "editable" not in type(f).__module__.lower()]
+sys.path.insert(0, sys.argv[1])
+import numpy as np
+from controllers.adaptive import AdaptiveDSCCentral
+from controllers.cfc import CFCCentral
+from controllers.dsc import DSCCentral
+from controllers.trajectory import ReferenceTrajectory
+from plant import RigParameters
+from plant import quaternion as quat
+p, number = RigParameters(), int(sys.argv[2])
+a_d, w_d, wd_d = ReferenceTrajectory().at(3.0)
+alpha = quat.multiply(a_d, quat.from_rotation_vector([0.01, -0.02, 0.005]))
+omega, f = w_d + 0.01, np.full(5, 10.0)
+cfc, dsc, adsc = CFCCentral(p), DSCCentral(p), AdaptiveDSCCentral(p)
+calls = (lambda: cfc.step(alpha, omega, a_d, w_d, wd_d), lambda: dsc.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3), lambda: adsc.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3))
+print(" ".join(repr(min(timeit.repeat(call, number=number, repeat=3)) / number * 1e6) for call in calls))
 """
 
 _BUILD_ONE = """
@@ -368,6 +487,12 @@ def against(rev: str, stop_time: float, repeats: int) -> list[dict]:
                 done = subprocess.run([sys.executable, "-c", _TIMED_LOOP, str(code), str(fmu_dir), loop, repr(stop_time), str(repeats)], check=True, capture_output=True, text=True)
                 walls[label] = min(float(x) for x in done.stdout.split())
             rows.append({"loop": loop, "stop_time": stop_time, "earlier": rev, "earlier_best": walls[rev], "now_best": walls["this tree"]})
+        steps = {}
+        for label, code in ((rev, tree), ("this tree", root)):  # the library's central steps, each tree in its own process
+            done = subprocess.run([sys.executable, "-c", _TIMED_CENTRAL, str(code), "2000"], check=True, capture_output=True, text=True)
+            steps[label] = [float(x) for x in done.stdout.split()]
+        for k, law in enumerate(("CFC", "DSC", "adaptive DSC")):
+            rows.append({"loop": f"{law} central step (us)", "stop_time": 0.0, "earlier": rev, "earlier_best": steps[rev][k], "now_best": steps["this tree"][k]})
         return rows
     finally:
         subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=root, check=False, capture_output=True)
@@ -383,9 +508,16 @@ def table(r: dict) -> str:
             f"| {row.get('rig', 'paper')} | {row['loop']} ({row['friction']}) | {row['layout']} | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | {spread(row['direct'])} | {row['overhead_ratio']:.2f} |"
         )
     for row in r["libcosim"]:
-        lines.append(f"| paper | {row['loop']} ({row['friction']}) | libcosim, distributed | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | | |")
+        lines.append(f"| paper | {row['loop']} ({row['friction']}) | libcosim, {row['layout']} | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | | |")
+    for row in r.get("c_host", []) + r.get("fmu_container", []):
+        lines.append(f"| paper | {row['loop']} ({row['friction']}) | {row['layout']} | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | | |")
     lines += ["", "| whole process | wall (s) | real-time factor |", "| --- | --- | --- |"]
-    lines += [f"| `{row['command']}` ({row['stop_time']:g} s) | {spread(row['wall'])} | {row['real_time_factor']:.1f}x |" for row in r["processes"]]
+    lines += [
+        f"| `{row['command']}` ({row['stop_time']:g} s) | {spread(row['wall'])} | {row['real_time_factor']:.1f}x |"
+        if row["stop_time"]
+        else f"| `{row['command']}` (start-up) | {spread(row['wall'])} | |"
+        for row in r["processes"]
+    ]
     lines += ["", "| call | latency (us), median (min-max) |", "| --- | --- |"]
     lines += [f"| {name} | {spread(s)} |" for name, s in r["latency_us"].items()]
     lines += ["", "| muscles | plant step (us) | per muscle (us) |", "| --- | --- | --- |"]
@@ -395,7 +527,7 @@ def table(r: dict) -> str:
     lines += ["", "| target | measured | met |", "| --- | --- | --- |"]
     lines += [f"| {row['target']} | {row['value']:.3g}{row['unit']} | {'yes' if row['met'] else 'no'} |" for row in r["targets"]]
     if r.get("against"):
-        lines += ["", "| loop, 15 s, bank, in process | earlier commit (s, best) | this tree (s, best) | change |", "| --- | --- | --- | --- |"]
+        lines += ["", "| loop, 15 s, bank, Python FMUs, in process; the library's central steps | earlier commit (best) | this tree (best) | change |", "| --- | --- | --- | --- |"]
         lines += [f"| {row['loop']} | {row['earlier']}: {row['earlier_best']:.3f} | {row['now_best']:.3f} | {100 * (row['now_best'] / row['earlier_best'] - 1):+.0f} % |" for row in r["against"]]
     return "\n".join(lines)
 
