@@ -128,7 +128,7 @@ static int start(msk_instance *base, int quiet)
     if (!failed) failed = read_gains(c, fmi2Error);
     if (!failed) {
         for (int i = 0; i < MSK_NM; i++) c->K[i] = raw[MSK_F_K][i], c->f_min[i] = raw[MSK_F_F_MIN][i];
-        c->skeleton = (msk_plant){c->model, c->data, MSK_NQ, MSK_NV, MSK_NM, c->njoint, c->joints};
+        c->skeleton = (msk_plant){.model = c->model, .data = c->data, .nq = MSK_NQ, .nv = MSK_NV, .m = MSK_NM, .njoint = c->njoint, .joints = c->joints}; /* the skeleton's fields only */
         msk_central *law = &c->law;
         law->skeleton = &c->skeleton, law->K = c->K, law->f_min = c->f_min, law->dh_step = MSK_DH_STEP;
         law->n_jf = NJF, law->n_mf = NMF, law->c_jf = network[0], law->w_jf = network[1], law->c_mf = network[2], law->w_mf = network[3];
@@ -164,29 +164,17 @@ static void bind(instance *c)
 fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources, const fmi2CallbackFunctions *callbacks, fmi2Boolean visible, fmi2Boolean logging)
 {
     (void)visible;
-    msk_host probe = {*callbacks, (char *)name, logging};
-    if (type != fmi2CoSimulation) return msk_log(&probe, fmi2Error, "this FMU implements Co-Simulation only"), NULL;
-    if (!guid || strcmp(guid, MSK_GUID) != 0) return msk_log(&probe, fmi2Error, "GUID %s does not match this FMU's %s", guid ? guid : "(null)", MSK_GUID), NULL;
-    char *path = msk_resource_path(resources, MSK_RIG_MODEL);
-    mjModel *model = mj_loadModel(path, NULL);
-    if (!model) {
-        msk_log(&probe, fmi2Error, "cannot load the rig's MuJoCo model %s", path);
-        free(path);
-        return NULL;
-    }
-    free(path);
+    if (msk_refuse_instantiation(name, type, guid, MSK_GUID, callbacks, logging)) return NULL;
+    mjModel *model = msk_load_rig_model(name, resources, MSK_RIG_MODEL, callbacks, logging);
+    if (!model) return NULL;
     instance *c = calloc(1, sizeof(instance));
-    msk_host_init(&c->base.host, name, callbacks, logging);
-    c->base.table = MSK_VARIABLES, c->base.nvars = MSK_NVARS, c->base.state = &c->s, c->base.state_size = sizeof c->s;
-    c->base.mode = &c->s.mode, c->base.stale = &c->s.stale, c->base.values = c->s.values, c->base.start = start, c->base.guid = MSK_GUID, c->base.time = NULL;
+    msk_instance_setup(&c->base, name, callbacks, logging, MSK_VARIABLES, MSK_NVARS, &c->s, sizeof c->s, &c->s.mode, &c->s.stale, c->s.values, start, MSK_GUID);
     c->pristine = model;
     c->model = mj_copyModel(NULL, model);
     c->data = mj_makeData(model);
     for (int r = 0; r < model->njnt; r++) c->joints[3 * r] = model->jnt_type[r], c->joints[3 * r + 1] = model->jnt_qposadr[r], c->joints[3 * r + 2] = model->jnt_dofadr[r];
     c->njoint = model->njnt;
     c->work = calloc(msk_central_work_size(MSK_NQ, MSK_NV, MSK_NM, NJF, NMF), sizeof(double));
-    for (int k = 0; k < MSK_NVARS; k++) c->s.values[k] = MSK_VARIABLES[k].start;
-    c->s.stale = 1;
     bind(c);
     return c;
 }
@@ -207,13 +195,9 @@ fmi2Status fmi2DoStep(fmi2Component component, fmi2Real t, fmi2Real h, fmi2Boole
 {
     (void)no_set_prior;
     instance *c = component;
-    if (c->s.mode != MSK_STEPPING) return msk_log(&c->base.host, fmi2Error, "fmi2DoStep called %s", c->s.mode == MSK_FAILED ? "after a failure" : "outside step mode"), fmi2Error;
-    char bad[600] = "";
-    for (int k = 0; k < MSK_NVARS; k++)
-        if (MSK_VARIABLES[k].causality == MSK_INPUT && !isfinite(c->s.values[k])) snprintf(bad + strlen(bad), sizeof bad - strlen(bad), "%s%s = %g", bad[0] ? ", " : "", MSK_VARIABLES[k].name, c->s.values[k]);
-    int refused = bad[0] != 0;
-    if (refused) msk_log(&c->base.host, fmi2Discard, "%s: step at t = %g s refused: non-finite input %s", c->base.host.name, t, bad);
-    else if (read_gains(c, fmi2Discard)) refused = 1;
+    if (msk_check_stepping(&c->base)) return fmi2Error;
+    if (msk_refuse_nonfinite_inputs(&c->base, t, "input")) return fmi2Discard;
+    int refused = read_gains(c, fmi2Discard);
     if (!refused) {
         /* a muscle known to fail gets no force from fail_time on */
         if (c->fail_muscle > 0 && t >= c->fail_time - 1e-12) c->s.disabled[c->fail_muscle - 1] = 1;

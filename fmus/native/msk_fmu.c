@@ -17,6 +17,41 @@ void msk_host_init(msk_host *host, const char *name, const fmi2CallbackFunctions
 
 void msk_host_free(msk_host *host) { free(host->name); }
 
+int msk_refuse_instantiation(fmi2String name, fmi2Type type, fmi2String guid, const char *expected, const fmi2CallbackFunctions *callbacks, int logging)
+{
+    msk_host probe = {*callbacks, (char *)name, logging};
+    if (type != fmi2CoSimulation) return msk_log(&probe, fmi2Error, "this FMU implements Co-Simulation only"), 1;
+    if (!guid || strcmp(guid, expected) != 0) return msk_log(&probe, fmi2Error, "GUID %s does not match this FMU's %s", guid ? guid : "(null)", expected), 1;
+    return 0;
+}
+
+void msk_instance_setup(msk_instance *c, fmi2String name, const fmi2CallbackFunctions *callbacks, int logging, const msk_variable *table, int nvars, void *state, size_t state_size, int *mode, int *stale,
+                        double *values, int (*start)(msk_instance *, int), const char *guid)
+{
+    msk_host_init(&c->host, name, callbacks, logging);
+    c->table = table, c->nvars = nvars, c->state = state, c->state_size = state_size;
+    c->mode = mode, c->stale = stale, c->values = values, c->start = start, c->guid = guid;
+    for (int k = 0; k < nvars; k++) values[k] = table[k].start;
+    *stale = 1;
+}
+
+fmi2Status msk_check_stepping(const msk_instance *c)
+{
+    if (*c->mode == MSK_STEPPING) return fmi2OK;
+    return msk_log(&c->host, fmi2Error, "fmi2DoStep called %s", *c->mode == MSK_FAILED ? "after a failure" : "outside step mode"), fmi2Error;
+}
+
+int msk_refuse_nonfinite_inputs(msk_instance *c, double t, const char *what)
+{
+    char bad[600] = "";
+    for (int k = 0; k < c->nvars; k++)
+        if (c->table[k].causality == MSK_INPUT && !isfinite(c->values[k])) snprintf(bad + strlen(bad), sizeof bad - strlen(bad), "%s%s = %g", bad[0] ? ", " : "", c->table[k].name, c->values[k]);
+    if (!bad[0]) return 0;
+    msk_log(&c->host, fmi2Discard, "%s: step at t = %g s refused: non-finite %s %s", c->host.name, t, what, bad);
+    *c->mode = MSK_FAILED;
+    return 1;
+}
+
 void msk_log(const msk_host *host, fmi2Status status, const char *format, ...)
 {
     if (!host->callbacks.logger || (status == fmi2OK && !host->logging)) return;

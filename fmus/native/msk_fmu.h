@@ -57,6 +57,18 @@ typedef struct msk_instance {
 } msk_instance;
 
 void msk_host_init(msk_host *host, const char *name, const fmi2CallbackFunctions *callbacks, int logging);
+
+/* Whether fmi2Instantiate must refuse (1, logged): not Co-Simulation, or another FMU's GUID. */
+int msk_refuse_instantiation(fmi2String name, fmi2Type type, fmi2String guid, const char *expected, const fmi2CallbackFunctions *callbacks, int logging);
+/* A new instance's head: its host, its variable table, its state record (mode, stale flag and values
+ * inside it) and its start function; every value at its start value, stale. */
+void msk_instance_setup(msk_instance *c, fmi2String name, const fmi2CallbackFunctions *callbacks, int logging, const msk_variable *table, int nvars, void *state, size_t state_size, int *mode, int *stale,
+                        double *values, int (*start)(msk_instance *, int), const char *guid);
+/* fmi2Error (logged) unless the instance is in step mode, else fmi2OK. */
+fmi2Status msk_check_stepping(const msk_instance *c);
+/* 1 after refusing the step at t (fmi2Discard logged, the instance FAILED) when an input is not finite,
+ * naming each ("non-finite <what> v[2] = nan"), else 0. */
+int msk_refuse_nonfinite_inputs(msk_instance *c, double t, const char *what);
 void msk_host_free(msk_host *host);
 /* One message to the host's logger (fmi2OK messages only with debug logging on). */
 void msk_log(const msk_host *host, fmi2Status status, const char *format, ...);

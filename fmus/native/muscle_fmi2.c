@@ -42,13 +42,6 @@ typedef struct {
     int signal_vr[N_SIGNALS][MSK_SLOTS], voltage_vr[MSK_SLOTS];
 } instance;
 
-static double value_of(const instance *c, int role, int a)
-{
-    for (int k = 0; k < MSK_NVARS; k++)
-        if (MSK_VARIABLES[k].role == role && MSK_VARIABLES[k].a == a) return c->s.values[k];
-    return 0.0;
-}
-
 /* The gains from the variables, each checked; 0, or 1 (logged with `status`). */
 static int read_gains(instance *c, fmi2Status status)
 {
@@ -148,20 +141,14 @@ static int start(msk_instance *base, int quiet)
 fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources, const fmi2CallbackFunctions *callbacks, fmi2Boolean visible, fmi2Boolean logging)
 {
     (void)visible, (void)resources;
-    msk_host probe = {*callbacks, (char *)name, logging};
-    if (type != fmi2CoSimulation) return msk_log(&probe, fmi2Error, "this FMU implements Co-Simulation only"), NULL;
-    if (!guid || strcmp(guid, MSK_GUID) != 0) return msk_log(&probe, fmi2Error, "GUID %s does not match this FMU's %s", guid ? guid : "(null)", MSK_GUID), NULL;
+    if (msk_refuse_instantiation(name, type, guid, MSK_GUID, callbacks, logging)) return NULL;
     instance *c = calloc(1, sizeof(instance));
-    msk_host_init(&c->base.host, name, callbacks, logging);
-    c->base.table = MSK_VARIABLES, c->base.nvars = MSK_NVARS, c->base.state = &c->s, c->base.state_size = sizeof c->s;
-    c->base.mode = &c->s.mode, c->base.stale = &c->s.stale, c->base.values = c->s.values, c->base.start = start, c->base.guid = MSK_GUID, c->base.time = NULL;
+    msk_instance_setup(&c->base, name, callbacks, logging, MSK_VARIABLES, MSK_NVARS, &c->s, sizeof c->s, &c->s.mode, &c->s.stale, c->s.values, start, MSK_GUID);
     for (int k = 0; k < MSK_NVARS; k++) {
         const msk_variable *v = &MSK_VARIABLES[k];
-        c->s.values[k] = v->start;
         if (v->role == MSK_ROLE_SIGNAL && v->a >= 0) c->signal_vr[v->a][v->b] = k;
         if (v->role == MSK_ROLE_VOLTAGE) c->voltage_vr[v->b] = k;
     }
-    c->s.stale = 1;
     return c;
 }
 
@@ -177,14 +164,9 @@ fmi2Status fmi2DoStep(fmi2Component component, fmi2Real t, fmi2Real h, fmi2Boole
 {
     (void)no_set_prior;
     instance *c = component;
-    if (c->s.mode != MSK_STEPPING) return msk_log(&c->base.host, fmi2Error, "fmi2DoStep called %s", c->s.mode == MSK_FAILED ? "after a failure" : "outside step mode"), fmi2Error;
-    char bad[600] = "";
-    for (int k = 0; k < MSK_NVARS; k++)
-        if (MSK_VARIABLES[k].causality == MSK_INPUT && !isfinite(c->s.values[k])) snprintf(bad + strlen(bad), sizeof bad - strlen(bad), "%s%s = %g", bad[0] ? ", " : "", MSK_VARIABLES[k].name, c->s.values[k]);
-    int refused = bad[0] != 0;
-    if (refused) msk_log(&c->base.host, fmi2Discard, "%s: step at t = %g s refused: non-finite input %s", c->base.host.name, t, bad);
-    else if (read_gains(c, fmi2Discard)) refused = 1;
-    if (refused) {
+    if (msk_check_stepping(&c->base)) return fmi2Error;
+    if (msk_refuse_nonfinite_inputs(&c->base, t, "input")) return fmi2Discard;
+    if (read_gains(c, fmi2Discard)) {
         c->s.mode = MSK_FAILED;
         return fmi2Discard;
     }

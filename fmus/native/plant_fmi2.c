@@ -222,21 +222,12 @@ static int start(msk_instance *base, int quiet)
 fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources, const fmi2CallbackFunctions *callbacks, fmi2Boolean visible, fmi2Boolean logging)
 {
     (void)visible;
-    msk_host probe = {*callbacks, (char *)name, logging};
-    if (type != fmi2CoSimulation) return msk_log(&probe, fmi2Error, "this FMU implements Co-Simulation only"), NULL;
-    if (!guid || strcmp(guid, MSK_GUID) != 0) return msk_log(&probe, fmi2Error, "GUID %s does not match this FMU's %s", guid ? guid : "(null)", MSK_GUID), NULL;
-    char *path = msk_resource_path(resources, MSK_RIG_MODEL);
-    mjModel *model = mj_loadModel(path, NULL);
-    if (!model) {
-        msk_log(&probe, fmi2Error, "cannot load the rig's MuJoCo model %s", path);
-        free(path);
-        return NULL;
-    }
-    free(path);
+    if (msk_refuse_instantiation(name, type, guid, MSK_GUID, callbacks, logging)) return NULL;
+    mjModel *model = msk_load_rig_model(name, resources, MSK_RIG_MODEL, callbacks, logging);
+    if (!model) return NULL;
     instance *c = calloc(1, sizeof(instance));
-    msk_host_init(&c->base.host, name, callbacks, logging);
-    c->base.table = MSK_VARIABLES, c->base.nvars = MSK_NVARS, c->base.state = &c->s, c->base.state_size = sizeof c->s;
-    c->base.mode = &c->s.mode, c->base.stale = &c->s.stale, c->base.values = c->s.values, c->base.start = start, c->base.guid = MSK_GUID, c->base.time = &c->s.time;
+    msk_instance_setup(&c->base, name, callbacks, logging, MSK_VARIABLES, MSK_NVARS, &c->s, sizeof c->s, &c->s.mode, &c->s.stale, c->s.values, start, MSK_GUID);
+    c->base.time = &c->s.time;
     c->pristine = model;
     c->model = mj_copyModel(NULL, model);
     c->data = mj_makeData(model);
@@ -244,8 +235,6 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
         c->joints[3 * r] = model->jnt_type[r], c->joints[3 * r + 1] = model->jnt_qposadr[r], c->joints[3 * r + 2] = model->jnt_dofadr[r];
     }
     c->njoint = model->njnt;
-    for (int k = 0; k < MSK_NVARS; k++) c->s.values[k] = MSK_VARIABLES[k].start;
-    c->s.stale = 1;
     bind_outputs(c);
     return c;
 }
@@ -279,13 +268,9 @@ fmi2Status fmi2DoStep(fmi2Component component, fmi2Real t, fmi2Real h, fmi2Boole
 {
     (void)no_set_prior;
     instance *c = component;
-    if (c->s.mode != MSK_STEPPING) return msk_log(&c->base.host, fmi2Error, "fmi2DoStep called %s", c->s.mode == MSK_FAILED ? "after a failure" : "outside step mode"), fmi2Error;
-    char bad[600] = "";
-    for (int i = 0; i < MSK_NM; i++) {
-        c->v[i] = c->s.values[c->inputs[i]];
-        if (!isfinite(c->v[i])) snprintf(bad + strlen(bad), sizeof bad - strlen(bad), "%s%s = %g", bad[0] ? ", " : "", MSK_VARIABLES[c->inputs[i]].name, c->v[i]);
-    }
-    if (bad[0]) return refuse(c, t, "non-finite voltage input %s", bad);
+    if (msk_check_stepping(&c->base)) return fmi2Error;
+    if (msk_refuse_nonfinite_inputs(&c->base, t, "voltage input")) return fmi2Discard;
+    for (int i = 0; i < MSK_NM; i++) c->v[i] = c->s.values[c->inputs[i]];
     if (!(isfinite(h) && h > 0.0)) return refuse(c, t, "step size must be > 0 s, got %g", h);
     if (h != c->s.checked_step) { /* the RK4 stability rule (plant.Plant.check_step) */
         int needed = substeps_for(c, h);

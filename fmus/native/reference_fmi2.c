@@ -129,21 +129,12 @@ static int start(msk_instance *base, int quiet)
 fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources, const fmi2CallbackFunctions *callbacks, fmi2Boolean visible, fmi2Boolean logging)
 {
     (void)visible, (void)resources;
-    msk_host probe = {*callbacks, (char *)name, logging};
-    if (type != fmi2CoSimulation) return msk_log(&probe, fmi2Error, "this FMU implements Co-Simulation only"), NULL;
-    if (!guid || strcmp(guid, MSK_GUID) != 0) return msk_log(&probe, fmi2Error, "GUID %s does not match this FMU's %s", guid ? guid : "(null)", MSK_GUID), NULL;
+    if (msk_refuse_instantiation(name, type, guid, MSK_GUID, callbacks, logging)) return NULL;
     instance *c = calloc(1, sizeof(instance));
-    msk_host_init(&c->base.host, name, callbacks, logging);
-    c->base.table = MSK_VARIABLES, c->base.nvars = MSK_NVARS, c->base.state = &c->s, c->base.state_size = sizeof c->s;
-    c->base.mode = &c->s.mode, c->base.stale = &c->s.stale, c->base.values = c->s.values, c->base.start = start, c->base.guid = MSK_GUID, c->base.time = NULL;
+    msk_instance_setup(&c->base, name, callbacks, logging, MSK_VARIABLES, MSK_NVARS, &c->s, sizeof c->s, &c->s.mode, &c->s.stale, c->s.values, start, MSK_GUID);
     c->base.start_time = &c->start_time;
     double *outputs[3] = {c->alpha, c->omega, c->omega_dot};
-    for (int k = 0; k < MSK_NVARS; k++) {
-        const msk_variable *v = &MSK_VARIABLES[k];
-        c->s.values[k] = v->start;
-        c->sources[k] = v->role == MSK_ROLE_OUTPUT ? outputs[v->a] + v->b : NULL;
-    }
-    c->s.stale = 1;
+    for (int k = 0; k < MSK_NVARS; k++) c->sources[k] = MSK_VARIABLES[k].role == MSK_ROLE_OUTPUT ? outputs[MSK_VARIABLES[k].a] + MSK_VARIABLES[k].b : NULL;
     return c;
 }
 
@@ -159,7 +150,7 @@ fmi2Status fmi2DoStep(fmi2Component component, fmi2Real t, fmi2Real h, fmi2Boole
 {
     (void)no_set_prior;
     instance *c = component;
-    if (c->s.mode != MSK_STEPPING) return msk_log(&c->base.host, fmi2Error, "fmi2DoStep called %s", c->s.mode == MSK_FAILED ? "after a failure" : "outside step mode"), fmi2Error;
+    if (msk_check_stepping(&c->base)) return fmi2Error;
     publish(c, t + h);
     return fmi2OK;
 }

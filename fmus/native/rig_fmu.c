@@ -164,3 +164,15 @@ char *msk_resource_path(const char *location, const char *file)
     strcpy(q, file);
     return out;
 }
+
+mjModel *msk_load_rig_model(fmi2String name, fmi2String resources, const char *file, const fmi2CallbackFunctions *callbacks, int logging)
+{
+    char *path = msk_resource_path(resources, file);
+    mjModel *model = mj_loadModel(path, NULL);
+    if (!model) {
+        msk_host probe = {*callbacks, (char *)name, logging};
+        msk_log(&probe, fmi2Error, "cannot load the rig's MuJoCo model %s", path);
+    }
+    free(path);
+    return model;
+}

@@ -38,5 +38,7 @@ int msk_apply_rig(const msk_host *host, const mjModel *pristine, mjModel *model,
 /* The path of `file` in the FMU's resources, from the fmi2Instantiate location (file:///path or
  * file:/path, percent-escapes decoded); malloc'ed. */
 char *msk_resource_path(const char *location, const char *file);
+/* The rig's compiled MuJoCo model `file` of the FMU's resources, or NULL after logging why (fmi2Error). */
+mjModel *msk_load_rig_model(fmi2String name, fmi2String resources, const char *file, const fmi2CallbackFunctions *callbacks, int logging);
 
 #endif

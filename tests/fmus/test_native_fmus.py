@@ -442,7 +442,7 @@ def test_a_native_adaptive_dscs_state_replays_bit_for_bit_and_a_known_failure_ta
 
     rig = load_rig("paper")
     s = open_slave("AdaptiveDSC", folder=native_dirs["paper"])
-    s.initialize({"fail_muscle": 0})
+    s.initialize()
     names = [f"phi1[{i}]" for i in range(1, 6)] + [f"tau_F_hat[{j}]" for j in range(1, 4)] + [f"f_F_hat[{i}]" for i in range(1, 6)]
 
     def run(steps: int, start: int) -> list[float]:
