@@ -119,9 +119,19 @@ class AdaptiveDSCCentral(DSCCentral):
         self.theta_jf[:] = state[: self.theta_jf.size].reshape(self.theta_jf.shape)
         self.theta_mf[:] = state[self.theta_jf.size :].reshape(self.theta_mf.shape)
 
+    def hold_joint_activations(self, omega) -> None:
+        """Hold the joint networks' activations at the rate ``omega`` (nv, rad/s) whatever the rate the law is
+        given, or evaluate them again (None): the linearisation's, about a run whose compensation switches
+        with the rate's sign (:func:`controllers.stability.loop_stability`)."""
+        self.record.hold(None if omega is None else self.joint_net(np.asarray(omega, dtype=float)))
+
+    def joint_activations(self, omega) -> np.ndarray:
+        """The joint networks' activations (nv, neurons) the law uses at rate ``omega``: the held ones while held."""
+        return self.record.held_jf.copy() if self.record.holding else self.joint_net(omega)
+
     def joint_friction_estimate(self, omega) -> np.ndarray:
         """``tau_F_hat`` (N m) at body rate ``omega`` with the current weights (eq. 48, for analysis)."""
-        return np.sum(self.theta_jf * self.joint_net(omega), axis=-1)
+        return np.sum(self.theta_jf * self.joint_activations(omega), axis=-1)
 
     def tendon_friction_estimate(self, f) -> np.ndarray:
         """``f_F_hat`` (N) at muscle forces ``f`` with the current weights (eq. 48, for analysis)."""

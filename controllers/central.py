@@ -69,6 +69,7 @@ class CentralController:
             "theta_mf": r.theta_mf.copy(),
             "disabled": r.disabled.copy(),
             "fallbacks": self.fallbacks,
+            "held_jf": r.held_jf.copy() if r.holding else None,
             **{name: value.copy() for name, value in r.outputs.items()},
         }
 
@@ -78,6 +79,7 @@ class CentralController:
         r.omega_filtered[:], r.theta_jf[:], r.theta_mf[:], r.disabled[:] = snapshot["omega_filtered"], snapshot["theta_jf"], snapshot["theta_mf"], snapshot["disabled"]
         r.struct.filtered = snapshot["filtered"]
         self.fallbacks = snapshot["fallbacks"]
+        r.hold(snapshot["held_jf"])
         for name, value in r.outputs.items():
             value[:] = snapshot[name]
 

@@ -81,7 +81,7 @@ class CentralLaw(ctypes.Structure):
         ("skeleton", ctypes.c_void_p), ("K", _D), ("f_min", _D), ("dh_step", c_double),
         ("P", c_double), ("D", c_double), ("T_omega", c_double), ("Lambda1", c_double), ("K_d", c_double),
         ("Gamma_JF", c_double), ("Gamma_MF", c_double), ("Sigma", c_double), ("Theta_max_JF", c_double), ("Theta_max_MF", c_double), ("r_dead", c_double),
-        ("n_jf", c_int), ("n_mf", c_int), ("c_jf", _D), ("w_jf", _D), ("c_mf", _D), ("w_mf", _D),
+        ("n_jf", c_int), ("n_mf", c_int), ("c_jf", _D), ("w_jf", _D), ("c_mf", _D), ("w_mf", _D), ("held_jf", _D),
         ("omega_filtered", _D), ("filtered", c_int), ("theta_jf", _D), ("theta_mf", _D), ("disabled", ctypes.POINTER(ctypes.c_ubyte)), ("fallbacks", c_int),
         ("alpha", _D), ("omega", _D), ("f", _D), ("alpha_d", _D), ("omega_d", _D), ("omega_dot_d", _D),
         ("f_d", _D), ("phi1", _D), ("phi2_ffw", _D), ("tau_F_hat", _D), ("f_F_hat", _D),
@@ -138,6 +138,8 @@ class CentralRecord:
         self.networks = [np.ascontiguousarray(a, dtype=float) for a in arrays]
         self.omega_filtered = np.zeros(nv)
         self.theta_jf, self.theta_mf = np.zeros((nv, n_jf)), np.zeros((m, n_mf))
+        #: The joint networks' held activations (used while :attr:`holding`).
+        self.held_jf = np.zeros((nv, n_jf))
         self.disabled = np.zeros(m, dtype=bool)
         self.inputs = {name: np.zeros(sizes[size]) for name, size in CENTRAL_INPUTS}
         self.outputs = {"f_d": np.zeros(m), "phi1": np.zeros(m), "phi2_ffw": np.zeros(m), "tau_F_hat": np.zeros(nv), "f_F_hat": np.zeros(m)}
@@ -153,6 +155,19 @@ class CentralRecord:
         )  # fmt: skip
         self.ref = ctypes.byref(self.struct)
         self._gains: list = []
+
+    @property
+    def holding(self) -> bool:
+        """Whether the joint networks' activations are held (:attr:`held_jf`) instead of evaluated."""
+        return bool(self.struct.held_jf)
+
+    def hold(self, activations: np.ndarray | None) -> None:
+        """Hold the joint networks' activations (nv, neurons) whatever the rate, or evaluate them again (None)."""
+        if activations is None:
+            self.struct.held_jf = _D()
+            return
+        self.held_jf[:] = activations
+        self.struct.held_jf = pointer(self.held_jf)
 
     def set_gains(self, *gain_sets) -> None:
         """The gains of ``gain_sets`` (dataclasses whose fields the record has) into the record, when they changed."""

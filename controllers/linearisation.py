@@ -92,7 +92,7 @@ class _Coordinates:
         central = closed.central
         self.bases: list[np.ndarray] = []
         if isinstance(central, AdaptiveDSCCentral) and (central.adaptive.Gamma_JF > 0.0 or central.adaptive.Gamma_MF > 0.0):
-            phi_jf = central.joint_net(x[self.nq : self.nq + self.nv])
+            phi_jf = central.joint_activations(x[self.nq : self.nq + self.nv])
             phi_mf = central.tendon_net(closed.plant.f)
             n_jf = central.theta_jf.size
             for j in range(self.nv):

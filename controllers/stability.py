@@ -36,7 +36,7 @@ import numpy as np
 from plant import RigParameters
 from plant.statics import drive_force_limit
 
-from .adaptive import AdaptiveDSCCentral, RBFNetwork
+from .adaptive import AdaptiveDSCCentral
 from .gain_sets import LOOP_GAINS, AdaptiveGains, CFCGains, DSCGains
 from .model import RigModel
 from .trajectory import RigTrajectory
@@ -272,8 +272,8 @@ def loop_stability(
     v_max = plant_rig.muscle["V_max"]
     poses = []
     for k0 in sorted(k for k in nominal if lost_at is None or k * actual.h < lost_at):
-        if isinstance(smooth.central, AdaptiveDSCCentral) and isinstance(actual.central, AdaptiveDSCCentral):  # the joint networks' compensation held at the run's velocity: it switches with its sign
-            smooth.central.joint_net = _Held(actual.central.joint_net, nominal[k0][0][model_rig.nq : model_rig.nq + model_rig.nv])
+        if isinstance(smooth.central, AdaptiveDSCCentral):  # the joint networks' compensation held at the run's velocity: it switches with its sign
+            smooth.central.hold_joint_activations(nominal[k0][0][model_rig.nq : model_rig.nq + model_rig.nv])
         pj = period_jacobian(smooth, k0, nominal[k0])
         values, vectors = np.linalg.eig(pj.J)
         worst = int(np.argmax(np.abs(values)))
@@ -286,17 +286,6 @@ def loop_stability(
     amplification = math.exp(min(sum(max(p.growth, 0.0) * d for p, d in zip(poses, dwell)), 700.0))
     conditions = check_stability(dsc, rig=model_rig, trajectory=trajectory) if loop != "cfc" else None
     return LoopStability(loop, model_rig.name, tuple(poses), amplification, smooth.central_step, smooth.h, lost_at, float(np.mean(errors)), conditions)
-
-
-class _Held(RBFNetwork):
-    """A network with its activations held at one input (whatever it is called with)."""
-
-    def __init__(self, network: RBFNetwork, x: np.ndarray) -> None:
-        super().__init__(network.centres, network.widths)
-        self.activations = network(x)
-
-    def __call__(self, x) -> np.ndarray:
-        return self.activations
 
 
 def _smooth(rig):

@@ -367,7 +367,9 @@ int msk_adsc_step(msk_central *law, double h)
     scratch s = scratch_of(law);
     dsc_errors(law, &s);
     model_at(law, law->alpha, &s);
-    for (int j = 0; j < nv; j++) rbf(law->n_jf, law->c_jf, law->w_jf, law->omega[j], s.phi_jf + j * law->n_jf);
+    if (law->held_jf) memcpy(s.phi_jf, law->held_jf, nv * law->n_jf * sizeof(double));
+    else
+        for (int j = 0; j < nv; j++) rbf(law->n_jf, law->c_jf, law->w_jf, law->omega[j], s.phi_jf + j * law->n_jf);
     for (int i = 0; i < m; i++) rbf(law->n_mf, law->c_mf, law->w_mf, law->f[i], s.phi_mf + i * law->n_mf);
     estimate(nv, law->n_jf, law->theta_jf, s.phi_jf, law->tau_F_hat);
     estimate(m, law->n_mf, law->theta_mf, s.phi_mf, law->f_F_hat);

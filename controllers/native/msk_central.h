@@ -35,6 +35,8 @@ typedef struct {
     /* the RBF networks (eq. 47): n_jf neurons per degree of freedom, n_mf per muscle */
     int n_jf, n_mf;
     const double *c_jf, *w_jf, *c_mf, *w_mf; /* centres and widths */
+    const double *held_jf;                   /* NULL, or the joint networks' activations (nv x n_jf) held whatever the rate:
+                                              * the linearisation's, where the compensation switches with the rate's sign */
     /* state */
     double *omega_filtered;      /* nv: CFC's filtered rate */
     int filtered;                /* whether omega_filtered holds a value (it starts at the first measurement) */

@@ -69,3 +69,33 @@ def test_adaptive_dsc_recovers_tracking_under_high_friction():
     adaptive = run_direct("adsc", "high", stop_time=15.0).angle_error.mean()
     plain = run_direct("dsc", "high", stop_time=15.0).angle_error.mean()
     assert adaptive < 0.25 * plain and adaptive < 0.01
+
+
+def test_held_joint_activations_make_the_adaptive_law_blind_to_the_rates_sign_and_keep_the_check_stable():
+    """The linearisation of ``cosim check`` holds the joint networks' activations at the run's rate (the
+    compensation switches with the rate's sign, which a Jacobian by differences would read as a gain of
+    1e3): held, the compiled law's friction estimate does not follow the rate; released, it does. Without
+    the hold the paper rig's default adaptive loop reads as growing from t = 4.25 s (radius 1.04, 1.12 at
+    13.75 s); with it every pose stays below 0.99, as with the Python laws before."""
+    from controllers.adaptive import AdaptiveDSCCentral
+    from controllers.gains import rig_gains
+    from controllers.stability import loop_stability
+    from plant import quaternion as quat
+
+    law = AdaptiveDSCCentral(RigParameters())
+    weights = np.concatenate([np.tile(0.05 * np.sign(law.joint_net.centres), 3), np.zeros(law.theta_mf.size)])  # an odd friction estimate
+    a_d, w_d, wd_d = ReferenceTrajectory().at(3.0)
+    alpha = quat.multiply(a_d, quat.from_rotation_vector([0.01, -0.02, 0.005]))
+    f = np.full(5, 10.0)
+
+    def estimate(omega):
+        law.set_state(weights)
+        law.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3)
+        return law.tau_F_hat.copy()
+
+    law.hold_joint_activations(np.full(3, 0.02))
+    np.testing.assert_array_equal(estimate(np.full(3, 0.02)), estimate(np.full(3, -0.02)))
+    law.hold_joint_activations(None)
+    assert np.abs(estimate(np.full(3, 0.02)) - estimate(np.full(3, -0.02))).max() > 1e-4
+    check = loop_stability("adsc", "paper", stop_time=6.0, **rig_gains("paper").for_loop("adsc"))
+    assert max(p.radius for p in check.poses) < 0.99
