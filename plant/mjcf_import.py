@@ -38,6 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .names import name_unnamed
 from .rig import RigFileError
 
 __all__ = ["ImportReport", "import_mjcf"]
@@ -136,6 +137,7 @@ def import_mjcf(source: str | Path, destination: str | Path) -> ImportReport:
     _drop(spec, report)
     numerics = _translate_joints(spec, report, source)
     _tendons(spec, report, source, actuated, spatial)
+    report.translated += name_unnamed(spec)  # the rig addresses every element it keeps by name
     for name, value in numerics:
         numeric = spec.add_numeric()
         numeric.name, numeric.size, numeric.data = name, 1, [value]
@@ -283,10 +285,7 @@ def _translate_joints(spec, report: ImportReport, source: Path) -> list[tuple[st
 
     numerics: list[tuple[str, float]] = []
     frictionless = True
-    for k, joint in enumerate(spec.joints):
-        if not joint.name:
-            joint.name = f"joint{k + 1}"
-            report.translated.append(f"unnamed joint #{k + 1}: named `{joint.name}`")
+    for joint in spec.joints:
         damping = np.asarray(joint.damping, dtype=float)
         if np.any(damping[1:] != 0.0):
             raise _refuse(source, f"joint '{joint.name}' has nonlinear damping {damping.tolist()}; the plant's viscous friction is linear (msk:mu_v)")

@@ -44,6 +44,7 @@ from typing import Any
 
 import numpy as np
 
+from .names import name_unnamed
 from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, RK4_STABILITY_LIMIT, MotorDrive, MuscleParameters, RigParameters, check_range, check_tendon_friction, parallel_axis
 
 __all__ = ["RIGS", "Joint", "Rig", "RigFileError", "load_rig", "stable_substeps"]
@@ -143,7 +144,7 @@ class Rig:
             digest.update(data)
         self.digest = digest.hexdigest()
         self.joints = _joints(model)
-        self.muscle_names = tuple(model.tendon(i).name or f"muscle{i + 1}" for i in range(model.ntendon))
+        self.muscle_names = tuple(model.tendon(i).name for i in range(model.ntendon))
         self.muscle = {k: _frozen(muscle[k]) for k in MUSCLE_FIELDS}
         self.joint_friction = {k: _frozen(joint_friction[k]) for k in JOINT_FRICTION_FIELDS}
         self.home = _frozen(home)
@@ -206,7 +207,7 @@ class Rig:
     def bodies(self) -> tuple[str, ...]:
         """Names of the moving bodies (those carried by a joint), in MuJoCo's order."""
         m = self.model
-        return tuple(m.body(b).name or f"body{b}" for b in range(1, m.nbody) if m.body_weldid[b] != 0)
+        return tuple(m.body(b).name for b in range(1, m.nbody) if m.body_weldid[b] != 0)
 
     def body_inertial(self, body: str) -> tuple[float, np.ndarray, np.ndarray]:
         """Mass (kg), centre of mass (m, body frame) and inertia ``H`` about the body frame's origin (kg m^2, body axes) of a body."""
@@ -408,8 +409,7 @@ def _broadcast(name: str, value, n: int, labels, what: str) -> np.ndarray:
 
 def _joints(model) -> tuple[Joint, ...]:
     return tuple(
-        Joint(model.joint(j).name or f"joint{j + 1}", _JOINT_TYPES[int(model.jnt_type[j])], int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j]), model.body(int(model.jnt_bodyid[j])).name)
-        for j in range(model.njnt)
+        Joint(model.joint(j).name, _JOINT_TYPES[int(model.jnt_type[j])], int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j]), model.body(int(model.jnt_bodyid[j])).name) for j in range(model.njnt)
     )
 
 
@@ -576,13 +576,17 @@ def load_rig(rig: str | Path | Rig, check_home: bool = True) -> Rig:
     assets = _asset_files(path, source)
     try:  # the text and its assets alone: what an FMU carries
         model = mujoco.MjModel.from_xml_string(text, assets=assets)
+        if _has_unnamed(model):  # every element the rig addresses gets a name MuJoCo knows (plant.names)
+            spec = mujoco.MjSpec.from_string(text, assets=assets)
+            name_unnamed(spec)
+            model = spec.compile()
     except ValueError as error:
         if "include" in str(error).lower():
             raise _refuse(source, "includes other files (<include>); a rig is one MJCF file", hint=True) from None
         raise _refuse(source, f"not a valid MJCF model: {_first_line(error)}") from None
     _validate_model(model, source)
     joints = _joints(model)
-    muscle_names = tuple(model.tendon(i).name or f"muscle{i + 1}" for i in range(model.ntendon))
+    muscle_names = tuple(model.tendon(i).name for i in range(model.ntendon))
     muscle, friction, tendon = _overrides(model, source, muscle_names, joints)
     key = next((k for k in range(model.nkey) if model.key(k).name == "home"), None)
     home = np.array(model.key_qpos[key]) if key is not None else np.array(model.qpos0)
@@ -596,6 +600,13 @@ def load_rig(rig: str | Path | Rig, check_home: bool = True) -> Rig:
         except ValueError as error:
             raise _refuse(source, f"home pose: {error}") from None
     return loaded
+
+
+def _has_unnamed(model) -> bool:
+    """Whether a body (but the world), joint, site or tendon of the model has no name."""
+    return any(not model.body(b).name for b in range(1, model.nbody)) or any(
+        not getattr(model, kind)(k).name for kind, n in (("joint", model.njnt), ("site", model.nsite), ("tendon", model.ntendon)) for k in range(n)
+    )
 
 
 def _model_name(model) -> str:

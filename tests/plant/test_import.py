@@ -155,3 +155,39 @@ def test_an_infeasible_trajectory_names_time_torque_and_muscles(finger):
     shrunk = default_trajectory(rig.replace(V_max=2.0))
     assert 0.0 < shrunk.scale < 1.0 and "shrunk" in shrunk.note
     check_trajectory(rig.replace(V_max=2.0), shrunk.trajectory)
+
+
+def test_mujocos_arm26_runs_through_the_fmus_with_its_unnamed_bodies_named(tmp_path):
+    """arm26 names none of its bodies: the import names them from their parents (and says so), and the
+    FMUs built for it address them by the names MuJoCo knows (this once ended in a KeyError)."""
+    import cosim
+
+    report = import_mjcf(ARM26, tmp_path / "arm26.xml")
+    assert "unnamed body #1 of body `world`: named `world_body1`" in report.translated
+    rig = load_rig(tmp_path / "arm26.xml")
+    assert rig.bodies == ("world_body1", "world_body1_body1")
+    run = cosim.run("adsc", stop_time=2.0, rig=tmp_path / "arm26.xml", layout="bank")
+    assert not run.metrics["diverged"] and run.metrics["mean_error"] < 0.01
+
+
+def test_a_rig_written_without_names_is_named_where_it_loads(tmp_path):
+    """A hand-written rig whose bodies, joints and tendons have no names (edited with MjSpec from the upright
+    finger): the loaded rig names them as the import would, and its FMU tables and native Plant build."""
+    import mujoco
+
+    from fmus.native import build_native
+    from fmus.tables import rig_variables
+
+    spec = mujoco.MjSpec.from_file(str(Path(__file__).resolve().parents[2] / "examples" / "rigs" / "finger.xml"))
+    for element in [*spec.bodies[1:], *spec.joints, *spec.tendons]:
+        element.name = ""
+    path = tmp_path / "unnamed.xml"
+    path.write_text(spec.to_xml())
+    rig = load_rig(path)
+    assert rig.bodies == ("world_body1", "world_body1_body1")
+    assert [j.name for j in rig.joints] == ["world_body1_joint1", "world_body1_body1_joint1"]
+    assert rig.muscle_names == tuple(f"muscle{i}" for i in range(1, 6))
+    names = [v.name for v in rig_variables(rig)]
+    assert "m[2]" in names and "H[2,3,3]" in names
+    (fmu,) = build_native(tmp_path / "native", path, names=("Plant",))
+    assert fmu.is_file()
