@@ -214,10 +214,12 @@ def _run(args) -> int:
 
 
 def _import_rig(args) -> int:
-    from plant import RigFileError, import_mjcf
+    from plant import RigFileError
+
+    from .rig_import import import_rig
 
     try:
-        report = import_mjcf(args.source, args.out)
+        report = import_rig(args.source, args.out)
     except RigFileError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2

@@ -17,10 +17,10 @@ report of every element and what became of it (docs/rigs.md, "Bring a published 
 - **refused**, with the element and the reason: free and slide joints, joint springs, equality
   constraints, actuators on joints or fixed tendons, fixed tendons, tendon springs, dampers and
   friction, gravity compensation, flexes and plugins;
-- **the drive must be able to do the work**: the default trajectory is checked with the statics QP
-  within the drives' limits (:mod:`controllers.feasibility`); a home pose the drives cannot hold is
-  refused naming the muscles and the parameters to change, a default motion they cannot follow is
-  shrunk and said so;
+- **the drive must be able to do the work** (``cosim import-rig``, :func:`cosim.rig_import.import_rig`,
+  which knows the controllers' trajectories): the default trajectory is checked with the statics QP
+  within the drives' limits; a home pose the drives cannot hold is refused naming the muscles and
+  the parameters to change, a default motion they cannot follow is shrunk and said so;
 - **assets carried**: meshes (height fields, skins) are copied beside the rig into
   ``<RIG>_assets/`` with relative paths, so the rig's folder is self-contained.
 
@@ -29,7 +29,6 @@ Nothing is written when the import is refused.
 
 from __future__ import annotations
 
-import math
 import os
 import shutil
 import tempfile
@@ -105,16 +104,19 @@ def _scalar(values) -> float:
     return float(np.ravel(values)[0])
 
 
-def import_mjcf(source: str | Path, destination: str | Path) -> ImportReport:
+def import_mjcf(source: str | Path, destination: str | Path, check=None) -> ImportReport:
     """Read the MJCF file ``source`` and write it as a rig to ``destination`` (``.xml``), with its report.
 
     Writes ``destination``, its assets in ``<stem>_assets/`` beside it, and ``<stem>.import.md``.
+    ``check(rig, report)``, when given, looks at the translated rig before anything is written and
+    raises ``ValueError`` (the reason) to refuse it, or adds to the report (``cosim import-rig`` checks
+    the drives along the default trajectory: :func:`cosim.rig_import.import_rig`).
 
     Raises
     ------
     RigFileError
         For a file MuJoCo cannot read, or an element the plant cannot model (named, with the reason),
-        or a home pose the drives cannot hold; nothing is written then.
+        or a rig ``check`` refuses; nothing is written then.
     """
     import mujoco
 
@@ -156,7 +158,11 @@ def import_mjcf(source: str | Path, destination: str | Path) -> ImportReport:
         staged.write_text(spec.to_xml())
         rig = _load_written(staged, edited, source)
         report.name = rig.name
-        _check_drives(rig, report, source)
+        if check is not None:
+            try:
+                check(rig, report)
+            except ValueError as error:
+                raise _refuse(source, str(error)) from None
         destination.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(staged, destination)
         for relative in assets:
@@ -395,25 +401,3 @@ def _load_written(path: Path, edited, source: Path):
         if not np.allclose(getattr(model, name), getattr(edited, name), rtol=1e-5, atol=1e-9):  # the writer keeps 6 digits
             raise _refuse(source, f"MuJoCo's writer changed {name} of the translated model; please report this file")
     return rig
-
-
-def _check_drives(rig, report: ImportReport, source: Path) -> None:
-    """The statics QP within the drives' limits at home and along the default trajectory."""
-    from controllers.feasibility import InfeasibleTrajectory, check_trajectory, default_trajectory
-
-    from .statics import drive_force_limit
-
-    limit = drive_force_limit(rig)
-    try:
-        default = default_trajectory(rig)
-        home = check_trajectory(rig, default.trajectory.scaled(0.0))
-        along = check_trajectory(rig, default.trajectory)
-    except (InfeasibleTrajectory, ValueError) as error:
-        raise _refuse(source, f"the drives cannot hold the home pose: {error}") from None
-    report.drive.append(f"the drives hold up to {limit.min():.4g}-{limit.max():.4g} N on half their voltage limit (`msk:V_max`, `msk:N`, `msk:r_s`, `msk:R_A`, `msk:c_M`)")
-    report.drive.append(f"holding the home pose takes at most {home.max_force:.4g} N ({home.max_force_share:.1%} of the limit)")
-    report.drive.append(f"along the default trajectory at most {along.max_force:.4g} N ({along.max_force_share:.1%} of the limit)")
-    motions = ", ".join(f"`{name}` {m.peak_deg:.3g} deg" for name, m in default.trajectory.motions.items())
-    report.trajectory = f"Every joint up and back along the paper's profile over 15 s, peaks: {motions}." + (f" {default.note[0].upper()}{default.note[1:]}." if default.note else "")
-    if any(math.isclose(0.0, m.amplitude_deg) for m in default.trajectory.motions.values()):
-        report.trajectory += " A joint with peak 0 deg has no room inside its range from the home pose."

@@ -146,3 +146,12 @@ def test_the_studies_live_in_cosim_studies():
     assert {"sweep", "friction", "tune", "fairness", "reproduce", "gains"} <= studies
     assert not studies & {p.stem for p in (ROOT / "cosim").glob("*.py")}
     assert cosim.sweep.__module__ == "cosim.studies.sweep" and cosim.friction_study.__module__ == "cosim.studies.friction"
+
+
+def test_the_layers_import_downward_only():
+    """``plant`` imports nothing of ``controllers``, ``fmus`` or ``cosim``, and ``controllers`` nothing of ``fmus`` or
+    ``cosim`` (the import's drive check along the controllers' trajectories lives in ``cosim.rig_import``)."""
+    graph = _import_graph()
+    above = {"plant": ("controllers", "fmus", "cosim", "benchmarks"), "controllers": ("fmus", "cosim", "benchmarks")}
+    back = {module: sorted(d for d in deps if d.split(".")[0] in above[module.split(".")[0]]) for module, deps in graph.items() if module.split(".")[0] in above}
+    assert {module: deps for module, deps in back.items() if deps} == {}

@@ -47,7 +47,9 @@ def gains_study(out: str | Path = "docs/gains", rigs=None, scheduler=None, worke
     """Run the study (see the module) and write its files into ``out``; returns the rows."""
     from dask.distributed import Client, LocalCluster, as_completed
 
-    from plant import import_mjcf, load_rig
+    from plant import load_rig
+
+    from ..rig_import import import_rig
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -56,7 +58,7 @@ def gains_study(out: str | Path = "docs/gains", rigs=None, scheduler=None, worke
         for name, source in PUBLISHED.items():
             target = out / "rigs" / f"{name}.xml"
             if not target.is_file():
-                import_mjcf(source, target)
+                import_rig(source, target)
             rigs.append(str(target))
     cases = [(rig, loop, friction, which) for rig in rigs for loop in LOOPS for friction in FRICTIONS for which in ("paper", "derived", "check")]
     cluster = None if scheduler else LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)

@@ -140,11 +140,15 @@ def test_what_the_plant_cannot_model_is_refused_by_name_and_nothing_is_written(t
 
 
 def test_a_home_pose_the_drives_cannot_hold_is_refused_naming_the_muscles(tmp_path):
+    """cosim import-rig checks the drives (cosim.rig_import); the plant's import alone translates the file."""
+    from cosim.rig_import import import_rig
+
     source = _write(tmp_path / "weak.xml", '<joint name="j" type="hinge" axis="0 1 0"/>', '<custom><numeric name="msk:V_max" data="0.01"/></custom>')
     out = tmp_path / "out" / "rig.xml"
     with pytest.raises(RigFileError, match=r"drives cannot hold the home pose.*muscle 't1': its drive holds at most .* N .* below its f_min"):
-        import_mjcf(source, out)
+        import_rig(source, out)
     assert not out.exists()
+    assert import_mjcf(source, out).drive == [] and out.exists()
 
 
 def test_an_infeasible_trajectory_names_time_torque_and_muscles(finger):
