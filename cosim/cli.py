@@ -219,7 +219,22 @@ def _import_rig(args) -> int:
     from .rig_import import import_rig
 
     try:
-        report = import_rig(args.source, args.out)
+        joints = [j.strip() for j in args.joints.split(",") if j.strip()] if args.joints else None
+        muscles = [m.strip() for m in args.muscles.split(",") if m.strip()] if args.muscles else None
+        pose = {}
+        for item in (args.pose or "").split(","):
+            if not item.strip():
+                continue
+            name, equals, value = item.partition("=")
+            try:
+                pose[name.strip()] = float(value)
+            except ValueError:
+                print(f"error: --pose {item.strip()!r}: give JOINT=DEGREES, e.g. mcp2_flexion=30", file=sys.stderr)
+                return 2
+            if not equals:
+                print(f"error: --pose {item.strip()!r}: give JOINT=DEGREES, e.g. mcp2_flexion=30", file=sys.stderr)
+                return 2
+        report = import_rig(args.source, args.out, joints, pose, muscles)
     except RigFileError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
@@ -286,6 +301,9 @@ def main(argv=None) -> int:
     import_rig = commands.add_parser("import-rig", help="translate a published MuJoCo model (MyoSuite, MuJoCo's model folder) into a rig, with a report")
     import_rig.add_argument("source", help="the MJCF file as published")
     import_rig.add_argument("--out", required=True, help="the rig file to write (.xml); its report goes beside it as .import.md")
+    import_rig.add_argument("--joints", default=None, metavar="J1,J2,...", help="a part of the model: keep these joints, weld the others (at --pose, default the model's home)")
+    import_rig.add_argument("--pose", default=None, metavar="J=DEG,...", help="the angles (deg) at which hinges welded by --joints are held")
+    import_rig.add_argument("--muscles", default=None, metavar="M1,M2,...", help="keep these muscles only (default: every muscle that crosses a kept joint somewhere on its range)")
 
     run = commands.add_parser("run", help="run a closed loop through its FMUs")
     run.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")

@@ -10,11 +10,12 @@ from pathlib import Path
 __all__ = ["check_drives", "import_rig"]
 
 
-def import_rig(source: str | Path, destination: str | Path):
-    """:func:`plant.import_mjcf` with :func:`check_drives`: the report, or ``RigFileError`` (nothing written)."""
+def import_rig(source: str | Path, destination: str | Path, joints=None, pose=None, muscles=None):
+    """:func:`plant.import_mjcf` (a part of the model: ``joints``, ``pose``, ``muscles``) with :func:`check_drives`:
+    the report, or ``RigFileError`` (nothing written)."""
     from plant import import_mjcf
 
-    return import_mjcf(source, destination, check=check_drives)
+    return import_mjcf(source, destination, check=check_drives, joints=joints, pose=pose, muscles=muscles)
 
 
 def check_drives(rig, report) -> None:

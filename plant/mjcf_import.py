@@ -32,11 +32,13 @@ from __future__ import annotations
 import os
 import shutil
 import tempfile
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from .mjcf_part import keep_part
 from .names import name_unnamed
 from .rig import RigFileError
 
@@ -54,6 +56,8 @@ class ImportReport:
         The rig's name.
     translated, replaced, dropped, kept : list of str
         One line per element (or group of alike elements) and what became of it.
+    part : list of str
+        A part of the model (``--joints``, ``--pose``, ``--muscles``): the joints kept and welded, the muscles dropped.
     drive : list of str
         The drive check: holding forces at home and along the default trajectory against the limits.
     trajectory : str
@@ -70,6 +74,7 @@ class ImportReport:
     dropped: list[str] = field(default_factory=list)
     kept: list[str] = field(default_factory=list)
     drive: list[str] = field(default_factory=list)
+    part: list[str] = field(default_factory=list)
     trajectory: str = ""
     assets: list[str] = field(default_factory=list)
 
@@ -82,6 +87,7 @@ class ImportReport:
             ("Dropped", self.dropped),
             ("Kept", self.kept),
             ("Assets carried", self.assets),
+            ("Part of the model", self.part),
             ("Drive check", self.drive),
         ):
             lines += [f"## {title}", ""] + ([f"- {item}" for item in items] or ["- nothing"]) + [""]
@@ -104,11 +110,15 @@ def _scalar(values) -> float:
     return float(np.ravel(values)[0])
 
 
-def import_mjcf(source: str | Path, destination: str | Path, check=None) -> ImportReport:
+def import_mjcf(
+    source: str | Path, destination: str | Path, check=None, joints: Sequence[str] | None = None, pose: Mapping[str, float] | None = None, muscles: Sequence[str] | None = None
+) -> ImportReport:
     """Read the MJCF file ``source`` and write it as a rig to ``destination`` (``.xml``), with its report.
 
     Writes ``destination``, its assets in ``<stem>_assets/`` beside it, and ``<stem>.import.md``.
-    ``check(rig, report)``, when given, looks at the translated rig before anything is written and
+    ``joints`` keeps those joints and welds the others at ``pose`` (deg per hinge; default the model's
+    home), keeping the muscles that cross a kept joint on its workspace, or the ``muscles`` named
+    (:mod:`plant.mjcf_part`). ``check(rig, report)``, when given, looks at the translated rig before anything is written and
     raises ``ValueError`` (the reason) to refuse it, or adds to the report (``cosim import-rig`` checks
     the drives along the default trajectory: :func:`cosim.rig_import.import_rig`).
 
@@ -140,6 +150,15 @@ def import_mjcf(source: str | Path, destination: str | Path, check=None) -> Impo
     numerics = _translate_joints(spec, report, source)
     _tendons(spec, report, source, actuated, spatial)
     report.translated += name_unnamed(spec)  # the rig addresses every element it keeps by name
+    if joints is not None or pose or muscles is not None:
+        try:
+            report.part, dropped, welded = keep_part(spec, joints, pose, muscles)
+        except ValueError as error:
+            raise _refuse(source, str(error)) from None
+        gone = {*dropped, *welded}  # their own numerics go with them (msk:PARAM:NAME)
+        numerics = [(name, value) for name, value in numerics if name.rsplit(":", 1)[-1] not in gone]
+        for numeric in [n for n in spec.numerics if n.name.count(":") == 2 and n.name.rsplit(":", 1)[-1] in gone]:
+            spec.delete(numeric)
     for name, value in numerics:
         numeric = spec.add_numeric()
         numeric.name, numeric.size, numeric.data = name, 1, [value]

@@ -195,3 +195,68 @@ def test_a_rig_written_without_names_is_named_where_it_loads(tmp_path):
     assert "m[2]" in names and "H[2,3,3]" in names
     (fmu,) = build_native(tmp_path / "native", path, names=("Plant",))
     assert fmu.is_file()
+
+
+def _site_positions(model, qpos) -> dict[str, np.ndarray]:
+    import mujoco
+
+    data = mujoco.MjData(model)
+    data.qpos[:] = qpos
+    mujoco.mj_kinematics(model, data)
+    return {model.site(k).name: data.site_xpos[k].copy() for k in range(model.nsite)}
+
+
+def test_a_part_of_a_model_moves_as_the_whole_model_with_the_other_joints_held(tmp_path):
+    """MyoSuite's finger with its MCP flexion and PIP kept, the abduction welded at 5 deg (--pose) and the DIP at
+    home: at random angles of the kept joints every site of the part is where the whole model puts it with the
+    welded joints held, and every kept muscle has the whole model's length (to 1 um: MuJoCo's writer keeps six
+    digits of the rig's numbers)."""
+    import mujoco
+
+    report = import_mjcf(FINGER, tmp_path / "part.xml", joints=["IFmcp", "IFpip"], pose={"IFadb": 5.0})
+    part, whole = load_rig(tmp_path / "part.xml"), mujoco.MjModel.from_xml_path(str(FINGER))
+    assert [j.name for j in part.joints] == ["IFmcp", "IFpip"] and "joint `IFadb` welded at 5 deg (--pose)" in report.part
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        kept = {name: rng.uniform(*part.model.jnt_range[part.model.joint(name).id]) for name in ("IFmcp", "IFpip")}
+        q = np.array(whole.qpos0)
+        q[whole.jnt_qposadr[whole.joint("IFadb").id]] = np.radians(5.0)
+        for name, value in kept.items():
+            q[whole.jnt_qposadr[whole.joint(name).id]] = value
+        ours = _site_positions(part.model, [kept["IFmcp"], kept["IFpip"]])
+        theirs = _site_positions(whole, q)
+        for name, position in ours.items():
+            np.testing.assert_allclose(position, theirs[name], rtol=0, atol=1e-6, err_msg=name)
+        lengths = {}
+        for model, qpos in ((part.model, [kept["IFmcp"], kept["IFpip"]]), (whole, q)):
+            data = mujoco.MjData(model)
+            data.qpos[:] = qpos
+            mujoco.mj_kinematics(model, data)
+            mujoco.mj_tendon(model, data)
+            lengths[id(model)] = {model.tendon(i).name: float(data.ten_length[i]) for i in range(model.ntendon)}
+        for name, length in lengths[id(part.model)].items():
+            assert length == pytest.approx(lengths[id(whole)][name], abs=1e-6)
+
+
+@pytest.mark.parametrize(
+    "options, message",
+    [
+        ({"joints": ["IFmcp", "nail"]}, r"--joints names 'nail', which the model does not have; its joints: IFadb, IFmcp, IFpip, IFdip"),
+        ({"joints": ["IFmcp"], "pose": {"IFmcp": 10.0}}, r"--pose gives 'IFmcp', a kept joint"),
+        ({"joints": ["IFmcp"], "muscles": ["extn", "tendon9"]}, r"--muscles names 'tendon9'"),
+    ],
+)
+def test_a_part_named_wrong_is_refused_in_one_line_and_nothing_is_written(tmp_path, options, message):
+    out = tmp_path / "out" / "part.xml"
+    with pytest.raises(RigFileError, match=message):
+        import_mjcf(FINGER, out, **options)
+    assert not out.parent.exists()
+
+
+def test_muscles_that_cross_no_kept_joint_are_dropped_and_a_named_subset_is_kept(tmp_path):
+    report = import_mjcf(FINGER, tmp_path / "dip.xml", joints=["IFdip"])
+    rig = load_rig(tmp_path / "dip.xml")
+    assert [j.name for j in rig.joints] == ["IFdip"] and set(rig.muscle_names) < {"extn", "mflx", "dflx", "adabR", "adabL"}
+    assert any("cross no kept joint" in line for line in report.part)
+    import_mjcf(FINGER, tmp_path / "two.xml", joints=["IFmcp", "IFpip"], muscles=["extn", "mflx", "dflx"])
+    assert load_rig(tmp_path / "two.xml").muscle_names == ("extn", "mflx", "dflx")

@@ -1,0 +1,204 @@
+"""A part of a model (``cosim import-rig --joints``): the named joints kept, every other joint welded at a pose.
+
+A hand researcher controls a finger, not the hand. Welding a joint fixes its displacement at the pose
+given (default: the model's ``home`` keyframe, else its reference pose) into the body it moves: MuJoCo
+composes a body's joints in order, so a welded joint's rigid transform ``W`` is pulled past the joints
+after it in the same body (each kept joint's anchor and axis moved by the welded transforms before it)
+and applied to the body's contents (its geoms, sites, inertia and child bodies). The part then moves
+exactly as the whole model moves with those joints held (tested: every site's position over random
+poses of the kept joints).
+
+Muscles are kept when they cross a kept joint somewhere on the kept joints' workspace (their moment
+arm about it is not zero at some sampled pose within the joints' ranges), not only at home; ``muscles``
+keeps a named subset instead.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+__all__ = ["keep_part"]
+
+#: A moment arm (m) below which a muscle is taken not to cross a joint (MuJoCo gives 1e-25 for none).
+CROSSING = 1e-9
+#: Random poses of the kept joints, besides home, at which muscles are looked at.
+SAMPLES = 200
+
+
+def keep_part(spec, joints: Sequence[str] | None, pose: Mapping[str, float] | None, muscles: Sequence[str] | None) -> tuple[list[str], list[str], set[str]]:
+    """Weld every joint of ``spec`` (a ``mujoco.MjSpec``, every element named) but ``joints`` (all when None) at
+    ``pose`` (deg per welded hinge, default the home pose), then keep the muscles (spatial tendons) named in
+    ``muscles``, or those that cross a kept joint. Returns the report's lines, the muscles dropped and the
+    joints welded. Raises ``ValueError`` naming a joint, muscle or pose entry that is not there or not allowed."""
+    names = [j.name for j in spec.joints]
+    tendons = [t.name for t in spec.tendons]
+    pose = dict(pose or {})
+    kept = list(names) if joints is None else list(joints)
+    for name in kept:
+        if name not in names:
+            raise ValueError(f"--joints names '{name}', which the model does not have; its joints: {', '.join(names)}")
+    for name in muscles or ():
+        if name not in tendons:
+            raise ValueError(f"--muscles names '{name}', which the model does not have; its muscles: {', '.join(tendons)}")
+    for name in pose:
+        if name not in names:
+            raise ValueError(f"--pose names '{name}', which the model does not have; its joints: {', '.join(names)}")
+        if name in kept:
+            raise ValueError(f"--pose gives '{name}', a kept joint: a kept joint starts at the model's home pose; --pose places the welded ones")
+    lines: list[str] = []
+    welded = {j.name for j in spec.joints if j.name not in kept}
+    if welded:
+        lines += _weld(spec, welded, pose)
+    dropped = _select_muscles(spec, muscles)
+    if muscles is not None:
+        lines.append(f"muscles kept as named (--muscles): {', '.join(f'`{m}`' for m in muscles)}")
+    if dropped:
+        lines.append(
+            f"muscles that cross no kept joint on the kept joints' workspace, dropped: {', '.join(f'`{m}`' for m in dropped)}"
+            if muscles is None
+            else f"muscles not named, dropped: {', '.join(f'`{m}`' for m in dropped)}"
+        )
+    if not spec.tendons:
+        raise ValueError("no muscle crosses the kept joints; keep other joints (--joints) or name the muscles (--muscles)")
+    return lines, dropped, welded
+
+
+def _home(spec, model) -> np.ndarray:
+    """The pose the model starts at: its ``home`` keyframe, else its reference pose."""
+    key = next((k for k in spec.keys if k.name == "home"), None)
+    return np.array(key.qpos, dtype=float) if key is not None and len(key.qpos) == model.nq else np.array(model.qpos0)
+
+
+def _weld(spec, welded: set[str], pose: Mapping[str, float]) -> list[str]:
+    """Weld the joints ``welded`` at their home values (or ``pose``, deg, for hinges) into their bodies."""
+    import mujoco
+
+    model = spec.compile()
+    home = _home(spec, model)
+    values = home.copy()
+    lines = []
+    for name in sorted(welded, key=lambda n: model.joint(n).id):
+        j = model.joint(name)
+        adr, kind = int(model.jnt_qposadr[j.id]), int(model.jnt_type[j.id])
+        if name in pose:
+            if kind != mujoco.mjtJoint.mjJNT_HINGE:
+                raise ValueError(f"--pose gives '{name}', a ball joint: --pose places hinges (deg); a ball joint is welded at its home orientation")
+            values[adr] = math.radians(float(pose[name]))
+        shown = f"{math.degrees(values[adr]):.4g} deg" if kind == mujoco.mjtJoint.mjJNT_HINGE else f"quaternion {np.round(values[adr : adr + 4], 4).tolist()}"
+        lines.append(f"joint `{name}` welded at {shown}" + (" (--pose)" if name in pose else " (home)"))
+    for body in spec.bodies[1:]:
+        if any(joint.name in welded for joint in body.joints):
+            _weld_body(spec, model, body, welded, values)
+    kept = [j.name for j in spec.joints if j.name not in welded]
+    for joint in [j for j in spec.joints if j.name in welded]:
+        spec.delete(joint)
+    for key in spec.keys:  # the keyframe keeps the kept joints' entries
+        key.qpos = (
+            np.concatenate(
+                [home[model.jnt_qposadr[model.joint(n).id] : model.jnt_qposadr[model.joint(n).id] + (4 if model.jnt_type[model.joint(n).id] == mujoco.mjtJoint.mjJNT_BALL else 1)] for n in kept]
+            )
+            if kept
+            else []
+        )
+        key.qvel, key.act, key.ctrl = [], [], []
+    lines.insert(0, f"joints kept: {', '.join(f'`{n}`' for n in kept)}; every other joint welded (it moves no more)")
+    return lines
+
+
+def _rotation(quat: np.ndarray) -> np.ndarray:
+    import mujoco
+
+    R = np.zeros(9)
+    mujoco.mju_quat2Mat(R, quat)
+    return R.reshape(3, 3)
+
+
+def _multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    import mujoco
+
+    out = np.zeros(4)
+    mujoco.mju_mulQuat(out, a, b)
+    return out
+
+
+def _weld_body(spec, model, body, welded: set[str], values: np.ndarray) -> None:
+    """Pull the welded joints of ``body`` to the right of its kept ones and into its contents (module docstring)."""
+    import mujoco
+
+    b = body.id
+    R, t, q = np.eye(3), np.zeros(3), np.array([1.0, 0.0, 0.0, 0.0])  # T: x -> R x + t, R = R(q)
+    for joint in body.joints:
+        j = joint.id
+        anchor, axis = np.array(model.jnt_pos[j]), np.array(model.jnt_axis[j])
+        if joint.name not in welded:  # conjugated by the welded transforms before it
+            joint.pos, joint.axis = R @ anchor + t, R @ axis
+            continue
+        adr = int(model.jnt_qposadr[j])
+        if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE:
+            w = np.zeros(4)
+            mujoco.mju_axisAngle2Quat(w, axis, float(values[adr] - model.qpos0[adr]))
+        else:
+            w = np.array(values[adr : adr + 4]) / np.linalg.norm(values[adr : adr + 4])
+        Rw = _rotation(w)
+        t = R @ (anchor - Rw @ anchor) + t  # T o W, W: x -> anchor + Rw (x - anchor)
+        R, q = R @ Rw, _multiply(q, w)
+
+    def place(element, pos, quat) -> None:
+        element.pos, element.quat = R @ np.asarray(pos) + t, _multiply(q, np.asarray(quat))
+        element.alt.type = mujoco.mjtOrientation.mjORIENTATION_QUAT
+
+    for child in body.bodies:
+        place(child, model.body_pos[child.id], model.body_quat[child.id])
+    for geom in body.geoms:
+        geom.fromto = np.full(6, np.nan)
+        geom.size = model.geom_size[geom.id]
+        place(geom, model.geom_pos[geom.id], model.geom_quat[geom.id])
+    for site in body.sites:
+        site.fromto = np.full(6, np.nan)
+        site.size = model.site_size[site.id]
+        place(site, model.site_pos[site.id], model.site_quat[site.id])
+    body.explicitinertial = True
+    body.mass, body.inertia = float(model.body_mass[b]), np.array(model.body_inertia[b])
+    body.ipos, body.iquat = R @ np.array(model.body_ipos[b]) + t, _multiply(q, np.array(model.body_iquat[b]))
+    body.fullinertia = np.full(6, np.nan)
+
+
+def _select_muscles(spec, muscles: Sequence[str] | None) -> list[str]:
+    """Delete the spatial tendons not named in ``muscles`` (when given), else those that cross no joint of ``spec``
+    at home or at random poses within its joints' ranges (an unlimited joint: +-90 deg about home). Returns the dropped."""
+    import mujoco
+
+    if muscles is not None:
+        dropped = [t.name for t in spec.tendons if t.name not in muscles]
+    else:
+        model = spec.compile()
+        data = mujoco.MjData(model)
+        home = _home(spec, model)
+        rng = np.random.default_rng(0)
+        reach = np.zeros(model.ntendon)
+        for k in range(SAMPLES + 1):
+            qpos = home.copy()
+            if k:
+                for j in range(model.njnt):
+                    adr = model.jnt_qposadr[j]
+                    if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE:
+                        low, high = model.jnt_range[j] if model.jnt_limited[j] else (home[adr] - math.pi / 2, home[adr] + math.pi / 2)
+                        qpos[adr] = rng.uniform(low, high)
+                    else:
+                        turn = np.zeros(4)
+                        mujoco.mju_axisAngle2Quat(turn, rng.normal(size=3), rng.uniform(0.0, model.jnt_range[j][1] if model.jnt_limited[j] else math.pi / 2))
+                        qpos[adr : adr + 4] = _multiply(home[adr : adr + 4], turn)
+            data.qpos[:] = qpos
+            mujoco.mj_kinematics(model, data)
+            mujoco.mj_comPos(model, data)
+            mujoco.mj_tendon(model, data)
+            L = np.zeros((model.ntendon, model.nv))
+            mujoco.mju_sparse2dense(L, data.ten_J, model.ten_J_rownnz, model.ten_J_rowadr, model.ten_J_colind)
+            reach = np.maximum(reach, np.abs(L).max(axis=1) if model.nv else 0.0)
+        dropped = [model.tendon(i).name for i in range(model.ntendon) if reach[i] <= CROSSING]
+    for tendon in [t for t in spec.tendons if t.name in dropped]:
+        spec.delete(tendon)
+    return dropped
