@@ -234,7 +234,17 @@ def _import_rig(args) -> int:
             if not equals:
                 print(f"error: --pose {item.strip()!r}: give JOINT=DEGREES, e.g. mcp2_flexion=30", file=sys.stderr)
                 return 2
-        report = import_rig(args.source, args.out, joints, pose, muscles)
+        parameters = {}
+        for item in args.set:
+            name, equals, value = item.partition("=")
+            try:
+                parameters[name.strip()] = float(value)
+            except ValueError:
+                equals = ""
+            if not equals:
+                print(f"error: --set {item!r}: give msk:PARAM=VALUE or msk:PARAM:ELEMENT=VALUE, e.g. msk:V_max=48", file=sys.stderr)
+                return 2
+        report = import_rig(args.source, args.out, joints, pose, muscles, parameters)
     except RigFileError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
@@ -303,6 +313,9 @@ def main(argv=None) -> int:
     import_rig.add_argument("--out", required=True, help="the rig file to write (.xml); its report goes beside it as .import.md")
     import_rig.add_argument("--joints", default=None, metavar="J1,J2,...", help="a part of the model: keep these joints, weld the others (at --pose, default the model's home)")
     import_rig.add_argument("--pose", default=None, metavar="J=DEG,...", help="the angles (deg) at which hinges welded by --joints are held")
+    import_rig.add_argument(
+        "--set", action="append", default=[], metavar="msk:PARAM[:ELEMENT]=VALUE", help="set a rig parameter before the checks (repeatable): msk:V_max=48 for every muscle, msk:K:flexor=8000 for one"
+    )
     import_rig.add_argument("--muscles", default=None, metavar="M1,M2,...", help="keep these muscles only (default: every muscle that crosses a kept joint somewhere on its range)")
 
     run = commands.add_parser("run", help="run a closed loop through its FMUs")

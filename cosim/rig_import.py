@@ -10,12 +10,12 @@ from pathlib import Path
 __all__ = ["check_drives", "import_rig"]
 
 
-def import_rig(source: str | Path, destination: str | Path, joints=None, pose=None, muscles=None):
-    """:func:`plant.import_mjcf` (a part of the model: ``joints``, ``pose``, ``muscles``) with :func:`check_drives`:
-    the report, or ``RigFileError`` (nothing written)."""
+def import_rig(source: str | Path, destination: str | Path, joints=None, pose=None, muscles=None, parameters=None):
+    """:func:`plant.import_mjcf` (a part of the model: ``joints``, ``pose``, ``muscles``; the drives' ``parameters``)
+    with :func:`check_drives`: the report, or ``RigFileError`` (nothing written)."""
     from plant import import_mjcf
 
-    return import_mjcf(source, destination, check=check_drives, joints=joints, pose=pose, muscles=muscles)
+    return import_mjcf(source, destination, check=check_drives, joints=joints, pose=pose, muscles=muscles, parameters=parameters)
 
 
 def check_drives(rig, report) -> None:
@@ -30,7 +30,9 @@ def check_drives(rig, report) -> None:
         home = check_trajectory(rig, default.trajectory.scaled(0.0))
         along = check_trajectory(rig, default.trajectory)
     except (InfeasibleTrajectory, ValueError) as error:
-        raise ValueError(f"the drives cannot hold the home pose: {error}") from None
+        raise ValueError(
+            f"the drives cannot hold the home pose: {error} (cosim import-rig: --set msk:PARAM=VALUE or msk:PARAM:MUSCLE=VALUE sets a drive; --joints and --pose keep a part at another pose)"
+        ) from None
     report.drive.append(f"the drives hold up to {limit.min():.4g}-{limit.max():.4g} N on half their voltage limit (`msk:V_max`, `msk:N`, `msk:r_s`, `msk:R_A`, `msk:c_M`)")
     report.drive.append(f"holding the home pose takes at most {home.max_force:.4g} N ({home.max_force_share:.1%} of the limit)")
     report.drive.append(f"along the default trajectory at most {along.max_force:.4g} N ({along.max_force_share:.1%} of the limit)")

@@ -111,14 +111,22 @@ def _scalar(values) -> float:
 
 
 def import_mjcf(
-    source: str | Path, destination: str | Path, check=None, joints: Sequence[str] | None = None, pose: Mapping[str, float] | None = None, muscles: Sequence[str] | None = None
+    source: str | Path,
+    destination: str | Path,
+    check=None,
+    joints: Sequence[str] | None = None,
+    pose: Mapping[str, float] | None = None,
+    muscles: Sequence[str] | None = None,
+    parameters: Mapping[str, float] | None = None,
 ) -> ImportReport:
     """Read the MJCF file ``source`` and write it as a rig to ``destination`` (``.xml``), with its report.
 
     Writes ``destination``, its assets in ``<stem>_assets/`` beside it, and ``<stem>.import.md``.
     ``joints`` keeps those joints and welds the others at ``pose`` (deg per hinge; default the model's
     home), keeping the muscles that cross a kept joint on its workspace, or the ``muscles`` named
-    (:mod:`plant.mjcf_part`). ``check(rig, report)``, when given, looks at the translated rig before anything is written and
+    (:mod:`plant.mjcf_part`). ``parameters`` (``{"msk:V_max": 48.0, "msk:K:flexor": 8000.0}``) set the
+    rig's ``msk:`` parameters, for every muscle or joint or for the one named, over the file's and the
+    translation's, before the checks. ``check(rig, report)``, when given, looks at the translated rig before anything is written and
     raises ``ValueError`` (the reason) to refuse it, or adds to the report (``cosim import-rig`` checks
     the drives along the default trajectory: :func:`cosim.rig_import.import_rig`).
 
@@ -159,6 +167,14 @@ def import_mjcf(
         numerics = [(name, value) for name, value in numerics if name.rsplit(":", 1)[-1] not in gone]
         for numeric in [n for n in spec.numerics if n.name.count(":") == 2 and n.name.rsplit(":", 1)[-1] in gone]:
             spec.delete(numeric)
+    for name, value in (parameters or {}).items():  # the user's, over the file's and the translation's
+        if not name.startswith("msk:"):
+            raise _refuse(source, f"--set {name}={value:g}: a rig parameter is msk:PARAM or msk:PARAM:ELEMENT (a muscle or a joint)")
+        numerics = [(n, v) for n, v in numerics if n != name]
+        for numeric in [n for n in spec.numerics if n.name == name]:
+            spec.delete(numeric)
+        numerics.append((name, float(value)))
+        report.translated.append(f"`{name}` = {value:g} (--set)")
     for name, value in numerics:
         numeric = spec.add_numeric()
         numeric.name, numeric.size, numeric.data = name, 1, [value]

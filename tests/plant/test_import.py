@@ -260,3 +260,18 @@ def test_muscles_that_cross_no_kept_joint_are_dropped_and_a_named_subset_is_kept
     assert any("cross no kept joint" in line for line in report.part)
     import_mjcf(FINGER, tmp_path / "two.xml", joints=["IFmcp", "IFpip"], muscles=["extn", "mflx", "dflx"])
     assert load_rig(tmp_path / "two.xml").muscle_names == ("extn", "mflx", "dflx")
+
+
+def test_the_drives_set_at_import_rescue_a_home_pose_they_could_not_hold(tmp_path, capsys):
+    """A drive too weak for the home pose is refused naming --set; the same import with --set msk:V_max holds it."""
+    from cosim.cli import main as cli
+
+    source = _write(tmp_path / "weak.xml", '<joint name="j" type="hinge" axis="0 1 0"/>', '<custom><numeric name="msk:V_max" data="0.01"/></custom>')
+    out = tmp_path / "out" / "rig.xml"
+    assert cli(["import-rig", str(source), "--out", str(out)]) == 2
+    assert "--set msk:PARAM=VALUE" in capsys.readouterr().err and not out.exists()
+    assert cli(["import-rig", str(source), "--out", str(out), "--set", "msk:V_max=24", "--set", "msk:K:t1=6000"]) == 0
+    rig = load_rig(out)
+    assert rig.muscle["V_max"][0] == 24.0 and rig.muscle["K"][0] == 6000.0
+    assert cli(["import-rig", str(source), "--out", str(tmp_path / "x.xml"), "--set", "V_max=24"]) == 2
+    assert "a rig parameter is msk:PARAM" in capsys.readouterr().err
