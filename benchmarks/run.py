@@ -309,17 +309,34 @@ def _noop_cycle(number: int, repeats: int) -> dict:
 
 
 def plant_scaling(number: int, repeats: int) -> list[dict]:
-    from plant import Plant, RigParameters
+    """The plant step and each central step (library calls, the compiled laws) on the paper rig's ball joint
+    with 5, 10, 20 and 40 muscles in a ring (alternate pairs eccentric), at a pose off the trajectory."""
+    from controllers.adaptive import AdaptiveDSCCentral
+    from controllers.cfc import CFCCentral
+    from controllers.dsc import DSCCentral
+    from controllers.trajectory import ReferenceTrajectory
+    from plant import Plant
+    from plant import quaternion as quat
 
+    a_d, w_d, wd_d = ReferenceTrajectory().at(3.0)
+    alpha = quat.multiply(a_d, quat.from_rotation_vector([0.01, -0.02, 0.005]))
+    omega = w_d + 0.01
     rows = []
     for m in (5, 10, 20, 40):
-        az = np.linspace(0.0, 2 * np.pi, m, endpoint=False)
-        origins = np.column_stack([0.12 * np.cos(az), 0.12 * np.sin(az), np.full(m, -0.03)])
-        twist = np.where(np.arange(m) % 2 == 0, 0.35, -0.35)  # alternate eccentric pairs, as muscles 1 and 2
-        insertions = np.column_stack([0.04 * np.cos(az + twist), 0.04 * np.sin(az + twist), np.full(m, 0.10)])
-        plant = Plant(RigParameters(origins=origins, insertions=insertions))
+        rig = _ring_rig(m)
+        plant = Plant(rig)
         hold = plant.holding_voltage
-        rows.append({"muscles": m, "step_us": _latency_us(partial(plant.step, hold, 1e-3), number, repeats)})
+        f = np.full(m, 10.0)
+        cfc, dsc, adsc = CFCCentral(rig), DSCCentral(rig), AdaptiveDSCCentral(rig)
+        rows.append(
+            {
+                "muscles": m,
+                "step_us": _latency_us(partial(plant.step, hold, 1e-3), number, repeats),
+                "cfc_us": _latency_us(lambda cfc=cfc: cfc.step(alpha, omega, a_d, w_d, wd_d), number, repeats),
+                "dsc_us": _latency_us(lambda dsc=dsc, f=f: dsc.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3), number, repeats),
+                "adsc_us": _latency_us(lambda adsc=adsc, f=f: adsc.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3), number, repeats),
+            }
+        )
     return rows
 
 
@@ -520,8 +537,11 @@ def table(r: dict) -> str:
     ]
     lines += ["", "| call | latency (us), median (min-max) |", "| --- | --- |"]
     lines += [f"| {name} | {spread(s)} |" for name, s in r["latency_us"].items()]
-    lines += ["", "| muscles | plant step (us) | per muscle (us) |", "| --- | --- | --- |"]
-    lines += [f"| {row['muscles']} | {spread(row['step_us'])} | {row['step_us']['median'] / row['muscles']:.2f} |" for row in r["plant_scaling"]]
+    lines += ["", "| muscles | plant step (us) | per muscle (us) | CFC central step (us) | DSC central step (us) | adaptive DSC central step (us) |", "| --- | --- | --- | --- | --- | --- |"]
+    lines += [
+        f"| {row['muscles']} | {spread(row['step_us'])} | {row['step_us']['median'] / row['muscles']:.2f} | {spread(row['cfc_us'])} | {spread(row['dsc_us'])} | {spread(row['adsc_us'])} |"
+        for row in r["plant_scaling"]
+    ]
     lines += ["", "| cosim check: rig | loop | poses | wall (s) | verdict |", "| --- | --- | --- | --- | --- |"]
     lines += [f"| {row['rig']} | {row['loop']} | {row['poses']} | {row['seconds']:.2f} | {'stable' if row['stable'] else 'not stable'} |" for row in r["checks"]]
     lines += ["", "| target | measured | met |", "| --- | --- | --- |"]
