@@ -7,16 +7,17 @@
 
 /* -- scratch ---------------------------------------------------------------------------------- */
 
-/* Where each piece of a law's scratch starts (offsets in doubles). */
+/* Where each piece of a law's scratch starts. */
 typedef struct {
     double *terms, *C, *dq, *r, *tau, *u, *b, *rate;
     double *r_mf, *distribution, *phi_jf, *phi_mf;
 } scratch;
 
+/* The pieces laid out from base (none when base is NULL); returns the doubles they take. */
 static size_t layout(int nq, int nv, int m, int n_jf, int n_mf, double *base, scratch *s)
 {
-    double *p = base;
-#define TAKE(field, count) (s->field = p, p += (count))
+    size_t used = 0;
+#define TAKE(field, count) (s->field = base ? base + used : NULL, used += (size_t)(count))
     TAKE(terms, nq + nv * nv);
     TAKE(C, nv * nv);
     TAKE(dq, nv);
@@ -30,7 +31,7 @@ static size_t layout(int nq, int nv, int m, int n_jf, int n_mf, double *base, sc
     TAKE(phi_jf, nv * n_jf);
     TAKE(phi_mf, m * n_mf);
 #undef TAKE
-    return (size_t)(p - base);
+    return used;
 }
 
 size_t msk_central_work_size(int nq, int nv, int m, int n_jf, int n_mf)
