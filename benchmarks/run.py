@@ -153,18 +153,18 @@ def fmu_container(stop_time: float, repeats: int) -> list[dict]:
 
 
 def processes(stop_time: float, repeats: int) -> list[dict]:
+    """Whole ``cosim run dsc`` processes in each layout, and what a process costs before any run: starting
+    Python and importing what a run imports."""
     rows = []
-    for options in (["--layout", "distributed"], ["--layout", "bank"], ["--layout", "bank", "--native"], ["--version"]):
+    for options in (["--layout", "distributed"], ["--layout", "bank"], ["--layout", "bank", "--native"]):
         out = tempfile.mkdtemp(prefix="bench-run-")
-        if options == ["--version"]:  # start-up alone: the interpreter and the packages a run imports
-            argv = [sys.executable, "-c", "import cosim.cli, cosim.api, fmpy, numpy, scipy, mujoco"]
-            wall = _timed(partial(subprocess.run, argv, check=True, capture_output=True), repeats)
-            rows.append({"command": "python -c 'import cosim.cli, cosim.api, fmpy, numpy, scipy, mujoco'", "stop_time": 0.0, "wall": wall, "real_time_factor": 0.0})
-            continue
         argv = [sys.executable, "-m", "cosim.cli", "run", "dsc", *options, "--stop-time", repr(stop_time), "--out", out]
         subprocess.run([*argv[:-4], "--stop-time", "0.1", "--out", out], check=True, capture_output=True)  # the FMUs built
         wall = _timed(partial(subprocess.run, argv, check=True, capture_output=True), repeats)
         rows.append({"command": "cosim run dsc " + " ".join(options), "stop_time": stop_time, "wall": wall, "real_time_factor": stop_time / wall["median"]})
+    imports = "import cosim.cli, cosim.api, fmpy, numpy, scipy, mujoco"
+    wall = _timed(partial(subprocess.run, [sys.executable, "-c", imports], check=True, capture_output=True), repeats)
+    rows.append({"command": f"python -c '{imports}'", "stop_time": 0.0, "wall": wall, "real_time_factor": 0.0})
     return rows
 
 

@@ -16,9 +16,9 @@ class ForceDistribution:
     errors. Every use of the fallback is counted in :attr:`fallbacks`.
 
     Both are ``msk_force_distribution`` of ``controllers/native/msk_central.c``, the code the central
-    laws and their native FMUs run: the plant kernel's eq. 14 solver (a semismooth Newton method on
-    the dual, exact at its active set) and an active-set method for the relaxed problem. The tests
-    check both against quadprog and daqp.
+    laws and their native FMUs run: the plant kernel's eq. 14 solver (Goldfarb and Idnani's dual
+    active-set method, quadprog's algorithm) and an active-set method for the relaxed problem. The
+    tests check both against quadprog and daqp.
 
     Parameters
     ----------

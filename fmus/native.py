@@ -30,6 +30,7 @@ another tool can rebuild it.
 
 from __future__ import annotations
 
+import hashlib
 import math
 import shutil
 import tempfile
@@ -183,16 +184,13 @@ def _reference_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int,
     raise ValueError(f"the native Reference FMU does not know the variable {name!r}: add it to fmus/native.py and reference_fmi2.c")
 
 
-def _reference_trajectory(rig, python_fmu: Path) -> tuple[dict[str, object], list[str]]:
-    """The Reference's joints, home, ranges and (when its Python twin carries a table) the table's fitted
-    polynomials, as the defines and declarations of ``reference_layout.h``."""
+def _reference_trajectory(rig, text: bytes | None) -> tuple[dict[str, object], list[str]]:
+    """The Reference's joints, home, ranges and (for the table ``text`` its Python twin carries, if any) the
+    table's fitted polynomials, as the defines and declarations of ``reference_layout.h``."""
     from controllers.trajectory import load_trajectory
 
     from .reference_fmu import TRAJECTORY_FILE
 
-    with zipfile.ZipFile(python_fmu) as archive:
-        carried = f"resources/{TRAJECTORY_FILE}" in archive.namelist()
-        text = archive.read(f"resources/{TRAJECTORY_FILE}") if carried else None
     declarations: list[str] = []
     pointers = {}
     table = None
@@ -232,25 +230,13 @@ def _reference_trajectory(rig, python_fmu: Path) -> tuple[dict[str, object], lis
     return defines, declarations
 
 
-def _table_digest(python_fmu: Path) -> str:
-    """``:<sha256>`` of the table a Python Reference FMU carries (part of its native twin's GUID), else ``""``."""
-    import hashlib
-
+def _carried_table(python_fmu: Path) -> bytes | None:
+    """The trajectory table a Python Reference FMU carries (``resources/trajectory.csv``), or None."""
     from .reference_fmu import TRAJECTORY_FILE
 
     with zipfile.ZipFile(python_fmu) as archive:
-        names = archive.namelist()
-        return f":{hashlib.sha256(archive.read(f'resources/{TRAJECTORY_FILE}')).hexdigest()[:12]}" if f"resources/{TRAJECTORY_FILE}" in names else ""
-
-
-def _carry_table(python_fmu: Path, resources: Path) -> None:
-    """The table a Python Reference FMU carries, into the native one's resources (the master checks a loop's table from there)."""
-    from .reference_fmu import TRAJECTORY_FILE
-
-    with zipfile.ZipFile(python_fmu) as archive:
-        if f"resources/{TRAJECTORY_FILE}" in archive.namelist():
-            resources.mkdir(parents=True, exist_ok=True)
-            (resources / TRAJECTORY_FILE).write_bytes(archive.read(f"resources/{TRAJECTORY_FILE}"))
+        member = f"resources/{TRAJECTORY_FILE}"
+        return archive.read(member) if member in archive.namelist() else None
 
 
 def _c_array(values) -> str:
@@ -284,15 +270,21 @@ def _muscle_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, st
     raise ValueError(f"the native {slave.__name__} FMU does not know the variable {name!r}: add it to fmus/native.py and muscle_fmi2.c")
 
 
-def _allowed(base: str, gains=()):
-    """The range a parameter is checked against and its unit, or None (``gains``: the FMU's gain classes)."""
+def _profile_ranges() -> dict:
+    """The Reference's profile parameters: their allowed ranges and units."""
     from controllers.profile import AMPLITUDE_RANGE, AXIS_RANGE, DURATION_RANGE
+
+    return {"axis_deg": (AXIS_RANGE, "deg"), "amplitude_deg": (AMPLITUDE_RANGE, "deg"), "duration": (DURATION_RANGE, "s")}
+
+
+def _allowed(base: str, gains=(), own=None):
+    """The range a parameter is checked against and its unit, or None (``gains``: the FMU's gain classes;
+    ``own``: ranges of the FMU's own parameters, by name)."""
     from plant import RigParameters
     from plant.parameters import NON_NEGATIVE, Range
 
-    profile = {"axis_deg": (AXIS_RANGE, "deg"), "amplitude_deg": (AMPLITUDE_RANGE, "deg"), "duration": (DURATION_RANGE, "s")}
-    if base in profile and not gains:
-        return profile[base]
+    if own and base in own:
+        return own[base]
     for info in [g.field_info() for g in gains] + [RigParameters.field_info()]:
         if "range" in info.get(base, {}):  # the rig's scalars (muscle and friction fields, m, g, l_dot_eps), the gains
             return info[base]["range"], info[base]["unit"]
@@ -309,10 +301,11 @@ def layout_header(rig, slave, table, guid: str, defines: dict[str, object], decl
     kind = _kind(slave.__name__)
     meaning = {"plant": _plant_meaning, "central": _central_meaning, "muscle": _muscle_meaning, "reference": _reference_meaning}[kind]
     gains = _central_gains(slave.__name__) if kind == "central" else (slave.gain_class,) if kind == "muscle" else ()
+    own = _profile_ranges() if kind == "reference" else None
     rows = []
     for var in table:
         role, a, b, label = meaning(rig, slave, var.name, var.base)
-        allowed = _allowed(var.base, gains) if var.causality == "parameter" else None
+        allowed = _allowed(var.base, gains, own) if var.causality == "parameter" else None
         if allowed is None:
             check = '0, 0.0, 0.0, 1, 1, ""'
         else:
@@ -432,6 +425,7 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory=N
 
     from . import FMUS
     from .build import build_fmu, load_slave_class
+    from .reference_fmu import TRAJECTORY_FILE
     from .resources import RIG_FILE, write_rig
     from .sources import source_hash
 
@@ -479,11 +473,15 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory=N
             folder.mkdir(parents=True)
         for path in c_files:
             shutil.copy2(path, sources / path.name)
-        guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"msk-cosim:{name} (native):{rig.digest}:{source_hash()}{_table_digest(python_fmu)}")) + "}"
+        table_text = _carried_table(python_fmu) if kind == "reference" else None
+        carried = f":{hashlib.sha256(table_text).hexdigest()[:12]}" if table_text is not None else ""  # a table's Reference has a GUID of its own
+        guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"msk-cosim:{name} (native):{rig.digest}:{source_hash()}{carried}")) + "}"
         declarations: list[str] = []
         if kind == "reference":
-            defines, declarations = _reference_trajectory(rig, python_fmu)
-            _carry_table(python_fmu, fmu / "resources")
+            defines, declarations = _reference_trajectory(rig, table_text)
+            if table_text is not None:  # the master checks a loop's table from the Reference's resources
+                (fmu / "resources").mkdir(parents=True, exist_ok=True)
+                (fmu / "resources" / TRAJECTORY_FILE).write_bytes(table_text)
             write_rig(fmu / "resources" / RIG_FILE, rig)  # the rig it was built for, as its Python twin carries it
         (sources / f"{kind}_layout.h").write_text(layout_header(rig, slave, table, guid, defines, declarations))
         libraries, extra = [], ["-fvisibility=hidden"]

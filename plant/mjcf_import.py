@@ -163,9 +163,13 @@ def import_mjcf(
             report.part, dropped, welded = keep_part(spec, joints, pose, muscles)
         except ValueError as error:
             raise _refuse(source, str(error)) from None
-        gone = {*dropped, *welded}  # their own numerics go with them (msk:PARAM:NAME)
-        numerics = [(name, value) for name, value in numerics if name.rsplit(":", 1)[-1] not in gone]
-        for numeric in [n for n in spec.numerics if n.name.count(":") == 2 and n.name.rsplit(":", 1)[-1] in gone]:
+        gone = {*dropped, *welded}
+
+        def of_gone(name: str) -> bool:  # a parameter of one element that is no more: msk:PARAM:NAME
+            return name.count(":") == 2 and name.rsplit(":", 1)[-1] in gone
+
+        numerics = [(name, value) for name, value in numerics if not of_gone(name)]
+        for numeric in [n for n in spec.numerics if of_gone(n.name)]:
             spec.delete(numeric)
     for name, value in (parameters or {}).items():  # the user's, over the file's and the translation's
         if not name.startswith("msk:"):

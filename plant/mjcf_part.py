@@ -95,17 +95,21 @@ def _weld(spec, welded: set[str], pose: Mapping[str, float]) -> list[str]:
     kept = [j.name for j in spec.joints if j.name not in welded]
     for joint in [j for j in spec.joints if j.name in welded]:
         spec.delete(joint)
+    kept_entries = [k for n in kept for k in _pose_entries(model, n)]
     for key in spec.keys:  # the keyframe keeps the kept joints' entries
-        key.qpos = (
-            np.concatenate(
-                [home[model.jnt_qposadr[model.joint(n).id] : model.jnt_qposadr[model.joint(n).id] + (4 if model.jnt_type[model.joint(n).id] == mujoco.mjtJoint.mjJNT_BALL else 1)] for n in kept]
-            )
-            if kept
-            else []
-        )
+        key.qpos = home[kept_entries]
         key.qvel, key.act, key.ctrl = [], [], []
     lines.insert(0, f"joints kept: {', '.join(f'`{n}`' for n in kept)}; every other joint welded (it moves no more)")
     return lines
+
+
+def _pose_entries(model, joint: str) -> range:
+    """The pose entries of a joint: four for a ball joint, one for a hinge."""
+    import mujoco
+
+    j = model.joint(joint).id
+    start = int(model.jnt_qposadr[j])
+    return range(start, start + (4 if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_BALL else 1))
 
 
 def _rotation(quat: np.ndarray) -> np.ndarray:

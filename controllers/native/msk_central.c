@@ -188,6 +188,9 @@ static int bounded_qp(int m, const double *P, const double *c, double *g, double
     return 1;
 }
 
+/* The relaxed problem's scratch (doubles): P, c and g, then bounded_qp's m m + 4 m. */
+static size_t relaxed_work_size(int m) { return (size_t)(2 * m * m + 6 * m); }
+
 /* min |L^T f + tau|^2 + eps |f|^2 s.t. f >= lo, eps = 1e-6 max(|L|_F^2, 1e-12) (the closest torque
  * the muscles can make, the smallest forces among equal errors); lo where it does not settle. */
 static void relaxed(int m, int nv, const double *L, const double *tau, const double *lo, double *f, double *work)
@@ -216,12 +219,12 @@ static void relaxed(int m, int nv, const double *L, const double *tau, const dou
     for (int i = 0; i < m; i++) f[i] = lo[i] + g[i];
 }
 
-size_t msk_force_distribution_work_size(int m, int nv) { return (size_t)(m * nv + 2 * m + (2 * m * m + 6 * m + nv)) + msk_least_norm_forces_work_size(m, nv); }
+size_t msk_force_distribution_work_size(int m, int nv) { return (size_t)(m * nv + 2 * m) + relaxed_work_size(m) + msk_least_norm_forces_work_size(m, nv); }
 
 int msk_force_distribution(int m, int nv, const double *L, const double *tau, const double *f_min, const unsigned char *disabled, double *f, double *work)
 {
     if (!all_finite(m * nv, L) || !all_finite(nv, tau)) return -1;
-    double *kept_L = work, *kept_lo = kept_L + m * nv, *kept_f = kept_lo + m, *qp = kept_f + m, *least_norm = qp + 2 * m * m + 6 * m + nv;
+    double *kept_L = work, *kept_lo = kept_L + m * nv, *kept_f = kept_lo + m, *qp = kept_f + m, *least_norm = qp + relaxed_work_size(m);
     int k = 0, relaxed_used = 0;
     for (int i = 0; i < m; i++) {
         if (disabled && disabled[i]) continue;

@@ -104,13 +104,6 @@ static void publish(instance *c, const snapshot *s)
     }
 }
 
-static double value_of(const instance *c, int role)
-{
-    for (int k = 0; k < MSK_NVARS; k++)
-        if (MSK_VARIABLES[k].role == role) return c->s.values[k];
-    return 0.0;
-}
-
 /* Initialise from the variables' values and publish the first outputs; 0, or 1 (logged unless quiet). */
 static int start(msk_instance *base, int quiet)
 {
@@ -122,7 +115,7 @@ static int start(msk_instance *base, int quiet)
     memset(raw, 0, sizeof raw);
     int failed = msk_apply_rig(&c->base.host, c->pristine, c->model, c->data, MSK_VARIABLES, MSK_NVARS, c->s.values, MSK_NM, MSK_NV, raw, friction);
     if (!failed) {
-        c->fail_muscle = (int)value_of(c, MSK_ROLE_FAIL_MUSCLE), c->fail_time = value_of(c, MSK_ROLE_FAIL_TIME);
+        c->fail_muscle = (int)msk_role_value(&c->base, MSK_ROLE_FAIL_MUSCLE, 0), c->fail_time = msk_role_value(&c->base, MSK_ROLE_FAIL_TIME, 0);
         if (c->fail_muscle < 0 || c->fail_muscle > MSK_NM) failed = (msk_log(&c->base.host, fmi2Error, "fail_muscle must be an integer in [0, %d] (0: none), got %d", MSK_NM, c->fail_muscle), 1);
     }
     if (!failed) failed = read_gains(c, fmi2Error);
@@ -218,12 +211,6 @@ fmi2Status fmi2DoStep(fmi2Component component, fmi2Real t, fmi2Real h, fmi2Boole
 
 fmi2Status fmi2SetFMUstate(fmi2Component component, fmi2FMUstate state)
 {
-    instance *c = component;
-    const snapshot *s = state;
-    if (s->ready) { /* the parameters of the saved state (the model), then its state exactly */
-        memcpy(c->s.values, s->values, sizeof s->values);
-        if (start(&c->base, 0)) return fmi2Error;
-    }
-    c->s = *s;
-    return fmi2OK;
+    const snapshot *s = state; /* its parameters (the model) first, then the state exactly */
+    return msk_restore_state(component, s, s->ready, s->values);
 }

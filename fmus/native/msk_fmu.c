@@ -41,6 +41,23 @@ fmi2Status msk_check_stepping(const msk_instance *c)
     return msk_log(&c->host, fmi2Error, "fmi2DoStep called %s", *c->mode == MSK_FAILED ? "after a failure" : "outside step mode"), fmi2Error;
 }
 
+double msk_role_value(const msk_instance *c, int role, int a)
+{
+    for (int k = 0; k < c->nvars; k++)
+        if (c->table[k].role == role && c->table[k].a == a) return c->values[k];
+    return 0.0;
+}
+
+fmi2Status msk_restore_state(msk_instance *c, const void *state, int ready, const double *values)
+{
+    if (ready) {
+        memcpy(c->values, values, c->nvars * sizeof(double));
+        if (c->start(c, 0)) return fmi2Error;
+    }
+    memcpy(c->state, state, c->state_size);
+    return fmi2OK;
+}
+
 int msk_refuse_nonfinite_inputs(msk_instance *c, double t, const char *what)
 {
     char bad[600] = "";

@@ -66,6 +66,11 @@ void msk_instance_setup(msk_instance *c, fmi2String name, const fmi2CallbackFunc
                         double *values, int (*start)(msk_instance *, int), const char *guid);
 /* fmi2Error (logged) unless the instance is in step mode, else fmi2OK. */
 fmi2Status msk_check_stepping(const msk_instance *c);
+/* The value of the first variable of role `role` and index `a` (0 when the table has none). */
+double msk_role_value(const msk_instance *c, int role, int a);
+/* Put back a saved state record: when it was initialised (`ready`), the model is started again from its
+ * saved values (its parameters) first; then the whole record is copied. fmi2Error when the start fails. */
+fmi2Status msk_restore_state(msk_instance *c, const void *state, int ready, const double *values);
 /* 1 after refusing the step at t (fmi2Discard logged, the instance FAILED) when an input is not finite,
  * naming each ("non-finite <what> v[2] = nan"), else 0. */
 int msk_refuse_nonfinite_inputs(msk_instance *c, double t, const char *what);

@@ -68,13 +68,6 @@ static int apply_rig(instance *c, double raw[MSK_MUSCLE_FIELDS][MSK_NM], double 
     return msk_apply_rig(&c->base.host, c->pristine, c->model, c->data, MSK_VARIABLES, MSK_NVARS, c->s.values, MSK_NM, MSK_NV, raw, friction);
 }
 
-static double value_of(const instance *c, int role, int a)
-{
-    for (int k = 0; k < MSK_NVARS; k++)
-        if (MSK_VARIABLES[k].role == role && MSK_VARIABLES[k].a == a) return c->s.values[k];
-    return 0.0;
-}
-
 static int substeps_for(const instance *c, double h) { return (int)floor(h * c->rate / RK4_STABILITY_LIMIT) + 1; }
 
 /* Initialise from the variables' values: the plant at rest at alpha0. 0, or 1 (logged). */
@@ -86,11 +79,11 @@ static int initialise(instance *c)
     msk_plant *p = &c->plant;
     *p = (msk_plant){m, c->data, MSK_NQ, MSK_NV, MSK_NM, c->njoint, c->joints, c->mus, c->fr, c->l_rest, c->s.active, c->f, c->l, c->L, c->torque, c->acc, c->work, c->x_next, c->s.v_prev, c->s.stats};
     /* integer parameters */
-    int tendon = (int)value_of(c, MSK_ROLE_TENDON_FRICTION, 0), mode = (int)value_of(c, MSK_ROLE_FAIL_MODE, 0);
-    double seed = value_of(c, MSK_ROLE_NOISE_SEED, 0);
-    c->substeps_parameter = (int)value_of(c, MSK_ROLE_SUBSTEPS, 0);
-    c->fail_muscle = (int)value_of(c, MSK_ROLE_FAIL_MUSCLE, 0);
-    c->fail_time = value_of(c, MSK_ROLE_FAIL_TIME, 0);
+    int tendon = (int)msk_role_value(&c->base, MSK_ROLE_TENDON_FRICTION, 0), mode = (int)msk_role_value(&c->base, MSK_ROLE_FAIL_MODE, 0);
+    double seed = msk_role_value(&c->base, MSK_ROLE_NOISE_SEED, 0);
+    c->substeps_parameter = (int)msk_role_value(&c->base, MSK_ROLE_SUBSTEPS, 0);
+    c->fail_muscle = (int)msk_role_value(&c->base, MSK_ROLE_FAIL_MUSCLE, 0);
+    c->fail_time = msk_role_value(&c->base, MSK_ROLE_FAIL_TIME, 0);
     if (tendon != 1 && tendon != 2) return msk_log(&c->base.host, fmi2Error, "tendon_friction must be 1 (loss) or 2 (coulomb), got %d", tendon), 1;
     if (mode != 1 && mode != 2) return msk_log(&c->base.host, fmi2Error, "fail_mode must be 1 (snap) or 2 (stuck sensor), got %d", mode), 1;
     if (c->substeps_parameter < 0) return msk_log(&c->base.host, fmi2Error, "substeps must be an integer >= 0 (0: automatic), got %d", c->substeps_parameter), 1;
@@ -99,7 +92,7 @@ static int initialise(instance *c)
     /* the pose, ball quaternions normalised (plant.check_pose) */
     double *x = c->s.x;
     memset(x, 0, sizeof c->s.x);
-    for (int k = 0; k < MSK_NQ; k++) x[k] = value_of(c, MSK_ROLE_ALPHA0, k);
+    for (int k = 0; k < MSK_NQ; k++) x[k] = msk_role_value(&c->base, MSK_ROLE_ALPHA0, k);
     for (int r = 0; r < c->njoint; r++) {
         int a = c->joints[3 * r + 1];
         if (c->joints[3 * r] == MSK_BALL) {
@@ -113,7 +106,7 @@ static int initialise(instance *c)
     }
     /* the pretension of eq. 14 at alpha0: -L^T ((1 - mu_c) f_0) = tau_G under the loss reading, -L^T f_0 = tau_G under the coulomb one */
     double H[MSK_NV * MSK_NV], dH[MSK_NV * MSK_NV * MSK_NV], tau_G[MSK_NV], scratch[MSK_NQ], Hs[MSK_NV * MSK_NV];
-    double transmission[MSK_NM], lo[MSK_NM], f0[MSK_NM], work[2 * MSK_NM * MSK_NM + 6 * MSK_NM + MSK_NV + 1];
+    double transmission[MSK_NM], lo[MSK_NM], f0[MSK_NM], work[MSK_LEAST_NORM_WORK(MSK_NM, MSK_NV)];
     msk_model_terms(p, x, DH_STEP, H, dH, tau_G, c->l, c->L, scratch, Hs);
     for (int i = 0; i < MSK_NM; i++) {
         transmission[i] = tendon == 1 ? 1.0 - raw[MSK_F_MU_C][i] : 1.0;
@@ -126,7 +119,7 @@ static int initialise(instance *c)
     }
     for (int i = 0; i < MSK_NM; i++) f0[i] /= transmission[i];
     /* the kernel's tables (plant.Plant) */
-    double l_dot_eps = value_of(c, MSK_ROLE_L_DOT_EPS, 0);
+    double l_dot_eps = msk_role_value(&c->base, MSK_ROLE_L_DOT_EPS, 0);
     for (int i = 0; i < MSK_NM; i++) {
         double N = raw[MSK_F_N][i], J_T = N * N * raw[MSK_F_J_M][i], eta = raw[MSK_F_ETA_G][i], c_M = raw[MSK_F_C_M][i], R_A = raw[MSK_F_R_A][i];
         double *col[MSK_MUSCLE_ROWS];
@@ -170,7 +163,7 @@ static int initialise(instance *c)
     c->s.time = 0.0;
     memset(c->s.stats, 0, sizeof c->s.stats);
     /* the sensors */
-    c->sensors = (msk_sensors){MSK_NQ, MSK_NV, MSK_NM, c->njoint, c->joints, value_of(c, MSK_ROLE_NOISE, 0), value_of(c, MSK_ROLE_NOISE, 1), value_of(c, MSK_ROLE_NOISE, 2), value_of(c, MSK_ROLE_NOISE, 3),
+    c->sensors = (msk_sensors){MSK_NQ, MSK_NV, MSK_NM, c->njoint, c->joints, msk_role_value(&c->base, MSK_ROLE_NOISE, 0), msk_role_value(&c->base, MSK_ROLE_NOISE, 1), msk_role_value(&c->base, MSK_ROLE_NOISE, 2), msk_role_value(&c->base, MSK_ROLE_NOISE, 3),
                                mode == 2 ? c->fail_muscle : 0, c->fail_time, {0, 0}, 0, 0.0, c->draw};
     msk_pcg64_seed(&c->sensors.rng, (uint64_t)seed);
     c->s.rng = c->sensors.rng, c->s.stuck = 0, c->s.stuck_value = 0.0;

@@ -157,12 +157,6 @@ fmi2Status fmi2DoStep(fmi2Component component, fmi2Real t, fmi2Real h, fmi2Boole
 
 fmi2Status fmi2SetFMUstate(fmi2Component component, fmi2FMUstate state)
 {
-    instance *c = component;
-    const snapshot *s = state;
-    if (s->ready) { /* the parameters of the saved state (the trajectory), then its outputs exactly */
-        memcpy(c->s.values, s->values, sizeof s->values);
-        if (start(&c->base, 0)) return fmi2Error;
-    }
-    c->s = *s;
-    return fmi2OK;
+    const snapshot *s = state; /* its parameters (the trajectory) first, then the state exactly */
+    return msk_restore_state(component, s, s->ready, s->values);
 }

@@ -391,7 +391,7 @@ static int admissible(const dual_set *a, const double *f)
     return 1;
 }
 
-size_t msk_least_norm_forces_work_size(int m, int nv) { return (size_t)(2 * m * m + 6 * m + nv + 1); }
+size_t msk_least_norm_forces_work_size(int m, int nv) { return (void)nv, (size_t)MSK_LEAST_NORM_WORK(m, nv); }
 
 int msk_least_norm_forces(int m, int nv, const double *L, const double *tau, const double *lo, double *f, double *work)
 {

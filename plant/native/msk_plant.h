@@ -66,6 +66,8 @@ void msk_model_terms(const msk_plant *p, const double *pose, double eps, double 
  * Goldfarb and Idnani's dual active-set method (quadprog's). Returns 0 and f, or 1 when no admissible
  * f exists (or it was not found). work: msk_least_norm_forces_work_size(m, nv) doubles. */
 int msk_least_norm_forces(int m, int nv, const double *L, const double *tau, const double *lo, double *f, double *work);
+/* Its scratch (doubles): Q and R (m x m each), five vectors of m and a constraint's normal (m). */
+#define MSK_LEAST_NORM_WORK(m, nv) (2 * (m) * (m) + 6 * (m)) /* nv: the torques, kept for the signature */
 size_t msk_least_norm_forces_work_size(int m, int nv);
 
 /* Cholesky factor (lower, in place) of the n x n symmetric matrix A; 1 if A is not positive definite. */
