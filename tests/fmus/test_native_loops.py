@@ -24,15 +24,20 @@ def native_dirs() -> dict[str, Path]:
     return {rig: project_fmu_dir(rig=rig, native=True) for rig in ("paper", "arm")}
 
 
-@pytest.mark.parametrize("rig", ["paper", "arm"])
-@pytest.mark.parametrize("loop", ["dsc", "adsc"])
-def test_a_c_master_with_no_python_runs_the_15_s_loop_of_all_native_fmus_like_this_master(native_dirs, loop_host, tmp_path, rig, loop):
-    """All nine FMUs' kinds native (Reference, Plant, the central controller, the muscle bank): the C host
+CASES = [(rig, loop, "bank") for rig in ("paper", "arm") for loop in ("dsc", "adsc")]
+#: Every other kind of native FMU in the C host too: CFC with the CFCMuscles bank, CFC with one ForceControl
+#: per muscle, DSC with one DSCMuscle per muscle.
+CASES += [("paper", "cfc", "bank"), ("paper", "cfc", "distributed"), ("paper", "dsc", "distributed")]
+
+
+@pytest.mark.parametrize("rig, loop, layout", CASES)
+def test_a_c_master_with_no_python_runs_the_15_s_loop_of_all_native_fmus_like_this_master(native_dirs, loop_host, tmp_path, rig, loop, layout):
+    """Every kind of native FMU (Reference, Plant, each central controller, each muscle-level FMU): the C host
     steps them at their own rates in the master's order, with no libpython mapped and PATH=/usr/bin:/bin only;
     every recorded series equals this master's run of the same FMUs to 1e-9 (they run the same code in the
     same order: bit for bit here)."""
     friction = ("high" if loop == "adsc" else "low") if rig == "paper" else None
-    ours, master, seen = run_capturing_the_master(loop=loop, friction=friction, stop_time=15.0, fmu_dir=native_dirs[rig], layout="bank", rig=rig)
+    ours, master, seen = run_capturing_the_master(loop=loop, friction=friction, stop_time=15.0, fmu_dir=native_dirs[rig], layout=layout, rig=rig)
     for instance in master.order:
         assert "native" in instance.fmu.md.generationTool, f"{instance.name} is not a native FMU"
     plan, recorded = write_plan(master, seen, tmp_path)
@@ -45,3 +50,6 @@ def test_a_c_master_with_no_python_runs_the_15_s_loop_of_all_native_fmus_like_th
     for k, name in enumerate(recorded, start=1):
         np.testing.assert_allclose(rows[:, k], ours.series[name], rtol=0, atol=1e-9, err_msg=name)
     assert not ours.metrics["diverged"] and ours.metrics["mean_error"] < 0.05
+    central = {"cfc": "CFC", "dsc": "DSC", "adsc": "AdaptiveDSC"}[loop]
+    muscles = {("cfc", "bank"): "CFCMuscles", ("cfc", "distributed"): "ForceControl"}.get((loop, layout), "DSCMuscles" if layout == "bank" else "DSCMuscle")
+    assert {i.fmu.md.coSimulation.modelIdentifier for i in master.order} == {"Reference", "Plant", central, muscles}
