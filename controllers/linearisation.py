@@ -23,9 +23,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import mujoco
 import numpy as np
 
+from plant.mjskeleton import integrate_pose, pose_difference
 from plant.muscles import spring_stiffness
 
 from .adaptive import AdaptiveDSCCentral
@@ -81,7 +81,7 @@ class _Coordinates:
     def __init__(self, closed: ClosedLoop, nominal: tuple) -> None:
         rig = closed.plant.rig
         self.closed, self.nominal = closed, nominal
-        self.model = rig.model
+        self.rig = rig
         self.nq, self.nv, self.m = rig.nq, rig.nv, rig.n_muscles
         x, muscles, central_state = nominal
         self.muscle_slots = [np.flatnonzero(np.isfinite(s[:-1] if not isinstance(law, ForceController) else s)) for law, s in zip(closed.muscles, muscles)]
@@ -119,7 +119,7 @@ class _Coordinates:
         x, muscles, central_state = self.nominal
         nq, nv = self.nq, self.nv
         x = x.copy()
-        mujoco.mj_integratePos(self.model, x[:nq], dx[:nv], 1.0)
+        integrate_pose(self.rig, x[:nq], dx[:nv])
         x[nq:] += dx[nv : 2 * nv + 2 * self.m]
         k = 2 * nv + 2 * self.m
         laws = []
@@ -138,9 +138,8 @@ class _Coordinates:
         """Local coordinates of ``snapshot`` relative to ``reference``."""
         x, muscles, central_state = snapshot
         x0, muscles0, central0 = reference
-        nq, nv = self.nq, self.nv
-        dq = np.zeros(nv)
-        mujoco.mj_differentiatePos(self.model, dq, 1.0, x0[:nq], x[:nq])
+        nq = self.nq
+        dq = pose_difference(self.rig, x[:nq], x0[:nq])
         parts = [dq, x[nq:] - x0[nq:]]
         parts += [(s - s0)[slots] for s, s0, slots in zip(muscles, muscles0, self.muscle_slots)]
         if self.bases:

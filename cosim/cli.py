@@ -312,7 +312,7 @@ def main(argv=None) -> int:
     import_rig.add_argument("source", help="the MJCF file as published")
     import_rig.add_argument("--out", required=True, help="the rig file to write (.xml); its report goes beside it as .import.md")
     import_rig.add_argument("--joints", default=None, metavar="J1,J2,...", help="a part of the model: keep these joints, weld the others (at --pose, default the model's home)")
-    import_rig.add_argument("--pose", default=None, metavar="J=DEG,...", help="the angles (deg) at which hinges welded by --joints are held")
+    import_rig.add_argument("--pose", default=None, metavar="J=DEG,...", help="the angles (deg) at which hinges welded by --joints are held, and at which kept hinges start (the rig's home)")
     import_rig.add_argument(
         "--set", action="append", default=[], metavar="msk:PARAM[:ELEMENT]=VALUE", help="set a rig parameter before the checks (repeatable): msk:V_max=48 for every muscle, msk:K:flexor=8000 for one"
     )

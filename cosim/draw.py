@@ -18,12 +18,10 @@ def rig_drawing(rig) -> dict:
     """The home pose's geometry (world frame, m): joint positions, link segments, muscle paths, and names."""
     import mujoco
 
+    from plant.mjskeleton import MuJoCoSkeleton
+
     model = rig.model
-    data = mujoco.MjData(model)
-    data.qpos[:] = rig.home
-    mujoco.mj_kinematics(model, data)
-    mujoco.mj_comPos(model, data)
-    mujoco.mj_tendon(model, data)
+    data = MuJoCoSkeleton(rig).posed(rig.home)
     segments = []
     for b in range(1, model.nbody):
         parent = int(model.body_parentid[b])

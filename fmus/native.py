@@ -230,6 +230,27 @@ def _reference_trajectory(rig, text: bytes | None) -> tuple[dict[str, object], l
     return defines, declarations
 
 
+def _skeleton_defines(rig) -> dict[str, object]:
+    """The kernel's joint table and coupling fields of a rig (``msk_plant.h``; :func:`plant.compiled.coupling_tables`),
+    as C initialisers (an unused one-entry array where a table is empty)."""
+    from plant.compiled import coupling_tables
+
+    def ints(a) -> str:
+        return "{" + ", ".join(str(int(x)) for x in np.ravel(a)) + "}" if np.size(a) else "{0}"
+
+    mj_joints, couple, coef, full = coupling_tables(rig)
+    kinds = {"ball": 1, "hinge": 3}  # mjtJoint's codes
+    return {
+        "MSK_NJOINT": len(rig.joints),
+        "MSK_JOINT_TABLE": ints([[kinds[j.kind], j.qpos, j.dof] for j in rig.joints]),
+        "MSK_NCOUPLE": len(rig.couplings),
+        "MSK_MJ_JOINTS": ints(mj_joints),
+        "MSK_COUPLE": ints(couple),
+        "MSK_COEF": _c_array(coef) if coef.size else "{0.0}",
+        "MSK_COUPLED_SCRATCH": full.size,
+    }
+
+
 def _carried_table(python_fmu: Path) -> bytes | None:
     """The trajectory table a Python Reference FMU carries (``resources/trajectory.csv``), or None."""
     from .reference_fmu import TRAJECTORY_FILE
@@ -435,7 +456,7 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory=N
     plant, with_model = kind == "plant", kind in ("plant", "central")
     table = slave.variables(rig)
     if plant:
-        defines = {"MSK_RIG_MODEL": _c_string(RIG_MODEL), "MSK_NQ": rig.nq, "MSK_NV": rig.nv, "MSK_NM": rig.n_muscles}
+        defines = {"MSK_RIG_MODEL": _c_string(RIG_MODEL), "MSK_NQ": rig.nq, "MSK_NV": rig.nv, "MSK_NM": rig.n_muscles, **_skeleton_defines(rig)}
         own = [*sorted(KERNEL_SOURCES.glob("*.[ch]")), *(NATIVE_SOURCES / f for f in ("plant_fmi2.c", "plant_fmu.h", "rig_fmu.c", "rig_fmu.h", "msk_sensors.c", "msk_sensors.h"))]
     elif kind == "reference":
         defines = {}  # from the Python twin (the table it carries), below
@@ -447,6 +468,7 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory=N
             "MSK_NQ": rig.nq,
             "MSK_NV": rig.nv,
             "MSK_NM": rig.n_muscles,
+            **_skeleton_defines(rig),
             "MSK_NJF": joint_friction_network().size,
             "MSK_NMF": tendon_friction_network().size,
             "MSK_NETWORKS": _networks_initializer() if name == "AdaptiveDSC" else "{{0.0}, {0.0}, {0.0}, {0.0}}",

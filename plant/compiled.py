@@ -153,6 +153,8 @@ def kernel_library() -> ctypes.CDLL:
             ("msk_least_norm_forces", [c_int, c_int, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p], c_int),
             ("msk_least_norm_forces_work_size", [c_int, c_int], ctypes.c_size_t),
             ("msk_largest_generalized_eigenvalue", [c_int, c_void_p, c_void_p, c_void_p], c_double),
+            ("msk_expand", [p, c_void_p, c_void_p], None),
+            ("msk_coupled_work_size", [c_int, c_int, c_int], ctypes.c_size_t),
         ),
         mujoco=True,
     )
@@ -168,6 +170,7 @@ class _Struct(ctypes.Structure):
         ("model", c_void_p), ("data", c_void_p), ("nq", c_int), ("nv", c_int), ("m", c_int), ("njoint", c_int),
         ("joints", POINTER(c_int)), ("mus", _D), ("fr", _D), ("l_rest", _D), ("active", _D), ("f", _D), ("l", _D), ("L", _D),
         ("torque", _D), ("acc", _D), ("work", _D), ("x_next", _D), ("v_prev", _D), ("stats", _D),
+        ("ncouple", c_int), ("mj_joints", POINTER(c_int)), ("couple", POINTER(c_int)), ("coef", _D), ("full", _D),
     ]  # fmt: skip
 
 
@@ -199,9 +202,26 @@ class KernelPlant:
         self.f, self.l, self.L = np.zeros(m), np.zeros(m), np.zeros((m, nv))
         self.torque, self.acc, self.work, self.x_next = np.zeros(nv), np.zeros(nv), np.zeros((6, n)), np.zeros(n)
         self.v_prev, self.stats = np.zeros(m), np.zeros(3)
-        arrays = {name: getattr(self, name).ctypes.data_as(_D) for name in ("mus", "fr", "l_rest", "active", "f", "l", "L", "torque", "acc", "work", "x_next", "v_prev", "stats")}
-        self.struct = _Struct(rig.model._address, self.data._address, nq, nv, m, len(self.joints), self.joints.ctypes.data_as(POINTER(c_int)), **arrays)
+        self.mj_joints, self.couple, self.coef, self.full = coupling_tables(rig)
+        self.coupled = bool(rig.couplings)
+        names = ("mus", "fr", "l_rest", "active", "f", "l", "L", "torque", "acc", "work", "x_next", "v_prev", "stats", "coef", "full")
+        arrays = {name: getattr(self, name).ctypes.data_as(_D) for name in names}
+        self.struct = _Struct(
+            rig.model._address, self.data._address, nq, nv, m, len(self.joints), self.joints.ctypes.data_as(POINTER(c_int)), **arrays,
+            ncouple=len(rig.couplings), mj_joints=self.mj_joints.ctypes.data_as(POINTER(c_int)), couple=self.couple.ctypes.data_as(POINTER(c_int)),
+        )  # fmt: skip
         self.ref = ctypes.byref(self.struct)
+
+
+def coupling_tables(rig) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The kernel's coupling fields of a rig (``msk_plant.h``): MuJoCo's address of each joint (njoint x 2),
+    the couplings' addresses (ncouple x 4) and coefficients (ncouple x 7), and the scratch (zeros, the
+    size of ``MSK_COUPLED_WORK``; one entry on a rig without couplings)."""
+    mj_joints = np.array([[j.mj_qpos, j.mj_dof] for j in rig.joints], dtype=np.int32).reshape(-1, 2)
+    couple = np.array([[c.qpos, c.dof, c.source_qpos, c.source_dof] for c in rig.couplings], dtype=np.int32).reshape(-1, 4)
+    coef = np.array([[c.q0, c.s0, *c.coefficients] for c in rig.couplings], dtype=float).reshape(-1, 7)
+    size = kernel_library().msk_coupled_work_size(int(rig.model.nv), rig.nv, rig.n_muscles) if rig.couplings else 1
+    return mj_joints, couple, coef, np.zeros(size)
 
 
 def least_norm_forces(L: np.ndarray, tau: np.ndarray, lo: np.ndarray) -> np.ndarray | None:

@@ -40,6 +40,7 @@ import numpy as np
 
 from .mjcf_part import keep_part
 from .names import name_unnamed
+from .parameters import RigParameters
 from .rig import RigFileError
 
 __all__ = ["ImportReport", "import_mjcf"]
@@ -155,7 +156,7 @@ def import_mjcf(
     spatial = _spatial_tendons(spec)
     actuated = _replace_actuators(spec, report, source, spatial)
     _drop(spec, report)
-    numerics = _translate_joints(spec, report, source)
+    numerics = _fold_coupled_friction(spec, _translate_joints(spec, report, source), report)
     _tendons(spec, report, source, actuated, spatial)
     report.translated += name_unnamed(spec)  # the rig addresses every element it keeps by name
     if joints is not None or pose or muscles is not None:
@@ -213,6 +214,8 @@ def import_mjcf(
 
 
 def _refuse_unmodelled(spec, source: Path) -> None:
+    import mujoco
+
     for joint in spec.joints:
         kind = _enum(joint.type)
         if kind in ("free", "slide"):
@@ -221,8 +224,12 @@ def _refuse_unmodelled(spec, source: Path) -> None:
             )
         if np.any(np.asarray(joint.stiffness) != 0.0):
             raise _refuse(source, f"joint '{joint.name}' has a spring (stiffness = {_scalar(joint.stiffness):g}); the plant has no passive joint springs")
-    if spec.equalities:
-        raise _refuse(source, f"equality constraint '{spec.equalities[0].name or '#1'}' found; the plant computes no constraint forces")
+    for k, equality in enumerate(spec.equalities):
+        if equality.type != mujoco.mjtEq.mjEQ_JOINT:
+            raise _refuse(
+                source,
+                f"equality constraint '{equality.name or f'#{k + 1}'}' is a {_enum(equality.type)} constraint; the plant computes no constraint forces (joint couplings, <equality><joint>, are kept)",
+            )
     if spec.flexes:
         raise _refuse(source, f"flex '{spec.flexes[0].name or '#1'}' found; the plant models rigid bodies only")
     if spec.plugins:
@@ -358,6 +365,54 @@ def _translate_joints(spec, report: ImportReport, source: Path) -> list[tuple[st
         "joint Coulomb friction: " + ("0 where the file has no frictionloss" if not frictionless else "none in the file, so `msk:tau_s` = `msk:tau_c` = 0 (the `low`/`high` presets add the paper's)")
     )
     return numerics
+
+
+def couplings_of(spec) -> dict[str, tuple[str | None, np.ndarray, str]]:
+    """The active joint equalities of ``spec``: coupled joint -> (its source or None, ``polycoef``, the equality's name)."""
+    import mujoco
+
+    return {e.name1: (e.name2 or None, np.array(e.data[:5], dtype=float), e.name or "(unnamed)") for e in spec.equalities if e.type == mujoco.mjtEq.mjEQ_JOINT and e.active}
+
+
+def _fold_coupled_friction(spec, numerics: list[tuple[str, float]], report: ImportReport) -> list[tuple[str, float]]:
+    """A coupled joint's translated friction moved onto the independent joint it follows (docs/rigs.md):
+    viscous ``mu`` times the squared slope ``a1^2`` of the coupling at the reference pose, Coulomb and
+    stiction ``tau`` times ``|a1|`` (the work it does over the source's motion); a fixed joint's dropped."""
+    couplings = couplings_of(spec)
+    if not couplings:
+        return numerics
+    for joint, (src, coef, name) in couplings.items():
+        report.kept.append(
+            f"joint equality `{name}`: `{joint}` = q0 + "
+            + (" + ".join(f"{a:g} (s - s0)^{k}" for k, a in enumerate(coef) if a != 0.0) or "0")
+            + (f" of `{src}` (s): a coupled joint, reduced coordinates (the pose holds `{src}` only)" if src else ": fixed")
+        )
+
+    def root(joint: str) -> tuple[str | None, float]:  # the independent joint a coupled one follows, and the chain's slope
+        slope = 1.0
+        while joint in couplings:
+            src, coef, _ = couplings[joint]
+            if src is None:
+                return None, 0.0
+            slope, joint = slope * coef[1], src
+        return joint, slope
+
+    values = dict(numerics)
+    out = [(n, v) for n, v in numerics if n.count(":") != 2 or n.rsplit(":", 1)[1] not in couplings]
+    for name, value in numerics:
+        field, _, joint = name[4:].partition(":")
+        if joint not in couplings:
+            continue
+        src, slope = root(joint)
+        if src is None:
+            report.dropped.append(f"`{name}` = {value:g}: `{joint}` is fixed by its coupling")
+            continue
+        factor = slope * slope if field == "mu_v" else abs(slope)
+        target = f"msk:{field}:{src}"
+        values[target] = values.get(target, values.get(f"msk:{field}", float(getattr(RigParameters(), field)))) + factor * value
+        out = [(n, v) for n, v in out if n != target] + [(target, values[target])]
+        report.translated.append(f"`{name}` = {value:g} of the coupled joint `{joint}` folded into `{target}` (x {factor:.4g}, its slope{'²' if field == 'mu_v' else ''})")
+    return out
 
 
 def _tendons(spec, report: ImportReport, source: Path, actuated: set[str], spatial: set[str]) -> None:

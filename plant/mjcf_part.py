@@ -31,8 +31,10 @@ SAMPLES = 200
 def keep_part(spec, joints: Sequence[str] | None, pose: Mapping[str, float] | None, muscles: Sequence[str] | None) -> tuple[list[str], list[str], set[str]]:
     """Weld every joint of ``spec`` (a ``mujoco.MjSpec``, every element named) but ``joints`` (all when None) at
     ``pose`` (deg per welded hinge, default the home pose), then keep the muscles (spatial tendons) named in
-    ``muscles``, or those that cross a kept joint. Returns the report's lines, the muscles dropped and the
+    ``muscles``, or those that cross a kept joint; a kept hinge in ``pose`` starts there (the rig's home). Returns the report's lines, the muscles dropped and the
     joints welded. Raises ``ValueError`` naming a joint, muscle or pose entry that is not there or not allowed."""
+    import mujoco
+
     names = [j.name for j in spec.joints]
     tendons = [t.name for t in spec.tendons]
     pose = dict(pose or {})
@@ -46,12 +48,27 @@ def keep_part(spec, joints: Sequence[str] | None, pose: Mapping[str, float] | No
     for name in pose:
         if name not in names:
             raise ValueError(f"--pose names '{name}', which the model does not have; its joints: {', '.join(names)}")
-        if name in kept:
-            raise ValueError(f"--pose gives '{name}', a kept joint: a kept joint starts at the model's home pose; --pose places the welded ones")
     lines: list[str] = []
+    couplings = {e.name1: (e.name2 or None, np.array(e.data[:5], dtype=float), e) for e in spec.equalities if e.type == mujoco.mjtEq.mjEQ_JOINT and e.active}
+    for name in kept:
+        source = couplings.get(name, (None,))[0]
+        if source is not None and source not in kept:
+            raise ValueError(f"--joints keeps '{name}', which follows '{source}' (joint equality); keep '{source}' and '{name}' moves with it")
+    for name in pose:
+        if name in couplings:
+            raise ValueError(f"--pose gives '{name}', which follows '{couplings[name][0] or 'nothing (fixed)'}' (joint equality); it is welded where its source is")
+    followers = [q for q, (src, _, _) in couplings.items() if q not in kept and src is not None and _follows_kept(q, couplings, kept)]
+    if followers:
+        kept += followers
+        lines.append(f"coupled joints kept with the joints they follow: {', '.join(f'`{q}` (follows `{couplings[q][0]}`)' for q in followers)}")
     welded = {j.name for j in spec.joints if j.name not in kept}
+    for equality in [e for q, (_, _, e) in couplings.items() if q in welded]:
+        spec.delete(equality)  # its joint moves no more
     if welded:
-        lines += _weld(spec, welded, pose)
+        lines += _weld(spec, welded, {n: v for n, v in pose.items() if n in welded}, {q: (src, coef) for q, (src, coef, _) in couplings.items() if q in welded})
+    start = {n: v for n, v in pose.items() if n in kept}
+    if start:
+        lines += _start_at(spec, start, {q: (src, coef) for q, (src, coef, _) in couplings.items() if q in kept})
     dropped = _select_muscles(spec, muscles)
     if muscles is not None:
         lines.append(f"muscles kept as named (--muscles): {', '.join(f'`{m}`' for m in muscles)}")
@@ -66,29 +83,72 @@ def keep_part(spec, joints: Sequence[str] | None, pose: Mapping[str, float] | No
     return lines, dropped, welded
 
 
+def _start_at(spec, start: Mapping[str, float], coupled: Mapping[str, tuple[str | None, np.ndarray]]) -> list[str]:
+    """The ``home`` keyframe with the kept hinges of ``start`` (deg) there, the coupled ones following them."""
+    import mujoco
+
+    model = spec.compile()
+    values = _home(spec, model)
+    lines = []
+    for name, deg in start.items():
+        j = model.joint(name).id
+        if model.jnt_type[j] != mujoco.mjtJoint.mjJNT_HINGE:
+            raise ValueError(f"--pose gives '{name}', a ball joint: --pose places hinges (deg)")
+        values[model.jnt_qposadr[j]] = math.radians(float(deg))
+        lines.append(f"joint `{name}` starts at {float(deg):.4g} deg (--pose; the rig's home)")
+    for name in _sources_first(list(coupled), coupled):
+        source, coef = coupled[name]
+        adr = model.jnt_qposadr[model.joint(name).id]
+        s = 0.0 if source is None else values[model.jnt_qposadr[model.joint(source).id]] - model.qpos0[model.jnt_qposadr[model.joint(source).id]]
+        values[adr] = model.qpos0[adr] + np.polynomial.polynomial.polyval(s, coef)
+    key = next((k for k in spec.keys if k.name == "home"), None) or spec.add_key()
+    key.name, key.qpos = "home", values
+    key.qvel, key.act, key.ctrl = [], [], []
+    return lines
+
+
+def _follows_kept(joint: str, couplings: Mapping, kept: Sequence[str]) -> bool:
+    """Whether a coupled joint's chain of sources ends at a kept joint."""
+    seen = set()
+    while joint in couplings and joint not in seen:
+        seen.add(joint)
+        joint = couplings[joint][0]
+        if joint is None:
+            return False
+    return joint in kept
+
+
 def _home(spec, model) -> np.ndarray:
     """The pose the model starts at: its ``home`` keyframe, else its reference pose."""
     key = next((k for k in spec.keys if k.name == "home"), None)
     return np.array(key.qpos, dtype=float) if key is not None and len(key.qpos) == model.nq else np.array(model.qpos0)
 
 
-def _weld(spec, welded: set[str], pose: Mapping[str, float]) -> list[str]:
-    """Weld the joints ``welded`` at their home values (or ``pose``, deg, for hinges) into their bodies."""
+def _weld(spec, welded: set[str], pose: Mapping[str, float], coupled: Mapping[str, tuple[str | None, np.ndarray]]) -> list[str]:
+    """Weld the joints ``welded`` at their home values (or ``pose``, deg, for hinges; a ``coupled`` one where its
+    source is welded, ``q0 + sum_k a_k (s - s0)^k``) into their bodies."""
     import mujoco
 
     model = spec.compile()
     home = _home(spec, model)
     values = home.copy()
     lines = []
-    for name in sorted(welded, key=lambda n: model.joint(n).id):
+    order = sorted(welded, key=lambda n: model.joint(n).id)
+    for name in [n for n in order if n not in coupled] + _sources_first([n for n in order if n in coupled], coupled):
         j = model.joint(name)
         adr, kind = int(model.jnt_qposadr[j.id]), int(model.jnt_type[j.id])
         if name in pose:
             if kind != mujoco.mjtJoint.mjJNT_HINGE:
                 raise ValueError(f"--pose gives '{name}', a ball joint: --pose places hinges (deg); a ball joint is welded at its home orientation")
             values[adr] = math.radians(float(pose[name]))
+        how = " (--pose)" if name in pose else " (home)"
+        if name in coupled:
+            source, coef = coupled[name]
+            s = 0.0 if source is None else values[model.jnt_qposadr[model.joint(source).id]] - model.qpos0[model.jnt_qposadr[model.joint(source).id]]
+            values[adr] = model.qpos0[adr] + np.polynomial.polynomial.polyval(s, coef)
+            how = f" (follows `{source}`)" if source else " (fixed by its coupling)"
         shown = f"{math.degrees(values[adr]):.4g} deg" if kind == mujoco.mjtJoint.mjJNT_HINGE else f"quaternion {np.round(values[adr : adr + 4], 4).tolist()}"
-        lines.append(f"joint `{name}` welded at {shown}" + (" (--pose)" if name in pose else " (home)"))
+        lines.append(f"joint `{name}` welded at {shown}{how}")
     for body in spec.bodies[1:]:
         if any(joint.name in welded for joint in body.joints):
             _weld_body(spec, model, body, welded, values)
@@ -101,6 +161,21 @@ def _weld(spec, welded: set[str], pose: Mapping[str, float]) -> list[str]:
         key.qvel, key.act, key.ctrl = [], [], []
     lines.insert(0, f"joints kept: {', '.join(f'`{n}`' for n in kept)}; every other joint welded (it moves no more)")
     return lines
+
+
+def _sources_first(names: Sequence[str], coupled: Mapping[str, tuple[str | None, np.ndarray]]) -> list[str]:
+    """Coupled joints ordered so that a source comes before the joints that follow it."""
+    out: list[str] = []
+
+    def visit(name: str, path: tuple[str, ...]) -> None:
+        if name in out or name not in names or name in path:  # a cycle is refused when the rig is read
+            return
+        visit(coupled[name][0] or "", (*path, name))
+        out.append(name)
+
+    for name in names:
+        visit(name, ())
+    return out
 
 
 def _pose_entries(model, joint: str) -> range:

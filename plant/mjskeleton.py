@@ -18,7 +18,7 @@ import numpy as np
 
 from . import quaternion as quat
 
-__all__ = ["MuJoCoSkeleton", "SkeletonTerms", "christoffel_coriolis"]
+__all__ = ["MuJoCoSkeleton", "SkeletonTerms", "christoffel_coriolis", "integrate_pose", "pose_difference"]
 
 #: Step (rad) of the central differences of ``H``: truncation ~1e-12, rounding ~1e-10 relative.
 DH_STEP = 1e-6
@@ -72,7 +72,7 @@ class MuJoCoSkeleton:
         self.n_pose, self.n_dof = rig.nq, rig.nv
         nv, m = rig.nv, rig.n_muscles
         # the kernel reads and writes these (their addresses taken once); terms() hands out copies
-        self._pose = np.zeros(rig.nq)
+        self._pose, self._rates = np.zeros(rig.nq), np.zeros(rig.nv)
         self._out = SkeletonTerms(np.zeros((nv, nv)), np.zeros((nv, nv, nv)), np.zeros(nv), np.zeros(m), np.zeros((m, nv)))
         self._scratch = (np.zeros(rig.nq), np.zeros((nv, nv)))
         self._pose_pointer = self._pose.ctypes.data
@@ -90,28 +90,41 @@ class MuJoCoSkeleton:
         return SkeletonTerms(*(a.copy() for a in self._out))
 
     def _forward(self, pose, q_dot=None) -> None:
-        d, mj = self.data, self._mujoco
-        d.qpos[:] = normalized_pose(self.rig, pose)
-        d.qvel[:] = 0.0 if q_dot is None else q_dot
+        """MuJoCo's state of ``pose`` and ``q_dot`` (coupled joints from their sources, ``msk_expand``), its kinematics."""
+        d, mj, k = self.data, self._mujoco, self.kernel
+        self._pose[:] = pose
+        self._rates[:] = 0.0 if q_dot is None else q_dot
+        k.lib.msk_expand(k.ref, self._pose_pointer, self._rates.ctypes.data if q_dot is not None else None)
         mj.mj_kinematics(self.model, d)
         mj.mj_comPos(self.model, d)
         mj.mj_tendon(self.model, d)
         mj.mj_makeM(self.model, d)
         mj.mj_comVel(self.model, d)
 
+    def posed(self, pose, q_dot=None):
+        """This skeleton's ``MjData`` at ``pose`` (and ``q_dot``): positions, frames and tendon paths
+        computed, coupled joints placed from their sources. Valid until the next call."""
+        self._forward(pose, q_dot)
+        return self.data
+
+    def _reduced(self, A: np.ndarray) -> np.ndarray:
+        """``A J`` (the last axis over MuJoCo's dofs to the rig's) with ``J = dq_MuJoCo/dq`` at the pose set."""
+        return A @ self.kernel.full[: self.model.nv * self.n_dof].reshape(self.model.nv, self.n_dof) if self.kernel.coupled else A
+
     def mass_matrix(self, pose) -> np.ndarray:
-        """``H(alpha)`` (kg m^2 for rotational dofs)."""
+        """``H(alpha)`` (kg m^2 for rotational dofs; ``J^T H_MuJoCo J`` on a coupled rig)."""
         self._forward(pose)
-        H = np.zeros((self.rig.nv, self.rig.nv))
+        H = np.zeros((self.model.nv, self.model.nv))
         self._mujoco.mj_fullM(self.model, self.data, H)
-        return H
+        return self._reduced(self._reduced(H).T).T if self.kernel.coupled else H
 
     def bias(self, pose, q_dot) -> np.ndarray:
-        """``C(alpha, q_dot) q_dot + tau_G(alpha)`` (N m) from MuJoCo's recursive Newton-Euler."""
+        """``C(alpha, q_dot) q_dot + tau_G(alpha)`` (N m) from MuJoCo's recursive Newton-Euler (on a
+        coupled rig with the coupled joints' acceleration ``s'' s_dot^2``, then ``J^T``)."""
         self._forward(pose, q_dot)
-        out = np.zeros(self.rig.nv)
-        self._mujoco.mj_rne(self.model, self.data, 0, out)
-        return out
+        out = np.zeros(self.model.nv)
+        self._mujoco.mj_rne(self.model, self.data, int(self.kernel.coupled), out)
+        return self._reduced(out)
 
     def gravity_torque(self, pose) -> np.ndarray:
         """``tau_G(alpha)`` (N m): the torque needed to hold the skeleton against gravity."""
@@ -130,10 +143,10 @@ class MuJoCoSkeleton:
     def muscle_jacobian(self, pose) -> np.ndarray:
         """``L = dl/dq`` (m/rad), shape (m, nv), from MuJoCo's sparse tendon Jacobian."""
         self._forward(pose)
-        L = np.zeros((self.rig.n_muscles, self.rig.nv))
+        L = np.zeros((self.rig.n_muscles, self.model.nv))
         m = self.model
         self._mujoco.mju_sparse2dense(L, self.data.ten_J, m.ten_J_rownnz, m.ten_J_rowadr, m.ten_J_colind)
-        return L
+        return self._reduced(L)
 
     def pose_map(self, pose) -> np.ndarray:
         """``A(alpha)`` of eq. 3, shape (nq, nv): ``alpha_dot = A q_dot``, block-diagonal (4x3 per ball, 1 per hinge)."""
@@ -165,10 +178,10 @@ class MuJoCoSkeleton:
         """World velocity Jacobians (k, 3, nv) of points fixed in ``body`` (rows, body frame): ``x_dot = J q_dot``."""
         world = self.point_positions(pose, body, points)
         b = self.model.body(body).id
-        out = np.zeros((len(world), 3, self.rig.nv))
+        out = np.zeros((len(world), 3, self.model.nv))
         for k, x in enumerate(world):
             self._mujoco.mj_jac(self.model, self.data, out[k], None, x, b)
-        return out
+        return self._reduced(out)
 
     def site_positions(self, pose) -> np.ndarray:
         """World positions (m) of every site, shape (nsite, 3)."""
@@ -176,10 +189,31 @@ class MuJoCoSkeleton:
         return np.array(self.data.site_xpos)
 
 
-def normalized_pose(rig, pose) -> np.ndarray:
-    """``pose`` with each ball quaternion normalised."""
-    q = np.array(pose, dtype=float)
+def integrate_pose(rig, pose: np.ndarray, dq: np.ndarray) -> None:
+    """``pose (+) dq`` in place: a hinge angle plus its entry, a ball turned by its body-frame rotation vector
+    (MuJoCo's ``mj_integratePos`` joint by joint, on the rig's independent joints)."""
+    import mujoco
+
     for j in rig.joints:
         if j.kind == "ball":
-            q[j.qpos : j.qpos + 4] /= np.linalg.norm(q[j.qpos : j.qpos + 4])
-    return q
+            q = pose[j.qpos : j.qpos + 4]
+            mujoco.mju_quatIntegrate(q, np.ascontiguousarray(dq[j.dof : j.dof + 3]), 1.0)
+            pose[j.qpos : j.qpos + 4] = q
+        else:
+            pose[j.qpos] += dq[j.dof]
+
+
+def pose_difference(rig, pose: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """``pose (-) reference`` (nv): the ``dq`` with ``reference (+) dq = pose`` (MuJoCo's ``mj_differentiatePos``
+    joint by joint, on the rig's independent joints)."""
+    import mujoco
+
+    dq = np.zeros(rig.nv)
+    for j in rig.joints:
+        if j.kind == "ball":
+            out = np.zeros(3)
+            mujoco.mju_subQuat(out, np.ascontiguousarray(pose[j.qpos : j.qpos + 4]), np.ascontiguousarray(reference[j.qpos : j.qpos + 4]))
+            dq[j.dof : j.dof + 3] = out
+        else:
+            dq[j.dof] = pose[j.qpos] - reference[j.qpos]
+    return dq

@@ -25,7 +25,14 @@ A rig file is an ordinary MJCF model:
 - **Assets**: meshes (and textures, height fields, skins) at paths inside the rig's folder are part
   of the rig (:attr:`Rig.assets`) and travel with it into its FMUs.
 
-Refused, with an error naming the file and the element: free and slide joints, equality
+- **Coupled joints**: a MuJoCo joint equality (``<equality><joint joint1="q" joint2="s"
+  polycoef="a0 a1 a2 a3 a4"/>``, ``q - q0 = sum_k a_k (s - s0)^k`` with ``q0``, ``s0`` the joints'
+  ``qpos0``; without ``joint2``, ``q`` fixed at ``q0 + a0``) makes ``q`` a function of ``s``: the
+  rig's pose, rates, ``H``, ``tau_G`` and ``L`` are in the independent joints only
+  (:attr:`Rig.couplings`, docs/model.md "Coupled joints"). Inactive equalities are ignored, as
+  MuJoCo does.
+
+Refused, with an error naming the file and the element: free and slide joints, other equality
 constraints, actuators, fixed tendons, tendon limits, ``<include>`` (a rig is one file), assets
 outside the rig's folder, and MuJoCo's own passive elements that would count twice (joint
 ``damping``, ``frictionloss``, ``stiffness``; tendon ``stiffness``, ``damping``,
@@ -47,7 +54,7 @@ import numpy as np
 from .names import name_unnamed
 from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, RK4_STABILITY_LIMIT, MotorDrive, MuscleParameters, RigParameters, check_range, check_tendon_friction, parallel_axis
 
-__all__ = ["RIGS", "Joint", "Rig", "RigFileError", "load_rig", "stable_substeps"]
+__all__ = ["RIGS", "Coupling", "Joint", "Rig", "RigFileError", "load_rig", "stable_substeps"]
 
 #: The rigs shipped with the package, by name.
 RIGS = {"paper": Path(__file__).with_name("rigs") / "paper.xml", "arm": Path(__file__).with_name("rigs") / "arm.xml"}
@@ -67,7 +74,9 @@ class RigFileError(ValueError):
 class Joint:
     """One joint of a rig: ``kind`` ``"ball"`` (4 pose entries, 3 body-frame rates) or ``"hinge"`` (1, 1).
 
-    ``qpos`` and ``dof`` are the first indices of the joint in the pose and velocity vectors.
+    ``qpos`` and ``dof`` are the first indices of the joint in the pose and velocity vectors;
+    ``id``, ``mj_qpos`` and ``mj_dof`` its index and addresses in MuJoCo's model (-1: unknown), which
+    differ from the rig's where coupled joints (:class:`Coupling`) precede it.
     """
 
     name: str
@@ -75,6 +84,9 @@ class Joint:
     qpos: int
     dof: int
     body: str
+    id: int = -1
+    mj_qpos: int = -1
+    mj_dof: int = -1
 
     @property
     def nq(self) -> int:
@@ -83,6 +95,26 @@ class Joint:
     @property
     def nv(self) -> int:
         return 3 if self.kind == "ball" else 1
+
+
+@dataclass(frozen=True)
+class Coupling:
+    """A hinge that follows another (MuJoCo's joint equality): ``q = q0 + sum_k a_k (s - s0)^k``.
+
+    ``source`` is the hinge ``s`` it follows (None: ``q`` is fixed at ``q0 + a0``); ``qpos``, ``dof``
+    and ``source_qpos``, ``source_dof`` are MuJoCo's addresses (-1 for no source).
+    """
+
+    joint: str
+    source: str | None
+    q0: float
+    s0: float
+    coefficients: tuple[float, ...]
+    qpos: int
+    dof: int
+    source_qpos: int
+    source_dof: int
+    constraint: str
 
 
 class Rig:
@@ -101,7 +133,9 @@ class Rig:
         The file it was read from.
     model : mujoco.MjModel
     joints : tuple of Joint
-        In MuJoCo's order (the order of ``qpos`` and ``qvel``).
+        The independent joints in MuJoCo's order (the order of ``qpos`` and ``qvel`` without couplings).
+    couplings : tuple of Coupling
+        The joints that follow others (a source before what it drives); not part of the pose.
     muscle_names : tuple of str
         Tendon names in file order (unnamed tendons are ``muscle<i>``).
     muscle : dict of str to ndarray (m,)
@@ -143,7 +177,7 @@ class Rig:
             digest.update(relative.encode())
             digest.update(data)
         self.digest = digest.hexdigest()
-        self.joints = _joints(model)
+        self.joints, self.couplings = _layout(model)
         self.muscle_names = tuple(model.tendon(i).name for i in range(model.ntendon))
         self.muscle = {k: _frozen(muscle[k]) for k in MUSCLE_FIELDS}
         self.joint_friction = {k: _frozen(joint_friction[k]) for k in JOINT_FRICTION_FIELDS}
@@ -158,13 +192,13 @@ class Rig:
 
     @property
     def nq(self) -> int:
-        """Size of the pose vector ``alpha``."""
-        return int(self.model.nq)
+        """Size of the pose vector ``alpha`` (the independent joints': MuJoCo's ``nq`` without couplings)."""
+        return sum(j.nq for j in self.joints)
 
     @property
     def nv(self) -> int:
-        """Number of skeletal degrees of freedom ``n`` (size of ``q_dot``)."""
-        return int(self.model.nv)
+        """Number of skeletal degrees of freedom ``n`` (size of ``q_dot``; MuJoCo's ``nv`` without couplings)."""
+        return sum(j.nv for j in self.joints)
 
     @property
     def n_muscles(self) -> int:
@@ -196,7 +230,7 @@ class Rig:
         """Each joint's range (rad) from the file, or None: a hinge's ``(lower, upper)`` angle, a
         ball's ``(0, largest rotation from the zero pose)``. The workspace, not a limit."""
         m = self.model
-        return {j.name: (float(m.jnt_range[k][0]), float(m.jnt_range[k][1])) if m.jnt_limited[k] else None for k, j in enumerate(self.joints)}
+        return {j.name: (float(m.jnt_range[j.id][0]), float(m.jnt_range[j.id][1])) if m.jnt_limited[j.id] else None for j in self.joints}
 
     @property
     def drive(self) -> MotorDrive:
@@ -407,10 +441,58 @@ def _broadcast(name: str, value, n: int, labels, what: str) -> np.ndarray:
     return np.array([check_range(f"{name} of {label}", v, info["range"], info["unit"]) for label, v in zip(labels, values)])
 
 
-def _joints(model) -> tuple[Joint, ...]:
-    return tuple(
-        Joint(model.joint(j).name, _JOINT_TYPES[int(model.jnt_type[j])], int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j]), model.body(int(model.jnt_bodyid[j])).name) for j in range(model.njnt)
-    )
+_EQ_JOINT = 2  # mjtEq: a joint equality
+
+
+def _layout(model, source: str = "") -> tuple[tuple[Joint, ...], tuple[Coupling, ...]]:
+    """The independent joints (MuJoCo's order, the rig's addresses) and the couplings (a source before
+    what it drives) of a model; refuses a joint coupled twice or a cycle of couplings."""
+    name = lambda j: model.joint(j).name or f"#{j + 1}"  # noqa: E731
+    driven: dict[int, tuple[int, int]] = {}  # coupled joint id -> (source id or -1, equality id)
+    for e in range(model.neq):
+        if model.eq_type[e] != _EQ_JOINT or not model.eq_active0[e]:
+            continue
+        q, src = int(model.eq_obj1id[e]), int(model.eq_obj2id[e])
+        label = model.eq(e).name or f"#{e + 1}"
+        if q in driven:
+            raise _refuse(source, f"joint '{name(q)}' is coupled twice (equalities '{model.eq(driven[q][1]).name or driven[q][1] + 1}' and '{label}'); a joint follows one source")
+        driven[q] = (src, e)
+    order: list[int] = []
+
+    def visit(j: int, path: tuple[int, ...]) -> None:
+        if j in order or j not in driven:
+            return
+        if j in path:
+            raise _refuse(source, f"the joint couplings form a cycle ({' -> '.join(name(k) for k in (*path[path.index(j) :], j))}); one joint of it must be free")
+        visit(driven[j][0], (*path, j))
+        order.append(j)
+
+    for j in sorted(driven):
+        visit(j, ())
+    joints, qpos, dof = [], 0, 0
+    for j in range(model.njnt):
+        if j in driven:
+            continue
+        kind = _JOINT_TYPES[int(model.jnt_type[j])]
+        joints.append(Joint(model.joint(j).name, kind, qpos, dof, model.body(int(model.jnt_bodyid[j])).name, j, int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j])))
+        qpos, dof = qpos + (4 if kind == "ball" else 1), dof + (3 if kind == "ball" else 1)
+    couplings = []
+    for q in order:
+        src, e = driven[q]
+        couplings.append(
+            Coupling(
+                name(q), name(src) if src >= 0 else None, float(model.qpos0[model.jnt_qposadr[q]]), float(model.qpos0[model.jnt_qposadr[src]]) if src >= 0 else 0.0,
+                tuple(float(a) for a in model.eq_data[e][:5]), int(model.jnt_qposadr[q]), int(model.jnt_dofadr[q]),
+                int(model.jnt_qposadr[src]) if src >= 0 else -1, int(model.jnt_dofadr[src]) if src >= 0 else -1, model.eq(e).name or f"#{e + 1}",
+            )
+        )  # fmt: skip
+    return tuple(joints), tuple(couplings)
+
+
+def _independent(joints, qpos) -> np.ndarray:
+    """The rig's pose (its independent ``joints``) of a MuJoCo ``qpos`` of its model."""
+    qpos = np.asarray(qpos, dtype=float)
+    return np.concatenate([qpos[j.mj_qpos : j.mj_qpos + j.nq] for j in joints]) if joints else np.zeros(0)
 
 
 def _refuse(source: str, message: str, hint: bool = False) -> RigFileError:
@@ -440,8 +522,10 @@ def _validate_model(model, source: str) -> None:
     for b in range(1, model.nbody):
         if model.body_dofnum[b] > 0 and model.body_mass[b] <= 0.0:
             raise _refuse(source, f"body '{model.body(b).name}' moves but has no mass; give it an <inertial> or a geom with mass")
-    if model.neq:
-        raise _refuse(source, f"equality constraint '{model.eq(0).name or '#1'}' found; a rig has no equality constraints")
+    for e in range(model.neq):
+        if model.eq_type[e] != _EQ_JOINT:
+            raise _refuse(source, f"equality constraint '{model.eq(e).name or f'#{e + 1}'}' is not a joint equality; a rig's only constraints are joint couplings")
+    _layout(model, source)
     if model.nu:
         raise _refuse(source, f"actuator '{model.actuator(0).name or '#1'}' found; the muscles are the rig's only actuators (spatial tendons)", hint=True)
     if model.ntendon == 0:
@@ -500,7 +584,7 @@ def _overrides(model, source: str, muscle_names, joints) -> tuple[dict[str, np.n
     """Parameters of the file: reference defaults, then ``msk:NAME``, then ``msk:NAME:ELEMENT``."""
     info = RigParameters.field_info()
     default = RigParameters()
-    m, nv = model.ntendon, model.nv
+    m, nv = model.ntendon, sum(j.nv for j in joints)
     muscle = {k: np.full(m, float(getattr(default, k))) for k in MUSCLE_FIELDS}
     friction = {k: np.full(nv, float(getattr(default, k))) for k in JOINT_FRICTION_FIELDS}
     tendon: dict[str, Any] = {"tendon_friction": default.tendon_friction, "l_dot_eps": default.l_dot_eps}
@@ -585,11 +669,12 @@ def load_rig(rig: str | Path | Rig, check_home: bool = True) -> Rig:
             raise _refuse(source, "includes other files (<include>); a rig is one MJCF file", hint=True) from None
         raise _refuse(source, f"not a valid MJCF model: {_first_line(error)}") from None
     _validate_model(model, source)
-    joints = _joints(model)
+    joints, _ = _layout(model, source)
     muscle_names = tuple(model.tendon(i).name for i in range(model.ntendon))
     muscle, friction, tendon = _overrides(model, source, muscle_names, joints)
     key = next((k for k in range(model.nkey) if model.key(k).name == "home"), None)
     home = np.array(model.key_qpos[key]) if key is not None else np.array(model.qpos0)
+    home = _independent(joints, home)
     name = _model_name(model)
     loaded = Rig(model, name=path.stem if name in ("", "MuJoCo Model") else name, path=path, text=text, muscle=muscle, joint_friction=friction, home=home, assets=assets, **tendon)
     if check_home:

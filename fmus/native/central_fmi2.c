@@ -20,6 +20,10 @@
 #include "rig_fmu.h"
 #include "central_layout.h"
 
+/* the rig's skeleton: its independent joints and its couplings (fmus/native.py, plant.compiled.coupling_tables) */
+static const int JOINT_TABLE[] = MSK_JOINT_TABLE, MJ_JOINTS[] = MSK_MJ_JOINTS, COUPLE[] = MSK_COUPLE;
+static const double COEF[] = MSK_COEF;
+
 #if MSK_LAW == MSK_LAW_ADSC
 #define NJF MSK_NJF
 #define NMF MSK_NMF
@@ -45,6 +49,7 @@ typedef struct {
     mjData *data;
     snapshot s;
     int joints[3 * (MSK_NQ + 1)], njoint;
+    double full[MSK_COUPLED_SCRATCH]; /* the kernel's scratch of a rig with coupled joints */
     msk_plant skeleton;
     msk_central law;
     double K[MSK_NM], f_min[MSK_NM], gains[MSK_GAINS];
@@ -121,7 +126,8 @@ static int start(msk_instance *base, int quiet)
     if (!failed) failed = read_gains(c, fmi2Error);
     if (!failed) {
         for (int i = 0; i < MSK_NM; i++) c->K[i] = raw[MSK_F_K][i], c->f_min[i] = raw[MSK_F_F_MIN][i];
-        c->skeleton = (msk_plant){.model = c->model, .data = c->data, .nq = MSK_NQ, .nv = MSK_NV, .m = MSK_NM, .njoint = c->njoint, .joints = c->joints}; /* the skeleton's fields only */
+        c->skeleton = (msk_plant){.model = c->model, .data = c->data, .nq = MSK_NQ, .nv = MSK_NV, .m = MSK_NM, .njoint = c->njoint, .joints = c->joints, /* the skeleton's fields only */
+                                  .ncouple = MSK_NCOUPLE, .mj_joints = MJ_JOINTS, .couple = COUPLE, .coef = COEF, .full = c->full};
         msk_central *law = &c->law;
         law->skeleton = &c->skeleton, law->K = c->K, law->f_min = c->f_min, law->dh_step = MSK_DH_STEP;
         law->n_jf = NJF, law->n_mf = NMF, law->c_jf = network[0], law->w_jf = network[1], law->c_mf = network[2], law->w_mf = network[3];
@@ -165,8 +171,8 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
     c->pristine = model;
     c->model = mj_copyModel(NULL, model);
     c->data = mj_makeData(model);
-    for (int r = 0; r < model->njnt; r++) c->joints[3 * r] = model->jnt_type[r], c->joints[3 * r + 1] = model->jnt_qposadr[r], c->joints[3 * r + 2] = model->jnt_dofadr[r];
-    c->njoint = model->njnt;
+    memcpy(c->joints, JOINT_TABLE, sizeof JOINT_TABLE);
+    c->njoint = MSK_NJOINT;
     c->work = calloc(msk_central_work_size(MSK_NQ, MSK_NV, MSK_NM, NJF, NMF), sizeof(double));
     bind(c);
     return c;

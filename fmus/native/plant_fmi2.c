@@ -24,6 +24,10 @@
 #include "rig_fmu.h"
 #include "plant_layout.h"
 
+/* the rig's skeleton: its independent joints and its couplings (fmus/native.py, plant.compiled.coupling_tables) */
+static const int JOINT_TABLE[] = MSK_JOINT_TABLE, MJ_JOINTS[] = MSK_MJ_JOINTS, COUPLE[] = MSK_COUPLE;
+static const double COEF[] = MSK_COEF;
+
 #define RK4_STABILITY_LIMIT 2.78
 #define DEFAULT_STEP 1e-3
 #define DH_STEP 1e-6
@@ -48,6 +52,7 @@ typedef struct {
     snapshot s;
     /* derived at initialisation */
     int joints[3 * (MSK_NQ + 1)], njoint;
+    double full[MSK_COUPLED_SCRATCH]; /* the kernel's scratch of a rig with coupled joints */
     double mus[MSK_MUSCLE_ROWS * MSK_NM], fr[MSK_FRICTION_ROWS * MSK_NV], l_rest[MSK_NM];
     double f[MSK_NM], l[MSK_NM], L[MSK_NM * MSK_NV], torque[MSK_NV], acc[MSK_NV], work[6 * N_STATE], x_next[N_STATE];
     double measured[MSK_NQ + MSK_NV + 2 * MSK_NM], draw[2 * MSK_NV + 2 * MSK_NM], voltage_noise;
@@ -77,7 +82,8 @@ static int initialise(instance *c)
     if (apply_rig(c, raw, friction)) return 1;
     mjModel *m = c->model;
     msk_plant *p = &c->plant;
-    *p = (msk_plant){m, c->data, MSK_NQ, MSK_NV, MSK_NM, c->njoint, c->joints, c->mus, c->fr, c->l_rest, c->s.active, c->f, c->l, c->L, c->torque, c->acc, c->work, c->x_next, c->s.v_prev, c->s.stats};
+    *p = (msk_plant){m, c->data, MSK_NQ, MSK_NV, MSK_NM, c->njoint, c->joints, c->mus, c->fr, c->l_rest, c->s.active, c->f, c->l, c->L, c->torque, c->acc, c->work, c->x_next, c->s.v_prev, c->s.stats,
+                     MSK_NCOUPLE, MJ_JOINTS, COUPLE, COEF, c->full};
     /* integer parameters */
     int tendon = (int)msk_role_value(&c->base, MSK_ROLE_TENDON_FRICTION, 0), mode = (int)msk_role_value(&c->base, MSK_ROLE_FAIL_MODE, 0);
     double seed = msk_role_value(&c->base, MSK_ROLE_NOISE_SEED, 0);
@@ -224,10 +230,8 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
     c->pristine = model;
     c->model = mj_copyModel(NULL, model);
     c->data = mj_makeData(model);
-    for (int r = 0; r < model->njnt; r++) {
-        c->joints[3 * r] = model->jnt_type[r], c->joints[3 * r + 1] = model->jnt_qposadr[r], c->joints[3 * r + 2] = model->jnt_dofadr[r];
-    }
-    c->njoint = model->njnt;
+    memcpy(c->joints, JOINT_TABLE, sizeof JOINT_TABLE);
+    c->njoint = MSK_NJOINT;
     bind_outputs(c);
     return c;
 }

@@ -23,40 +23,162 @@ static double friction(const msk_plant *p, double w, int j)
 
 /* Fraction of muscle i's force that reaches the skeleton (eq. 58): 1 - mu_c (loss), or
  * 1 + mu_c tanh(l_dot / l_dot_eps) with l_dot = L_i q_dot (coulomb: against the sliding). */
-static double transmission(const msk_plant *p, int i, const double *qvel)
+static double transmission(const msk_plant *p, int i, const double *q_dot)
 {
     if (MUS(p, MSK_TENDON_MODE, i) == 1.0) return 1.0 - MUS(p, MSK_MU_C, i);
     double l_dot = 0.0;
-    for (int j = 0; j < p->nv; j++) l_dot += p->L[i * p->nv + j] * qvel[j];
+    for (int j = 0; j < p->nv; j++) l_dot += p->L[i * p->nv + j] * q_dot[j];
     return 1.0 + MUS(p, MSK_MU_C, i) * tanh(l_dot / MUS(p, MSK_L_DOT_EPS, i));
 }
 
-/* Copy the pose part of x into MuJoCo's qpos, ball quaternions normalised. */
+/* A coupled joint's angle offset sum_k a_k u^k at u = s - s0, with its first and second derivatives. */
+static double coupling(const double *coef, double u, double *d1, double *d2)
+{
+    const double *a = coef + 2;
+    *d1 = a[1] + u * (2.0 * a[2] + u * (3.0 * a[3] + u * 4.0 * a[4]));
+    *d2 = 2.0 * a[2] + u * (6.0 * a[3] + u * 12.0 * a[4]);
+    return a[0] + u * (a[1] + u * (a[2] + u * (a[3] + u * a[4])));
+}
+
+/* MuJoCo's address of joint r's first qpos (k = 0) or dof (k = 1) entry. */
+static int mj_address(const msk_plant *p, int r, int k) { return p->ncouple ? p->mj_joints[2 * r + k] : p->joints[3 * r + 1 + k]; }
+
+/* Copy the pose part of x into MuJoCo's qpos, ball quaternions normalised; coupled joints from their
+ * sources, and (coupled) J = dq_MuJoCo/dq into p->full. */
 static void set_pose(const msk_plant *p, const double *x)
 {
     double *qpos = p->data->qpos;
     for (int r = 0; r < p->njoint; r++) {
-        int a = p->joints[3 * r + 1];
+        int a = p->joints[3 * r + 1], A = mj_address(p, r, 0);
         if (p->joints[3 * r] == MSK_BALL) {
             double n = sqrt(x[a] * x[a] + x[a + 1] * x[a + 1] + x[a + 2] * x[a + 2] + x[a + 3] * x[a + 3]);
-            for (int k = 0; k < 4; k++) qpos[a + k] = x[a + k] / n;
+            for (int k = 0; k < 4; k++) qpos[A + k] = x[a + k] / n;
         } else {
-            qpos[a] = x[a];
+            qpos[A] = x[a];
         }
+    }
+    if (!p->ncouple) return;
+    const int nv = p->nv, nvf = p->model->nv;
+    double *J = p->full;
+    for (int i = 0; i < nvf * nv; i++) J[i] = 0.0;
+    for (int r = 0; r < p->njoint; r++) {
+        int b = p->joints[3 * r + 2], B = mj_address(p, r, 1);
+        for (int k = 0; k < (p->joints[3 * r] == MSK_BALL ? 3 : 1); k++) J[(B + k) * nv + b + k] = 1.0;
+    }
+    for (int c = 0; c < p->ncouple; c++) {
+        const int *e = p->couple + 4 * c;
+        const double *coef = p->coef + 7 * c;
+        double d1, d2;
+        qpos[e[0]] = coef[0] + coupling(coef, e[2] < 0 ? 0.0 : qpos[e[2]] - coef[1], &d1, &d2);
+        for (int j = 0; j < nv; j++) J[e[1] * nv + j] = e[3] < 0 ? 0.0 : d1 * J[e[3] * nv + j];
     }
 }
 
-/* Tendon lengths and the dense muscle Jacobian L = dl/dq from MuJoCo's sparse ten_J. */
+/* MuJoCo's qvel and qacc (the coupled joints' acceleration at zero independent acceleration) of the
+ * independent rates q_dot (NULL: at rest), at the pose set. */
+static void set_rates(const msk_plant *p, const double *q_dot)
+{
+    const int nvf = p->model->nv;
+    double *qvel = p->data->qvel, *qacc = p->data->qacc;
+    for (int j = 0; j < nvf; j++) qvel[j] = qacc[j] = 0.0;
+    if (!q_dot) return;
+    if (!p->ncouple) {
+        for (int j = 0; j < nvf; j++) qvel[j] = q_dot[j];
+        return;
+    }
+    const double *J = p->full;
+    for (int i = 0; i < nvf; i++)
+        for (int j = 0; j < p->nv; j++) qvel[i] += J[i * p->nv + j] * q_dot[j];
+    for (int c = 0; c < p->ncouple; c++) { /* q = s(q_src): q'' = s' q_src'' + s'' q_src'^2 */
+        const int *e = p->couple + 4 * c;
+        if (e[2] < 0) continue;
+        double d1, d2;
+        coupling(p->coef + 7 * c, p->data->qpos[e[2]] - p->coef[7 * c + 1], &d1, &d2);
+        qacc[e[1]] = d2 * qvel[e[3]] * qvel[e[3]] + d1 * qacc[e[3]];
+    }
+}
+
+size_t msk_coupled_work_size(int nvf, int nv, int m) { return (size_t)MSK_COUPLED_WORK(nvf, nv, m); }
+
+void msk_expand(const msk_plant *p, const double *alpha, const double *q_dot)
+{
+    set_pose(p, alpha);
+    set_rates(p, q_dot);
+}
+
+/* out (rows x nv) = A (rows x nvf) J, with the coupled rig's J. */
+static void times_jacobian(const msk_plant *p, int rows, const double *A, double *out)
+{
+    const int nv = p->nv, nvf = p->model->nv;
+    for (int i = 0; i < rows * nv; i++) out[i] = 0.0;
+    for (int i = 0; i < rows; i++)
+        for (int k = 0; k < nvf; k++) {
+            double a = A[i * nvf + k];
+            if (a != 0.0)
+                for (int j = 0; j < nv; j++) out[i * nv + j] += a * p->full[k * nv + j];
+        }
+}
+
+/* out (nv) = J^T v (nvf), with the coupled rig's J. */
+static void jacobian_transpose_times(const msk_plant *p, const double *v, double *out)
+{
+    const int nv = p->nv, nvf = p->model->nv;
+    for (int j = 0; j < nv; j++) out[j] = 0.0;
+    for (int k = 0; k < nvf; k++)
+        for (int j = 0; j < nv; j++) out[j] += p->full[k * nv + j] * v[k];
+}
+
+/* The coupled rig's scratch (MSK_COUPLED_WORK): J, MuJoCo's H, H J, L over MuJoCo's dofs, a bias, the reduced H. */
+typedef struct {
+    double *J, *Hf, *HJ, *Lf, *bias, *H;
+} coupled_work;
+
+static coupled_work coupled_scratch(const msk_plant *p)
+{
+    const int nv = p->nv, nvf = p->model->nv;
+    coupled_work w;
+    w.J = p->full, w.Hf = w.J + nvf * nv, w.HJ = w.Hf + nvf * nvf, w.Lf = w.HJ + nvf * nv, w.bias = w.Lf + p->m * nvf, w.H = w.bias + nvf;
+    return w;
+}
+
+/* The reduced mass matrix H = J^T H_MuJoCo J (nv x nv) of a coupled rig, from MuJoCo's M at the current pose. */
+static void reduced_mass_matrix(const msk_plant *p, double *H)
+{
+    const int nv = p->nv, nvf = p->model->nv;
+    coupled_work w = coupled_scratch(p);
+    mj_fullM(p->model, p->data, w.Hf);
+    for (int k = 0; k < nvf; k++) {
+        for (int j = 0; j < nv; j++) w.HJ[k * nv + j] = 0.0;
+        for (int l = 0; l < nvf; l++) {
+            double h = w.Hf[k * nvf + l];
+            if (h != 0.0)
+                for (int j = 0; j < nv; j++) w.HJ[k * nv + j] += h * w.J[l * nv + j];
+        }
+    }
+    for (int i = 0; i < nv * nv; i++) H[i] = 0.0;
+    for (int k = 0; k < nvf; k++)
+        for (int a = 0; a < nv; a++) {
+            double j = w.J[k * nv + a];
+            if (j != 0.0)
+                for (int b = 0; b < nv; b++) H[a * nv + b] += j * w.HJ[k * nv + b];
+        }
+}
+
+/* Tendon lengths and the dense muscle Jacobian L = dl/dq from MuJoCo's sparse ten_J (coupled: over
+ * MuJoCo's dofs, then times J). */
 static void tendons(const msk_plant *p, double *l, double *L)
 {
     const mjModel *m = p->model;
     const mjData *d = p->data;
+    const int width = m->nv;
+    double *dense = p->ncouple ? coupled_scratch(p).Lf : L;
     for (int i = 0; i < p->m; i++) {
         l[i] = d->ten_length[i];
-        for (int j = 0; j < p->nv; j++) L[i * p->nv + j] = 0.0;
+        for (int j = 0; j < width; j++) dense[i * width + j] = 0.0;
         int a = m->ten_J_rowadr[i];
-        for (int k = 0; k < m->ten_J_rownnz[i]; k++) L[i * p->nv + m->ten_J_colind[a + k]] = d->ten_J[a + k];
+        for (int k = 0; k < m->ten_J_rownnz[i]; k++) dense[i * width + m->ten_J_colind[a + k]] = d->ten_J[a + k];
     }
+    if (p->ncouple) times_jacobian(p, p->m, dense, L);
 }
 
 void msk_muscle_state(const msk_plant *p, const double *x)
@@ -70,22 +192,53 @@ void msk_muscle_state(const msk_plant *p, const double *x)
     for (int i = 0; i < p->m; i++) p->f[i] = p->active[i] * spring(p, p->l[i] + MUS(p, MSK_R_S, i) * x[theta + i] - p->l_rest[i], i);
 }
 
+/* The skeleton's acceleration (into p->acc) of a coupled rig at the pose set, under the joint torques
+ * `torque` (friction and muscles, overwritten): H acc = torque - J^T (C_MuJoCo J q_dot + tau_G +
+ * H_MuJoCo q_ddot0), the chain rule's q_ddot0 = s'' s_dot^2 through MuJoCo's recursive Newton-Euler. */
+static void coupled_acceleration(const msk_plant *p, const double *q_dot, double *torque)
+{
+    coupled_work w = coupled_scratch(p);
+    set_rates(p, q_dot);
+    mj_makeM(p->model, p->data);
+    reduced_mass_matrix(p, w.H);
+    mj_comVel(p->model, p->data);
+    mj_rne(p->model, p->data, 1, w.bias);
+    for (int j = 0; j < p->nv; j++) {
+        double s = 0.0;
+        for (int k = 0; k < p->model->nv; k++) s += w.J[k * p->nv + j] * w.bias[k];
+        torque[j] -= s;
+    }
+    msk_cholesky(p->nv, w.H);
+    msk_cholesky_solve(p->nv, w.H, torque);
+    memcpy(p->acc, torque, p->nv * sizeof(double));
+}
+
 void msk_derivative(const msk_plant *p, const double *x, const double *v, double *dx)
 {
     const int nq = p->nq, nv = p->nv, m = p->m;
-    double *qvel = p->data->qvel, *torque = p->torque;
+    const double *q_dot = x + nq;
+    double *torque = p->torque;
     msk_muscle_state(p, x);
-    for (int j = 0; j < nv; j++) qvel[j] = x[nq + j];
-    mj_makeM(p->model, p->data);
-    mj_factorM(p->model, p->data);
-    mj_comVel(p->model, p->data);
-    mj_rne(p->model, p->data, 0, torque); /* torque <- C q_dot + tau_G */
-    for (int j = 0; j < nv; j++) torque[j] = -torque[j] - friction(p, qvel[j], j);
+    if (!p->ncouple) {
+        double *qvel = p->data->qvel;
+        for (int j = 0; j < nv; j++) qvel[j] = q_dot[j];
+        mj_makeM(p->model, p->data);
+        mj_factorM(p->model, p->data);
+        mj_comVel(p->model, p->data);
+        mj_rne(p->model, p->data, 0, torque); /* torque <- C q_dot + tau_G */
+        for (int j = 0; j < nv; j++) torque[j] = -torque[j];
+    } else {
+        for (int j = 0; j < nv; j++) torque[j] = 0.0;
+    }
+    for (int j = 0; j < nv; j++) torque[j] -= friction(p, q_dot[j], j);
     for (int i = 0; i < m; i++) {
-        double f_link = transmission(p, i, qvel) * p->f[i];
+        double f_link = transmission(p, i, q_dot) * p->f[i];
         for (int j = 0; j < nv; j++) torque[j] -= p->L[i * nv + j] * f_link;
     }
-    mj_solveM(p->model, p->data, p->acc, torque, 1);
+    if (!p->ncouple)
+        mj_solveM(p->model, p->data, p->acc, torque, 1);
+    else
+        coupled_acceleration(p, q_dot, torque);
     for (int j = 0; j < nv; j++) dx[nq + j] = p->acc[j];
     for (int r = 0; r < p->njoint; r++) {
         int a = p->joints[3 * r + 1], b = p->joints[3 * r + 2];
@@ -198,7 +351,10 @@ static void mass_matrix(const msk_plant *p, const double *pose, double *H)
     mj_kinematics(p->model, p->data);
     mj_comPos(p->model, p->data);
     mj_makeM(p->model, p->data);
-    mj_fullM(p->model, p->data, H);
+    if (p->ncouple)
+        reduced_mass_matrix(p, H);
+    else
+        mj_fullM(p->model, p->data, H);
 }
 
 void msk_model_terms(const msk_plant *p, const double *pose, double eps, double *H, double *dH, double *tau_G, double *l, double *L, double *scratch, double *Hs)
@@ -214,9 +370,15 @@ void msk_model_terms(const msk_plant *p, const double *pose, double eps, double 
     mass_matrix(p, pose, H);
     mj_tendon(p->model, p->data);
     tendons(p, l, L);
-    for (int j = 0; j < nv; j++) p->data->qvel[j] = 0.0;
+    set_rates(p, NULL);
     mj_comVel(p->model, p->data);
-    mj_rne(p->model, p->data, 0, tau_G);
+    if (p->ncouple) { /* tau_G = J^T tau_G_MuJoCo */
+        double *bias = coupled_scratch(p).bias;
+        mj_rne(p->model, p->data, 0, bias);
+        jacobian_transpose_times(p, bias, tau_G);
+    } else {
+        mj_rne(p->model, p->data, 0, tau_G);
+    }
 }
 
 /* -- the static pretension (eq. 14) ---------------------------------------------------------- */

@@ -46,7 +46,25 @@ typedef struct {
     double *x_next;      /* nq + nv + 2m scratch */
     double *v_prev;      /* m: previous applied voltages */
     double *stats;       /* 3: sum of squared voltage changes, count, has previous */
+    /* Joint couplings (docs/model.md, "Coupled joints"): the state holds the independent joints only,
+     * each coupled joint follows its source, q = q0 + sum_k a_k (s - s0)^k. ncouple 0: none, and
+     * MuJoCo's vectors are the state's (the fields below unused, may be NULL). */
+    int ncouple;
+    const int *mj_joints; /* njoint x 2: the joint's qpos and dof address in MuJoCo's vectors */
+    const int *couple;    /* ncouple x 4, a source before what it drives: the coupled joint's qpos and dof address, its
+                           * source's qpos and dof address, in MuJoCo's vectors (source -1: fixed at q0 + a0) */
+    const double *coef;   /* ncouple x 7: q0, s0, a0 ... a4 */
+    double *full;         /* MSK_COUPLED_WORK(model->nv, nv, m) scratch */
 } msk_plant;
+
+/* Scratch of a coupled rig (doubles): J and H J (nvf x nv each), H of MuJoCo's dofs, L over them, a bias, the reduced H. */
+#define MSK_COUPLED_WORK(nvf, nv, m) (2 * (nvf) * (nv) + (nvf) * (nvf) + (m) * (nvf) + (nvf) + (nv) * (nv))
+size_t msk_coupled_work_size(int nvf, int nv, int m);
+
+/* MuJoCo's qpos, qvel and qacc (and, coupled, J = dq_MuJoCo/dq in p->full) of the pose alpha and the rates
+ * q_dot (NULL: at rest) of the independent joints: qacc is the coupled joints' acceleration at zero
+ * independent acceleration, s'' q_dot^2 by the chain rule (0 without couplings). */
+void msk_expand(const msk_plant *p, const double *alpha, const double *q_dot);
 
 /* Lengths l, forces f and Jacobian L of state x (the pose part is enough). */
 void msk_muscle_state(const msk_plant *p, const double *x);

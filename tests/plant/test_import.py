@@ -125,7 +125,7 @@ def _write(path: Path, body: str, extra: str = "") -> Path:
     [
         ('<freejoint name="float"/>', "", r"joint 'float' is a free joint"),
         ('<joint name="j" type="slide" axis="1 0 0"/>', "", r"joint 'j' is a slide joint"),
-        ('<joint name="j" type="hinge" axis="0 1 0"/>', '<equality><joint name="tie" joint1="j"/></equality>', r"equality constraint 'tie'"),
+        ('<joint name="j" type="hinge" axis="0 1 0"/>', '<equality><connect name="tie" body1="link" anchor="0 0 0.2"/></equality>', r"equality constraint 'tie' is a connect constraint"),
         ('<joint name="j" type="hinge" axis="0 1 0"/>', '<actuator><motor name="m" joint="j"/></actuator>', r"actuator 'm' acts on the joint 'j'"),
         ('<joint name="j" type="hinge" axis="0 1 0"/>', '<asset><mesh name="gone" file="nowhere.stl"/></asset>', r"mesh 'gone': file .*nowhere.stl not found"),
     ],
@@ -242,7 +242,6 @@ def test_a_part_of_a_model_moves_as_the_whole_model_with_the_other_joints_held(t
     "options, message",
     [
         ({"joints": ["IFmcp", "nail"]}, r"--joints names 'nail', which the model does not have; its joints: IFadb, IFmcp, IFpip, IFdip"),
-        ({"joints": ["IFmcp"], "pose": {"IFmcp": 10.0}}, r"--pose gives 'IFmcp', a kept joint"),
         ({"joints": ["IFmcp"], "muscles": ["extn", "tendon9"]}, r"--muscles names 'tendon9'"),
     ],
 )
