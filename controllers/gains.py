@@ -144,7 +144,8 @@ def rig_gains(rig) -> RigGains:
         if scales.transmission <= 0.0:
             raise ValueError(f"rig '{rig.name}': no muscle moves any joint along the default trajectory (the muscle Jacobian L is zero); gains cannot be derived")
         p = paper.gains.scales
-        cfc, adaptive = CFCGains(), AdaptiveGains()
+        w, bandwidth_notes = _bandwidth(rig, scales, p)
+        cfc, adaptive = CFCGains(P=w * w, D=2.0 * w), AdaptiveGains()
         adaptive = adaptive.replace(
             Gamma_JF=adaptive.Gamma_JF * min(1.0, scales.inertia / p.inertia),
             Gamma_MF=adaptive.Gamma_MF * min(1.0, p.transmission / scales.transmission),
@@ -154,7 +155,7 @@ def rig_gains(rig) -> RigGains:
         dsc, share, notes = _dsc_part(rig)
         learning, learning_notes = _learning_share(rig, dsc, adaptive)
         adaptive = adaptive.replace(Gamma_JF=adaptive.Gamma_JF * learning, Gamma_MF=adaptive.Gamma_MF * learning)
-        result = RigGains(cfc, dsc, adaptive, share, scales, notes + learning_notes)
+        result = RigGains(cfc, dsc, adaptive, share, scales, bandwidth_notes + notes + learning_notes)
     _GAINS[rig.digest] = result
     return result
 
@@ -179,13 +180,46 @@ def rig_dsc_gains(rig) -> DSCGains:
 def _dsc_part(rig) -> tuple[DSCGains, float, tuple[str, ...]]:
     """DSC gains with the filters of :func:`_filter_share`, the share and its notes (memoised by digest)."""
     if rig.digest not in _FILTERS:
-        if rig.digest == _paper_gains().digest_of:
+        paper = _paper_gains()
+        if rig.digest == paper.digest_of:
             _FILTERS[rig.digest] = (DSCGains(), 1.0, ())
         else:
-            dsc = DSCGains()
+            w, _ = _bandwidth(rig, rig_scales(rig), paper.gains.scales)
+            dsc = DSCGains(Lambda1=w, K_d=2.0 * w)
             share, notes = _filter_share(rig, dsc)
             _FILTERS[rig.digest] = (dsc.replace(mu1=dsc.mu1 * share, mu2=dsc.mu2 * share), share, notes)
     return _FILTERS[rig.digest]
+
+
+#: The highest central bandwidth (rad/s) the defaults choose: 0.2 per central step of 5 ms.
+MAX_BANDWIDTH = 40.0
+
+
+def _bandwidth(rig, scales: RigScales, paper: RigScales) -> tuple[float, tuple[str, ...]]:
+    """The central bandwidth ``w`` (rad/s) of a rig and its note (docs/controllers.md, "The defaults of a rig").
+
+    The paper rig's ``w_p`` = :data:`BANDWIDTH`, raised where the rig's friction needs more: so that
+    the stiction's share of the torque the gains make at a given error (``2 w^2 H e``) is the paper
+    rig's, ``w_p sqrt(sigma / sigma_p)`` with ``sigma = max(tau_s, tau_c) / inertia`` (the file's or the
+    low preset's, the larger), and so that the gains' damping ``2 w inertia`` is at least the viscous
+    friction ``mu_v``; never above :data:`MAX_BANDWIDTH`, what the 200 Hz central rate allows.
+    """
+    from plant.parameters import FRICTION_PRESETS
+
+    low = FRICTION_PRESETS["low"]
+    f = rig.joint_friction
+    stiction = max(float(f["tau_s"].max()), float(f["tau_c"].max()), low["tau_s"], low["tau_c"])
+    stiction_p = max(low["tau_s"], low["tau_c"])
+    sigma, sigma_p = stiction / scales.inertia, stiction_p / paper.inertia
+    by_stiction = BANDWIDTH * math.sqrt(max(1.0, sigma / sigma_p))
+    by_viscous = float(f["mu_v"].max()) / (2.0 * scales.inertia)
+    wanted = max(BANDWIDTH, by_stiction, by_viscous)
+    w = min(MAX_BANDWIDTH, wanted)
+    if w == BANDWIDTH:
+        return w, ()
+    why = "its stiction against its inertia" if by_stiction >= by_viscous else "its viscous friction against its inertia"
+    cap = f" (it would want {wanted:.3g}; {MAX_BANDWIDTH:g} is what the 200 Hz central rate allows)" if wanted > MAX_BANDWIDTH else ""
+    return w, (f"the central bandwidth is {w:.3g} rad/s, not the paper rig's {BANDWIDTH:g}, for {why}{cap}: Lambda1 = w, K_d = 2w, P = w^2, D = 2w",)
 
 
 @dataclass(frozen=True)

@@ -46,10 +46,37 @@ def test_the_protocol_scales_the_adaptive_rates_by_inertia_and_transmission_and_
 
 def test_stiff_springs_keep_the_force_loop_gains_and_track_better_with_them():
     stiff = rig_gains(RIGS / "stiff.xml")  # K ten times the reference: ten times the force per volt and second
-    assert stiff.cfc == CFCGains()
+    assert (stiff.cfc.kp, stiff.cfc.ki) == (CFCGains().kp, CFCGains().ki)
     kept = run_direct("cfc", "none", 15.0, rig=RIGS / "stiff.xml").metrics()["mean_error"]
-    scaled = run_direct("cfc", "none", 15.0, rig=RIGS / "stiff.xml", cfc=CFCGains(kp=0.1, ki=1.0)).metrics()["mean_error"]
-    assert kept < 0.2 * scaled  # measured 0.00101 against 0.0114 rad
+    scaled = run_direct("cfc", "none", 15.0, rig=RIGS / "stiff.xml", cfc=stiff.cfc.replace(kp=0.1, ki=1.0)).metrics()["mean_error"]
+    assert kept < 0.2 * scaled
+
+
+def test_the_bandwidth_carries_the_rigs_friction_and_stays_within_the_central_rate():
+    """The paper rig and the arm keep 10 rad/s; a light finger at the low preset's stiction gets the paper rig's
+    stiction share (sqrt of the stiction-to-inertia ratio), a heavy damper its damping, and no rig more than 40."""
+    from controllers.gains import MAX_BANDWIDTH, _bandwidth, rig_scales
+
+    paper = rig_gains("paper").scales
+    assert rig_gains("arm").dsc.Lambda1 == 10.0
+    finger = load_rig(RIGS / "finger.xml")
+    scales = rig_scales(finger)
+    w, notes = _bandwidth(finger, scales, paper)
+    assert w == pytest.approx(10.0 * np.sqrt((0.01 / scales.inertia) / (0.01 / paper.inertia))) and "stiction" in notes[0]
+    assert rig_gains(finger).dsc.Lambda1 == w and rig_gains(finger).dsc.K_d == 2 * w and rig_gains(finger).cfc.P == w * w
+    arm = load_rig("arm")
+    arm_scales = rig_scales(arm)
+    damped, notes = _bandwidth(arm.replace(mu_v=30 * arm_scales.inertia), arm_scales, paper)  # the damping of a 15 rad/s bandwidth
+    assert damped == pytest.approx(15.0) and "viscous" in notes[0]
+    heavy = finger.replace(mu_v=200 * scales.inertia)
+    w_heavy, notes = _bandwidth(heavy, scales, paper)
+    assert w_heavy == MAX_BANDWIDTH and "200 Hz" in notes[0]
+
+
+def test_dsc_with_the_derived_defaults_tracks_the_upright_finger_at_the_low_preset():
+    """The joints no longer stick for seconds under the preset's stiction: 0.187 rad at the paper rig's bandwidth."""
+    metrics = run_direct("dsc", "low", 15.0, rig=RIGS / "finger.xml").metrics()
+    assert metrics["mean_error"] < 0.05 and not metrics["diverged"]
 
 
 def test_the_period_jacobian_predicts_a_small_perturbation():
