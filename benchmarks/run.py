@@ -13,8 +13,11 @@
   controller FMU cycle, Python and native;
 - the speed targets, measured against (``targets``);
 - with ``--against REV``, the 15 s loops at an earlier commit beside this tree's, in this run;
-- the plant step's cost for 5, 10, 20 and 40 muscles on generated rigs;
-- ``cosim check``'s wall time on rigs of up to 4 degrees of freedom and 10 muscles (target: under 10 s).
+- the plant step's cost for 5, 10, 20 and 40 muscles on generated rigs, and on a published part of
+  37 muscles (MyoSuite's arm, shoulder and elbow: 4 independent joints, 11 coupled ones);
+- ``cosim check``'s wall time on rigs of up to 4 degrees of freedom and 10 muscles (target: under 10 s),
+  and on that part;
+- the bank layout's loops on that part (Python and native FMUs, 2 s, once).
 
 Medians over repeated runs; the spread (min and max) is reported as the machine's noise.
 ``--quick`` runs 1 s loops once each, for CI (no timing is asserted anywhere).
@@ -33,6 +36,7 @@ import time
 import timeit
 from functools import partial
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -311,33 +315,55 @@ def _noop_cycle(number: int, repeats: int) -> dict:
 def plant_scaling(number: int, repeats: int) -> list[dict]:
     """The plant step and each central step (library calls, the compiled laws) on the paper rig's ball joint
     with 5, 10, 20 and 40 muscles in a ring (alternate pairs eccentric), at a pose off the trajectory."""
-    from controllers.adaptive import AdaptiveDSCCentral
-    from controllers.cfc import CFCCentral
-    from controllers.dsc import DSCCentral
     from controllers.trajectory import ReferenceTrajectory
-    from plant import Plant
     from plant import quaternion as quat
 
     a_d, w_d, wd_d = ReferenceTrajectory().at(3.0)
     alpha = quat.multiply(a_d, quat.from_rotation_vector([0.01, -0.02, 0.005]))
     omega = w_d + 0.01
-    rows = []
-    for m in (5, 10, 20, 40):
-        rig = _ring_rig(m)
-        plant = Plant(rig)
-        hold = plant.holding_voltage
-        f = np.full(m, 10.0)
-        cfc, dsc, adsc = CFCCentral(rig), DSCCentral(rig), AdaptiveDSCCentral(rig)
-        rows.append(
-            {
-                "muscles": m,
-                "step_us": _latency_us(partial(plant.step, hold, 1e-3), number, repeats),
-                "cfc_us": _latency_us(lambda cfc=cfc: cfc.step(alpha, omega, a_d, w_d, wd_d), number, repeats),
-                "dsc_us": _latency_us(lambda dsc=dsc, f=f: dsc.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3), number, repeats),
-                "adsc_us": _latency_us(lambda adsc=adsc, f=f: adsc.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3), number, repeats),
-            }
-        )
-    return rows
+    return [_steps(_ring_rig(m), (alpha, omega, a_d, w_d, wd_d), number, repeats) | {"muscles": m} for m in (5, 10, 20, 40)]
+
+
+def _steps(rig, state: tuple, number: int, repeats: int) -> dict:
+    """The plant step and each central step of ``rig`` at ``state`` (alpha, omega, alpha_d, omega_d, omega_dot_d)."""
+    from controllers.adaptive import AdaptiveDSCCentral
+    from controllers.cfc import CFCCentral
+    from controllers.dsc import DSCCentral
+    from plant import Plant
+
+    alpha, omega, a_d, w_d, wd_d = state
+    plant = Plant(rig)
+    hold = plant.holding_voltage
+    f = np.full(rig.n_muscles, 10.0)
+    cfc, dsc, adsc = CFCCentral(rig), DSCCentral(rig), AdaptiveDSCCentral(rig)
+    return {
+        "step_us": _latency_us(partial(plant.step, hold, 1e-3), number, repeats),
+        "cfc_us": _latency_us(lambda: cfc.step(alpha, omega, a_d, w_d, wd_d), number, repeats),
+        "dsc_us": _latency_us(lambda: dsc.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3), number, repeats),
+        "adsc_us": _latency_us(lambda: adsc.step(alpha, omega, f, a_d, w_d, wd_d, 5e-3), number, repeats),
+    }
+
+
+def published(number: int, repeats: int) -> tuple[dict, list[dict], list[dict]]:
+    """On MyoSuite's arm, shoulder and elbow, imported (tests/myoarm.py; 37 muscles, 4 independent joints): the
+    plant and central steps, ``cosim check dsc``, and the bank loops (Python and native FMUs, 2 s, once)."""
+    from tests.myoarm import shoulder_part
+
+    with tempfile.TemporaryDirectory(prefix="bench-myoarm-") as folder:
+        part = str(shoulder_part(Path(folder))[1])
+        scaling = _scaling_row(part, "MyoArm shoulder-elbow", number // 10, repeats)
+        check = checks(False, [("MyoArm shoulder-elbow, 37 muscles", part, "dsc")])
+        return scaling, check, loops(2.0, 1, part, (("bank", False), ("bank", True)))
+
+
+def _scaling_row(path: str, label: str, number: int, repeats: int) -> dict:
+    """:func:`_steps` on a rig file, 3 s into its default trajectory, a little off it."""
+    from controllers.feasibility import default_trajectory
+    from plant import load_rig
+
+    rig = load_rig(path)
+    a_d, w_d, wd_d = default_trajectory(rig).trajectory.at(3.0)
+    return _steps(rig, (a_d + 0.01, w_d + 0.01, a_d, w_d, wd_d), max(number, 20), repeats) | {"muscles": rig.n_muscles, "rig": label}
 
 
 def _ring_rig(m: int):
@@ -351,13 +377,17 @@ def _ring_rig(m: int):
     return Rig.from_parameters(RigParameters(origins=origins, insertions=insertions))
 
 
-def checks(quick: bool) -> list[dict]:
+def checks(quick: bool, cases=None) -> list[dict]:
     """Wall time of ``cosim check`` (:func:`controllers.stability.loop_stability`: a run and its Jacobians every 0.25 s)
-    on the paper rig, the arm (4 dof, 9 muscles) and a ball joint with 10 muscles; target: under 10 s each."""
+    on the paper rig, the arm (4 dof, 9 muscles) and a ball joint with 10 muscles (target: under 10 s each), or on
+    ``cases`` (name, rig, loop)."""
     from controllers.gains import rig_gains
     from controllers.stability import loop_stability
 
-    cases = [("paper", "paper", "dsc")] if quick else [("paper", "paper", "dsc"), ("paper", "paper", "adsc"), ("arm", "arm", "dsc"), ("arm", "arm", "adsc"), ("ball, 10 muscles", _ring_rig(10), "dsc")]
+    if cases is None:
+        cases = (
+            [("paper", "paper", "dsc")] if quick else [("paper", "paper", "dsc"), ("paper", "paper", "adsc"), ("arm", "arm", "dsc"), ("arm", "arm", "adsc"), ("ball, 10 muscles", _ring_rig(10), "dsc")]
+        )
     rows = []
     for name, rig, loop in cases:
         gains = rig_gains(rig).for_loop(loop)  # the rig's default gains, derived once
@@ -370,7 +400,7 @@ def checks(quick: bool) -> list[dict]:
 
 def measure(quick: bool = False) -> dict:
     stop, repeats, number = (1.0, 1, 200) if quick else (15.0, 3, 2000)
-    results = {
+    results: dict[str, Any] = {
         "machine": {"python": platform.python_version(), "processor": platform.processor() or platform.machine(), "cores": __import__("os").cpu_count()},
         "quick": quick,
         "loops": loops(stop, repeats) + loops(stop, repeats, "arm", LAYOUTS[:3]),
@@ -382,6 +412,11 @@ def measure(quick: bool = False) -> dict:
         "plant_scaling": plant_scaling(number, 3 if not quick else 1),
         "checks": checks(quick),
     }
+    if not quick:  # minutes: a full run only
+        scaling, check, published_loops = published(number, repeats)
+        results["plant_scaling"].append(scaling)
+        results["checks"] += check
+        results["published_loops"] = published_loops
     results["targets"] = targets(results)
     return results
 
@@ -526,6 +561,10 @@ def table(r: dict) -> str:
         )
     for row in r["libcosim"]:
         lines.append(f"| paper | {row['loop']} ({row['friction']}) | libcosim, {row['layout']} | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | | |")
+    for row in r.get("published_loops", []):
+        lines.append(
+            f"| MyoArm shoulder-elbow | {row['loop']} ({row['friction']}) | {row['layout']}, {row['stop_time']:g} s | {spread(row['wall'])} | {row['real_time_factor']:.2f}x | {spread(row['direct'])} | {row['overhead_ratio']:.2f} |"
+        )
     for row in r.get("c_host", []) + r.get("fmu_container", []):
         lines.append(f"| paper | {row['loop']} ({row['friction']}) | {row['layout']} | {spread(row['wall'])} | {row['real_time_factor']:.1f}x | | |")
     lines += ["", "| whole process | wall (s) | real-time factor |", "| --- | --- | --- |"]
@@ -539,7 +578,7 @@ def table(r: dict) -> str:
     lines += [f"| {name} | {spread(s)} |" for name, s in r["latency_us"].items()]
     lines += ["", "| muscles | plant step (us) | per muscle (us) | CFC central step (us) | DSC central step (us) | adaptive DSC central step (us) |", "| --- | --- | --- | --- | --- | --- |"]
     lines += [
-        f"| {row['muscles']} | {spread(row['step_us'])} | {row['step_us']['median'] / row['muscles']:.2f} | {spread(row['cfc_us'])} | {spread(row['dsc_us'])} | {spread(row['adsc_us'])} |"
+        f"| {_muscles_label(row)} | {spread(row['step_us'])} | {row['step_us']['median'] / row['muscles']:.2f} | {spread(row['cfc_us'])} | {spread(row['dsc_us'])} | {spread(row['adsc_us'])} |"
         for row in r["plant_scaling"]
     ]
     lines += ["", "| cosim check: rig | loop | poses | wall (s) | verdict |", "| --- | --- | --- | --- | --- |"]
@@ -550,6 +589,10 @@ def table(r: dict) -> str:
         lines += ["", "| loop, 15 s, bank, Python FMUs, in process; the library's central steps | earlier commit (best) | this tree (best) | change |", "| --- | --- | --- | --- |"]
         lines += [f"| {row['loop']} | {row['earlier']}: {row['earlier_best']:.3f} | {row['now_best']:.3f} | {100 * (row['now_best'] / row['earlier_best'] - 1):+.0f} % |" for row in r["against"]]
     return "\n".join(lines)
+
+
+def _muscles_label(row: dict) -> str:
+    return f"{row['muscles']} ({row['rig']})" if "rig" in row else str(row["muscles"])
 
 
 def main(argv=None) -> int:

@@ -140,11 +140,18 @@ def _key(rig, duration: float) -> tuple:
     return (rig.digest, rig.tendon_friction, float(duration), values, tuple(np.asarray(rig.home).tolist()))
 
 
+#: The share of the largest feasible amplitude a shrunk default trajectory takes (:func:`default_trajectory`).
+SHRINK_MARGIN = 0.8
+
+
 def default_trajectory(rig, duration: float = 15.0) -> DefaultTrajectory:
     """The default motion of :class:`~controllers.trajectory.RigTrajectory` for ``rig``, shrunk until feasible.
 
     When the motion fitted inside the workspace is infeasible (:func:`check_trajectory`), every
-    joint's amplitude is multiplied by the largest factor (to 1 %, by bisection) at which it is.
+    joint's amplitude is multiplied by :data:`SHRINK_MARGIN` times the largest factor (to 1 %, by
+    bisection) at which it is: the edge of what the drives hold is where the forces climb steeply
+    (on MyoSuite's thumb, 83 % of the limit at the edge, 31 % at 0.97 of it, 5 % at 0.68), and a
+    loop shrunk to the edge loses its trajectory in the excursions of its tracking error.
     The result is remembered per rig, parameters and duration (it is a pure function of them).
 
     Raises
@@ -169,7 +176,7 @@ def default_trajectory(rig, duration: float = 15.0) -> DefaultTrajectory:
                 low = middle
             except InfeasibleTrajectory:
                 high = middle
-        scale = low / 100.0
+        scale = math.floor(SHRINK_MARGIN * low) / 100.0
         peaks = ", ".join(f"{name} {m.peak_deg * scale:.3g} deg" for name, m in full.motions.items())
         note = f"the default amplitude is shrunk to {scale:.0%} (peaks: {peaks}) so that the muscles can follow it; at full amplitude {error}"
         result = DefaultTrajectory(full.scaled(scale), scale, note)
