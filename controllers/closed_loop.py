@@ -112,9 +112,13 @@ class ClosedLoop:
         return v
 
     def control(self, k: int) -> np.ndarray:
-        """The controllers of tick ``k`` (time ``k h``): the central one when its period divides ``k``, then the muscles'."""
+        """The controllers of tick ``k`` (time ``k h``): the central one when its period divides ``k``, then the muscles'.
+
+        The central tick's reference is sampled at ``(k - every) h + central_step``, the time a Reference FMU
+        stepped from the previous central tick reports (FMI's ``t + h``), which differs from ``k h`` in the
+        last bit at a third of the ticks: so the direct loop and the loop through the FMUs compute alike."""
         if k % self.every == 0:
-            self.central_tick(k * self.h)
+            self.central_tick(0.0 if k == 0 else (k - self.every) * self.h + self.central_step)
         return self.muscle_tick()
 
     def tick(self, k: int) -> None:

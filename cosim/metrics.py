@@ -69,10 +69,11 @@ def error_vectors(alpha, alpha_d, joints=None) -> np.ndarray:
 
 
 def joint_errors(alpha, alpha_d, joints=None) -> np.ndarray:
-    """Per-joint position errors (samples, joints) in rad: the norms of each joint's :func:`error_vectors`."""
-    joints = joints or PAPER_JOINTS
-    vectors = error_vectors(alpha, alpha_d, joints)
-    return np.column_stack([np.linalg.norm(vectors[:, j.dof : j.dof + j.nv], axis=1) for j in joints])
+    """Per-joint position errors (samples, joints) in rad, the norms of each joint's :func:`error_vectors`:
+    :func:`controllers.orientation.joint_errors`, the direct loops' own (one computation, bit for bit)."""
+    from controllers.orientation import joint_errors as per_joint
+
+    return per_joint(joints or PAPER_JOINTS, alpha, alpha_d)
 
 
 def _combined(per_joint: np.ndarray) -> np.ndarray:

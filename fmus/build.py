@@ -98,12 +98,15 @@ def _complete_model_description(xml: bytes, table, feedthrough: bool, rig=None, 
         element.text = element.text.strip() or None if element.text else None
         element.tail = None
     units = {v.name: v.unit for v in table}
+    starts = {v.name: v.start for v in table}
     used: list[str] = []
     variables = child(root, "ModelVariables")
     output_indices = []
     for index, sv in enumerate(variables.findall("ScalarVariable"), start=1):
         real = sv.find("Real")
         unit = units.get(sv.get("name"), "")
+        if real is not None and real.get("start") is not None and isinstance(starts.get(sv.get("name")), float):
+            real.set("start", repr(starts[sv.get("name")]))  # round-trip exact (pythonfmu writes 16 digits): a derived gain as the library has it
         if real is not None and unit not in ("", "1"):
             if unit not in UNITS:
                 raise ValueError(f"unit {unit!r} of variable {sv.get('name')!r} has no entry in fmus.build.UNITS")

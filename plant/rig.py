@@ -267,11 +267,18 @@ class Rig:
         """A copy of the rig with its MuJoCo model changed: gravity along -z (m/s^2), bodies' ``(mass, com, H)``
         (as :meth:`body_inertial` gives them), sites' positions (body frame, m). The muscle and friction
         parameters are kept. Each value is validated (mass > 0, ``H`` symmetric and its central inertia
-        positive definite)."""
+        positive definite). Values equal to the rig's own leave its model as it is (no rounding through
+        the inertia's decomposition): an FMU given its rig's start values computes what the library does."""
         import copy
 
         import mujoco
 
+        if gravity is not None and float(gravity) == -float(self.model.opt.gravity[2]) and not np.any(self.model.opt.gravity[:2]):
+            gravity = None
+        bodies = {b: v for b, v in (bodies or {}).items() if not all(np.array_equal(np.asarray(x, dtype=float), np.asarray(y)) for x, y in zip(v, self.body_inertial(b)))}
+        sites = {k: v for k, v in (sites or {}).items() if not np.array_equal(np.asarray(v, dtype=float), self.site_position(k))}
+        if gravity is None and not bodies and not sites:
+            return self
         model = copy.copy(self.model)
         if gravity is not None:
             model.opt.gravity[:] = [0.0, 0.0, -check_range("g", gravity, RigParameters.field_info()["g"]["range"], "m/s2")]

@@ -47,8 +47,7 @@ def test_fmu_loop_equals_the_library_loop_without_fmi(fmu_dir, loop, friction):
     fmi = cosim.run(loop, friction, stop_time=1.0, fmu_dir=fmu_dir)
     direct = run_direct(loop, friction, stop_time=1.0)
     np.testing.assert_allclose(fmi.time, direct.time, atol=1e-12)
-    assert np.max(np.abs(fmi.angle_error - direct.angle_error)) < 1e-9
-    np.testing.assert_allclose(fmi.alpha, direct.alpha, rtol=0, atol=1e-9)
+    np.testing.assert_array_equal(fmi.alpha, direct.alpha)  # one computation: bit for bit
 
 
 def test_stored_ssds_are_the_generated_loops():

@@ -36,10 +36,22 @@ def test_the_arms_fmu_loops_equal_its_direct_loops(arm_fmu_dir, loop):
     for layout in ("distributed", "bank"):
         fmi = cosim.run(loop, friction, stop_time=2.0, rig="arm", layout=layout, fmu_dir=arm_fmu_dir)
         direct = run_direct(loop, friction, 2.0, rig="arm")
-        assert np.max(np.abs(fmi.angle_error - direct.angle_error)) < 1e-9
-        np.testing.assert_allclose(fmi.alpha, direct.alpha, rtol=0, atol=1e-9)
-        np.testing.assert_allclose(fmi.joint_errors, direct.joint_errors, rtol=0, atol=1e-9)
-        assert fmi.metrics["mean_error_elbow"] == pytest.approx(direct.metrics()["mean_error_elbow"], abs=1e-9)
+        np.testing.assert_array_equal(fmi.alpha, direct.alpha)  # one computation: bit for bit
+        np.testing.assert_array_equal(fmi.joint_errors, direct.joint_errors)
+        assert fmi.metrics["mean_error_elbow"] == direct.metrics()["mean_error_elbow"]
+
+
+def test_an_adaptive_loop_on_derived_gains_through_the_fmus_is_the_direct_loop_bit_for_bit():
+    """The upright finger of examples/rigs: derived gains that are no round numbers (a bandwidth of 28.15 rad/s)
+    reach the FMUs exactly, the rig's own parameters leave the Plant's model as the file's, and the Reference
+    reports the time the direct loop samples; 15 s of this loop amplify one rounding to its mean error."""
+    from pathlib import Path
+
+    rig = str(Path(__file__).resolve().parents[2] / "examples" / "rigs" / "finger.xml")
+    direct = run_direct("adsc", None, 4.0, rig=rig)
+    for layout in ("distributed", "bank"):
+        fmi = cosim.run("adsc", stop_time=4.0, rig=rig, layout=layout)
+        np.testing.assert_array_equal(fmi.alpha, direct.alpha)
 
 
 def test_the_arms_distributed_loop_has_one_muscle_controller_per_muscle():

@@ -253,3 +253,20 @@ def test_point_jacobians_of_the_forearm_match_finite_differences():
             axis=-1,
         )
         np.testing.assert_allclose(J, fd, atol=1e-8)
+
+
+def test_a_rig_modified_to_its_own_values_is_the_rig_itself():
+    """An FMU sets its rig's own start values back into the model: that must not round the inertia through its
+    decomposition (the loops through the FMUs equal the direct loops bit for bit on rigs whose inertia is not
+    diagonal in the body frame)."""
+    from pathlib import Path
+
+    for rig in (load_rig("arm"), load_rig(Path(__file__).resolve().parents[2] / "examples" / "rigs" / "finger.xml")):
+        bodies = {b: rig.body_inertial(b) for b in rig.bodies}
+        sites = {rig.model.site(k).name: rig.site_position(rig.model.site(k).name) for k in range(rig.model.nsite)}
+        assert rig.modified(gravity=-float(rig.model.opt.gravity[2]), bodies=bodies, sites=sites) is rig
+        body = rig.bodies[-1]
+        mass, com, H = rig.body_inertial(body)
+        changed = rig.modified(bodies={body: (2 * mass, com, 2 * H)})
+        assert changed is not rig and changed.body_inertial(body)[0] == 2 * mass
+        assert all(np.array_equal(changed.body_inertial(b)[2], rig.body_inertial(b)[2]) for b in rig.bodies if b != body)
