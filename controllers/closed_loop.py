@@ -149,7 +149,8 @@ class ClosedLoop:
         rig) at every central tick, stopping when it is lost.
 
         Returns the time (s) at which the run lost its trajectory or its state became non-finite (or None),
-        and the position error ``e`` (rad) of every central tick it ran.
+        and the position error ``e`` (rad) of every central tick it ran; :attr:`judged` keeps the rule's
+        record (``saturated_fraction`` in its ``result()``).
         """
         rig = self.plant.rig
         rule = Divergence(error_bounds(rig), rig.muscle["V_max"])
@@ -162,6 +163,7 @@ class ClosedLoop:
             return rule.at is not None
 
         blew_up = self.run(ticks, sample, before)
+        self.judged = rule
         return (rule.at if blew_up is None else (rule.at or blew_up)), errors
 
     def period(self, k0: int) -> None:

@@ -72,6 +72,9 @@ class RigGains:
 FILTER_LADDER = (1.0, 0.7, 0.5, 0.35, 0.25, 0.2)
 #: Learning-rate shares tried from the inertia-scaled rates down, largest first (:func:`rig_gains`).
 LEARNING_LADDER = (1.0, 0.5, 0.25, 0.1, 0.05, 0.02)
+#: The largest share of the run a learning rate may drive a voltage into its limit (:func:`_learning_share`): the adaptive
+#: laws' failure is the voltages driven into their limits, which a run survives for a while.
+LEARNING_SATURATION = 0.05
 #: Faster steps (central, muscle; s) tried when no filters keep the DSC loop at the 5 ms / 1 ms steps, to name one that does.
 FASTER_STEPS = ((2e-3, 1e-3), (1e-3, 1e-3), (1e-3, 5e-4))
 _GAINS: dict[str, RigGains] = {}
@@ -242,8 +245,9 @@ def _paper_gains() -> _Paper:
 
 
 def _learning_share(rig, dsc: DSCGains, adaptive: AdaptiveGains) -> tuple[float, tuple[str, ...]]:
-    """The largest share on :data:`LEARNING_LADDER` of the learning rates whose adaptive DSC keeps its trajectory
-    over the rig's default trajectory at the low and the high friction presets (runs: the adaptive laws fail
+    """The largest share on :data:`LEARNING_LADDER` of the learning rates whose adaptive DSC keeps its trajectory, with a
+    voltage at its limit at most :data:`LEARNING_SATURATION` of the time, over the rig's default trajectory at the low
+    and the high friction presets (runs: the adaptive laws fail
     nonlinearly, weights switching with the velocity through the narrow neurons near rest, and a linearisation
     does not see it)."""
     from .closed_loop import ClosedLoop
@@ -254,13 +258,14 @@ def _learning_share(rig, dsc: DSCGains, adaptive: AdaptiveGains) -> tuple[float,
 
     def keeps_track(gains: AdaptiveGains, friction: str) -> bool:
         closed = ClosedLoop("adsc", rig.with_friction(friction), rig, trajectory, dsc=dsc, adaptive=gains)
-        return closed.run_judged(ticks)[0] is None
+        return closed.run_judged(ticks)[0] is None and closed.judged.result()["saturated_fraction"] <= LEARNING_SATURATION
 
     for share in LEARNING_LADDER:
         gains = adaptive.replace(Gamma_JF=adaptive.Gamma_JF * share, Gamma_MF=adaptive.Gamma_MF * share)
         if keeps_track(gains, "low") and keeps_track(gains, "high"):
             return share, () if share == 1.0 else (
-                f"the adaptive laws learn at {share:g} of the inertia-scaled rates: faster, the adaptive DSC loses its trajectory at the low or the high friction preset",
+                f"the adaptive laws learn at {share:g} of the inertia-scaled rates: faster, the adaptive DSC loses its trajectory or saturates its drives "
+                f"over {LEARNING_SATURATION:.0%} of the time at the low or the high friction preset",
             )
     return LEARNING_LADDER[-1], (
         f"the adaptive DSC loses its trajectory at the low or the high friction preset even at {LEARNING_LADDER[-1]:g} of the inertia-scaled learning rates; cosim tune adsc --rig RIG searches further",

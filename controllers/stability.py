@@ -6,8 +6,13 @@ controller at its rate, zero-order holds between them) and linearises it about i
 at poses along the trajectory (:mod:`controllers.linearisation`). Per pose: the spectral radius
 of the map over one central period, its mode's frequency and where it lives, and the margins to
 the voltage and force limits. Verdict (:meth:`LoopStability.reason`): the loop is lost when its
-run loses the trajectory, or when its worst mode, growing at each pose's rate for the time the
-run spends there, grows more than :data:`AMPLIFICATION_LOST`-fold.
+run loses the trajectory (the run's rule, :class:`controllers.divergence.Divergence`), and
+unstable when its worst mode, growing at each pose's rate for the time the run spends there,
+grows more than :data:`AMPLIFICATION_LOST`-fold over some stretch of the trajectory (growth and
+decay of consecutive poses both counted: a few growing poses between decaying ones are a
+transient). Poses where a drive is saturated (a voltage at its limit over the period) are left
+out of that count and named: a saturated drive is open loop, and its linearisation is of the open
+loop; whether the loop comes back from a saturation is what the run answers.
 
 The conditions of Lemma 1 (below) are sufficient conditions of the continuous, unsaturated loop
 with exact derivatives; they say nothing of the sampled loop and are reported beside it as that.
@@ -41,10 +46,12 @@ from .gain_sets import LOOP_GAINS, AdaptiveGains, CFCGains, DSCGains
 from .model import RigModel
 from .trajectory import RigTrajectory
 
-__all__ = ["AMPLIFICATION_LOST", "LoopStability", "PoseStability", "StabilityCheck", "check_stability", "loop_stability"]
+__all__ = ["AMPLIFICATION_LOST", "SATURATED_SHARE", "LoopStability", "PoseStability", "StabilityCheck", "check_stability", "loop_stability"]
 
 #: The loop is lost when its worst mode would grow by more than this factor along the trajectory.
 AMPLIFICATION_LOST = 1000.0
+#: A pose whose largest voltage share reaches this is saturated (:attr:`PoseStability.saturated`).
+SATURATED_SHARE = 0.999
 #: Poses analysed along the trajectory, every ... s of it.
 POSE_SPACING = 0.25
 
@@ -124,6 +131,11 @@ class PoseStability:
     period: float
 
     @property
+    def saturated(self) -> bool:
+        """Whether a drive's voltage sat at its limit during the period (the linearisation is then of an open loop)."""
+        return self.voltage_share >= SATURATED_SHARE
+
+    @property
     def growth(self) -> float:
         """Growth rate of the worst mode (1/s): ``ln(radius) / period``; negative when it decays."""
         return math.log(self.radius) / self.period
@@ -141,7 +153,7 @@ class LoopStability:
     loop: str
     rig: str
     poses: tuple[PoseStability, ...]
-    #: Growth factor of the worst mode along the run: ``exp(sum of positive growth x time)``.
+    #: Growth factor of the worst mode over the stretch of unsaturated poses where it grows most (:func:`_amplification`).
     amplification: float
     central_step: float
     muscle_step: float
@@ -152,7 +164,12 @@ class LoopStability:
 
     @property
     def worst(self) -> PoseStability:
-        return max(self.poses, key=lambda p: p.radius)
+        """The pose of the largest radius among the unsaturated ones (all, when every pose is saturated)."""
+        return max([p for p in self.poses if not p.saturated] or self.poses, key=lambda p: p.radius)
+
+    @property
+    def saturated_times(self) -> tuple[float, ...]:
+        return tuple(p.time for p in self.poses if p.saturated)
 
     @property
     def stable(self) -> bool:
@@ -167,11 +184,17 @@ class LoopStability:
         )
         if self.lost_at is not None:
             return f"lost: the loop lost its trajectory at t = {self.lost_at:.2f} s; before that, {mode}"
+        saturated = self.saturated_times
+        open_loop = (
+            f"; saturated at {len(saturated)} of {len(self.poses)} poses (t = {saturated[0]:.2f}-{saturated[-1]:.2f} s: open loop there, which the linearisation does not judge; the run came back)"
+            if saturated
+            else ""
+        )
         if self.amplification > AMPLIFICATION_LOST:
-            first = next(p for p in self.poses if p.radius > 1.0)
-            return f"unstable: a mode grows from t = {first.time:.2f} s (x{self.amplification:.3g} along the trajectory); {mode}"
+            first = next(p for p in self.poses if p.radius > 1.0 and not p.saturated)
+            return f"unstable: a mode grows from t = {first.time:.2f} s (x{self.amplification:.3g} along the trajectory); {mode}{open_loop}"
         slow = "" if worst.radius <= 1.0 else f"; a slow mode grows near t = {worst.time:.2f} s (x{worst.per_second:.3g} per s, x{self.amplification:.3g} along the trajectory)"
-        return f"stable along the trajectory (mean error {self.mean_error:.3g} rad): largest radius {worst.radius:.4f} at t = {worst.time:.2f} s{slow}"
+        return f"stable along the trajectory (mean error {self.mean_error:.3g} rad): largest radius {worst.radius:.4f} at t = {worst.time:.2f} s{slow}{open_loop}"
 
     def report(self, verbose: bool = False) -> str:
         """The table (every second, and every pose where the worst mode grows; all poses with ``verbose``), the verdict, and (28)-(32)."""
@@ -283,9 +306,19 @@ def loop_stability(
         poses.append(PoseStability(pj.time, radius, frequency, joints, muscles, float(np.max(pj.voltages / v_max)), float(np.max(pj.forces / f_max)), smooth.central_step))
     times = np.array([p.time for p in poses])
     dwell = np.diff(np.concatenate([[times[0]], 0.5 * (times[1:] + times[:-1]), [times[-1]]])) if len(times) > 1 else np.array([spacing])
-    amplification = math.exp(min(sum(max(p.growth, 0.0) * d for p, d in zip(poses, dwell)), 700.0))
+    amplification = _amplification([(p.growth, d) for p, d in zip(poses, dwell) if not p.saturated])
     conditions = check_stability(dsc, rig=model_rig, trajectory=trajectory) if loop != "cfc" else None
     return LoopStability(loop, model_rig.name, tuple(poses), amplification, smooth.central_step, smooth.h, lost_at, float(np.mean(errors)), conditions)
+
+
+def _amplification(growths: list[tuple[float, float]]) -> float:
+    """The largest growth factor of the worst mode over a stretch of consecutive poses, ``exp(max over
+    stretches of sum growth x dwell)`` (1 when every pose decays), from (growth (1/s), dwell (s)) pairs."""
+    best = running = 0.0
+    for growth, dwell in growths:
+        running = max(0.0, running + growth * dwell)
+        best = max(best, running)
+    return math.exp(min(best, 700.0))
 
 
 def _smooth(rig):

@@ -112,6 +112,29 @@ def test_the_check_and_a_run_agree_on_a_stable_and_an_unstable_loop():
     assert not run_direct("dsc", "none", 3.0).metrics()["diverged"]
 
 
+def test_a_loop_that_saturates_and_comes_back_is_not_called_unstable():
+    """The upright finger's adaptive DSC learning ten times faster than its defaults drives its voltages into their
+    limits for seconds (the run keeps its trajectory): the saturated poses' linearisation, an open loop, read as
+    growth, said "unstable" (x1.8e6); the saturated poses are named and left out, the verdict agrees with the run."""
+    rig = load_rig(RIGS / "finger.xml")
+    gains = rig_gains(rig)
+    fast = gains.adaptive.replace(Gamma_JF=10 * gains.adaptive.Gamma_JF, Gamma_MF=10 * gains.adaptive.Gamma_MF)
+    result = loop_stability("adsc", rig, dsc=gains.dsc, adaptive=fast, spacing=0.5)
+    run = run_direct("adsc", None, 15.0, rig=rig, dsc=gains.dsc, adaptive=fast).metrics()
+    assert not run["diverged"] and run["saturated_fraction"] > 0.05
+    assert result.stable and result.saturated_times and "saturated at" in result.reason()
+    assert not result.worst.saturated
+
+
+def test_a_transient_growth_between_decays_is_not_amplification():
+    """Growth over a few poses followed by decay: the largest net growth over a stretch, not the sum of the growths."""
+    from controllers.stability import _amplification
+
+    assert _amplification([(10.0, 0.25), (-20.0, 0.25), (10.0, 0.25)]) == pytest.approx(np.exp(2.5))
+    assert _amplification([(10.0, 0.25), (10.0, 0.25), (-5.0, 0.25)]) == pytest.approx(np.exp(5.0))
+    assert _amplification([(-1.0, 1.0)]) == 1.0
+
+
 def test_the_check_reports_the_papers_conditions_as_what_they_are():
     result = loop_stability("dsc", "paper", dsc=DSCGains(), spacing=5.0)
     assert result.conditions is not None and result.conditions.holds
