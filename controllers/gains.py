@@ -279,12 +279,12 @@ def _filter_share(rig, dsc: DSCGains) -> tuple[float, tuple[str, ...]]:
     verdicts: list[str] = []
     for share in FILTER_LADDER:
         gains = dsc.replace(mu1=dsc.mu1 * share, mu2=dsc.mu2 * share)
-        verdict = loop_stability("dsc", rig, dsc=gains, spacing=0.5)
+        verdict = loop_stability("dsc", rig, dsc=gains, spacing=0.5, spread_runs=0)
         if verdict.stable:
             notes = () if share == 1.0 else (f"the DSC filters are {share:g} of the paper rig's (mu1 = {gains.mu1:g} s, mu2 = {gains.mu2:g} s): with larger ones the loop is {verdicts[0]}",)
             return share, notes
         verdicts.append(verdict.reason())
-    faster = next((steps for steps in FASTER_STEPS if loop_stability("dsc", rig, dsc=dsc, spacing=0.5, central_step=steps[0], muscle_step=steps[1]).stable), None)
+    faster = next((steps for steps in FASTER_STEPS if loop_stability("dsc", rig, dsc=dsc, spacing=0.5, central_step=steps[0], muscle_step=steps[1], spread_runs=0).stable), None)
     rate = (
         f"with the paper rig's filters the loop keeps it at a central step of {1e3 * faster[0]:g} ms and a muscle step of {1e3 * faster[1]:g} ms "
         "(the step sizes of the dsc, muscle and plant components in the system description)"

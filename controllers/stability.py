@@ -46,12 +46,14 @@ from .gain_sets import LOOP_GAINS, AdaptiveGains, CFCGains, DSCGains
 from .model import RigModel
 from .trajectory import RigTrajectory
 
-__all__ = ["AMPLIFICATION_LOST", "SATURATED_SHARE", "LoopStability", "PoseStability", "StabilityCheck", "check_stability", "loop_stability"]
+__all__ = ["AMPLIFICATION_LOST", "SATURATED_SHARE", "SPREAD_RUNS", "LoopStability", "PoseStability", "StabilityCheck", "check_stability", "loop_stability"]
 
 #: The loop is lost when its worst mode would grow by more than this factor along the trajectory.
 AMPLIFICATION_LOST = 1000.0
 #: A pose whose largest voltage share reaches this is saturated (:attr:`PoseStability.saturated`).
 SATURATED_SHARE = 0.999
+#: Runs from the initial pose nudged by one unit in the last place, for the loop's own spread (:attr:`LoopStability.spread`).
+SPREAD_RUNS = 2
 #: Poses analysed along the trajectory, every ... s of it.
 POSE_SPACING = 0.25
 
@@ -161,6 +163,9 @@ class LoopStability:
     lost_at: float | None
     mean_error: float
     conditions: StabilityCheck | None = None
+    #: The mean errors (rad) of the same run from its initial pose nudged by one unit in the last place
+    #: (:data:`SPREAD_RUNS` runs): the loop's own spread under one rounding.
+    spread: tuple[float, ...] = ()
 
     @property
     def worst(self) -> PoseStability:
@@ -194,7 +199,14 @@ class LoopStability:
             first = next(p for p in self.poses if p.radius > 1.0 and not p.saturated)
             return f"unstable: a mode grows from t = {first.time:.2f} s (x{self.amplification:.3g} along the trajectory); {mode}{open_loop}"
         slow = "" if worst.radius <= 1.0 else f"; a slow mode grows near t = {worst.time:.2f} s (x{worst.per_second:.3g} per s, x{self.amplification:.3g} along the trajectory)"
-        return f"stable along the trajectory (mean error {self.mean_error:.3g} rad): largest radius {worst.radius:.4f} at t = {worst.time:.2f} s{slow}{open_loop}"
+        return f"stable along the trajectory (mean error {self.mean_error:.3g} rad{self._spread()}): largest radius {worst.radius:.4f} at t = {worst.time:.2f} s{slow}{open_loop}"
+
+    def _spread(self) -> str:
+        """``, 0.00275-0.00281 from the start nudged by one ulp`` when the nudged runs differ from this one."""
+        errors = (self.mean_error, *self.spread)
+        if len(errors) < 2 or max(errors) == min(errors):
+            return ""
+        return f", {min(errors):.3g}-{max(errors):.3g} from its start nudged by one ulp: gain sets closer than {max(errors) - min(errors):.2g} rad are not told apart"
 
     def report(self, verbose: bool = False) -> str:
         """The table (every second, and every pose where the worst mode grows; all poses with ``verbose``), the verdict, and (28)-(32)."""
@@ -237,6 +249,7 @@ def loop_stability(
     muscle_step: float = 1e-3,
     spacing: float = POSE_SPACING,
     stop_time: float | None = None,
+    spread_runs: int = SPREAD_RUNS,
 ) -> LoopStability:
     """Analyse ``loop`` (``"cfc"``, ``"dsc"``, ``"adsc"``) on ``rig`` at ``friction`` as it runs.
 
@@ -244,7 +257,8 @@ def loop_stability(
     up to ``stop_time``, default its duration) from rest, judged by the rule of
     :class:`controllers.divergence.Divergence`; every ``spacing`` s of the run (until it is lost)
     its state is the nominal point of the Jacobian of one central period
-    (:func:`controllers.linearisation.period_jacobian`). The gains the loop takes are required
+    (:func:`controllers.linearisation.period_jacobian`); ``spread_runs`` more runs from the initial pose
+    nudged by one ulp give the loop's own spread (:attr:`LoopStability.spread`). The gains the loop takes are required
     (:data:`controllers.gain_sets.LOOP_GAINS`; the rig's defaults:
     ``controllers.gains.rig_gains(rig).for_loop(loop)``); ``central_step`` and ``muscle_step`` (s) are the loop's
     rates (the system description's step sizes). Verdict: stable when the run keeps its trajectory
@@ -290,7 +304,9 @@ def loop_stability(
         if k in wanted:
             nominal[k] = snapshot(actual)
 
-    lost_at, errors = actual.run_judged(round(duration / actual.h) + 1, before)
+    ticks = round(duration / actual.h) + 1
+    lost_at, errors = actual.run_judged(ticks, before)
+    spread = tuple(float(np.mean(run.run_judged(ticks)[1])) for run in _nudged(loop, plant_rig, model_rig, trajectory, (cfc, dsc, adaptive), actual, spread_runs))
     f_max = drive_force_limit(plant_rig)
     v_max = plant_rig.muscle["V_max"]
     poses = []
@@ -308,7 +324,22 @@ def loop_stability(
     dwell = np.diff(np.concatenate([[times[0]], 0.5 * (times[1:] + times[:-1]), [times[-1]]])) if len(times) > 1 else np.array([spacing])
     amplification = _amplification([(p.growth, d) for p, d in zip(poses, dwell) if not p.saturated])
     conditions = check_stability(dsc, rig=model_rig, trajectory=trajectory) if loop != "cfc" else None
-    return LoopStability(loop, model_rig.name, tuple(poses), amplification, smooth.central_step, smooth.h, lost_at, float(np.mean(errors)), conditions)
+    return LoopStability(loop, model_rig.name, tuple(poses), amplification, smooth.central_step, smooth.h, lost_at, float(np.mean(errors)), conditions, spread)
+
+
+def _nudged(loop, plant_rig, model_rig, trajectory, gains: tuple, actual, n: int) -> list:
+    """``n`` loops like ``actual`` from its initial pose with its last entry (a hinge angle or a quaternion's) moved by
+    ``k`` units in the last place of 1 (2.2e-16 rad), ``k = 1 .. n``."""
+    from .closed_loop import ClosedLoop
+
+    loops = []
+    alpha0 = np.array(actual.plant.alpha0, dtype=float)
+    for k in range(1, n + 1):
+        nudged = alpha0.copy()
+        nudged[-1] += k * np.spacing(1.0)
+        cfc, dsc, adaptive = gains
+        loops.append(ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc, dsc, adaptive, alpha0=nudged, central_step=actual.central_step, muscle_step=actual.h))
+    return loops
 
 
 def _amplification(growths: list[tuple[float, float]]) -> float:

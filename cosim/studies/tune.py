@@ -342,7 +342,7 @@ def screen(loop: str, friction: str, gains: dict, rig: str = "paper", stop_time:
     """Why ``cosim check`` refuses a gain set over ``stop_time`` s (its verdict), or None when it finds the loop stable (no noise, direct)."""
     from ..check import check_loop
 
-    result = check_loop(loop, rig, friction, gains, spacing=0.5, stop_time=stop_time)[1]
+    result = check_loop(loop, rig, friction, gains, spacing=0.5, stop_time=stop_time, spread_runs=0)[1]
     return None if result.stable else result.reason()
 
 

@@ -124,6 +124,9 @@ def test_a_loop_that_saturates_and_comes_back_is_not_called_unstable():
     assert not run["diverged"] and run["saturated_fraction"] > 0.05
     assert result.stable and result.saturated_times and "saturated at" in result.reason()
     assert not result.worst.saturated
+    # a loop this nonlinear amplifies one rounding of its start into its mean error: the check states the spread
+    assert len(result.spread) == 2 and max(abs(e - result.mean_error) for e in result.spread) > 1e-6
+    assert "from its start nudged by one ulp" in result.reason()
 
 
 def test_a_transient_growth_between_decays_is_not_amplification():
