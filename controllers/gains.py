@@ -148,7 +148,9 @@ def rig_gains(rig) -> RigGains:
             raise ValueError(f"rig '{rig.name}': no muscle moves any joint along the default trajectory (the muscle Jacobian L is zero); gains cannot be derived")
         p = paper.gains.scales
         w, bandwidth_notes = _bandwidth(rig, scales, p)
-        cfc, adaptive = CFCGains(P=w * w, D=2.0 * w), AdaptiveGains()
+        w_cfc, cfc_notes = _cfc_bandwidth(rig, w)
+        cfc, adaptive = CFCGains(P=w_cfc * w_cfc, D=2.0 * w_cfc), AdaptiveGains()
+        bandwidth_notes += cfc_notes
         adaptive = adaptive.replace(
             Gamma_JF=adaptive.Gamma_JF * min(1.0, scales.inertia / p.inertia),
             Gamma_MF=adaptive.Gamma_MF * min(1.0, p.transmission / scales.transmission),
@@ -223,6 +225,31 @@ def _bandwidth(rig, scales: RigScales, paper: RigScales) -> tuple[float, tuple[s
     why = "its stiction against its inertia" if by_stiction >= by_viscous else "its viscous friction against its inertia"
     cap = f" (it would want {wanted:.3g}; {MAX_BANDWIDTH:g} is what the 200 Hz central rate allows)" if wanted > MAX_BANDWIDTH else ""
     return w, (f"the central bandwidth is {w:.3g} rad/s, not the paper rig's {BANDWIDTH:g}, for {why}{cap}: Lambda1 = w, K_d = 2w, P = w^2, D = 2w",)
+
+
+#: Shares of a raised central bandwidth tried for CFC, largest first, down to the paper rig's (:func:`_cfc_bandwidth`).
+CFC_BANDWIDTH_LADDER = (1.0, 0.7, 0.5, 0.35)
+
+
+def _cfc_bandwidth(rig, w: float) -> tuple[float, tuple[str, ...]]:
+    """CFC's bandwidth: the raised ``w`` of :func:`_bandwidth`, or the largest share of it on :data:`CFC_BANDWIDTH_LADDER`
+    (not below the paper rig's) whose CFC loop keeps its trajectory in 15 s runs at the none, low and high presets
+    (CFC's joint law has no filter stage the DSC ladder checks; runs, as the adaptive laws')."""
+    if w <= BANDWIDTH:
+        return w, ()
+    from .closed_loop import ClosedLoop
+    from .feasibility import default_trajectory
+
+    trajectory = default_trajectory(rig).trajectory
+    ticks = round(float(getattr(trajectory, "duration", 15.0)) / 1e-3)
+    for share in CFC_BANDWIDTH_LADDER:
+        v = max(BANDWIDTH, share * w)
+        gains = CFCGains(P=v * v, D=2.0 * v)
+        if all(ClosedLoop("cfc", rig.with_friction(f), rig, trajectory, cfc=gains).run_judged(ticks)[0] is None for f in ("none", "low", "high")):
+            return v, () if v == w else (f"CFC's bandwidth is {v:.3g} rad/s: at {w:.3g} its loop loses the trajectory at the none, low or high preset",)
+        if v == BANDWIDTH:
+            break
+    return BANDWIDTH, (f"CFC keeps the paper rig's bandwidth {BANDWIDTH:g} rad/s: at the raised ones its loop loses the trajectory at a preset",)
 
 
 @dataclass(frozen=True)
