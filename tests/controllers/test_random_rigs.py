@@ -41,3 +41,27 @@ def test_the_check_agrees_with_the_run_of_the_derived_gains(tmp_path_factory, ch
     assert check.stable == (not run["diverged"]), check.reason()
     if run["diverged"]:
         assert check.lost_at == pytest.approx(run["diverged_at"])
+
+
+@settings(max_examples=4, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(chain=st.lists(links, min_size=1, max_size=2), upright=st.booleans(), K=log_uniform(2000.0, 20000.0), rate=st.sampled_from([0.1, 0.3, 1.0]))
+def test_the_check_agrees_with_a_run_that_saturates(tmp_path_factory, chain, upright, K, rate):
+    """Chosen to saturate: the adaptive DSC with the paper rig's learning rates, or 0.3 or 0.1 of them (far above
+    these rigs' derived ones), drives the voltages into their limits. Wherever the run keeps its trajectory the check says stable, the
+    saturated poses named; where the run loses it, the check says lost at the same time."""
+    from controllers.gain_sets import AdaptiveGains
+
+    chain = [Link(c.mass, c.length, min(c.arm, c.length / 4)) for c in chain]
+    path = tmp_path_factory.mktemp("rig") / "chain.xml"
+    path.write_text(chain_rig(chain, upright, K))
+    try:
+        rig = load_rig(path)
+        dsc = rig_dsc_gains(rig)
+    except (RigFileError, InfeasibleTrajectory):
+        assume(False)
+    fast = AdaptiveGains().replace(Gamma_JF=rate * AdaptiveGains().Gamma_JF, Gamma_MF=rate * AdaptiveGains().Gamma_MF)
+    check = loop_stability("adsc", rig, "low", dsc=dsc, adaptive=fast, spacing=0.5, spread_runs=0)
+    run = run_direct("adsc", "low", 15.0, rig=rig, dsc=dsc, adaptive=fast).metrics()
+    assert check.stable == (not run["diverged"]), check.reason()
+    if not run["diverged"] and run["saturated_fraction"] > 0.0:
+        assert check.saturated_times, check.reason()
