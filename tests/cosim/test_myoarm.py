@@ -49,11 +49,17 @@ def test_the_shoulder_part_keeps_its_couplings_and_moves_as_the_whole_arm(should
             np.testing.assert_allclose(part.site_xpos[k], data.site_xpos[whole.site(name).id], atol=1e-6, err_msg=name)
 
 
-def test_the_shoulder_part_is_tracked_with_default_gains(shoulder):
-    """The adaptive DSC with the derived defaults, the file's friction, the first 1.5 s of the default
-    trajectory (the whole 15 s: docs/rigs.md; a 37-muscle central step is slow for the suite)."""
+def test_the_shoulder_part_is_tracked(shoulder):
+    """DSC with the paper rig's gains, which are this rig's derived defaults (its bandwidth stays 10 rad/s and its
+    filters pass the check: deriving them checks a 37-muscle loop, minutes, so docs/rigs.md has the 15 s runs
+    with the derivation), the file's friction, the first 1.5 s of the default trajectory."""
+    from controllers.gain_sets import DSCGains
+    from controllers.gains import _bandwidth, _paper_gains, rig_scales
+
     _, path, _ = shoulder
-    result = run_direct("adsc", None, 1.5, rig=str(path))
+    rig = load_rig(path)
+    assert _bandwidth(rig, rig_scales(rig), _paper_gains().gains.scales)[0] == 10.0
+    result = run_direct("dsc", None, 1.5, rig=rig, dsc=DSCGains())
     metrics = result.metrics()
     assert np.ptp(result.alpha_d[:, 1]) > np.radians(1.0)  # the shoulder really moves
-    assert metrics["mean_error"] < 0.01 and not metrics["diverged"]  # 0.0058 rad here, 0.0077 over 15 s
+    assert metrics["mean_error"] < 0.01 and not metrics["diverged"]
