@@ -19,15 +19,19 @@ def loop_host(tmp_path_factory) -> Path:
     return build_loop_host(tmp_path_factory.mktemp("loop-host"))
 
 
+#: A rig with a coupled joint (its elbow follows its wrist): the native FMUs' reduced coordinates in the C host.
+COUPLED = str(Path(__file__).resolve().parents[1] / "data" / "coupled" / "coupled_arm.xml")
+
+
 @pytest.fixture(scope="module")
 def native_dirs() -> dict[str, Path]:
-    return {rig: project_fmu_dir(rig=rig, native=True) for rig in ("paper", "arm")}
+    return {rig: project_fmu_dir(rig=rig, native=True) for rig in ("paper", "arm", COUPLED)}
 
 
 CASES = [(rig, loop, "bank") for rig in ("paper", "arm") for loop in ("dsc", "adsc")]
 #: Every other kind of native FMU in the C host too: CFC with the CFCMuscles bank, CFC with one ForceControl
 #: per muscle, DSC with one DSCMuscle per muscle.
-CASES += [("paper", "cfc", "bank"), ("paper", "cfc", "distributed"), ("paper", "dsc", "distributed")]
+CASES += [("paper", "cfc", "bank"), ("paper", "cfc", "distributed"), ("paper", "dsc", "distributed"), pytest.param(COUPLED, "adsc", "bank", id="coupled_arm-adsc-bank")]
 
 
 @pytest.mark.parametrize("rig, loop, layout", CASES)
