@@ -114,12 +114,16 @@ class ClosedLoop:
     def control(self, k: int) -> np.ndarray:
         """The controllers of tick ``k`` (time ``k h``): the central one when its period divides ``k``, then the muscles'.
 
-        The central tick's reference is sampled at ``(k - every) h + central_step``, the time a Reference FMU
+        The central tick's reference is sampled at ``(k - every) h + central_step`` (:meth:`reference_time`), the time a Reference FMU
         stepped from the previous central tick reports (FMI's ``t + h``), which differs from ``k h`` in the
         last bit at a third of the ticks: so the direct loop and the loop through the FMUs compute alike."""
         if k % self.every == 0:
-            self.central_tick(0.0 if k == 0 else (k - self.every) * self.h + self.central_step)
+            self.central_tick(self.reference_time(k))
         return self.muscle_tick()
+
+    def reference_time(self, k: int) -> float:
+        """The time (s) at which the reference of central tick ``k`` is sampled (:meth:`control`)."""
+        return 0.0 if k == 0 else (k - self.every) * self.h + self.central_step
 
     def tick(self, k: int) -> None:
         """Tick ``k``: the controllers, then the plant over one muscle step."""

@@ -237,19 +237,28 @@ def _cfc_bandwidth(rig, w: float) -> tuple[float, tuple[str, ...]]:
     (CFC's joint law has no filter stage the DSC ladder checks; runs, as the adaptive laws')."""
     if w <= BANDWIDTH:
         return w, ()
+    for share in CFC_BANDWIDTH_LADDER:
+        v = max(BANDWIDTH, share * w)
+        if _keeps_track("cfc", rig, ("none", "low", "high"), cfc=CFCGains(P=v * v, D=2.0 * v)):
+            return v, () if v == w else (f"CFC's bandwidth is {v:.3g} rad/s: at {w:.3g} its loop loses the trajectory at the none, low or high preset",)
+        if v == BANDWIDTH:
+            break
+    return BANDWIDTH, (f"CFC keeps the paper rig's bandwidth {BANDWIDTH:g} rad/s: at the raised ones its loop loses the trajectory at a preset",)
+
+
+def _keeps_track(loop: str, rig, frictions: tuple[str, ...], saturation: float = 1.0, **gains) -> bool:
+    """Whether ``loop`` with ``gains`` keeps the rig's default trajectory in a run at each of the ``frictions`` presets
+    (in order, stopping at the first that fails), with a voltage at its limit at most ``saturation`` of the time."""
     from .closed_loop import ClosedLoop
     from .feasibility import default_trajectory
 
     trajectory = default_trajectory(rig).trajectory
     ticks = round(float(getattr(trajectory, "duration", 15.0)) / 1e-3)
-    for share in CFC_BANDWIDTH_LADDER:
-        v = max(BANDWIDTH, share * w)
-        gains = CFCGains(P=v * v, D=2.0 * v)
-        if all(ClosedLoop("cfc", rig.with_friction(f), rig, trajectory, cfc=gains).run_judged(ticks)[0] is None for f in ("none", "low", "high")):
-            return v, () if v == w else (f"CFC's bandwidth is {v:.3g} rad/s: at {w:.3g} its loop loses the trajectory at the none, low or high preset",)
-        if v == BANDWIDTH:
-            break
-    return BANDWIDTH, (f"CFC keeps the paper rig's bandwidth {BANDWIDTH:g} rad/s: at the raised ones its loop loses the trajectory at a preset",)
+    for friction in frictions:
+        closed = ClosedLoop(loop, rig.with_friction(friction), rig, trajectory, **gains)
+        if closed.run_judged(ticks)[0] is not None or closed.judged.result()["saturated_fraction"] > saturation:
+            return False
+    return True
 
 
 @dataclass(frozen=True)
@@ -277,19 +286,9 @@ def _learning_share(rig, dsc: DSCGains, adaptive: AdaptiveGains) -> tuple[float,
     and the high friction presets (runs: the adaptive laws fail
     nonlinearly, weights switching with the velocity through the narrow neurons near rest, and a linearisation
     does not see it)."""
-    from .closed_loop import ClosedLoop
-    from .feasibility import default_trajectory
-
-    trajectory = default_trajectory(rig).trajectory
-    ticks = round(float(getattr(trajectory, "duration", 15.0)) / 1e-3)
-
-    def keeps_track(gains: AdaptiveGains, friction: str) -> bool:
-        closed = ClosedLoop("adsc", rig.with_friction(friction), rig, trajectory, dsc=dsc, adaptive=gains)
-        return closed.run_judged(ticks)[0] is None and closed.judged.result()["saturated_fraction"] <= LEARNING_SATURATION
-
     for share in LEARNING_LADDER:
         gains = adaptive.replace(Gamma_JF=adaptive.Gamma_JF * share, Gamma_MF=adaptive.Gamma_MF * share)
-        if keeps_track(gains, "low") and keeps_track(gains, "high"):
+        if _keeps_track("adsc", rig, ("low", "high"), LEARNING_SATURATION, dsc=dsc, adaptive=gains):
             return share, () if share == 1.0 else (
                 f"the adaptive laws learn at {share:g} of the inertia-scaled rates: faster, the adaptive DSC loses its trajectory or saturates its drives "
                 f"over {LEARNING_SATURATION:.0%} of the time at the low or the high friction preset",

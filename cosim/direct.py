@@ -151,7 +151,7 @@ def run_direct(
 
     blew_up_at = closed.run(n_ticks, record)  # a non-finite state stops the run; its samples stay
     if blew_up_at is None:
-        closed.alpha_d, closed.omega_d, _ = trajectory.at((n_ticks - closed.every) * PLANT_STEP + closed.central_step if n_ticks else 0.0)
+        closed.alpha_d, closed.omega_d, _ = trajectory.at(closed.reference_time(n_ticks))
         record(n_ticks * PLANT_STEP)  # the stop time: recorded, nothing steps (the reference as a Reference FMU reports it there)
     return DirectResult(
         **{k: np.array(val) for k, val in rows.items()},

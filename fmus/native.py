@@ -233,16 +233,15 @@ def _reference_trajectory(rig, text: bytes | None) -> tuple[dict[str, object], l
 def _skeleton_defines(rig) -> dict[str, object]:
     """The kernel's joint table and coupling fields of a rig (``msk_plant.h``; :func:`plant.compiled.coupling_tables`),
     as C initialisers (an unused one-entry array where a table is empty)."""
-    from plant.compiled import coupling_tables
+    from plant.compiled import coupling_tables, joint_table
 
     def ints(a) -> str:
         return "{" + ", ".join(str(int(x)) for x in np.ravel(a)) + "}" if np.size(a) else "{0}"
 
     mj_joints, couple, coef, full = coupling_tables(rig)
-    kinds = {"ball": 1, "hinge": 3}  # mjtJoint's codes
     return {
         "MSK_NJOINT": len(rig.joints),
-        "MSK_JOINT_TABLE": ints([[kinds[j.kind], j.qpos, j.dof] for j in rig.joints]),
+        "MSK_JOINT_TABLE": ints(joint_table(rig)),
         "MSK_NCOUPLE": len(rig.couplings),
         "MSK_MJ_JOINTS": ints(mj_joints),
         "MSK_COUPLE": ints(couple),

@@ -194,8 +194,7 @@ class KernelPlant:
         self.model = rig.model  # kept alive with the struct that points at it
         nq, nv, m = rig.nq, rig.nv, rig.n_muscles
         n = nq + nv + 2 * m
-        kinds = {"ball": 1, "hinge": 3}  # mjtJoint's codes
-        self.joints = np.array([[kinds[j.kind], j.qpos, j.dof] for j in rig.joints], dtype=np.int32).reshape(-1, 3)  # kind, qpos, dof
+        self.joints = joint_table(rig)
         self.mus = np.zeros((len(MUSCLE_ROWS), m)) if mus is None else np.ascontiguousarray(mus, dtype=float)
         self.fr = np.zeros((len(FRICTION_ROWS), nv)) if fr is None else np.ascontiguousarray(fr, dtype=float)
         self.l_rest, self.active = np.zeros(m), np.ones(m)
@@ -211,6 +210,12 @@ class KernelPlant:
             ncouple=len(rig.couplings), mj_joints=self.mj_joints.ctypes.data_as(POINTER(c_int)), couple=self.couple.ctypes.data_as(POINTER(c_int)),
         )  # fmt: skip
         self.ref = ctypes.byref(self.struct)
+
+
+def joint_table(rig) -> np.ndarray:
+    """The kernel's joint table of a rig (``msk_plant.h``, njoint x 3): mjtJoint's code, the first pose and rate index."""
+    kinds = {"ball": 1, "hinge": 3}  # mjtJoint's codes
+    return np.array([[kinds[j.kind], j.qpos, j.dof] for j in rig.joints], dtype=np.int32).reshape(-1, 3)
 
 
 def coupling_tables(rig) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

@@ -38,7 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .mjcf_part import keep_part
+from .mjcf_part import chain_root, joint_couplings, keep_part
 from .names import name_unnamed
 from .parameters import RigParameters
 from .rig import RigFileError
@@ -367,35 +367,19 @@ def _translate_joints(spec, report: ImportReport, source: Path) -> list[tuple[st
     return numerics
 
 
-def couplings_of(spec) -> dict[str, tuple[str | None, np.ndarray, str]]:
-    """The active joint equalities of ``spec``: coupled joint -> (its source or None, ``polycoef``, the equality's name)."""
-    import mujoco
-
-    return {e.name1: (e.name2 or None, np.array(e.data[:5], dtype=float), e.name or "(unnamed)") for e in spec.equalities if e.type == mujoco.mjtEq.mjEQ_JOINT and e.active}
-
-
 def _fold_coupled_friction(spec, numerics: list[tuple[str, float]], report: ImportReport) -> list[tuple[str, float]]:
     """A coupled joint's translated friction moved onto the independent joint it follows (docs/rigs.md):
     viscous ``mu`` times the squared slope ``a1^2`` of the coupling at the reference pose, Coulomb and
     stiction ``tau`` times ``|a1|`` (the work it does over the source's motion); a fixed joint's dropped."""
-    couplings = couplings_of(spec)
+    couplings = joint_couplings(spec)
     if not couplings:
         return numerics
-    for joint, (src, coef, name) in couplings.items():
+    for joint, (src, coef, equality) in couplings.items():
         report.kept.append(
-            f"joint equality `{name}`: `{joint}` = q0 + "
+            f"joint equality `{equality.name or '(unnamed)'}`: `{joint}` = q0 + "
             + (" + ".join(f"{a:g} (s - s0)^{k}" for k, a in enumerate(coef) if a != 0.0) or "0")
             + (f" of `{src}` (s): a coupled joint, reduced coordinates (the pose holds `{src}` only)" if src else ": fixed")
         )
-
-    def root(joint: str) -> tuple[str | None, float]:  # the independent joint a coupled one follows, and the chain's slope
-        slope = 1.0
-        while joint in couplings:
-            src, coef, _ = couplings[joint]
-            if src is None:
-                return None, 0.0
-            slope, joint = slope * coef[1], src
-        return joint, slope
 
     values = dict(numerics)
     out = [(n, v) for n, v in numerics if n.count(":") != 2 or n.rsplit(":", 1)[1] not in couplings]
@@ -403,7 +387,7 @@ def _fold_coupled_friction(spec, numerics: list[tuple[str, float]], report: Impo
         field, _, joint = name[4:].partition(":")
         if joint not in couplings:
             continue
-        src, slope = root(joint)
+        src, slope = chain_root(joint, couplings)
         if src is None:
             report.dropped.append(f"`{name}` = {value:g}: `{joint}` is fixed by its coupling")
             continue

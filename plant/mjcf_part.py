@@ -17,10 +17,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
-__all__ = ["keep_part"]
+__all__ = ["chain_root", "joint_couplings", "keep_part"]
 
 #: A moment arm (m) below which a muscle is taken not to cross a joint (MuJoCo gives 1e-25 for none).
 CROSSING = 1e-9
@@ -33,7 +34,6 @@ def keep_part(spec, joints: Sequence[str] | None, pose: Mapping[str, float] | No
     ``pose`` (deg per welded hinge, default the home pose), then keep the muscles (spatial tendons) named in
     ``muscles``, or those that cross a kept joint; a kept hinge in ``pose`` starts there (the rig's home). Returns the report's lines, the muscles dropped and the
     joints welded. Raises ``ValueError`` naming a joint, muscle or pose entry that is not there or not allowed."""
-    import mujoco
 
     names = [j.name for j in spec.joints]
     tendons = [t.name for t in spec.tendons]
@@ -49,7 +49,7 @@ def keep_part(spec, joints: Sequence[str] | None, pose: Mapping[str, float] | No
         if name not in names:
             raise ValueError(f"--pose names '{name}', which the model does not have; its joints: {', '.join(names)}")
     lines: list[str] = []
-    couplings = {e.name1: (e.name2 or None, np.array(e.data[:5], dtype=float), e) for e in spec.equalities if e.type == mujoco.mjtEq.mjEQ_JOINT and e.active}
+    couplings = joint_couplings(spec)
     for name in kept:
         source = couplings.get(name, (None,))[0]
         if source is not None and source not in kept:
@@ -57,7 +57,7 @@ def keep_part(spec, joints: Sequence[str] | None, pose: Mapping[str, float] | No
     for name in pose:
         if name in couplings:
             raise ValueError(f"--pose gives '{name}', which follows '{couplings[name][0] or 'nothing (fixed)'}' (joint equality); it is welded where its source is")
-    followers = [q for q, (src, _, _) in couplings.items() if q not in kept and src is not None and _follows_kept(q, couplings, kept)]
+    followers = [q for q, (src, _, _) in couplings.items() if q not in kept and src is not None and chain_root(q, couplings)[0] in kept]
     if followers:
         kept += followers
         lines.append(f"coupled joints kept with the joints they follow: {', '.join(f'`{q}` (follows `{couplings[q][0]}`)' for q in followers)}")
@@ -97,25 +97,40 @@ def _start_at(spec, start: Mapping[str, float], coupled: Mapping[str, tuple[str 
         values[model.jnt_qposadr[j]] = math.radians(float(deg))
         lines.append(f"joint `{name}` starts at {float(deg):.4g} deg (--pose; the rig's home)")
     for name in _sources_first(list(coupled), coupled):
-        source, coef = coupled[name]
-        adr = model.jnt_qposadr[model.joint(name).id]
-        s = 0.0 if source is None else values[model.jnt_qposadr[model.joint(source).id]] - model.qpos0[model.jnt_qposadr[model.joint(source).id]]
-        values[adr] = model.qpos0[adr] + np.polynomial.polynomial.polyval(s, coef)
+        _follow(model, values, name, *coupled[name])
     key = next((k for k in spec.keys if k.name == "home"), None) or spec.add_key()
     key.name, key.qpos = "home", values
     key.qvel, key.act, key.ctrl = [], [], []
     return lines
 
 
-def _follows_kept(joint: str, couplings: Mapping, kept: Sequence[str]) -> bool:
-    """Whether a coupled joint's chain of sources ends at a kept joint."""
-    seen = set()
+def joint_couplings(spec) -> dict[str, tuple[str | None, np.ndarray, Any]]:
+    """The active joint equalities of ``spec`` (a ``mujoco.MjSpec``): coupled joint -> (its source or None,
+    ``polycoef``, the equality element)."""
+    import mujoco
+
+    return {e.name1: (e.name2 or None, np.array(e.data[:5], dtype=float), e) for e in spec.equalities if e.type == mujoco.mjtEq.mjEQ_JOINT and e.active}
+
+
+def chain_root(joint: str, couplings: Mapping) -> tuple[str | None, float]:
+    """The joint at the end of ``joint``'s chain of sources (itself when it follows none; None when the chain ends
+    at a fixed joint) and the product of the couplings' slopes ``a1`` along it; a cycle stops where it repeats
+    (it is refused when the rig is read)."""
+    slope, seen = 1.0, set()
     while joint in couplings and joint not in seen:
         seen.add(joint)
-        joint = couplings[joint][0]
-        if joint is None:
-            return False
-    return joint in kept
+        source, coef = couplings[joint][0], couplings[joint][1]
+        if source is None:
+            return None, 0.0
+        slope, joint = slope * coef[1], source
+    return joint, slope
+
+
+def _follow(model, values: np.ndarray, joint: str, source: str | None, coef: np.ndarray) -> None:
+    """``values[joint] = q0 + sum_k a_k (s - s0)^k`` of its source's value ``s`` in ``values`` (``s - s0 = 0`` without one)."""
+    adr = model.jnt_qposadr[model.joint(joint).id]
+    s = 0.0 if source is None else values[model.jnt_qposadr[model.joint(source).id]] - model.qpos0[model.jnt_qposadr[model.joint(source).id]]
+    values[adr] = model.qpos0[adr] + np.polynomial.polynomial.polyval(s, coef)
 
 
 def _home(spec, model) -> np.ndarray:
@@ -143,9 +158,8 @@ def _weld(spec, welded: set[str], pose: Mapping[str, float], coupled: Mapping[st
             values[adr] = math.radians(float(pose[name]))
         how = " (--pose)" if name in pose else " (home)"
         if name in coupled:
-            source, coef = coupled[name]
-            s = 0.0 if source is None else values[model.jnt_qposadr[model.joint(source).id]] - model.qpos0[model.jnt_qposadr[model.joint(source).id]]
-            values[adr] = model.qpos0[adr] + np.polynomial.polynomial.polyval(s, coef)
+            source = coupled[name][0]
+            _follow(model, values, name, *coupled[name])
             how = f" (follows `{source}`)" if source else " (fixed by its coupling)"
         shown = f"{math.degrees(values[adr]):.4g} deg" if kind == mujoco.mjtJoint.mjJNT_HINGE else f"quaternion {np.round(values[adr : adr + 4], 4).tolist()}"
         lines.append(f"joint `{name}` welded at {shown}{how}")

@@ -506,8 +506,9 @@ def _refuse(source: str, message: str, hint: bool = False) -> RigFileError:
     return RigFileError(f"{source}: {message}" + (f"; {IMPORT_HINT}" if hint else ""))
 
 
-def _validate_model(model, source: str) -> None:
-    """Refuse what the plant does not model, or would model twice (with the import's way out)."""
+def _validate_model(model, source: str) -> tuple[tuple[Joint, ...], tuple[Coupling, ...]]:
+    """Refuse what the plant does not model, or would model twice (with the import's way out); the model's
+    joints and couplings (:func:`_layout`)."""
     for j in range(model.njnt):
         name = model.joint(j).name or f"#{j + 1}"
         kind = _JOINT_TYPES[int(model.jnt_type[j])]
@@ -532,7 +533,7 @@ def _validate_model(model, source: str) -> None:
     for e in range(model.neq):
         if model.eq_type[e] != _EQ_JOINT:
             raise _refuse(source, f"equality constraint '{model.eq(e).name or f'#{e + 1}'}' is not a joint equality; a rig's only constraints are joint couplings")
-    _layout(model, source)
+    layout = _layout(model, source)
     if model.nu:
         raise _refuse(source, f"actuator '{model.actuator(0).name or '#1'}' found; the muscles are the rig's only actuators (spatial tendons)", hint=True)
     if model.ntendon == 0:
@@ -548,6 +549,7 @@ def _validate_model(model, source: str) -> None:
                 raise _refuse(
                     source, f"tendon '{name}' has {attribute} = {float(np.ravel(field[t])[0]):g}; the plant models the muscle's spring and tendon friction itself (msk:K, msk:mu_c ...)", hint=True
                 )
+    return layout
 
 
 def _asset_files(path: Path, source: str) -> dict[str, bytes]:
@@ -675,8 +677,7 @@ def load_rig(rig: str | Path | Rig, check_home: bool = True) -> Rig:
         if "include" in str(error).lower():
             raise _refuse(source, "includes other files (<include>); a rig is one MJCF file", hint=True) from None
         raise _refuse(source, f"not a valid MJCF model: {_first_line(error)}") from None
-    _validate_model(model, source)
-    joints, _ = _layout(model, source)
+    joints, _ = _validate_model(model, source)
     muscle_names = tuple(model.tendon(i).name for i in range(model.ntendon))
     muscle, friction, tendon = _overrides(model, source, muscle_names, joints)
     key = next((k for k in range(model.nkey) if model.key(k).name == "home"), None)

@@ -203,11 +203,8 @@ static void coupled_acceleration(const msk_plant *p, const double *q_dot, double
     reduced_mass_matrix(p, w.H);
     mj_comVel(p->model, p->data);
     mj_rne(p->model, p->data, 1, w.bias);
-    for (int j = 0; j < p->nv; j++) {
-        double s = 0.0;
-        for (int k = 0; k < p->model->nv; k++) s += w.J[k * p->nv + j] * w.bias[k];
-        torque[j] -= s;
-    }
+    jacobian_transpose_times(p, w.bias, p->acc);
+    for (int j = 0; j < p->nv; j++) torque[j] -= p->acc[j];
     msk_cholesky(p->nv, w.H);
     msk_cholesky_solve(p->nv, w.H, torque);
     memcpy(p->acc, torque, p->nv * sizeof(double));

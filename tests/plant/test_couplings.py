@@ -14,6 +14,7 @@ from plant import Plant, load_rig
 from plant.compiled import FRICTION_ROWS, KernelPlant
 from plant.mjskeleton import MuJoCoSkeleton, christoffel_coriolis, integrate_pose
 from plant.rig import RigFileError
+from tests.plant.invariants import energies_with_shorted_motors
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 ARM = DATA / "coupled" / "coupled_arm.xml"
@@ -128,10 +129,7 @@ def test_energy_never_rises_on_a_coupled_rig_with_shorted_motors_and_no_friction
     x = released(rig)
     x[rig.nq + rig.nv :] = plant.x[rig.nq + rig.nv :]
     plant.set_state(x)
-    energies = [plant.energy()]
-    for _ in range(1000):
-        plant.step(np.zeros(rig.n_muscles), 1e-3)
-        energies.append(plant.energy())
+    energies = energies_with_shorted_motors(plant, 1000)
     assert energies[0] - energies[-1] > 1e-3  # the motors really do dissipate
     assert np.diff(energies).max() <= 1e-9 * abs(energies[0])
 

@@ -8,6 +8,7 @@ from plant import MuJoCoSkeleton, Plant, RigFileError, RigParameters, load_rig, 
 from plant import quaternion as quat
 from plant.mjcf import paper_mjcf
 from plant.rig import RIGS
+from tests.plant.invariants import energies_with_shorted_motors
 
 ARM = load_rig("arm")
 FRICTIONLESS = {"tau_s": 0.0, "tau_c": 0.0, "mu_v": 0.0, "mu_c": 0.0}
@@ -90,10 +91,7 @@ def test_energy_never_rises_with_shorted_motors_and_no_friction_on_the_arm():
     x = plant.x.copy()
     x[plant.rig.nq : plant.rig.nq + plant.rig.nv] = [0.6, -0.4, 1.0, 1.5]  # released with a swing
     plant.set_state(x)
-    energies = [plant.energy()]
-    for _ in range(1500):
-        plant.step(np.zeros(ARM.n_muscles), 1e-3)
-        energies.append(plant.energy())
+    energies = energies_with_shorted_motors(plant, 1500)
     assert energies[0] - energies[-1] > 1e-3  # the motors really do dissipate
     assert np.diff(energies).max() <= 1e-10 * energies[0]
 
