@@ -5,14 +5,18 @@ closed loop: plant with its RK4 substeps, muscle controllers at their rate, the 
 controller at its rate, zero-order holds between them) and linearises it about its own states
 at poses along the trajectory (:mod:`controllers.linearisation`). Per pose: the spectral radius
 of the map over one central period, its mode's frequency and where it lives, and the margins to
-the voltage and force limits. Verdict (:meth:`LoopStability.reason`): the loop is lost when its
-run loses the trajectory (the run's rule, :class:`controllers.divergence.Divergence`), and
-unstable when its worst mode, growing at each pose's rate for the time the run spends there,
-grows more than :data:`AMPLIFICATION_LOST`-fold over some stretch of the trajectory (growth and
-decay of consecutive poses both counted: a few growing poses between decaying ones are a
-transient). Poses where a drive is saturated (a voltage at its limit over the period) are left
-out of that count and named: a saturated drive is open loop, and its linearisation is of the open
-loop; whether the loop comes back from a saturation is what the run answers.
+the voltage and force limits. Verdict (:meth:`LoopStability.reason`): whether the loop keeps its
+trajectory is its run's (the run's rule, :class:`controllers.divergence.Divergence`): **lost**
+when the run loses it. A run that keeps it is **stable** when its worst mode, growing at each
+pose's rate for the time the run spends there, grows at most :data:`AMPLIFICATION_LOST`-fold
+over every stretch of the trajectory (growth and decay of consecutive poses both counted: a few
+growing poses between decaying ones are a transient), and **marginal** when it grows more: the
+linearised loop would amplify a small perturbation, and the nonlinear loop (slack muscles,
+drives at their limits, the friction's switching) holds it within the run's bound, with the
+run's largest error stated. Poses where a drive is saturated (a voltage at its limit over the
+period) are left out of the growth and named: a saturated drive is open loop, and its
+linearisation is of the open loop; whether the loop comes back from a saturation is what the run
+answers.
 
 The conditions of Lemma 1 (below) are sufficient conditions of the continuous, unsaturated loop
 with exact derivatives; they say nothing of the sampled loop and are reported beside it as that.
@@ -166,6 +170,9 @@ class LoopStability:
     #: The mean errors (rad) of the same run from its initial pose nudged by one unit in the last place
     #: (:data:`SPREAD_RUNS` runs): the loop's own spread under one rounding.
     spread: tuple[float, ...] = ()
+    #: The run's largest position error ``|e|`` (rad) and when (s).
+    largest_error: float = 0.0
+    largest_at: float = 0.0
 
     @property
     def worst(self) -> PoseStability:
@@ -177,8 +184,19 @@ class LoopStability:
         return tuple(p.time for p in self.poses if p.saturated)
 
     @property
+    def kept(self) -> bool:
+        """Whether the run kept its trajectory (the verdict is stable or marginal; ``cosim check`` exits 0)."""
+        return self.lost_at is None
+
+    @property
     def stable(self) -> bool:
-        return self.lost_at is None and self.amplification <= AMPLIFICATION_LOST
+        """Kept, and no mode of the linearised loop grows more than :data:`AMPLIFICATION_LOST`-fold along the trajectory."""
+        return self.kept and self.amplification <= AMPLIFICATION_LOST
+
+    @property
+    def marginal(self) -> bool:
+        """Kept, while a mode of the linearised loop grows more than :data:`AMPLIFICATION_LOST`-fold: the nonlinear loop holds it."""
+        return self.kept and not self.stable
 
     def reason(self) -> str:
         """One line: the verdict, and where and how the loop is lost."""
@@ -195,9 +213,12 @@ class LoopStability:
             if saturated
             else ""
         )
-        if self.amplification > AMPLIFICATION_LOST:
+        if self.marginal:
             first = next(p for p in self.poses if p.radius > 1.0 and not p.saturated)
-            return f"unstable: a mode grows from t = {first.time:.2f} s (x{self.amplification:.3g} along the trajectory); {mode}{open_loop}"
+            return (
+                f"marginal: the loop keeps its trajectory (mean error {self.mean_error:.3g} rad{self._spread()}, largest {self.largest_error:.3g} rad at t = {self.largest_at:.2f} s) "
+                f"while a mode of its linearisation grows from t = {first.time:.2f} s (x{self.amplification:.3g} along the trajectory), held by the nonlinear loop; {mode}{open_loop}"
+            )
         slow = "" if worst.radius <= 1.0 else f"; a slow mode grows near t = {worst.time:.2f} s (x{worst.per_second:.3g} per s, x{self.amplification:.3g} along the trajectory)"
         return f"stable along the trajectory (mean error {self.mean_error:.3g} rad{self._spread()}): largest radius {worst.radius:.4f} at t = {worst.time:.2f} s{slow}{open_loop}"
 
@@ -261,9 +282,9 @@ def loop_stability(
     nudged by one ulp give the loop's own spread (:attr:`LoopStability.spread`). The gains the loop takes are required
     (:data:`controllers.gain_sets.LOOP_GAINS`; the rig's defaults:
     ``controllers.gains.rig_gains(rig).for_loop(loop)``); ``central_step`` and ``muscle_step`` (s) are the loop's
-    rates (the system description's step sizes). Verdict: stable when the run keeps its trajectory
-    and its worst mode, growing at each pose's rate for the time the run spends there, grows at
-    most :data:`AMPLIFICATION_LOST`-fold.
+    rates (the system description's step sizes). Verdict (:meth:`LoopStability.reason`): lost when the
+    run loses its trajectory; else stable when its worst mode, growing at each pose's rate for the time
+    the run spends there, grows at most :data:`AMPLIFICATION_LOST`-fold, and marginal when it grows more.
 
     Friction is not linearised (the run has it): breakaway and Coulomb friction switch with the
     sign of the velocity, and the Stribeck curve's falling branch, frozen at a pose where the
@@ -306,6 +327,7 @@ def loop_stability(
 
     ticks = round(duration / actual.h) + 1
     lost_at, errors = actual.run_judged(ticks, before)
+    largest = int(np.argmax(errors))
     spread = tuple(float(np.mean(run.run_judged(ticks)[1])) for run in _nudged(loop, plant_rig, model_rig, trajectory, (cfc, dsc, adaptive), actual, spread_runs))
     f_max = drive_force_limit(plant_rig)
     v_max = plant_rig.muscle["V_max"]
@@ -324,7 +346,9 @@ def loop_stability(
     dwell = np.diff(np.concatenate([[times[0]], 0.5 * (times[1:] + times[:-1]), [times[-1]]])) if len(times) > 1 else np.array([spacing])
     amplification = _amplification([(p.growth, d) for p, d in zip(poses, dwell) if not p.saturated])
     conditions = check_stability(dsc, rig=model_rig, trajectory=trajectory) if loop != "cfc" else None
-    return LoopStability(loop, model_rig.name, tuple(poses), amplification, smooth.central_step, smooth.h, lost_at, float(np.mean(errors)), conditions, spread)
+    return LoopStability(
+        loop, model_rig.name, tuple(poses), amplification, smooth.central_step, smooth.h, lost_at, float(np.mean(errors)), conditions, spread, float(errors[largest]), largest * actual.central_step
+    )
 
 
 def _nudged(loop, plant_rig, model_rig, trajectory, gains: tuple, actual, n: int) -> list:

@@ -399,7 +399,9 @@ def main(argv=None) -> int:
     sweep.add_argument("--trajectory", default=None, help="a CSV table of joint coordinates over time for every run to follow")
     sweep.add_argument("--resume", action="store_true", help="skip the points the output's journal (sweep.jsonl) already holds")
 
-    check = commands.add_parser("check", help="is a loop stable on a rig as it runs? (the sampled-data loop linearised along the trajectory; exit 0 stable, 1 not)")
+    check = commands.add_parser(
+        "check", help="is a loop stable on a rig as it runs? (the sampled-data loop linearised along the trajectory; exit 0 when it keeps its trajectory, stable or marginal; 1 when lost)"
+    )
     check.add_argument("loop", choices=("cfc", "dsc", "adsc"))
     check.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
     check.add_argument("--friction", choices=FRICTION_CHOICES, default="file", help="friction of the plant: the rig file's own values (default) or a preset")
@@ -584,7 +586,7 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
 
 
 def _check(args) -> int:
-    """``cosim check LOOP --rig R [--friction F] [--trajectory CSV] [--gains FILE] [--set C.P=V ...]``: exit 0 stable, 1 not, 2 bad input."""
+    """``cosim check LOOP --rig R [--friction F] [--trajectory CSV] [--gains FILE] [--set C.P=V ...]``: exit 0 when the loop keeps its trajectory (stable or marginal), 1 when lost, 2 bad input."""
     from controllers.gains import rig_gains
     from controllers.trajectory import load_trajectory
     from plant import load_rig
@@ -603,7 +605,7 @@ def _check(args) -> int:
     for note in rig_gains(rig).notes:
         print(f"note: {note}")
     print(result.report())
-    return 0 if result.stable else 1
+    return 0 if result.kept else 1
 
 
 if __name__ == "__main__":

@@ -36,7 +36,7 @@ def run_case(rig: str, loop: str, friction: str, which: str) -> dict:
     row = {"rig": model.name, "loop": loop, "friction": friction, "which": which}
     if which == "check":
         result = loop_stability(loop, model, friction, **rig_gains(model).for_loop(loop))
-        return {**row, "stable": result.stable, "lost_at": result.lost_at, "amplification": result.amplification, "radius": result.worst.radius, "verdict": result.reason()}
+        return {**row, "kept": result.kept, "stable": result.stable, "lost_at": result.lost_at, "amplification": result.amplification, "radius": result.worst.radius, "verdict": result.reason()}
     paper: dict[str, dict[str, Any]] = {"cfc": {"cfc": CFCGains()}, "dsc": {"dsc": DSCGains()}, "adsc": {"dsc": DSCGains(), "adaptive": AdaptiveGains()}}
     gains = rig_gains(model).for_loop(loop) if which == "derived" else paper[loop]
     metrics = run_direct(loop, friction, 15.0, rig=model, **gains).metrics()
@@ -95,8 +95,8 @@ def table(rows: list[dict]) -> str:
                 paper, derived, check = (index.get((rig, loop, friction, w)) for w in ("paper", "derived", "check"))
                 if derived is None or check is None:
                     continue
-                verdict = "stable" if check["stable"] else ("lost" if check["lost_at"] is not None else f"unstable (x{check['amplification']:.3g})")
-                agrees = "yes" if check["stable"] != derived["diverged"] else "NO"
+                verdict = "lost" if check["lost_at"] is not None else ("stable" if check["stable"] else f"marginal (x{check['amplification']:.3g})")
+                agrees = "yes" if (check["lost_at"] is None) != derived["diverged"] else "NO"
                 lines.append(f"| {rig} | {loop} | {friction} | {_cell(paper)} | {_cell(derived)} | {verdict} | {agrees} |")
     return "\n".join(lines)
 

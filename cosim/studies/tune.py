@@ -339,11 +339,11 @@ NO_BUDGET = 1e6
 
 
 def screen(loop: str, friction: str, gains: dict, rig: str = "paper", stop_time: float = 15.0) -> str | None:
-    """Why ``cosim check`` refuses a gain set over ``stop_time`` s (its verdict), or None when it finds the loop stable (no noise, direct)."""
+    """Why ``cosim check`` refuses a gain set over ``stop_time`` s (its verdict: the loop is lost), or None when the loop keeps its trajectory (stable or marginal; no noise, direct)."""
     from ..check import check_loop
 
     result = check_loop(loop, rig, friction, gains, spacing=0.5, stop_time=stop_time, spread_runs=0)[1]
-    return None if result.stable else result.reason()
+    return None if result.kept else result.reason()
 
 
 def tune(

@@ -129,6 +129,24 @@ def test_a_loop_that_saturates_and_comes_back_is_not_called_unstable():
     assert "from its start nudged by one ulp" in result.reason()
 
 
+def test_a_growing_mode_the_run_holds_is_marginal_not_lost(capsys):
+    """CFC on the upright finger at no friction: a 7 Hz mode of the linearised loop grows about 1 % per 5 ms for most
+    of the trajectory (x1e10 over it), while the run keeps its trajectory (the nonlinear loop bounds it). The verdict
+    is the run's, the growth named: marginal, the run's largest error stated, ``cosim check`` exits 0."""
+    from cosim.cli import main as cli
+
+    rig = load_rig(RIGS / "finger.xml")
+    gains = rig_gains(rig).for_loop("cfc")
+    result = loop_stability("cfc", rig, "none", **gains, spread_runs=0)
+    run = run_direct("cfc", "none", 15.0, rig=rig, **gains).metrics()
+    assert not run["diverged"] and result.kept and result.marginal and not result.stable
+    assert result.amplification > 1e6 and max(p.radius for p in result.poses) > 1.0
+    assert result.largest_error == pytest.approx(run["max_error"], rel=1e-9) and 0.0 < result.largest_at <= 15.0
+    assert result.reason().startswith("marginal: the loop keeps its trajectory") and f"largest {result.largest_error:.3g} rad" in result.reason()
+    assert cli(["check", "cfc", "--rig", str(RIGS / "finger.xml"), "--friction", "none"]) == 0
+    assert "verdict: marginal" in capsys.readouterr().out
+
+
 def test_a_transient_growth_between_decays_is_not_amplification():
     """Growth over a few poses followed by decay: the largest net growth over a stretch, not the sum of the growths."""
     from controllers.stability import _amplification
