@@ -488,8 +488,8 @@ def run_on(
         scenario = faults.overrides(system, friction, rig if rig is not None else "paper")
         settings["faults"] = faults.describe()
     parameters = split_overrides({**preset, **scenario, **(overrides or {})})
-    if record is None:  # every output (String ones beside the numbers: CosimResult.strings, strings.csv)
-        record = [f"{i.name}.{v.name}" for i in master.instances for v in i.fmu.md.modelVariables if v.causality == "output"]
+    if record is None:  # every output the master carries (String ones beside the numbers: CosimResult.strings, strings.csv)
+        record = [f"{i.name}.{v.name}" for i in master.instances for v in i.fmu.md.modelVariables if v.causality == "output" and i.fmu.carried(v)]
     sink = StreamingRecording(stream_to, record, effort_sources(system), rig.joints if rig is not None else None, divergence_rule(rig, parameters)) if stream_to is not None else None
     try:
         with master.interruptible():

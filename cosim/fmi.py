@@ -1,9 +1,17 @@
-"""One FMU instance driven through FMPy's ``FMU2Slave``: typed parameters, batched inputs and outputs, a kept log.
+"""One FMU instance (FMI 2.0 or 3.0 Co-Simulation) driven through FMPy: typed parameters, batched inputs and outputs, a kept log.
 
-Inputs and outputs are exchanged as whole numpy arrays with one ``fmi2SetReal``
-and one ``fmi2GetReal`` call per step (value references and ctypes views made
+Inputs and outputs are exchanged as whole numpy arrays with one ``fmi2SetReal`` (``fmi3SetFloat64``)
+and one ``fmi2GetReal`` (``fmi3GetFloat64``) call per step (value references and ctypes views made
 once). Every FMI failure becomes a :class:`CosimError` naming the component,
 the call, the time and what the FMU logged.
+
+Both versions go through one :class:`Instance`; what differs is a table per version
+(:data:`FMI2_TYPES`, :data:`FMI3_TYPES`: each variable type's get and set functions and its C
+type) and the calls that changed their signature (instantiation, initialisation, the step and
+its end, the FMU state). FMI 3.0's types land on the master's numeric bus as float64: Float32
+and Float64, the integer types Int8 to UInt64 and Enumeration (exact up to 2^53), Boolean as 0
+and 1; String goes beside it. Binary and Clock variables, array variables, Model Exchange and
+Scheduled Execution are refused by name.
 """
 
 from __future__ import annotations
@@ -11,9 +19,9 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Mapping
-from ctypes import CFUNCTYPE, POINTER, byref, c_double, c_int, c_size_t, c_uint, c_void_p
+from ctypes import CFUNCTYPE, POINTER, byref, c_bool, c_double, c_float, c_int, c_int8, c_int16, c_int32, c_int64, c_size_t, c_uint, c_uint8, c_uint16, c_uint32, c_uint64, c_void_p
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -30,14 +38,54 @@ from fmpy.fmi2 import (
     fmi2ValueReference,
     free,
 )
+from fmpy.fmi3 import FMU3Slave
 from fmpy.logging import addLoggerProxy
 
 if TYPE_CHECKING:
     from .system import Value
 
-__all__ = ["CosimError", "FMUFile", "Instance", "logging_callbacks", "release_log"]
+__all__ = ["FMI2_TYPES", "FMI3_TYPES", "CosimError", "FMUFile", "Instance", "bus_kind", "logging_callbacks", "release_log"]
 
 STATUS = ("OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING")
+
+
+class TypeCalls(NamedTuple):
+    """How one FMI variable type is read and written: the FMI functions' type name and the C type of a value."""
+
+    function: str
+    ctype: Any
+    dtype: Any
+
+
+#: FMI 2.0: per variable type, ``fmi2Get<function>``/``fmi2Set<function>`` and its C type.
+FMI2_TYPES = {
+    "Real": TypeCalls("Real", c_double, np.float64),
+    "Integer": TypeCalls("Integer", c_int, np.int32),
+    "Enumeration": TypeCalls("Integer", c_int, np.int32),
+    "Boolean": TypeCalls("Boolean", c_int, np.int32),
+}
+#: FMI 3.0: per variable type, ``fmi3Get<function>``/``fmi3Set<function>`` and its C type (an Enumeration is an Int64).
+FMI3_TYPES = {
+    "Float64": TypeCalls("Float64", c_double, np.float64),
+    "Float32": TypeCalls("Float32", c_float, np.float32),
+    **{
+        f"{u}Int{n}": TypeCalls(f"{u}Int{n}", ct, np.dtype(f"{u.lower()}int{n}"))
+        for u, n, ct in (("", 8, c_int8), ("U", 8, c_uint8), ("", 16, c_int16), ("U", 16, c_uint16), ("", 32, c_int32), ("U", 32, c_uint32), ("", 64, c_int64), ("U", 64, c_uint64))
+    },
+    "Enumeration": TypeCalls("Int64", c_int64, np.int64),
+    "Boolean": TypeCalls("Boolean", c_bool, np.bool_),
+}
+
+
+def bus_kind(type_name: str) -> str:
+    """What a variable of FMI type ``type_name`` is on the master's bus: ``"float"``, ``"integer"`` (Integer,
+    Enumeration, Int8 to UInt64), ``"boolean"``, ``"string"``, or the type itself (Binary, Clock: not carried)."""
+    if type_name in ("Real", "Float64", "Float32"):
+        return "float"
+    if type_name in ("Integer", "Enumeration") or "Int" in type_name:
+        return "integer"
+    return type_name.lower() if type_name in ("Boolean", "String") else type_name
+
 
 # FMPy's native logger proxy (``fmpy.logging.addLoggerProxy``) keeps one logger for the whole
 # process, so every instance shares one logger function, and each message is routed by the
@@ -119,11 +167,21 @@ def check_archive(path: Path) -> None:
 
 
 class FMUFile:
-    """An FMU on disk, its model description and its extracted folder (extracted once, shared by instances)."""
+    """An FMU on disk, its model description and its extracted folder (extracted once, shared by instances).
+
+    Raises :class:`CosimError` for what this master does not run: FMI 1.0, an FMU without Co-Simulation
+    (Model Exchange or Scheduled Execution only), an FMI 3.0 FMU with clocks.
+    """
 
     def __init__(self, path: Path, unzip_root: Path) -> None:
         self.path = Path(path)
         self.md = read_model_description(str(self.path))
+        refusal = _unsupported(self.md)
+        if refusal:
+            raise CosimError(f"{self.path.name}: {refusal}")
+        #: FMI 3.0 (else 2.0).
+        self.fmi3 = self.md.fmiVersion.startswith("3")
+        self.types = FMI3_TYPES if self.fmi3 else FMI2_TYPES
         check_archive(self.path)
         self.unzip_dir = extract(str(self.path), unzipdir=str(unzip_root / self.path.stem))
         self.variables = {v.name: v for v in self.md.modelVariables}
@@ -132,6 +190,10 @@ class FMUFile:
         # no input to feed through (an absent `dependencies` means "all inputs": none here)
         has_inputs = any(v.causality == "input" for v in self.md.modelVariables)
         self.feedthrough = has_inputs and not (outputs and all(u.dependencies == [] for u in outputs))
+
+    def carried(self, v) -> bool:
+        """Whether the master carries variable ``v``: a scalar of a type on its bus or a String."""
+        return not getattr(v, "dimensions", None) and (v.type in self.types or v.type == "String")
 
     def variable(self, name: str, component: str, causality: str | None = None):
         """The model variable ``name``, or a :class:`CosimError` naming the component and the close matches."""
@@ -146,9 +208,31 @@ class FMUFile:
             raise CosimError(f"variable {component}.{name} is a {v.causality}, not an {causality}", component)
         return v
 
+    def refuse_uncarried(self, v, component: str, what: str) -> None:
+        """A :class:`CosimError` when ``v`` is an array or of a type the master does not carry (Binary, Clock)."""
+        if getattr(v, "dimensions", None):
+            raise CosimError(f"{what} {component}.{v.name} is an array variable; this master carries scalar variables", component)
+        if not self.carried(v):
+            carried = ", ".join(dict.fromkeys([*self.types, "String"]))
+            raise CosimError(f"{what} {component}.{v.name} is a {v.type}; this master carries {carried} variables of FMI {self.md.fmiVersion}", component)
+
+
+def _unsupported(md) -> str | None:
+    """Why this master cannot run an FMU of model description ``md``, in words, or None."""
+    version = md.fmiVersion
+    if not version.startswith(("2", "3")):
+        return f"an FMI {version} FMU; this master runs FMI 2.0 and 3.0 Co-Simulation FMUs"
+    if md.coSimulation is None:
+        kinds = [k for k, present in (("Model Exchange", md.modelExchange), ("Scheduled Execution", getattr(md, "scheduledExecution", None))) if present]
+        return f"an FMI {version} FMU for {' and '.join(kinds) or 'no interface'} only; this master runs Co-Simulation FMUs"
+    clocks = [v.name for v in md.modelVariables if v.type == "Clock"]
+    if clocks:
+        return f"an FMI {version} FMU with clocks ({', '.join(clocks[:3])}{', ...' if len(clocks) > 3 else ''}); this master does not run clocked FMUs"
+    return None
+
 
 class Instance:
-    """One instantiated component: ``instance = Instance("plant", fmu, 1e-3)``."""
+    """One instantiated component, FMI 2.0 or 3.0 as its FMU is: ``instance = Instance("plant", fmu, 1e-3)``."""
 
     def __init__(self, name: str, fmu: FMUFile, step: float) -> None:
         self.name = name
@@ -157,22 +241,45 @@ class Instance:
         self.log: list[str] = []
         #: String inputs fed from other components: (own value reference, source instance, its value reference).
         self.string_inputs: list[tuple[int, Instance, int]] = []
-        self.slave = FMU2Slave(guid=fmu.md.guid, unzipDirectory=fmu.unzip_dir, modelIdentifier=fmu.md.coSimulation.modelIdentifier, instanceName=name)
-        callbacks = logging_callbacks(self.log)
-        self._callbacks = callbacks  # must outlive the instance
+        self.fmi3 = fmu.fmi3
         self.alive = False
         #: The time (s) at which the FMU ended the simulation itself (a completed step that returned
-        #: fmi2Discard with fmi2Terminated true), or None.
+        #: fmi2Discard with fmi2Terminated true; in FMI 3.0 terminateSimulation), or None.
         self.ended_at: float | None = None
-        # pythonfmu forwards no message at all, errors included, unless logging is on
-        self._call("fmi2Instantiate", lambda: self.slave.instantiate(callbacks=callbacks, loggingOn=True))
+        kwargs = {"guid": fmu.md.guid, "unzipDirectory": fmu.unzip_dir, "modelIdentifier": fmu.md.coSimulation.modelIdentifier, "instanceName": name}
+        self.slave: Any
+        if self.fmi3:
+            self.slave = FMU3Slave(**kwargs)
+            self._callbacks = None
+            self._call("fmi3InstantiateCoSimulation", lambda: self.slave.instantiate(loggingOn=True, logMessage=self._log3))
+        else:
+            self.slave = FMU2Slave(**kwargs)
+            callbacks = logging_callbacks(self.log)
+            self._callbacks = callbacks  # must outlive the instance
+            # pythonfmu forwards no message at all, errors included, unless logging is on
+            self._call("fmi2Instantiate", lambda: self.slave.instantiate(callbacks=callbacks, loggingOn=True))
         self.alive = True
         # the hot calls go straight to the FMU's functions, without FMPy's Python wrapper
-        dll = self.slave.dll
-        self._set_real = CFUNCTYPE(c_int, c_void_p, POINTER(c_uint), c_size_t, POINTER(c_double))(("fmi2SetReal", dll))
-        self._get_real = CFUNCTYPE(c_int, c_void_p, POINTER(c_uint), c_size_t, POINTER(c_double))(("fmi2GetReal", dll))
-        self._do_step = CFUNCTYPE(c_int, c_void_p, c_double, c_double, c_int)(("fmi2DoStep", dll))
+        self._float = "Float64" if self.fmi3 else "Real"
+        self._set_real = self._function(self._float, True)
+        self._get_real = self._function(self._float, False)
+        if self.fmi3:
+            self._do_step3 = CFUNCTYPE(c_int, c_void_p, c_double, c_double, c_bool, POINTER(c_bool), POINTER(c_bool), POINTER(c_bool), POINTER(c_double))(("fmi3DoStep", self.slave.dll))
+        else:
+            self._do_step = CFUNCTYPE(c_int, c_void_p, c_double, c_double, c_int)(("fmi2DoStep", self.slave.dll))
         self.bind([], [])
+
+    def _log3(self, environment, status, category, message) -> None:
+        self.log.append(f"[{STATUS[status]}] {message.decode('utf-8', 'replace')}")
+
+    def _function(self, kind: str, setting: bool):
+        """The FMU's get or set function of variable type ``kind`` as ``f(instance, vr, n, values) -> status``."""
+        calls = self.fmu.types[kind]
+        name = f"fmi{3 if self.fmi3 else 2}{'Set' if setting else 'Get'}{calls.function}"
+        if not self.fmi3:
+            return CFUNCTYPE(c_int, c_void_p, POINTER(c_uint), c_size_t, POINTER(calls.ctype))((name, self.slave.dll))
+        raw = CFUNCTYPE(c_int, c_void_p, POINTER(c_uint), c_size_t, POINTER(calls.ctype), c_size_t)((name, self.slave.dll))
+        return lambda instance, vr, n, values: raw(instance, vr, n, values, n)  # scalars: as many values as references
 
     def _call(self, what: str, fn, *args, time: float | None = None):
         """``fn(*args)``, an FMI call; a failure becomes a :class:`CosimError` naming ``what``, the time and the FMU's log."""
@@ -183,20 +290,25 @@ class Instance:
         except Exception as error:  # e.g. "Failed to instantiate model"
             raise CosimError(f"component {self.name!r}: {what} failed: {error}; FMU log: {' | '.join(self.log[-5:])}", self.name, time, list(self.log)) from None
 
+    def _prefix(self, call: str) -> str:
+        return f"fmi{3 if self.fmi3 else 2}{call}"
+
     # -- set-up ---------------------------------------------------------------------------------
 
     def set_parameters(self, values: Mapping[str, Value]) -> None:
         """Set parameters (and input start values) by name, typed as the model description declares:
-        Real, Integer and Enumeration (integers), Boolean (0/1, true/false) and String."""
+        the floating-point types (Real, Float64, Float32), the integer ones (Integer, Enumeration,
+        Int8 to UInt64, each within its range), Boolean (0/1, true/false) and String."""
         for name, value in values.items():
             v = self.fmu.variable(name, self.name)
             if v.causality not in ("parameter", "input"):
                 raise CosimError(f"{self.name}.{name} is a {v.causality}; only parameters and inputs can be set", self.name)
-            kind = "Integer" if v.type == "Enumeration" else v.type
-            if kind == "String":
+            self.fmu.refuse_uncarried(v, self.name, "parameter")
+            kind = bus_kind(v.type)
+            if kind == "string":
                 self._call(f"setting {name}", self.slave.setString, [v.valueReference], [str(value)])
                 continue
-            if kind == "Boolean" and isinstance(value, str):
+            if kind == "boolean" and isinstance(value, str):
                 if value.lower() not in ("true", "false", "0", "1"):
                     raise CosimError(f"{self.name}.{name} is a Boolean (true/false or 1/0), got {value!r}", self.name)
                 value = value.lower() in ("true", "1")
@@ -204,76 +316,84 @@ class Instance:
                 number = float(value)
             except (TypeError, ValueError):
                 raise CosimError(f"{self.name}.{name} is a {v.type}, got {value!r}", self.name) from None
-            if kind in ("Integer", "Boolean") and number != int(number):
-                raise CosimError(f"{self.name}.{name} is {'an' if kind == 'Integer' else 'a'} {v.type}, got {value!r}", self.name)
-            if kind == "Boolean" and number not in (0.0, 1.0):
+            if kind in ("integer", "boolean") and number != int(number):
+                raise CosimError(f"{self.name}.{name} is {'an' if kind == 'integer' else 'a'} {v.type}, got {value!r}", self.name)
+            if kind == "boolean" and number not in (0.0, 1.0):
                 raise CosimError(f"{self.name}.{name} is a Boolean (true/false or 1/0), got {value!r}", self.name)
-            if kind == "Real":
-                self._call(f"setting {name}", self.slave.setReal, [v.valueReference], [number])
-            elif kind == "Integer":
-                self._call(f"setting {name}", self.slave.setInteger, [v.valueReference], [int(number)])
+            calls = self.fmu.types[v.type]
+            if kind == "integer":
+                limits = np.iinfo(calls.dtype)
+                if not limits.min <= int(number) <= limits.max:
+                    raise CosimError(f"{self.name}.{name} is a {v.type} ({limits.min} to {limits.max}), got {value!r}", self.name)
+                typed: Any = int(number)
             else:
-                self._call(f"setting {name}", self.slave.setBoolean, [v.valueReference], [bool(number)])
+                typed = bool(number) if kind == "boolean" else number
+            self._call(f"setting {name}", getattr(self.slave, f"set{calls.function}"), [v.valueReference], [typed])
 
     def bind(self, inputs: list[str], outputs: list[str], input_array: np.ndarray | None = None, output_array: np.ndarray | None = None) -> None:
         """Fix the inputs set and the outputs read every step (arrays :attr:`inputs`, :attr:`outputs`, floats).
 
-        Real variables go through ``fmi2SetReal``/``fmi2GetReal``, Integer and Enumeration ones through
-        ``fmi2SetInteger``/``fmi2GetInteger``, Boolean ones through ``fmi2SetBoolean``/``fmi2GetBoolean``
-        (as 0 and 1): one call per type per step. String variables are not carried (they are not
-        numbers on the bus). ``input_array`` and ``output_array`` are contiguous views to use (a master's buses).
+        Each variable type goes through its own get and set functions (:data:`FMI2_TYPES`,
+        :data:`FMI3_TYPES`; Boolean as 0 and 1): one call per type per step, the floats of
+        ``fmi2GetReal``/``fmi3GetFloat64`` straight into the bus. String variables are not carried
+        (they are not numbers on the bus). ``input_array`` and ``output_array`` are contiguous views to use (a master's buses).
         """
 
         def refs(names):
             return (fmi2ValueReference * len(names))(*[self.fmu.variables[n].valueReference for n in names])
 
         def typed(names, what):
-            groups: dict[str, list] = {"Real": [], "Integer": [], "Boolean": []}
+            groups: dict[str, list] = {}
             for n in names:
-                kind = self.fmu.variables[n].type
-                kind = "Integer" if kind == "Enumeration" else kind
-                if kind not in groups:
-                    raise CosimError(f"{what} {self.name}.{n} is a {kind}; this master carries Real, Integer, Enumeration and Boolean values", self.name)
-                groups[kind].append(n)
+                v = self.fmu.variables[n]
+                if v.type == "String":
+                    raise CosimError(f"{what} {self.name}.{n} is a String; this master carries it beside the bus, not on it", self.name)
+                self.fmu.refuse_uncarried(v, self.name, what)
+                groups.setdefault(v.type, []).append(n)
             return groups
 
         self.input_names, self.output_names = list(inputs), list(outputs)
         ins, outs = typed(inputs, "input"), typed(outputs, "output")
-        reals = outs["Real"]
+        reals = outs.get(self._float, [])
         self._real_index = np.array([outputs.index(n) for n in reals], dtype=int)
         self._in_vr, self._real_vr = refs(inputs), refs(reals)
         self.inputs = np.zeros(len(inputs)) if input_array is None else input_array
         self.outputs = np.zeros(len(outputs)) if output_array is None else output_array
         self._simple_outputs = bool(reals) and len(reals) == len(outputs)  # outputs read in place with one call
-        self._simple_inputs = len(ins["Real"]) == len(inputs)  # inputs written from the bus with one call
+        self._simple_inputs = len(ins.get(self._float, [])) == len(inputs)  # inputs written from the bus with one call
         self._reals = self.outputs if self._simple_outputs else np.zeros(len(reals))
         self._in_ptr = self.inputs.ctypes.data_as(POINTER(c_double))
         self._n_reals = len(reals)
         self._real_ptr = self._reals.ctypes.data_as(POINTER(c_double))
-        slave = self.slave
-        setters = {"Real": slave.fmi2SetReal, "Integer": slave.fmi2SetInteger, "Boolean": slave.fmi2SetBoolean}
-        getters = {"Integer": slave.fmi2GetInteger, "Boolean": slave.fmi2GetBoolean}
 
-        def typed_calls(groups, names, calls):
+        def typed_calls(groups, names, setting):
             """Per type: its FMI call, references, buffer (and its address) and positions among ``names``."""
             out = []
             for kind, group in groups.items():
-                if group and kind in calls:
-                    buffer = np.zeros(len(group), dtype=np.float64 if kind == "Real" else np.int32)
-                    pointer = buffer.ctypes.data_as(POINTER(c_double if kind == "Real" else c_int))
-                    out.append((kind, calls[kind], refs(group), len(group), pointer, buffer, np.array([names.index(n) for n in group], dtype=int)))
+                if group and (setting or kind != self._float):
+                    calls = self.fmu.types[kind]
+                    buffer = np.zeros(len(group), dtype=calls.dtype)
+                    out.append(
+                        (kind, self._function(kind, setting), refs(group), len(group), buffer.ctypes.data_as(POINTER(calls.ctype)), buffer, np.array([names.index(n) for n in group], dtype=int))
+                    )
             return out
 
-        # the inputs when not all Real, the Integer and Boolean outputs: one call per type, set up once
-        self._typed_inputs = [] if self._simple_inputs else typed_calls(ins, inputs, setters)
-        self._typed_outputs = typed_calls(outs, outputs, getters)
+        # the inputs when not all floats, the outputs of the other types: one call per type, set up once
+        self._typed_inputs = [] if self._simple_inputs else typed_calls(ins, inputs, True)
+        self._typed_outputs = typed_calls(outs, outputs, False)
 
     def enter_initialization(self, start_time: float, stop_time: float) -> None:
-        self._call("fmi2SetupExperiment", lambda: self.slave.setupExperiment(startTime=start_time, stopTime=stop_time))
+        """Initialisation from ``start_time`` to ``stop_time`` (s), at the tolerance of the FMU's default experiment where it gives one."""
+        experiment = self.fmu.md.defaultExperiment
+        tolerance = float(experiment.tolerance) if experiment is not None and experiment.tolerance is not None else None
+        if self.fmi3:
+            self._call("fmi3EnterInitializationMode", lambda: self.slave.enterInitializationMode(tolerance=tolerance, startTime=start_time, stopTime=stop_time))
+            return
+        self._call("fmi2SetupExperiment", lambda: self.slave.setupExperiment(tolerance=tolerance, startTime=start_time, stopTime=stop_time))
         self._call("fmi2EnterInitializationMode", self.slave.enterInitializationMode)
 
     def exit_initialization(self) -> None:
-        self._call("fmi2ExitInitializationMode", self.slave.exitInitializationMode)
+        self._call(self._prefix("ExitInitializationMode"), self.slave.exitInitializationMode)
         self.read_outputs()
 
     # -- stepping -------------------------------------------------------------------------------
@@ -290,23 +410,33 @@ class Instance:
         if self._simple_inputs:
             status = self._set_real(self.slave.component, self._in_vr, n, self._in_ptr)
             if status > 1:
-                raise self._failed("fmi2SetReal", status, time)
+                raise self._failed(self._prefix(f"Set{self._float}"), status, time)
             return
         for kind, call, vr, count, pointer, buffer, index in self._typed_inputs:  # one call per type
             buffer[:] = self.inputs[index]
-            self._call(f"fmi2Set{kind}", call, self.slave.component, vr, count, pointer, time=time)
+            if (status := call(self.slave.component, vr, count, pointer)) > 1:
+                raise self._failed(self._prefix(f"Set{self.fmu.types[kind].function}"), status, time)
 
     def read_outputs(self, time: float | None = None) -> None:
         n = len(self._real_index)
         if n:
             status = self._get_real(self.slave.component, self._real_vr, n, self._real_ptr)
             if status > 1:
-                raise self._failed("fmi2GetReal", status, time)
+                raise self._failed(self._prefix(f"Get{self._float}"), status, time)
             if not self._simple_outputs:
                 self.outputs[self._real_index] = self._reals
         for kind, call, vr, count, pointer, buffer, index in self._typed_outputs:
-            self._call(f"fmi2Get{kind}", call, self.slave.component, vr, count, pointer, time=time)
+            if (status := call(self.slave.component, vr, count, pointer)) > 1:
+                raise self._failed(self._prefix(f"Get{self.fmu.types[kind].function}"), status, time)
             self.outputs[index] = buffer
+
+    def settle(self, time: float) -> None:
+        """Set the inputs and read the outputs without a step: a direct-feedthrough component's outputs at
+        the stop time, after its last step (both versions allow this after the last ``DoStep``)."""
+        for vr, source, source_vr in self.string_inputs:
+            self._call(self._prefix("SetString"), self.slave.setString, [vr], [source.get_string(source_vr)], time=time)
+        self.write_inputs(time)
+        self.read_outputs(time)
 
     def do_step(self, time: float) -> bool:
         """Set the inputs, step from ``time`` by :attr:`step`, read the outputs; True when the FMU
@@ -316,26 +446,49 @@ class Instance:
         if self.string_inputs:
             for vr, source, source_vr in self.string_inputs:
                 value = source.get_string(source_vr)
-                self._call("fmi2SetString", self.slave.setString, [vr], [value], time=time)
+                self._call(self._prefix("SetString"), self.slave.setString, [vr], [value], time=time)
         if not self._simple_inputs:
             self.write_inputs(time)
         elif n and (status := self._set_real(component, self._in_vr, n, self._in_ptr)) > 1:
-            raise self._failed("fmi2SetReal", status, time)
-        if (status := self._do_step(component, time, self.step, 1)) > 1:
+            raise self._failed(self._prefix(f"Set{self._float}"), status, time)
+        if self.fmi3:
+            self._step3(component, time)
+        elif (status := self._do_step(component, time, self.step, 1)) > 1:
             if status == 2 and self._ended_itself(time):
                 self.ended_at = time + self.step
             else:
                 raise self._failed("fmi2DoStep", status, time)
         if self._simple_outputs:
             if (status := self._get_real(component, self._real_vr, self._n_reals, self._real_ptr)) > 1:
-                raise self._failed("fmi2GetReal", status, time)
+                raise self._failed(self._prefix(f"Get{self._float}"), status, time)
         else:
             self.read_outputs(time)
         return self.ended_at is not None
 
+    def _step3(self, component, time: float) -> None:
+        """``fmi3DoStep``: a step that ends with ``terminateSimulation`` having reached its end, or returned early
+        past its start, ends the simulation there (:attr:`ended_at`), as FMI 2.0's terminated step; a step refused
+        (terminated without advancing), failed, or returning early though the master did not allow it raises."""
+        event, terminate, early, reached = c_bool(False), c_bool(False), c_bool(False), c_double(math.nan)
+        status = self._do_step3(component, time, self.step, True, byref(event), byref(terminate), byref(early), byref(reached))
+        end = time + self.step
+        completed = reached.value >= end - 1e-9 * max(1.0, abs(end))
+        if terminate.value and status <= 2 and (completed or (early.value and reached.value > time)):
+            self.ended_at = end if completed else float(reached.value)
+            return
+        if status > 1:
+            raise self._failed("fmi3DoStep", status, time)
+        if early.value and not completed:
+            raise CosimError(
+                f"component {self.name!r}: fmi3DoStep at t = {time:g} s returned early at t = {reached.value:g} s, which this master does not allow (earlyReturnAllowed = false)",
+                self.name,
+                time,
+                list(self.log),
+            )
+
     def get_string(self, vr: int) -> str:
         """The current value of the String variable ``vr``."""
-        value = self._call("fmi2GetString", lambda: self.slave.getString([vr])[0])
+        value = self._call(self._prefix("GetString"), lambda: self.slave.getString([vr])[0])
         return value.decode("utf-8") if isinstance(value, bytes) else value
 
     def _ended_itself(self, time: float) -> bool:
@@ -354,32 +507,36 @@ class Instance:
         return reached.value >= time + self.step - 1e-9 * max(1.0, abs(time))
 
     def reset(self) -> None:
-        """``fmi2Reset``: back to the instantiated state, ready for another initialisation."""
-        self._call("fmi2Reset", self.slave.reset)
+        """``fmi2Reset`` (``fmi3Reset``): back to the instantiated state, ready for another initialisation."""
+        self._call(self._prefix("Reset"), self.slave.reset)
 
     # -- FMU state -------------------------------------------------------------------------------
 
     def save_state(self) -> bytes:
-        """The instance's whole state, serialised by the FMU (``fmi2SerializeFMUstate``)."""
+        """The instance's whole state, serialised by the FMU (``fmi2SerializeFMUstate``, ``fmi3SerializeFMUState``)."""
+        slave = self.slave
+        get, serialize, release = (slave.getFMUState, slave.serializeFMUState, slave.freeFMUState) if self.fmi3 else (slave.getFMUstate, slave.serializeFMUstate, slave.freeFMUstate)
 
         def save():
-            state = self.slave.getFMUstate()
+            state = get()
             try:
-                return bytes(self.slave.serializeFMUstate(state))
+                return bytes(serialize(state))
             finally:
-                self.slave.freeFMUstate(state)
+                release(state)
 
         return self._call("saving the FMU state", save)
 
     def restore_state(self, data: bytes) -> None:
         """Put back a state from :meth:`save_state` and read the outputs it holds."""
+        slave = self.slave
+        deserialize, put, release = (slave.deserializeFMUState, slave.setFMUState, slave.freeFMUState) if self.fmi3 else (slave.deSerializeFMUstate, slave.setFMUstate, slave.freeFMUstate)
 
         def restore():
-            state = self.slave.deSerializeFMUstate(data)
+            state = deserialize(data)
             try:
-                self.slave.setFMUstate(state)
+                put(state)
             finally:
-                self.slave.freeFMUstate(state)
+                release(state)
 
         self._call("restoring the FMU state", restore)
         self.read_outputs()
@@ -399,4 +556,5 @@ class Instance:
             self.slave.freeInstance()
         except Exception:
             pass
-        release_log(self._callbacks)
+        if self._callbacks is not None:
+            release_log(self._callbacks)

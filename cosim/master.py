@@ -39,7 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .fmi import CosimError, FMUFile, Instance, Interrupted
+from .fmi import CosimError, FMUFile, Instance, Interrupted, bus_kind
 from .system import SystemDescription, Value
 
 __all__ = ["ALGORITHMS", "CosimError", "Interrupted", "Master", "Recording"]
@@ -220,13 +220,16 @@ class Master:
                     raise CosimError(f"connection {c}: no component {element!r}; components: {', '.join(self.by_name)}")
             out = self.by_name[c.start_element].fmu.variable(c.start_connector, c.start_element, "output")
             into = self.by_name[c.end_element].fmu.variable(c.end_connector, c.end_element, "input")
-            kinds = ["Integer" if v.type == "Enumeration" else v.type for v in (out, into)]
+            kinds = [bus_kind(v.type) for v in (out, into)]
             if kinds[0] != kinds[1]:
-                raise CosimError(f"connection {c}: {c.start_element}.{c.start_connector} is {out.type} and {c.end_element}.{c.end_connector} is {into.type}; a connection joins variables of one type")
+                raise CosimError(
+                    f"connection {c}: {c.start_element}.{c.start_connector} is {out.type} and {c.end_element}.{c.end_connector} is {into.type}; "
+                    "a connection joins variables of one kind (floating-point, integer, Boolean or String)"
+                )
             key = (c.end_element, c.end_connector)
             if key in sources or key in strings:
                 raise CosimError(f"input {c.end_element}.{c.end_connector} is connected twice: from {'.'.join(sources.get(key) or strings[key])} and {c.start_element}.{c.start_connector}")
-            if "String" in kinds:  # off the numeric bus: the consumer reads its source's string before each of its steps
+            if "string" in kinds:  # off the numeric bus: the consumer reads its source's string before each of its steps
                 strings[key] = (c.start_element, c.start_connector)
                 continue
             sources[key] = (c.start_element, c.start_connector)
@@ -485,12 +488,14 @@ class Master:
             self._check_stop(k, start, n_ticks, recorder)
             self._maybe_checkpoint(k, start, n_ticks, recorder)
             snapshot[:] = live
-            if k < last:
-                for instance, period, index in controllers:
-                    if k % period == 0:
-                        bus.take(index, out=instance.inputs)
+            for instance, period, index in controllers:
+                if k % period == 0:
+                    bus.take(index, out=instance.inputs)
+                    if k < last:
                         if instance.do_step(t):
                             last = self._ended(instance, k, last)
+                    elif instance.ended_at is None:  # the stop time: the outputs from the inputs at t, as at every other tick
+                        instance.settle(t)
             if k % every == 0 or k == last:
                 recorder.add(t, bus[recorded])
                 if self._string_record:

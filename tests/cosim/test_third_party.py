@@ -130,9 +130,8 @@ def test_reals_integers_and_booleans_connect_through_two_feedthroughs(reference_
         Connection("ft1", "Enumeration_output", "ft2", "Enumeration_input"),
     ]
     result = cosim.run(SystemDescription("chain", components, connections, None), stop_time=1.0, fmu_dir=reference_dir)
-    # direct feedthrough, in order, at every step taken (no step starts at the stop time: the last
-    # sample holds what the feedthroughs computed one step before)
-    np.testing.assert_array_equal(result["ft2.Float64_continuous_output"][:-1], result["vdp.x0"][:-1])
+    # direct feedthrough, in order, at every recorded time, the stop time too (the inputs set and the outputs read after the last step)
+    np.testing.assert_array_equal(result["ft2.Float64_continuous_output"], result["vdp.x0"])
     assert set(result["ft2.Int32_output"]) == {7.0} and set(result["ft2.Boolean_output"]) == {1.0} and set(result["ft2.Enumeration_output"]) == {2.0}
 
 
@@ -141,7 +140,7 @@ def test_a_connection_of_two_types_is_refused_naming_it(reference_dir):
         components = [ComponentSpec("vdp", "VanDerPol.fmu", 0.01, {}, {}), ComponentSpec("ft", "Feedthrough.fmu", 0.01, {}, {})]
         return SystemDescription("bad", components, [Connection(*connection)], None)
 
-    with pytest.raises(CosimError, match=r"vdp.x0 is Real and ft.Int32_input is Integer; a connection joins variables of one type"):
+    with pytest.raises(CosimError, match=r"vdp.x0 is Real and ft.Int32_input is Integer; a connection joins variables of one kind"):
         cosim.run(chain("vdp", "x0", "ft", "Int32_input"), stop_time=0.1, fmu_dir=reference_dir)
 
 
