@@ -206,3 +206,15 @@ def test_an_ssd_written_for_fmi3_fmus_runs_from_cosim_run(fmi3_dir, tmp_path):
     assert main(["run", str(ssd), "--stop-time", "1", "--out", str(tmp_path / "out")]) == 0
     theirs = simulate_fmu(str(fmi3_dir / "VanDerPol.fmu"), stop_time=1.0, step_size=0.01, output_interval=0.01)
     np.testing.assert_array_equal(read_csv(str(tmp_path / "out" / "results.csv"))["m.x0"], theirs["x0"])
+
+
+def test_a_checkpoint_of_fmi3_fmus_resumes_to_the_same_end(fmi3_dir, tmp_path):
+    """The FMU state of FMI 3.0 FMUs (fmi3SerializeFMUState) in the master's checkpoint: resumed from 1 s, the run ends where the whole one does."""
+    components = [ComponentSpec("vdp", "VanDerPol.fmu", 0.01, {}, {}), ComponentSpec("ft", "Feedthrough.fmu", 0.01, {}, {})]
+    system = SystemDescription("chain", components, [Connection("vdp", "x0", "ft", "Float64_continuous_input")], None)
+    checkpoint = tmp_path / "run.ckpt"
+    whole = cosim.run(system, stop_time=2.0, fmu_dir=fmi3_dir)
+    cosim.run(system, stop_time=2.0, fmu_dir=fmi3_dir, checkpoint=checkpoint, checkpoint_every=1.0)  # written at 1 s (the FMUs keep their stop time in their state)
+    resumed = cosim.run(system, stop_time=2.0, fmu_dir=fmi3_dir, resume=checkpoint)
+    np.testing.assert_array_equal(resumed["ft.Float64_continuous_output"], whole["ft.Float64_continuous_output"])
+    np.testing.assert_array_equal(resumed.time, whole.time)
