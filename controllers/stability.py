@@ -58,6 +58,8 @@ AMPLIFICATION_LOST = 1000.0
 SATURATED_SHARE = 0.999
 #: Runs from the initial pose nudged by one unit in the last place, for the loop's own spread (:attr:`LoopStability.spread`).
 SPREAD_RUNS = 2
+#: The spread is stated when the nudged runs' mean errors differ by more than this share of the largest.
+SPREAD_SHOWN = 1e-9
 #: Poses analysed along the trajectory, every ... s of it.
 POSE_SPACING = 0.25
 
@@ -223,9 +225,10 @@ class LoopStability:
         return f"stable along the trajectory (mean error {self.mean_error:.3g} rad{self._spread()}): largest radius {worst.radius:.4f} at t = {worst.time:.2f} s{slow}{open_loop}"
 
     def _spread(self) -> str:
-        """``, 0.00275-0.00281 from the start nudged by one ulp`` when the nudged runs differ from this one."""
+        """``, 0.00275-0.00281 from the start nudged by one ulp`` when the nudged runs differ from this one by more
+        than :data:`SPREAD_SHOWN` of its mean error (a loop that does not amplify the rounding differs in the last digits)."""
         errors = (self.mean_error, *self.spread)
-        if len(errors) < 2 or max(errors) == min(errors):
+        if len(errors) < 2 or max(errors) - min(errors) <= SPREAD_SHOWN * max(errors):
             return ""
         return f", {min(errors):.3g}-{max(errors):.3g} from its start nudged by one ulp: gain sets closer than {max(errors) - min(errors):.2g} rad are not told apart"
 

@@ -143,6 +143,11 @@ def test_a_growing_mode_the_run_holds_is_marginal_not_lost(capsys):
     assert result.amplification > 1e6 and max(p.radius for p in result.poses) > 1.0
     assert result.largest_error == pytest.approx(run["max_error"], rel=1e-9) and 0.0 < result.largest_at <= 15.0
     assert result.reason().startswith("marginal: the loop keeps its trajectory") and f"largest {result.largest_error:.3g} rad" in result.reason()
+    # the spread is stated where the nudged runs differ beyond the last digits
+    from dataclasses import replace
+
+    assert "nudged" not in replace(result, spread=(result.mean_error * (1 + 1e-12),)).reason()
+    assert "gain sets closer than 0.00053 rad are not told apart" in replace(result, spread=(result.mean_error * 1.01,)).reason()
     assert cli(["check", "cfc", "--rig", str(RIGS / "finger.xml"), "--friction", "none"]) == 0
     assert "verdict: marginal" in capsys.readouterr().out
 
