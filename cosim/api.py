@@ -404,10 +404,25 @@ def run(
     if tendon_friction is not None:
         overrides = {**tendon_friction_overrides(tendon_friction), **(overrides or {})}
     with Master(system, fmu_dir, algorithm) as master:
-        result = run_on(master, friction, overrides, stop_time, record_interval, progress, checkpoint, checkpoint_every, resume, faults, stream_to)
-    if table is not None:
-        result.settings["trajectory"] = str(table)
-    return result
+        known = {} if table is None else {"trajectory": str(table)}
+        source = rig_file(rig, master.rig_model)
+        if source is not None:
+            known["rig_file"] = source
+        return run_on(master, friction, overrides, stop_time, record_interval, progress, checkpoint, checkpoint_every, resume, faults, stream_to, known=known)
+
+
+def rig_file(rig, built) -> str | None:
+    """The resolved path of ``rig``'s file when it is not a shipped rig and is the rig ``built`` (the FMUs' rig,
+    compared by digest): what reloads a run's rig later (``cosim animate``); None where the rig's name does."""
+    from plant import RIGS, load_rig
+
+    if built is None or (isinstance(rig, str) and rig in RIGS):
+        return None
+    loaded = load_rig(rig, check_home=False)  # a Rig stays itself
+    if loaded.path is None or loaded.digest != built.digest:
+        return None
+    path = Path(loaded.path).resolve()
+    return None if path in {p.resolve() for p in RIGS.values()} else str(path)
 
 
 def profile_overrides(trajectory) -> dict[str, float]:
@@ -468,10 +483,13 @@ def run_on(
     faults: Faults | None = None,
     stream_to: str | Path | None = None,
     record: list[str] | None = None,
+    known: Mapping[str, Any] | None = None,
 ) -> CosimResult:
     """:func:`run` on a master that is already loaded (a sweep worker reuses one, :meth:`Master.reset` between runs).
 
-    ``record`` limits the recorded outputs (default: every output of every component).
+    ``record`` limits the recorded outputs (default: every output of every component); ``known`` are
+    settings the caller knows and the master does not (the rig's file, the trajectory's table), recorded
+    with the run's settings. A rig's settings are its ``rig`` name and ``rig_digest`` (SHA-256 of its file).
     """
     from .fmi import CosimError
 
@@ -480,7 +498,8 @@ def run_on(
     settings: dict[str, Any] = {"loop": system.name, "friction": friction, "overrides": dict(overrides or {}), "algorithm": master.algorithm, "stop_time": stop_time}
     rig = master.rig_model
     if rig is not None:
-        settings["rig"] = rig.name
+        settings.update(rig=rig.name, rig_digest=rig.digest)
+    settings.update(known or {})
     scale, note = check_before_run(master, friction, overrides)
     preset = friction_overrides(friction, rig) if any(c.name == "plant" for c in system.components) else {}
     scenario = {}
