@@ -1,8 +1,11 @@
 """Any rig drawn at its home pose, like the paper's Fig. 2: ``cosim draw [--rig R]``.
 
 Everything comes from the rig file through MuJoCo: the links (the segments from each body's
-joint to its children's, and the body's geoms), the joints, and each muscle's path through its
-origin, via points and insertion (MuJoCo's tendon path, so wrapping shows too).
+joint to its children's, and the body's capsules and cylinders), the outlines of its other geoms
+(spheres and ellipsoids as their three principal ellipses; boxes, meshes and anything else as
+their bounding boxes), the joints, and each muscle's path through its origin, via points and
+insertion (MuJoCo's tendon path, so wrapping shows too). :func:`pose_geometry` is that geometry at
+any pose: the still drawing and the animation of a run (:mod:`cosim.animate`) share it.
 """
 
 from __future__ import annotations
@@ -11,18 +14,53 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["draw_rig", "rig_drawing"]
+__all__ = ["draw_rig", "pose_geometry", "rig_drawing"]
+
+#: Points on each ellipse of a sphere's or an ellipsoid's outline.
+ELLIPSE_POINTS = 25
+_CIRCLE = np.linspace(0.0, 2.0 * np.pi, ELLIPSE_POINTS)
+#: A unit box's 12 edges as corner pairs (corners are the sign patterns of x, y, z).
+_CORNERS = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+_EDGES = [(a, b) for a in range(8) for b in range(a + 1, 8) if np.sum(_CORNERS[a] != _CORNERS[b]) == 1]
+_BREAK = np.full((1, 3), np.nan)
 
 
-def rig_drawing(rig) -> dict:
-    """The home pose's geometry (world frame, m): joint positions, link segments, muscle paths, and names."""
+def _outline(kind: int, size: np.ndarray, aabb: np.ndarray) -> np.ndarray | None:
+    """A geom's outline in its own frame (m): strokes separated by NaN rows; None for a plane (no bounds)."""
     import mujoco
 
-    from plant.mjskeleton import MuJoCoSkeleton
+    if kind == int(mujoco.mjtGeom.mjGEOM_PLANE):
+        return None
+    if kind in (int(mujoco.mjtGeom.mjGEOM_SPHERE), int(mujoco.mjtGeom.mjGEOM_ELLIPSOID)):
+        radii = np.full(3, size[0]) if kind == int(mujoco.mjtGeom.mjGEOM_SPHERE) else size[:3]
+        strokes = []
+        for a, b in ((0, 1), (0, 2), (1, 2)):
+            ring = np.zeros((ELLIPSE_POINTS, 3))
+            ring[:, a], ring[:, b] = radii[a] * np.cos(_CIRCLE), radii[b] * np.sin(_CIRCLE)
+            strokes += [ring, _BREAK]
+        return np.vstack(strokes)
+    corners = aabb[:3] + _CORNERS * aabb[3:]  # MuJoCo's bounding box in the geom's frame: centre, half sizes
+    return np.vstack([row for a, b in _EDGES for row in (corners[[a, b]], _BREAK)])
 
-    model = rig.model
-    data = MuJoCoSkeleton(rig).posed(rig.home)
-    segments = []
+
+def pose_geometry(skeleton, pose) -> dict:
+    """A rig's geometry at ``pose`` (world frame, m), from its :class:`~plant.mjskeleton.MuJoCoSkeleton`.
+
+    Returns
+    -------
+    dict
+        ``segments``: the links, each a (2, 3) array from a body's joint to its child's, then each
+        capsule's and cylinder's axis; ``outlines``: every other geom of a moving body (a plane
+        aside), each a (k, 3) polyline whose strokes are separated by NaN rows (spheres and
+        ellipsoids: their three principal ellipses; boxes, meshes and the rest: MuJoCo's bounding
+        box, ``geom_aabb``); ``paths``: each muscle's path as MuJoCo computed it, a (k, 3) array
+        (one point per site, two per wrapping geom); ``joints``: the joints' anchors, (njnt, 3).
+    """
+    import mujoco
+
+    model = skeleton.model
+    data = skeleton.posed(pose)
+    segments, outlines = [], []
     for b in range(1, model.nbody):
         parent = int(model.body_parentid[b])
         start = data.xanchor[model.body_jntadr[parent]] if parent > 0 and model.body_jntnum[parent] else data.xpos[parent]
@@ -30,18 +68,35 @@ def rig_drawing(rig) -> dict:
         if parent > 0:
             segments.append(np.array([start, end]))
     for g in range(model.ngeom):
-        if model.geom_bodyid[g] > 0 and int(model.geom_type[g]) in (int(mujoco.mjtGeom.mjGEOM_CAPSULE), int(mujoco.mjtGeom.mjGEOM_CYLINDER)):
-            half = model.geom_size[g, 1] * data.geom_xmat[g].reshape(3, 3)[:, 2]
+        if model.geom_bodyid[g] == 0:
+            continue
+        kind, frame = int(model.geom_type[g]), data.geom_xmat[g].reshape(3, 3)
+        if kind in (int(mujoco.mjtGeom.mjGEOM_CAPSULE), int(mujoco.mjtGeom.mjGEOM_CYLINDER)):
+            half = model.geom_size[g, 1] * frame[:, 2]
             segments.append(np.array([data.geom_xpos[g] - half, data.geom_xpos[g] + half]))
+            continue
+        local = _outline(kind, model.geom_size[g], model.geom_aabb[g])
+        if local is not None:
+            outlines.append(data.geom_xpos[g] + local @ frame.T)
     # the path points MuJoCo computed: one per site, two per wrapping geom
     paths = [np.array(data.wrap_xpos.reshape(-1, 3)[data.ten_wrapadr[t] : data.ten_wrapadr[t] + data.ten_wrapnum[t]]) for t in range(model.ntendon)]
     joints = np.array([data.xanchor[j] for j in range(model.njnt)])
-    return {"segments": segments, "paths": paths, "joints": joints, "joint_names": [j.name for j in rig.joints], "muscle_names": list(rig.muscle_names), "name": rig.name}
+    return {"segments": segments, "outlines": outlines, "paths": paths, "joints": joints}
+
+
+def rig_drawing(rig, pose=None) -> dict:
+    """:func:`pose_geometry` at ``pose`` (default: the rig's home), with the joints' and muscles' names and the rig's name."""
+    from plant.mjskeleton import MuJoCoSkeleton
+
+    geometry = pose_geometry(MuJoCoSkeleton(rig), rig.home if pose is None else pose)
+    return {**geometry, "joint_names": [j.name for j in rig.joints], "muscle_names": list(rig.muscle_names), "name": rig.name}
 
 
 def _view(ax, g, axes, colours, label_muscles: bool) -> None:
     for s in g["segments"]:
         ax.plot(s[:, axes[0]], s[:, axes[1]], color="tab:blue", lw=7, alpha=0.3, solid_capstyle="round")
+    for o in g["outlines"]:
+        ax.plot(o[:, axes[0]], o[:, axes[1]], color="tab:blue", lw=1, alpha=0.6)
     for i, (path, c) in enumerate(zip(g["paths"], colours), start=1):
         ax.plot(path[:, axes[0]], path[:, axes[1]], color=c, lw=2, marker="o", ms=3)
         if label_muscles:
@@ -67,12 +122,15 @@ def draw_rig(path: str | Path = "rig.png", rig="paper") -> Path:
     ax = fig.add_subplot(1, 3, 1, projection="3d")
     for s in g["segments"]:
         ax.plot(*s.T, color="tab:blue", lw=6, alpha=0.3)
+    for o in g["outlines"]:
+        ax.plot(*o.T, color="tab:blue", lw=1, alpha=0.6)
     for i, (p, c) in enumerate(zip(g["paths"], colours), start=1):
         ax.plot(*p.T, color=c, lw=2, marker="o", ms=3)
         ax.text(*p[0], f" {i}", color=c, fontsize=10, weight="bold")
     ax.scatter(*g["joints"].T, color="k", s=30)
-    points = np.vstack([np.vstack(g["paths"])] + g["segments"])
-    centre, span = (points.max(axis=0) + points.min(axis=0)) / 2, float(np.ptp(points, axis=0).max()) / 2 + 0.02
+    points = np.vstack([np.vstack(g["paths"])] + g["segments"] + g["outlines"])
+    low, high = np.nanmin(points, axis=0), np.nanmax(points, axis=0)
+    centre, span = (high + low) / 2, float(np.max(high - low)) / 2 + 0.02
     ax.set_xlim(centre[0] - span, centre[0] + span)
     ax.set_ylim(centre[1] - span, centre[1] + span)
     ax.set_zlim(centre[2] - span, centre[2] + span)
