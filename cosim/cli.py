@@ -134,6 +134,14 @@ def _run(args) -> int:
     if problem:
         print(f"error: {problem}", file=sys.stderr)
         return 2
+
+    def watched(code: int) -> int:
+        """The run's exit code; with --animate, after writing the run's video (OUT/run.mp4): 2 when that is refused and the run succeeded."""
+        if not args.animate:
+            return code
+        animated = _animate(out)
+        return code or animated
+
     for what, path in (("--resume", args.resume), ("--gains", args.gains), ("--trajectory", args.trajectory)):
         if path and not Path(path).is_file():
             print(f"error: {what} {path} does not exist (or is not a file)", file=sys.stderr)
@@ -181,7 +189,8 @@ def _run(args) -> int:
             print(f"wrote what was recorded up to t = {error.result.time[-1]:g} s to {out}", file=sys.stderr)
             if error.result.metrics.get("diverged"):
                 print(f"the loop diverged at t = {error.result.metrics['diverged_at']:g} s (the plant's state became non-finite)", file=sys.stderr)
-                return 3
+                return watched(3)
+            return watched(1)
         return 1
     except ValueError as error:
         print(f"error: {error}", file=sys.stderr)
@@ -198,7 +207,7 @@ def _run(args) -> int:
     if "mean_error" not in m:  # not a musculoskeletal loop: what it recorded
         print(f"recorded {len(result.series)} outputs at {len(result.time)} points to t = {result.time[-1]:g} s" if len(result.time) else "recorded nothing")
         print(f"wrote {out / 'results.csv'}, {out / 'metrics.json'} (min, max and final value of each output) and {out / result.figure_name}")
-        return 0
+        return watched(0)
     if m.get("trajectory_note"):
         print(m["trajectory_note"])
     if m.get("qp_fallbacks"):
@@ -209,8 +218,8 @@ def _run(args) -> int:
         from controllers.divergence import RULE
 
         print(f"the loop lost its trajectory at t = {m['diverged_at']:.3f} s: {RULE}; voltages at their limit {100 * m['saturated_fraction']:.0f} % of the time (exit 3)", file=sys.stderr)
-        return 3
-    return 0
+        return watched(3)
+    return watched(0)
 
 
 def _import_rig(args) -> int:
@@ -345,6 +354,7 @@ def main(argv=None) -> int:
     run.add_argument("--stream", action="store_true", help="write results.csv as the run goes instead of keeping it (long runs; no errors.png)")
     run.add_argument("--gains", default=None, metavar="FILE", help="a gain set from cosim tune (best_gains.json), applied before --set")
     run.add_argument("--save-reference", default=None, metavar="FILE", help="also write the pose and voltages as a reference CSV (FMPy cross-check format)")
+    run.add_argument("--animate", action="store_true", help="also the run as a video, OUT/run.mp4 (OUT/run.gif without imageio-ffmpeg), as cosim animate OUT writes it")
     faults = run.add_argument_group("faults (seeded; recorded in metrics.json)")
     faults.add_argument("--noise", action="store_true", help="realistic sensor noise: forces 0.1 N, body rate 0.005 rad/s, orientation 0.001 rad, spindle rate 0.05 rad/s")
     for name, unit in (("force", "N"), ("omega", "rad/s"), ("orientation", "rad"), ("spindle", "rad/s")):
@@ -436,6 +446,20 @@ def main(argv=None) -> int:
     study.add_argument("--trials", type=int, default=None, help="fairness: trials per search (default 300); a rerun with more resumes the journal and adds them")
     study.add_argument("--max-trials", type=int, default=None, help="fairness: then up to this many per search for the pairs whose two searches still disagree (default: --trials)")
     study.add_argument("--minutes", type=float, default=None, help="fairness: stop searching after this many minutes (between rounds), then select on the held-out seeds")
+
+    animate = commands.add_parser(
+        "animate", help="watch a run: the rig moving through its recorded poses, muscles coloured by force, the reference pose as a ghost, the angle error beside it (MP4, GIF or one PNG frame)"
+    )
+    animate.add_argument("run_dir", metavar="RUN_DIR", help="a folder cosim run wrote (results.csv, metrics.json)")
+    animate.add_argument(
+        "--out",
+        default=None,
+        help="the video: .mp4 (H.264 by the ffmpeg imageio-ffmpeg ships: pip install imageio-ffmpeg), .gif (Pillow) or .png (one frame, at --at); default RUN_DIR/run.mp4, RUN_DIR/run.gif without imageio-ffmpeg",
+    )
+    animate.add_argument("--fps", type=float, default=30.0, help="frames per second of the video (default 30)")
+    animate.add_argument("--speed", type=float, default=1.0, help="simulated seconds per second of video (default 1: real time; 0.25 plays it four times slower)")
+    animate.add_argument("--at", type=float, default=None, metavar="T", help="for a .png: the simulated time (s) of its frame (default: the run's end)")
+    animate.add_argument("--rig", default=None, help="the run's rig (paper, arm or an MJCF file) where its metrics.json does not say where it is (a run from before cosim animate)")
 
     draw = commands.add_parser("draw", help="draw a rig at its home pose (3D, front and top view) as PNG")
     draw.add_argument("--out", default="rig.png", help="PNG file (default: rig.png)")
@@ -563,6 +587,8 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         if args.out:
             print(f"wrote {Path(args.out) / 'best_gains.json'} (cosim run --gains, cosim check --gains), {Path(args.out) / 'tune.json'} and {Path(args.out) / 'tune_runs.json'}")
         return 0 if best["gains"] else 1
+    if args.command == "animate":
+        return _animate(args.run_dir, args.out, args.fps, args.speed, args.rig, args.at)
     if args.command == "draw":
         from plant import RigFileError
 
@@ -581,6 +607,22 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         plant_demo(args.out, args.stop_time)
         return 0
     return 2
+
+
+def _animate(run_dir, out=None, fps: float = 30.0, speed: float = 1.0, rig=None, at: float | None = None) -> int:
+    """``cosim animate RUN_DIR [--out F] [--fps N] [--speed S] [--rig R] [--at T]`` (and ``cosim run --animate``): exit 0, or 2 for bad input."""
+    from .animate import animate_run
+
+    try:
+        video = animate_run(run_dir, out, fps, speed, rig, at)
+    except ValueError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    if video.frames == 1:
+        print(f"wrote {video.path} in {video.seconds:.1f} s")
+    else:
+        print(f"wrote {video.path}: {video.frames} frames at {fps:g} fps, {video.span:g} s of the run at {speed:g}x, in {video.seconds:.1f} s")
+    return 0
 
 
 def _check(args) -> int:

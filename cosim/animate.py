@@ -1,0 +1,570 @@
+"""A run watched: ``cosim animate RUN_DIR [--out run.mp4|run.gif] [--fps 30] [--speed 1]``.
+
+The rig moves through the poses the plant recorded (``plant.alpha`` in ``results.csv``), drawn
+with the still drawing's geometry (:func:`cosim.draw.pose_geometry`) in a front view (x-z) and a
+top view (x-y); each muscle's path is coloured by its force (``plant.f``, :func:`force_colours`:
+slack, pretension, near its drive's limit); the reference pose (``reference.alpha_d``) is a faint
+ghost; below, the angle error ``e`` (rad, docs/model.md section 5) with a cursor at the frame's
+time, and the time from which a run lost its trajectory (``diverged_at``) marked. Several runs
+go side by side (``cosim reproduce --animate``: the five scenarios).
+
+Frames are drawn by blitting on matplotlib's Agg canvas: the axes, the error curves and the
+legend are drawn once, each frame redraws only what moves. MP4 is written by the ffmpeg that
+imageio-ffmpeg ships (``pip install imageio-ffmpeg``), GIF by Pillow (at 0.6 of the MP4's size);
+no display is needed.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "NEAR_LIMIT",
+    "SLACK_COLOUR",
+    "SLACK_FORCE",
+    "ErrorArtists",
+    "RunAnimation",
+    "RunMotion",
+    "Video",
+    "ViewArtists",
+    "animate",
+    "animate_run",
+    "force_colours",
+    "frame_times",
+    "mp4_available",
+    "read_run",
+]
+
+#: Below this force (N) a muscle is slack (drawn thin, in :data:`SLACK_COLOUR`).
+SLACK_FORCE = 0.5
+#: From this share of its drive's holding force (:func:`plant.statics.drive_force_limit`) a muscle is near its limit (red).
+NEAR_LIMIT = 0.9
+SLACK_COLOUR = (0.72, 0.72, 0.72, 1.0)
+LIMIT_COLOUR = (0.84, 0.15, 0.16, 1.0)
+#: The share of matplotlib's ``plasma`` map spanned from the pretension (its start) to near the limit.
+TAUT_RANGE = (0.0, 0.8)
+#: The views of a run: (title, horizontal world axis, vertical world axis).
+VIEWS = {"front": ("front view (x-z)", 0, 2), "top": ("top view (x-y)", 0, 1)}
+#: Pixels per inch of an MP4's frames (a one-run figure is 10.24 x 5.76 in: 1024 x 576 px); a GIF's are 0.6 of them.
+MP4_DPI = 100
+GIF_DPI = 60
+SUFFIXES = (".mp4", ".gif", ".png")
+
+
+def mp4_available() -> bool:
+    """Whether MP4 can be written here: imageio-ffmpeg (which ships its own ffmpeg) is installed."""
+    return importlib.util.find_spec("imageio_ffmpeg") is not None
+
+
+def force_colours(forces, f_min, f_limit) -> np.ndarray:
+    """Each muscle's colour (RGBA, shape (m, 4)) for its force (N): slack below :data:`SLACK_FORCE`
+    (:data:`SLACK_COLOUR`); from its pretension ``f_min`` (N) up to :data:`NEAR_LIMIT` of its drive's
+    holding force ``f_limit`` (N) along matplotlib's ``plasma`` map on a log scale (blue at ``f_min``,
+    orange near the limit); red (:data:`LIMIT_COLOUR`) from there on."""
+    from matplotlib import colormaps
+
+    f = np.atleast_1d(np.asarray(forces, dtype=float))
+    low = np.broadcast_to(np.asarray(f_min, dtype=float), f.shape)
+    high = NEAR_LIMIT * np.broadcast_to(np.asarray(f_limit, dtype=float), f.shape)
+    share = np.log(np.maximum(f, low) / low) / np.log(high / low)
+    colours = colormaps["plasma"](TAUT_RANGE[0] + (TAUT_RANGE[1] - TAUT_RANGE[0]) * np.clip(share, 0.0, 1.0))
+    colours[f >= high] = LIMIT_COLOUR
+    colours[~(f >= SLACK_FORCE)] = SLACK_COLOUR  # a non-finite force too
+    return colours
+
+
+def frame_times(start: float, stop: float, fps: float = 30.0, speed: float = 1.0) -> np.ndarray:
+    """The simulated times (s) of a video's frames from ``start`` to ``stop`` (both shown): one every
+    ``speed / fps`` s, so ``floor((stop - start) fps / speed) + 1`` frames (15 s at 30 fps: 451)."""
+    if not fps > 0.0 or not math.isfinite(fps):
+        raise ValueError(f"--fps must be > 0 frames per second, got {fps:g}")
+    if not speed > 0.0 or not math.isfinite(speed):
+        raise ValueError(f"--speed must be > 0 simulated seconds per second of video, got {speed:g}")
+    if not stop >= start:
+        raise ValueError(f"a run's times must end after they start, got {start} to {stop} s")
+    n = math.floor((stop - start) * fps / speed + 1e-9) + 1
+    return start + np.arange(n) * (speed / fps)
+
+
+@dataclass(frozen=True)
+class RunMotion:
+    """What an animation shows of one run.
+
+    Attributes
+    ----------
+    rig : Rig
+        The rig the run was made on (:func:`plant.load_rig`).
+    time : ndarray (n,)
+        Sample times (s).
+    alpha : ndarray (n, nq)
+        The plant's pose (``plant.alpha``): ball quaternions and hinge angles (rad).
+    forces : ndarray (n, m)
+        Muscle forces (N, ``plant.f``).
+    alpha_d : ndarray (n, nq) or None
+        The reference pose (``reference.alpha_d``), drawn as a ghost; None when the run recorded none.
+    diverged_at : float or None
+        When the run lost its trajectory (s, ``metrics.json``'s ``diverged_at``).
+    label : str
+        The run's title in the figure.
+    """
+
+    rig: Any
+    time: np.ndarray
+    alpha: np.ndarray
+    forces: np.ndarray
+    alpha_d: np.ndarray | None = None
+    diverged_at: float | None = None
+    label: str = ""
+
+    def __post_init__(self) -> None:
+        n = len(self.time)
+        if n < 1:
+            raise ValueError("a run to animate needs at least one recorded sample, got none")
+        for name, value, columns in (("alpha", self.alpha, self.rig.nq), ("forces", self.forces, self.rig.n_muscles), ("alpha_d", self.alpha_d, self.rig.nq)):
+            if value is not None and np.shape(value) != (n, columns):
+                raise ValueError(f"{name} must have shape ({n}, {columns}) for rig '{self.rig.name}', got {np.shape(value)}")
+
+    @property
+    def angle_error(self) -> np.ndarray | None:
+        """``e = sqrt(sum_j e_j^2)`` (rad) per sample (:func:`cosim.metrics.joint_errors`), or None without a reference."""
+        if self.alpha_d is None:
+            return None
+        from .metrics import joint_errors
+
+        return np.sqrt(np.sum(joint_errors(self.alpha, self.alpha_d, self.rig.joints) ** 2, axis=1))
+
+
+def _columns(header: list[str], base: str, n: int) -> list[int] | None:
+    """The indices of ``base[1]`` ... ``base[n]`` in ``header``, or None when one is missing."""
+    where = {name: k for k, name in enumerate(header)}
+    found = [where.get(f"{base}[{k}]") for k in range(1, n + 1)]
+    return None if None in found else [k for k in found if k is not None]
+
+
+def _run_rig(folder: Path, settings: dict, rig) -> Any:
+    """The rig of a run folder: ``rig`` when given, else the file its settings record, else its shipped name."""
+    from plant import RIGS, load_rig
+
+    if rig is not None:
+        return load_rig(rig, check_home=False)
+    path, name = settings.get("rig_file"), settings.get("rig")
+    if path is None and name not in RIGS:
+        named = f"the run's rig {name!r} is not a shipped rig ({', '.join(RIGS)})" if name else "the run names no rig"
+        raise ValueError(f"{named} and {folder / 'metrics.json'} records no rig file (a run from before cosim animate?); give the rig with --rig FILE")
+    source = str(path if path is not None else name)
+    if path is not None and not Path(path).is_file():
+        raise ValueError(f"the run's rig file {path} no longer exists; give the rig with --rig FILE")
+    loaded = load_rig(source, check_home=False)
+    if settings.get("rig_digest") not in (None, loaded.digest):
+        raise ValueError(f"the rig file {loaded.path} changed since the run (its SHA-256 is not the run's rig_digest); give --rig {source} to draw the run on it anyway")
+    return loaded
+
+
+def read_run(run_dir: str | Path, rig=None, label: str | None = None) -> RunMotion:
+    """A run folder of ``cosim run`` (``results.csv``, ``metrics.json``) as a :class:`RunMotion`.
+
+    ``rig`` (a name, a file or a Rig) overrides the rig the run's settings record (``rig_file``, else
+    the shipped rig named ``rig``); needed for a folder written before runs recorded their rig file.
+
+    Raises
+    ------
+    ValueError
+        One line naming what is missing: the folder, ``results.csv``, the plant's pose or force
+        columns, the rig.
+    """
+    folder = Path(run_dir)
+    if not folder.is_dir():
+        raise ValueError(f"RUN_DIR {folder} is not a folder; give a folder cosim run wrote (results.csv, metrics.json)")
+    csv = folder / "results.csv"
+    if not csv.is_file():
+        raise ValueError(f"RUN_DIR {folder} has no results.csv; give a folder cosim run wrote")
+    metrics: dict = {}
+    if (folder / "metrics.json").is_file():
+        metrics = json.loads((folder / "metrics.json").read_text())
+    elif rig is None:
+        raise ValueError(f"RUN_DIR {folder} has no metrics.json to name the run's rig; give the rig with --rig")
+    settings = metrics.get("settings", {})
+    with open(csv) as f:
+        header = [name.strip().strip('"') for name in f.readline().strip().split(",")]
+    loaded = _run_rig(folder, settings, rig)
+    pose, forces = _columns(header, "plant.alpha", loaded.nq), _columns(header, "plant.f", loaded.n_muscles)
+    if pose is None or forces is None:
+        what = f"plant.alpha[1..{loaded.nq}]" if pose is None else f"plant.f[1..{loaded.n_muscles}]"
+        raise ValueError(f"{csv} has no {what}: not the plant's outputs of a run on rig '{loaded.name}'; cosim animate needs the plant's poses and forces")
+    reference = _columns(header, "reference.alpha_d", loaded.nq)
+    data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2, usecols=[0, *pose, *forces, *(reference or [])])
+    nq, m = loaded.nq, loaded.n_muscles
+    default = f"{settings.get('loop', folder.name)} on rig '{loaded.name}'" + (f", {settings['friction']} friction" if settings.get("friction") else "")
+    return RunMotion(
+        loaded,
+        data[:, 0],
+        data[:, 1 : 1 + nq],
+        data[:, 1 + nq : 1 + nq + m],
+        data[:, 1 + nq + m :] if reference else None,
+        metrics.get("diverged_at") if metrics.get("diverged") else None,
+        default if label is None else label,
+    )
+
+
+def _strokes(arrays: Sequence[np.ndarray]) -> np.ndarray:
+    """Polylines as one (k, 3) array, NaN rows between them (one matplotlib line draws them all)."""
+    if not arrays:
+        return np.full((1, 3), np.nan)
+    return np.vstack([row for a in arrays for row in (a, np.full((1, 3), np.nan))])
+
+
+@dataclass(frozen=True)
+class _Frame:
+    """One run's geometry at one frame (world frame, m): links, outlines, muscle paths, joints; the ghost's links and outlines."""
+
+    links: np.ndarray
+    outlines: np.ndarray
+    paths: list[np.ndarray]
+    joints: np.ndarray
+    ghost_links: np.ndarray | None
+    ghost_outlines: np.ndarray | None
+    sample: int
+
+
+def _frames(motion: RunMotion, times: np.ndarray) -> list[_Frame]:
+    """The geometry of ``motion`` at the recorded sample nearest each of ``times`` (s); after its end, its last."""
+    from plant.mjskeleton import MuJoCoSkeleton
+
+    from .draw import pose_geometry
+
+    t = motion.time
+    later = np.clip(np.searchsorted(t, times), 0, len(t) - 1)
+    earlier = np.maximum(later - 1, 0)
+    samples = np.where(np.abs(t[earlier] - times) <= np.abs(t[later] - times), earlier, later)
+    skeleton = MuJoCoSkeleton(motion.rig)
+    frames = []
+    for k in samples:
+        g = pose_geometry(skeleton, motion.alpha[k])
+        links, outlines, paths, joints = _strokes(g["segments"]), _strokes(g["outlines"]), g["paths"], g["joints"]
+        ghost_links = ghost_outlines = None
+        if motion.alpha_d is not None:
+            ghost = pose_geometry(skeleton, motion.alpha_d[k])
+            ghost_links, ghost_outlines = _strokes(ghost["segments"]), _strokes(ghost["outlines"])
+        frames.append(_Frame(links, outlines, paths, joints, ghost_links, ghost_outlines, int(k)))
+    return frames
+
+
+def _limits(frames: list[_Frame], a: int, b: int) -> tuple[tuple[float, float], tuple[float, float]]:
+    """Axis limits (m) that hold every frame's drawing on the world axes ``a`` (horizontal) and ``b`` (vertical), equal in span."""
+    parts = [p for f in frames for p in (f.links, f.outlines, f.joints, *f.paths, f.ghost_links, f.ghost_outlines) if p is not None]
+    points = np.vstack(parts)[:, [a, b]]
+    finite = points[np.all(np.isfinite(points), axis=1)]
+    if not len(finite):
+        finite = np.zeros((1, 2))
+    low, high = finite.min(axis=0), finite.max(axis=0)
+    centre, half = (low + high) / 2.0, max(float(np.max(high - low)) / 2.0 * 1.1, 0.02)
+    return (centre[0] - half, centre[0] + half), (centre[1] - half, centre[1] + half)
+
+
+@dataclass
+class ViewArtists:
+    """The moving artists of one view of one run: matplotlib lines (``links``, ``outlines``, ``joints`` and the
+    reference's ``ghost_links``, ``ghost_outlines``), the muscles' ``LineCollection``, the world axes drawn
+    (``axes``: horizontal, vertical; 0 x, 1 y, 2 z) and, in a run's first view, the ``clock`` text."""
+
+    axes: tuple[int, int]
+    links: Any
+    outlines: Any
+    joints: Any
+    ghost_links: Any
+    ghost_outlines: Any
+    muscles: Any
+    clock: Any = None
+
+    def artists(self) -> list[Any]:
+        """Back to front, as they are drawn each frame."""
+        return [a for a in (self.ghost_links, self.ghost_outlines, self.links, self.outlines, self.muscles, self.joints, self.clock) if a is not None]
+
+
+@dataclass
+class ErrorArtists:
+    """The moving artists of a run's error panel: the time ``cursor`` and the ``dot`` on the curve ``error`` (rad per sample, or None)."""
+
+    cursor: Any
+    dot: Any
+    error: np.ndarray | None
+
+
+class RunAnimation:
+    """The figure of one or more runs side by side and its frames, drawn by blitting on an Agg canvas.
+
+    One run: its front and top views above its angle error; several: each run's front view above
+    its angle error, one column each. :meth:`draw` draws a frame and returns its pixels; ``views``
+    holds each run's :class:`ViewArtists` by view name, ``errors`` each run's :class:`ErrorArtists`.
+
+    Parameters
+    ----------
+    motions : sequence of RunMotion
+    times : ndarray
+        The frames' simulated times (s), e.g. :func:`frame_times`.
+    dpi : float
+        Pixels per inch (:data:`MP4_DPI`: a one-run figure of 1024 x 576 px, five runs 1600 x 576 px).
+    """
+
+    def __init__(self, motions: Sequence[RunMotion], times: np.ndarray, dpi: float = MP4_DPI) -> None:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+
+        from plant.statics import drive_force_limit
+
+        if not motions:
+            raise ValueError("give at least one run to animate")
+        self.motions, self.times = list(motions), np.asarray(times, dtype=float)
+        names = ("front", "top") if len(self.motions) == 1 else ("front",)
+        width = 10.24 if len(self.motions) == 1 else 3.2 * len(self.motions)  # at 100 dpi: multiples of 16 px, as H.264 wants them
+        self.figure = Figure(figsize=(width, 5.76), dpi=dpi)
+        self.canvas = FigureCanvasAgg(self.figure)
+        grid = self.figure.add_gridspec(2, len(names) * len(self.motions), height_ratios=(3.3, 1.2), left=0.07, right=0.98, bottom=0.16, top=0.9, wspace=0.25, hspace=0.35)
+        self.frames = [_frames(m, self.times) for m in self.motions]
+        self._bounds = [(m.rig.muscle["f_min"], drive_force_limit(m.rig)) for m in self.motions]
+        self.views: list[dict[str, ViewArtists]] = []
+        self.errors: list[ErrorArtists] = []
+        for r, (motion, frames) in enumerate(zip(self.motions, self.frames)):
+            views = {}
+            for v, name in enumerate(names):
+                views[name] = self._view(self.figure.add_subplot(grid[0, r * len(names) + v]), name, motion, frames, first=v == 0)
+            self.views.append(views)
+            self.errors.append(self._error_panel(self.figure.add_subplot(grid[1, r * len(names) : (r + 1) * len(names)]), motion))
+        self._legend(len(self.motions) == 1)
+        self.canvas.draw()  # everything that does not move, once
+        self._backgrounds = [self.canvas.copy_from_bbox(ax.bbox) for ax in self.figure.axes]
+
+    def _view(self, ax, name: str, motion: RunMotion, frames: list[_Frame], first: bool) -> ViewArtists:
+        """A view's axes, fixed to hold every frame, and its moving artists (animated: left out of the background)."""
+        from matplotlib.collections import LineCollection
+        from matplotlib.lines import Line2D
+
+        title, a, b = VIEWS[name]
+        xlim, ylim = _limits(frames, a, b)
+        ax.set_xlim(*xlim)
+        ax.set_ylim(*ylim)
+        ax.set_aspect("equal", adjustable="box")
+        ax.grid(alpha=0.3)
+        ax.set_xlabel(f"{'xyz'[a]} (m)")
+        ax.set_ylabel(f"{'xyz'[b]} (m)")
+        ax.set_title(title if len(self.motions) == 1 else motion.label, fontsize=10)
+        lines = [
+            Line2D([], [], color="0.45", lw=7, alpha=0.18, solid_capstyle="round"),
+            Line2D([], [], color="0.45", lw=1, alpha=0.35),
+            Line2D([], [], color="tab:blue", lw=7, alpha=0.45, solid_capstyle="round"),
+            Line2D([], [], color="tab:blue", lw=1, alpha=0.7),
+            Line2D([], [], color="k", marker="o", ms=5, ls="none"),
+        ]
+        for line in lines:
+            line.set_animated(True)
+            ax.add_line(line)
+        muscles = LineCollection([], lw=2.2, animated=True)
+        ax.add_collection(muscles, autolim=False)
+        clock = ax.text(0.03, 0.97, "", transform=ax.transAxes, va="top", fontsize=9, animated=True) if first else None
+        ghost_links, ghost_outlines, links, outlines, joints = lines
+        return ViewArtists((a, b), links, outlines, joints, ghost_links, ghost_outlines, muscles, clock)
+
+    def _error_panel(self, ax, motion: RunMotion) -> ErrorArtists:
+        """The angle error over the run (drawn once), the lost time shaded, and a cursor that moves."""
+        e = motion.angle_error
+        start = min(float(m.time[0]) for m in self.motions)
+        end = max(float(m.time[-1]) for m in self.motions)
+        ax.set_xlim(start, end if end > start else start + 1.0)
+        ax.set_xlabel("time (s)", fontsize=9)
+        ax.set_ylabel("angle error (rad)", fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.tick_params(labelsize=8)
+        if e is None:
+            ax.text(0.5, 0.5, "no reference recorded (reference.alpha_d)", transform=ax.transAxes, ha="center", va="center", fontsize=9)
+        else:
+            ax.plot(motion.time, e, color="k", lw=1)
+            top = float(np.nanmax(e)) if np.any(np.isfinite(e)) else 1.0
+            ax.set_ylim(0.0, 1.1 * top if top > 0 else 1.0)
+        if motion.diverged_at is not None:
+            ax.axvspan(motion.diverged_at, end, color=LIMIT_COLOUR, alpha=0.12, lw=0)
+            ax.axvline(motion.diverged_at, color=LIMIT_COLOUR, ls="--", lw=1)
+            ax.text(motion.diverged_at, 0.95, f" lost at {motion.diverged_at:.2f} s", transform=ax.get_xaxis_transform(), color=LIMIT_COLOUR, va="top", fontsize=8)
+        cursor = ax.axvline(float(self.times[0]), color="tab:green", lw=1.5, animated=True)
+        dot = ax.plot([], [], "o", color="tab:green", ms=5, animated=True)[0]
+        return ErrorArtists(cursor, dot, e)
+
+    def _legend(self, one: bool) -> None:
+        """The muscles' colours and the ghost, below the panels (drawn once)."""
+        from matplotlib import colormaps
+        from matplotlib.lines import Line2D
+
+        plasma = colormaps["plasma"]
+        entries = [
+            (SLACK_COLOUR, 1.0, f"muscle slack (< {SLACK_FORCE:g} N)"),
+            (plasma(TAUT_RANGE[0]), 2.2, "at its pretension f_min"),
+            (plasma(np.mean(TAUT_RANGE)), 2.2, "taut (colour: log of force)"),
+            (LIMIT_COLOUR, 2.2, f">= {NEAR_LIMIT:.0%} of its drive's holding force"),
+        ]
+        handles = [Line2D([], [], color=tuple(c), lw=w) for c, w, _ in entries] + [Line2D([], [], color="0.45", lw=7, alpha=0.25)]
+        labels = [text for *_, text in entries] + ["the reference pose"]
+        self.figure.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=len(labels), fontsize=8, frameon=False)
+        if one:
+            self.figure.suptitle(self.motions[0].label, x=0.07, y=0.985, ha="left", fontsize=11)
+
+    @property
+    def size(self) -> tuple[int, int]:
+        """The frames' width and height (px)."""
+        width, height = self.canvas.get_width_height()
+        return int(width), int(height)
+
+    def draw(self, k: int) -> np.ndarray:
+        """Draw frame ``k`` (at ``times[k]``); its pixels, RGBA, shape (height, width, 4), valid until the next call."""
+        t = float(self.times[k])
+        for background in self._backgrounds:
+            self.canvas.restore_region(background)
+        for motion, frames, views, error, (f_min, f_limit) in zip(self.motions, self.frames, self.views, self.errors, self._bounds):
+            frame = frames[k]
+            forces = motion.forces[frame.sample]
+            colours, widths = force_colours(forces, f_min, f_limit), np.where(forces >= SLACK_FORCE, 2.2, 1.0)
+            for view in views.values():
+                a, b = view.axes
+                view.links.set_data(frame.links[:, a], frame.links[:, b])
+                view.outlines.set_data(frame.outlines[:, a], frame.outlines[:, b])
+                view.joints.set_data(frame.joints[:, a], frame.joints[:, b])
+                view.muscles.set_segments([p[:, [a, b]] for p in frame.paths])
+                view.muscles.set_color(colours)
+                view.muscles.set_linewidth(widths)
+                if frame.ghost_links is not None and frame.ghost_outlines is not None:
+                    view.ghost_links.set_data(frame.ghost_links[:, a], frame.ghost_links[:, b])
+                    view.ghost_outlines.set_data(frame.ghost_outlines[:, a], frame.ghost_outlines[:, b])
+                if view.clock is not None:
+                    lost = motion.diverged_at is not None and t >= motion.diverged_at
+                    view.clock.set_text(f"t = {t:.2f} s" + (f", lost its trajectory at {motion.diverged_at:.2f} s" if lost else ""))
+                    view.clock.set_color(LIMIT_COLOUR if lost else "k")
+                for artist in view.artists():
+                    artist.axes.draw_artist(artist)
+            error.cursor.set_xdata([t, t])
+            if error.error is not None:
+                error.dot.set_data([motion.time[frame.sample]], [error.error[frame.sample]])
+            error.cursor.axes.draw_artist(error.cursor)
+            error.dot.axes.draw_artist(error.dot)
+        return np.asarray(self.canvas.buffer_rgba())
+
+
+class _Mp4:
+    """Frames to an H.264 MP4 through the ffmpeg imageio-ffmpeg ships."""
+
+    def __init__(self, path: Path, size: tuple[int, int], fps: float) -> None:
+        import imageio_ffmpeg
+
+        self._frames = imageio_ffmpeg.write_frames(str(path), size, pix_fmt_in="rgba", fps=fps, codec="libx264", quality=7, ffmpeg_log_level="error", output_params=["-preset", "veryfast"])
+        self._frames.send(None)
+
+    def write(self, rgba: np.ndarray) -> None:
+        self._frames.send(np.ascontiguousarray(rgba))
+
+    def close(self) -> None:
+        self._frames.close()
+
+
+class _Gif:
+    """Frames to a looping GIF with Pillow, each frame on its own palette."""
+
+    def __init__(self, path: Path, size: tuple[int, int], fps: float) -> None:
+        self.path, self.fps = path, fps
+        self._frames: list[Any] = []
+
+    def write(self, rgba: np.ndarray) -> None:
+        from PIL import Image
+
+        self._frames.append(Image.fromarray(rgba[:, :, :3]).quantize(256, method=Image.Quantize.FASTOCTREE))
+
+    def close(self) -> None:
+        if self._frames:
+            self._frames[0].save(self.path, save_all=True, append_images=self._frames[1:], duration=round(1000.0 / self.fps), loop=0)
+
+
+def _video_kind(out: Path) -> str:
+    """``"mp4"``, ``"gif"`` or ``"png"`` (one frame) from ``out``'s suffix; refused when unknown, or MP4 without imageio-ffmpeg."""
+    suffix = out.suffix.lower()
+    if suffix not in SUFFIXES:
+        raise ValueError(f"--out {out}: the suffix must be .mp4 (a video), .gif (a looping image) or .png (one frame), got {suffix or 'none'!r}")
+    if suffix == ".mp4" and not mp4_available():
+        raise ValueError(f"--out {out}: MP4 needs imageio-ffmpeg (pip install imageio-ffmpeg, or the extra msk-cosim[animate]); or give a .gif")
+    return suffix[1:]
+
+
+@dataclass(frozen=True)
+class Video:
+    """What :func:`animate` wrote: its ``path``, the number of ``frames`` (one for a PNG), their ``fps``, the
+    simulated ``span`` (s) they show and the wall time the writing took (``seconds``)."""
+
+    path: Path
+    frames: int
+    fps: float
+    span: float
+    seconds: float
+
+
+def animate(motions: Sequence[RunMotion], out: str | Path, fps: float = 30.0, speed: float = 1.0, at: float | None = None) -> Video:
+    """Write runs (side by side when several) as a video, MP4 or GIF by ``out``'s suffix, or one frame as PNG.
+
+    Parameters
+    ----------
+    motions : sequence of RunMotion
+    out : path
+        ``.mp4`` (H.264, needs imageio-ffmpeg), ``.gif`` (Pillow, 0.6 of the MP4's size) or ``.png`` (the frame at ``at``).
+    fps : float
+        Frames per second of the video (> 0).
+    speed : float
+        Simulated seconds per second of video (> 0; 1 plays the run in real time).
+    at : float, optional
+        For a PNG: the simulated time (s) of its frame; default the runs' end.
+
+    Returns
+    -------
+    Video
+        ``out``, its frames and the time it took.
+    """
+    clock = time.perf_counter()
+    out = Path(out)
+    kind = _video_kind(out)
+    start = min(float(m.time[0]) for m in motions)
+    stop = max(float(m.time[-1]) for m in motions)
+    times = frame_times(start, stop, fps, speed)
+    if kind == "png":
+        at = stop if at is None else float(at)
+        if not start <= at <= stop:
+            raise ValueError(f"--at {at:g} s is outside the run's recorded {start:g} to {stop:g} s")
+        times = np.array([at])
+    out.parent.mkdir(parents=True, exist_ok=True)
+    animation = RunAnimation(motions, times, MP4_DPI if kind != "gif" else GIF_DPI)
+    if kind == "png":
+        from PIL import Image
+
+        Image.fromarray(animation.draw(0)[:, :, :3]).save(out)
+        return Video(out, 1, fps, 0.0, time.perf_counter() - clock)
+    writer = _Mp4(out, animation.size, fps) if kind == "mp4" else _Gif(out, animation.size, fps)
+    try:
+        for k in range(len(times)):
+            writer.write(animation.draw(k))
+    finally:
+        writer.close()
+    return Video(out, len(times), fps, stop - start, time.perf_counter() - clock)
+
+
+def default_out(run_dir: str | Path) -> Path:
+    """``RUN_DIR/run.mp4`` where imageio-ffmpeg is installed, else ``RUN_DIR/run.gif``."""
+    return Path(run_dir) / ("run.mp4" if mp4_available() else "run.gif")
+
+
+def animate_run(run_dir: str | Path, out: str | Path | None = None, fps: float = 30.0, speed: float = 1.0, rig=None, at: float | None = None) -> Video:
+    """:func:`animate` one run folder (:func:`read_run`) to ``out`` (default :func:`default_out`)."""
+    frame_times(0.0, 0.0, fps, speed)  # bad fps or speed: refused before the folder is read
+    target = default_out(run_dir) if out is None else Path(out)
+    _video_kind(target)
+    return animate([read_run(run_dir, rig)], target, fps, speed, at)
