@@ -372,6 +372,7 @@ def main(argv=None) -> int:
     reproduce.add_argument("--study", action="store_true", help="also the friction study (90 runs on Dask), in the report")
     reproduce.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
     reproduce.add_argument("--tendon-friction", choices=("loss", "coulomb"), default="loss", help="reading of eq. 58 of the main table (the report shows both side by side)")
+    reproduce.add_argument("--animate", action="store_true", help="also OUT/fig3.mp4 (OUT/fig3.gif without imageio-ffmpeg): the five scenarios moving side by side")
 
     export = commands.add_parser("export-osp", help="write a loop as an OSP system structure for libcosim")
     export.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
@@ -507,7 +508,7 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     if args.command == "reproduce":
         from .studies.reproduce import main as reproduce_main
 
-        return reproduce_main(args.out, args.stop_time, args.study, args.rig, args.tendon_friction)
+        return reproduce_main(args.out, args.stop_time, args.study, args.rig, args.tendon_friction, args.animate)
     if args.command == "export-osp":
         return _export(args)
     if args.command == "export-ssp":

@@ -21,6 +21,8 @@ import numpy as np
 
 from plant.parameters import FRICTION_PRESETS
 
+from ..animate import SLACK_FORCE
+
 __all__ = ["PAPER", "SCENARIOS", "Scenario", "reproduce"]
 
 #: The paper's mean position errors (rad), Section VI.
@@ -73,7 +75,7 @@ def _run_one(scenario: Scenario, out: str, fmu_dir: str, stop_time: float, rig: 
     return scenario, result, time.perf_counter() - start
 
 
-def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int = 2, log=print, study: bool = False, rig: str = "paper", tendon_friction: str = "loss") -> dict:
+def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int = 2, log=print, study: bool = False, rig: str = "paper", tendon_friction: str = "loss", animate: bool = False) -> dict:
     """Run every scenario on a rig, write the runs, ``summary.json``, ``fig3.png``, ``rig.png`` and ``REPORT.md``; return the summary.
 
     ``rig`` is ``"paper"`` (default), ``"arm"`` or an MJCF path; ``tendon_friction`` the reading
@@ -130,7 +132,20 @@ def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int
     log("")
     log(table(summary))
     log(f"\nwrote {out / 'REPORT.md'}, {out / 'summary.json'}, {out / 'fig3.png'} and every run under {out / 'runs'}")
+    if animate:
+        video = animate_scenarios(out, rig_model)
+        log(f"wrote {video.path}: {video.frames} frames, the five scenarios side by side, in {video.seconds:.0f} s")
     return summary
+
+
+def animate_scenarios(out: str | Path, rig=None):
+    """``out/fig3.mp4`` (``fig3.gif`` without imageio-ffmpeg) from the scenarios' run folders under ``out/runs``: Fig. 3's
+    five runs moving side by side, labelled as its panels (:func:`cosim.animate.animate`)."""
+    from ..animate import animate, mp4_available, read_run
+
+    out = Path(out)
+    motions = [read_run(out / "runs" / s.key, rig, f"({chr(97 + k)}) {s.label}") for k, s in enumerate(SCENARIOS)]
+    return animate(motions, out / ("fig3.mp4" if mp4_available() else "fig3.gif"))
 
 
 def _lost(metrics: dict) -> str:
@@ -168,7 +183,7 @@ def targets(summary: dict) -> list[tuple[str, bool, str]]:
     return out
 
 
-def tension(result, slack_below: float = 0.5) -> dict:
+def tension(result, slack_below: float = SLACK_FORCE) -> dict:
     """Muscle tension over a run: the slack time (s) of each muscle that went slack, the peak
     velocity error (rad/s) and the dominant frequency (Hz) of the velocity error's fast part."""
     dt = float(np.median(np.diff(result.time)))
@@ -354,15 +369,15 @@ def _tension_text(tensions: dict) -> str:
     slack = "; ".join(f"muscle {i} for {s['time']:.1f} s from t = {s['from']:.1f} s" for i, s in t["slack"].items())
     return (
         f"- **But its velocity error oscillates** (panel (e)): peaks of {t['peak_velocity_error']:.3f} rad/s at about "
-        f"{t['dominant_frequency']:.1f} Hz, where a muscle runs out of tension: {slack} (force below 0.5 N). The tendon-friction "
+        f"{t['dominant_frequency']:.1f} Hz, where a muscle runs out of tension: {slack} (force below {SLACK_FORCE:g} N). The tendon-friction "
         "estimate is added to the distributed forces after the QP (eq. 46), so it can take a muscle's demand below `f_min` and the "
         "tendon goes slack; the link then loses that muscle's pull and rings. " + (f"Slack muscles in other runs: {', '.join(others)}." if others else "No muscle goes slack in any other scenario.")
     )
 
 
-def main(out: str, stop_time: float, study: bool = False, rig: str = "paper", tendon_friction: str = "loss") -> int:
+def main(out: str, stop_time: float, study: bool = False, rig: str = "paper", tendon_friction: str = "loss", animate: bool = False) -> int:
     try:
-        reproduce(out, stop_time, log=lambda s: print(s, file=sys.stdout, flush=True), study=study, rig=rig, tendon_friction=tendon_friction)
+        reproduce(out, stop_time, log=lambda s: print(s, file=sys.stdout, flush=True), study=study, rig=rig, tendon_friction=tendon_friction, animate=animate)
     except ValueError as error:  # a bad rig file: its error, nothing written
         print(f"error: {error}", file=sys.stderr)
         return 2

@@ -141,3 +141,14 @@ def test_bad_input_is_refused_in_one_line(tmp_path, capsys, make, args, says):
     assert main(["animate", str(make(tmp_path)), *args]) == 2
     error = capsys.readouterr().err
     assert error.startswith("error: ") and error.count("\n") == 1 and says in error
+
+
+def test_reproduce_animates_the_five_scenarios_side_by_side(snapped, tmp_path):
+    from cosim.studies.reproduce import SCENARIOS, animate_scenarios
+
+    for s in SCENARIOS:
+        shutil.copytree(snapped, tmp_path / "runs" / s.key)
+    video = animate_scenarios(tmp_path, load_rig("paper"))
+    assert video.path.name == ("fig3.mp4" if mp4_available() else "fig3.gif") and video.frames == 46
+    animation = RunAnimation([read_run(tmp_path / "runs" / s.key, label=s.label) for s in SCENARIOS], np.array([1.0]))
+    assert animation.size == (1600, 576) and [v["front"].links.axes.get_title() for v in animation.views] == [s.label for s in SCENARIOS]
