@@ -328,7 +328,8 @@ class RunAnimation:
         width = 10.24 if len(self.motions) == 1 else 3.2 * len(self.motions)  # at 100 dpi: multiples of 16 px, as H.264 wants them
         self.figure = Figure(figsize=(width, 5.76), dpi=dpi)
         self.canvas = FigureCanvasAgg(self.figure)
-        grid = self.figure.add_gridspec(2, len(names) * len(self.motions), height_ratios=(3.3, 1.2), left=0.07, right=0.98, bottom=0.16, top=0.9, wspace=0.25, hspace=0.35)
+        gap = 0.25 if len(self.motions) == 1 else 0.4
+        grid = self.figure.add_gridspec(2, len(names) * len(self.motions), height_ratios=(3.3, 1.2), left=0.07, right=0.98, bottom=0.16, top=0.9, wspace=gap, hspace=0.35)
         self.frames = [_frames(m, self.times) for m in self.motions]
         self._bounds = [(m.rig.muscle["f_min"], drive_force_limit(m.rig)) for m in self.motions]
         self.views: list[dict[str, ViewArtists]] = []
@@ -341,7 +342,8 @@ class RunAnimation:
             self.errors.append(self._error_panel(self.figure.add_subplot(grid[1, r * len(names) : (r + 1) * len(names)]), motion))
         self._legend(len(self.motions) == 1)
         self.canvas.draw()  # everything that does not move, once
-        self._backgrounds = [self.canvas.copy_from_bbox(ax.bbox) for ax in self.figure.axes]
+        # a little beyond each axes: an antialiased line clipped at its edge paints the edge's pixels too
+        self._backgrounds = [self.canvas.copy_from_bbox(ax.bbox.padded(2)) for ax in self.figure.axes]
 
     def _view(self, ax, name: str, motion: RunMotion, frames: list[_Frame], first: bool) -> ViewArtists:
         """A view's axes, fixed to hold every frame, and its moving artists (animated: left out of the background)."""

@@ -62,6 +62,7 @@ def test_the_drawn_link_moves_between_frames_as_the_recorded_pose_does(snapped):
         tips.append(expected)
     assert np.linalg.norm(tips[2] - tips[0]) > 0.05  # the link fell after the snap: the drawing moved with it
     assert np.mean(np.any(pixels[2] != pixels[0], axis=2)) > 0.002
+    np.testing.assert_array_equal(animation.draw(0)[:, :, :3], pixels[0])  # blitting leaves no trace of the frames between
 
 
 def test_a_slack_muscle_is_drawn_in_the_slack_colour_and_the_lost_time_is_marked(snapped):
