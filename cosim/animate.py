@@ -203,7 +203,6 @@ def read_run(run_dir: str | Path, rig=None, label: str | None = None) -> RunMoti
     reference = _columns(header, "reference.alpha_d", loaded.nq)
     data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2, usecols=[0, *pose, *forces, *(reference or [])])
     nq, m = loaded.nq, loaded.n_muscles
-    default = f"{settings.get('loop', folder.name)} on rig '{loaded.name}'" + (f", {settings['friction']} friction" if settings.get("friction") else "")
     return RunMotion(
         loaded,
         data[:, 0],
@@ -211,8 +210,26 @@ def read_run(run_dir: str | Path, rig=None, label: str | None = None) -> RunMoti
         data[:, 1 + nq : 1 + nq + m],
         data[:, 1 + nq + m :] if reference else None,
         metrics.get("diverged_at") if metrics.get("diverged") else None,
-        default if label is None else label,
+        _label(settings, folder, loaded.name) if label is None else label,
     )
+
+
+def _label(settings: dict, folder: Path, rig: str) -> str:
+    """A run's title from its settings: the loop, the rig, the friction preset and the faults (``settings.faults``)."""
+    parts = [f"{settings.get('loop', folder.name)} on rig '{rig}'"]
+    if settings.get("friction"):
+        parts.append(f"{settings['friction']} friction")
+    faults = settings.get("faults") or {}
+    failure = faults.get("failure")
+    if failure:
+        parts.append(f"tendon {failure['muscle']} {'snaps' if failure['mode'] == 'snap' else 'sensor sticks'} at {failure['time']:g} s")
+    if faults.get("noise"):
+        parts.append("sensor noise")
+    if faults.get("voltage_limit") is not None:
+        parts.append(f"V_max {faults['voltage_limit']:g} V")
+    if faults.get("mismatch"):
+        parts.append("model mismatch " + ", ".join(f"{k} x{v:g}" for k, v in faults["mismatch"].items()))
+    return ", ".join(parts)
 
 
 def _strokes(arrays: Sequence[np.ndarray]) -> np.ndarray:

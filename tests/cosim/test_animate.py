@@ -73,7 +73,7 @@ def test_a_slack_muscle_is_drawn_in_the_slack_colour_and_the_lost_time_is_marked
     np.testing.assert_allclose(colours[3], LIMIT_COLOUR)
     assert not np.allclose(colours[1], colours[2]) and not np.allclose(colours[1], SLACK_COLOUR)
     motion = read_run(snapped)
-    assert motion.diverged_at == pytest.approx(0.57)
+    assert motion.diverged_at == pytest.approx(0.57) and motion.label == "dsc_bank on rig 'paper', tendon 4 snaps at 0.2 s"
     animation = RunAnimation([motion], np.array([0.1, 1.0]))
     for k, slack in ((0, False), (1, True)):
         animation.draw(k)
