@@ -388,7 +388,7 @@ class RunAnimation:
             ax.add_line(line)
         muscles = LineCollection([], lw=2.2, animated=True)
         ax.add_collection(muscles, autolim=False)
-        clock = ax.text(0.03, 0.97, "", transform=ax.transAxes, va="top", fontsize=9, animated=True) if first else None
+        clock = ax.text(0.03, 0.97, "", transform=ax.transAxes, va="top", fontsize=9, animated=True, bbox={"facecolor": "white", "alpha": 0.8, "lw": 0}) if first else None
         ghost_links, ghost_outlines, links, outlines, joints = lines
         return ViewArtists((a, b), links, outlines, joints, ghost_links, ghost_outlines, muscles, clock)
 
