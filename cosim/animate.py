@@ -1,4 +1,4 @@
-"""A run watched: ``cosim animate RUN_DIR [--out run.mp4|run.gif] [--fps 30] [--speed 1]``.
+"""A run watched: ``cosim animate RUN_DIR [--out run.mp4|run.gif|frame.png] [--fps 30] [--speed 1] [--at T] [--rig R]``.
 
 The rig moves through the poses the plant recorded (``plant.alpha`` in ``results.csv``), drawn
 with the still drawing's geometry (:func:`cosim.draw.pose_geometry`) in a front view (x-z) and a
@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 __all__ = [
+    "LIMIT_COLOUR",
     "NEAR_LIMIT",
     "SLACK_COLOUR",
     "SLACK_FORCE",
@@ -38,6 +39,7 @@ __all__ = [
     "ViewArtists",
     "animate",
     "animate_run",
+    "default_out",
     "force_colours",
     "frame_times",
     "mp4_available",
@@ -48,6 +50,7 @@ __all__ = [
 SLACK_FORCE = 0.5
 #: From this share of its drive's holding force (:func:`plant.statics.drive_force_limit`) a muscle is near its limit (red).
 NEAR_LIMIT = 0.9
+#: RGBA of a slack muscle and of one near its limit (and of the lost time's marks).
 SLACK_COLOUR = (0.72, 0.72, 0.72, 1.0)
 LIMIT_COLOUR = (0.84, 0.15, 0.16, 1.0)
 #: The share of matplotlib's ``plasma`` map spanned from the pretension (its start) to near the limit.
@@ -69,13 +72,14 @@ def force_colours(forces, f_min, f_limit) -> np.ndarray:
     """Each muscle's colour (RGBA, shape (m, 4)) for its force (N): slack below :data:`SLACK_FORCE`
     (:data:`SLACK_COLOUR`); from its pretension ``f_min`` (N) up to :data:`NEAR_LIMIT` of its drive's
     holding force ``f_limit`` (N) along matplotlib's ``plasma`` map on a log scale (blue at ``f_min``,
-    orange near the limit); red (:data:`LIMIT_COLOUR`) from there on."""
+    orange near the limit); red (:data:`LIMIT_COLOUR`) from there on. A pretension below the slack
+    force counts from the slack force."""
     from matplotlib import colormaps
 
     f = np.atleast_1d(np.asarray(forces, dtype=float))
-    low = np.broadcast_to(np.asarray(f_min, dtype=float), f.shape)
+    low = np.maximum(np.broadcast_to(np.asarray(f_min, dtype=float), f.shape), SLACK_FORCE)
     high = NEAR_LIMIT * np.broadcast_to(np.asarray(f_limit, dtype=float), f.shape)
-    share = np.log(np.maximum(f, low) / low) / np.log(high / low)
+    share = np.log(np.maximum(f, low) / low) / np.log(np.maximum(high / low, 1.0 + 1e-9))
     colours = colormaps["plasma"](TAUT_RANGE[0] + (TAUT_RANGE[1] - TAUT_RANGE[0]) * np.clip(share, 0.0, 1.0))
     colours[f >= high] = LIMIT_COLOUR
     colours[~(f >= SLACK_FORCE)] = SLACK_COLOUR  # a non-finite force too
