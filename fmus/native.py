@@ -7,17 +7,17 @@ values; its GUID by the same rule under the name ``<FMU> (native)``) and runs th
 compiled code through a thin FMI wrapper:
 
 - the plant's kernel (``plant/native/msk_plant.c``, what :class:`plant.Plant` runs) under
-  ``fmus/native/plant_fmi2.c``;
+  ``fmus/native/plant_model.c``;
 - the central laws (``controllers/native/msk_central.c`` over the kernel's model terms and eq. 14,
   what :class:`~controllers.cfc.CFCCentral`, :class:`~controllers.dsc.DSCCentral` and
-  :class:`~controllers.adaptive.AdaptiveDSCCentral` run) under ``fmus/native/central_fmi2.c``, the
+  :class:`~controllers.adaptive.AdaptiveDSCCentral` run) under ``fmus/native/central_model.c``, the
   controller's model of the rig the rig's MuJoCo model with the FMU's rig parameters applied by the
   code the Plant uses for its own (``fmus/native/rig_fmu.c``);
 - the muscle laws (``controllers/native/msk_muscle.c``, what :class:`~controllers.cfc.ForceController`
-  and :class:`~controllers.dsc.DSCMuscle` run) under ``fmus/native/muscle_fmi2.c``;
+  and :class:`~controllers.dsc.DSCMuscle` run) under ``fmus/native/muscle_model.c``;
 - the trajectories (``controllers/native/msk_trajectory.c``: the profile, and a table's piecewise
   polynomials as the library fitted them when the FMU was built, carried in its layout) under
-  ``fmus/native/reference_fmi2.c``; the tests hold its samples equal to the library's.
+  ``fmus/native/reference_model.c``; the tests hold its samples equal to the library's.
 
 An FMU carries ``binaries/linux64/<FMU>.so`` (and, for the Plant and the central controllers,
 MuJoCo's shared library beside it, found through the library's ``$ORIGIN`` run path: no environment
@@ -144,7 +144,7 @@ def _plant_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, str
         return "MSK_ROLE_VOLTAGE", index[0] - 1, 0, name
     if base in _OUTPUTS:
         return "MSK_ROLE_OUTPUT", _OUTPUTS.index(base), index[0] - 1 if index else 0, name
-    raise ValueError(f"the native Plant FMU does not know the variable {name!r}: add it to fmus/native.py and plant_fmi2.c")
+    raise ValueError(f"the native Plant FMU does not know the variable {name!r}: add it to fmus/native.py and plant_model.c")
 
 
 #: The central laws' gains, inputs and outputs in the order of ``fmus/native/central_fmu.h``.
@@ -169,7 +169,7 @@ def _central_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, s
         return "MSK_ROLE_OUTPUT", _CENTRAL_OUTPUTS.index(base), index[0] - 1, name
     if base == "qp_fallbacks":
         return "MSK_ROLE_FALLBACKS", 0, 0, name
-    raise ValueError(f"the native {slave.__name__} FMU does not know the variable {name!r}: add it to fmus/native.py and central_fmi2.c")
+    raise ValueError(f"the native {slave.__name__} FMU does not know the variable {name!r}: add it to fmus/native.py and central_model.c")
 
 
 def _reference_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, str]:
@@ -181,7 +181,7 @@ def _reference_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int,
         return "MSK_ROLE_DURATION", 0, 0, name
     if base in ("alpha_d", "omega_d", "omega_dot_d"):
         return "MSK_ROLE_OUTPUT", ("alpha_d", "omega_d", "omega_dot_d").index(base), index[0] - 1, name
-    raise ValueError(f"the native Reference FMU does not know the variable {name!r}: add it to fmus/native.py and reference_fmi2.c")
+    raise ValueError(f"the native Reference FMU does not know the variable {name!r}: add it to fmus/native.py and reference_model.c")
 
 
 def _reference_trajectory(rig, text: bytes | None) -> tuple[dict[str, object], list[str]]:
@@ -287,7 +287,7 @@ def _muscle_meaning(rig, slave, name: str, base: str) -> tuple[str, int, int, st
         return "MSK_ROLE_VOLTAGE", 0, index[0] - 1 if index else 0, name
     if base in slave.input_names or base == "theta_dot":  # the PI law's theta_dot input is declared, unused
         return "MSK_ROLE_SIGNAL", list(slave.input_names).index(base) if base in slave.input_names else -1, index[0] - 1 if index else 0, name
-    raise ValueError(f"the native {slave.__name__} FMU does not know the variable {name!r}: add it to fmus/native.py and muscle_fmi2.c")
+    raise ValueError(f"the native {slave.__name__} FMU does not know the variable {name!r}: add it to fmus/native.py and muscle_model.c")
 
 
 def _profile_ranges() -> dict:
@@ -342,7 +342,7 @@ def layout_header(rig, slave, table, guid: str, defines: dict[str, object], decl
             f"#define {guard}",
             f'#include "{kind}_fmu.h"',
             "#include <math.h>",
-            f"#define MSK_GUID {_c_string(guid)}",
+            f"#define MSK_TOKEN {_c_string(guid)}",
             *(f"#define {k} {v}" for k, v in defines.items()),
             *declarations,
             f"#define MSK_NVARS {len(table)}",
@@ -456,10 +456,10 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory=N
     table = slave.variables(rig)
     if plant:
         defines = {"MSK_RIG_MODEL": _c_string(RIG_MODEL), "MSK_NQ": rig.nq, "MSK_NV": rig.nv, "MSK_NM": rig.n_muscles, **_skeleton_defines(rig)}
-        own = [*sorted(KERNEL_SOURCES.glob("*.[ch]")), *(NATIVE_SOURCES / f for f in ("plant_fmi2.c", "plant_fmu.h", "rig_fmu.c", "rig_fmu.h", "msk_sensors.c", "msk_sensors.h"))]
+        own = [*sorted(KERNEL_SOURCES.glob("*.[ch]")), *(NATIVE_SOURCES / f for f in ("plant_model.c", "plant_fmu.h", "rig_fmu.c", "rig_fmu.h", "msk_sensors.c", "msk_sensors.h"))]
     elif kind == "reference":
         defines = {}  # from the Python twin (the table it carries), below
-        own = [*TRAJECTORY_SOURCES, *(NATIVE_SOURCES / f for f in ("reference_fmi2.c", "reference_fmu.h"))]
+        own = [*TRAJECTORY_SOURCES, *(NATIVE_SOURCES / f for f in ("reference_model.c", "reference_fmu.h"))]
     elif kind == "central":
         defines = {
             "MSK_LAW": NATIVE_FMUS[name],
@@ -474,7 +474,7 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory=N
             "MSK_STEP": repr(slave.default_experiment.step_size),
             "MSK_DH_STEP": repr(DH_STEP),
         }
-        own = [*sorted(KERNEL_SOURCES.glob("*.[ch]")), *CENTRAL_SOURCES, *(NATIVE_SOURCES / f for f in ("central_fmi2.c", "central_fmu.h", "rig_fmu.c", "rig_fmu.h"))]
+        own = [*sorted(KERNEL_SOURCES.glob("*.[ch]")), *CENTRAL_SOURCES, *(NATIVE_SOURCES / f for f in ("central_model.c", "central_fmu.h", "rig_fmu.c", "rig_fmu.h"))]
     else:
         defines = {
             "MSK_LAW": NATIVE_FMUS[name],
@@ -483,8 +483,8 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory=N
             "MSK_SLOTS": 1 if slave.per_muscle else rig.n_muscles,
             "MSK_STEP": repr(slave.default_experiment.step_size),
         }
-        own = [*MUSCLE_SOURCES, *(NATIVE_SOURCES / f for f in ("muscle_fmi2.c", "muscle_fmu.h"))]
-    c_files = [*own, NATIVE_SOURCES / "msk_fmu.c", NATIVE_SOURCES / "msk_fmu.h", *_fmi_headers()]
+        own = [*MUSCLE_SOURCES, *(NATIVE_SOURCES / f for f in ("muscle_model.c", "muscle_fmu.h"))]
+    c_files = [*own, *(NATIVE_SOURCES / f for f in ("msk_fmu.c", "msk_fmu.h", "msk_fmi2.c")), *_fmi_headers()]
     with tempfile.TemporaryDirectory(prefix="msk-native-") as tmp:
         staging = Path(tmp)
         python_fmu = python_fmus / f"{name}.fmu" if python_fmus is not None else build_fmu(name, staging / "python", rig, trajectory)

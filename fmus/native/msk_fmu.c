@@ -1,4 +1,4 @@
-/* What the native FMUs share (see msk_fmu.h). */
+/* The native FMUs' model layer (see msk_fmu.h). */
 #include "msk_fmu.h"
 
 #include <math.h>
@@ -7,38 +7,50 @@
 #include <stdlib.h>
 #include <string.h>
 
-void msk_host_init(msk_host *host, const char *name, const fmi2CallbackFunctions *callbacks, int logging)
+void msk_host_init(msk_host *host, const msk_api *api, const char *name, int logging, const void *callbacks, size_t size)
 {
     const char *given = name ? name : "instance";
-    host->callbacks = *callbacks;
+    host->api = api;
+    host->callbacks = memcpy(malloc(size), callbacks, size);
     host->name = strcpy(malloc(strlen(given) + 1), given);
     host->logging = logging;
+    host->quiet = 0;
 }
 
-void msk_host_free(msk_host *host) { free(host->name); }
-
-int msk_refuse_instantiation(fmi2String name, fmi2Type type, fmi2String guid, const char *expected, const fmi2CallbackFunctions *callbacks, int logging)
+void msk_host_free(msk_host *host)
 {
-    msk_host probe = {*callbacks, (char *)name, logging};
-    if (type != fmi2CoSimulation) return msk_log(&probe, fmi2Error, "this FMU implements Co-Simulation only"), 1;
-    if (!guid || strcmp(guid, expected) != 0) return msk_log(&probe, fmi2Error, "GUID %s does not match this FMU's %s", guid ? guid : "(null)", expected), 1;
-    return 0;
+    free(host->callbacks);
+    free(host->name);
 }
 
-void msk_instance_setup(msk_instance *c, fmi2String name, const fmi2CallbackFunctions *callbacks, int logging, const msk_variable *table, int nvars, void *state, size_t state_size, int *mode, int *stale,
-                        double *values, int (*start)(msk_instance *, int), const char *guid)
+void msk_log(const msk_host *host, msk_status status, const char *format, ...)
 {
-    msk_host_init(&c->host, name, callbacks, logging);
-    c->table = table, c->nvars = nvars, c->state = state, c->state_size = state_size;
-    c->mode = mode, c->stale = stale, c->values = values, c->start = start, c->guid = guid;
+    if (host->quiet || (status == MSK_OK && !host->logging)) return;
+    char message[1024];
+    va_list args;
+    va_start(args, format);
+    vsnprintf(message, sizeof message, format, args);
+    va_end(args);
+    const char *category = status == MSK_OK ? "logAll" : status == MSK_WARNING ? "logStatusWarning" : status == MSK_DISCARD ? "logStatusDiscard" : status == MSK_ERROR ? "logStatusError" : "logStatusFatal";
+    host->api->log(host, status, category, message);
+}
+
+/* -- for the models ------------------------------------------------------------------------------ */
+
+int msk_refuse_token(const msk_host *host, const char *token, const char *expected)
+{
+    if (token && strcmp(token, expected) == 0) return 0;
+    msk_log(host, MSK_ERROR, "%s %s does not match this FMU's %s", host->api->token, token ? token : "(null)", expected);
+    return 1;
+}
+
+void msk_instance_setup(msk_instance *c, const msk_host *host, const char *token, const msk_variable *table, int nvars, void *state, size_t state_size, int *mode, int *stale, double *now, double *values)
+{
+    c->host = *host;
+    c->token = token, c->table = table, c->nvars = nvars, c->state = state, c->state_size = state_size;
+    c->mode = mode, c->stale = stale, c->now = now, c->values = values;
     for (int k = 0; k < nvars; k++) values[k] = table[k].start;
     *stale = 1;
-}
-
-fmi2Status msk_check_stepping(const msk_instance *c)
-{
-    if (*c->mode == MSK_STEPPING) return fmi2OK;
-    return msk_log(&c->host, fmi2Error, "fmi2DoStep called %s", *c->mode == MSK_FAILED ? "after a failure" : "outside step mode"), fmi2Error;
 }
 
 double msk_role_value(const msk_instance *c, int role, int a)
@@ -48,14 +60,14 @@ double msk_role_value(const msk_instance *c, int role, int a)
     return 0.0;
 }
 
-fmi2Status msk_restore_state(msk_instance *c, const void *state, int ready, const double *values)
+msk_status msk_restore_state(msk_instance *c, const void *state, int ready, const double *values)
 {
     if (ready) {
         memcpy(c->values, values, c->nvars * sizeof(double));
-        if (c->start(c, 0)) return fmi2Error;
+        if (msk_model_start(c)) return MSK_ERROR;
     }
     memcpy(c->state, state, c->state_size);
-    return fmi2OK;
+    return MSK_OK;
 }
 
 int msk_refuse_nonfinite_inputs(msk_instance *c, double t, const char *what)
@@ -64,21 +76,9 @@ int msk_refuse_nonfinite_inputs(msk_instance *c, double t, const char *what)
     for (int k = 0; k < c->nvars; k++)
         if (c->table[k].causality == MSK_INPUT && !isfinite(c->values[k])) snprintf(bad + strlen(bad), sizeof bad - strlen(bad), "%s%s = %g", bad[0] ? ", " : "", c->table[k].name, c->values[k]);
     if (!bad[0]) return 0;
-    msk_log(&c->host, fmi2Discard, "%s: step at t = %g s refused: non-finite %s %s", c->host.name, t, what, bad);
+    msk_log(&c->host, MSK_DISCARD, "%s: step at t = %g s refused: non-finite %s %s", c->host.name, t, what, bad);
     *c->mode = MSK_FAILED;
     return 1;
-}
-
-void msk_log(const msk_host *host, fmi2Status status, const char *format, ...)
-{
-    if (!host->callbacks.logger || (status == fmi2OK && !host->logging)) return;
-    char message[1024];
-    va_list args;
-    va_start(args, format);
-    vsnprintf(message, sizeof message, format, args);
-    va_end(args);
-    const char *category = status == fmi2OK ? "logAll" : status == fmi2Warning ? "logStatusWarning" : status == fmi2Discard ? "logStatusDiscard" : status == fmi2Error ? "logStatusError" : "logStatusFatal";
-    host->callbacks.logger(host->callbacks.componentEnvironment, host->name, status, category, "%s", message);
 }
 
 int msk_in_range(const msk_variable *v, double x)
@@ -89,234 +89,211 @@ int msk_in_range(const msk_variable *v, double x)
     return above && below;
 }
 
-/* -- the FMI functions every native FMU has alike --------------------------------------------- */
-
-#define HEAD(component) ((msk_instance *)(component))
-#define MODE(component) (*HEAD(component)->mode)
-
-/* fmi2Error (logged) unless every reference exists, has the type asked for, and, when setting, is
- * an input, a tunable parameter, or a parameter before initialisation ends. */
-static fmi2Status check_refs(const msk_instance *c, const fmi2ValueReference vr[], size_t n, int integer, int setting)
+char *msk_resource_path(const char *folder, const char *file)
 {
-    int initialising = *c->mode == MSK_INSTANTIATED || *c->mode == MSK_INITIALISING;
-    for (size_t i = 0; i < n; i++) {
-        if (vr[i] >= (fmi2ValueReference)c->nvars) return msk_log(&c->host, fmi2Error, "valueReference %u out of range (0..%d)", vr[i], c->nvars - 1), fmi2Error;
-        const msk_variable *v = &c->table[vr[i]];
-        if (v->integer != integer) return msk_log(&c->host, fmi2Error, "%s is %s, not %s", v->name, v->integer ? "Integer" : "Real", integer ? "Integer" : "Real"), fmi2Error;
-        if (!setting) continue;
-        if (v->causality == MSK_OUTPUT) return msk_log(&c->host, fmi2Error, "%s is an output: only inputs and parameters can be set", v->name), fmi2Error;
-        if (v->causality == MSK_PARAMETER && !v->tunable && !initialising)
-            return msk_log(&c->host, fmi2Error, "%s is a fixed parameter: it can be set before initialisation ends, not after", v->name), fmi2Error;
-    }
-    return fmi2OK;
+    const char *p = folder ? folder : "";
+    size_t n = strlen(p);
+    char *out = malloc(n + strlen(file) + 2);
+    strcpy(out, p);
+    if (n > 0 && out[n - 1] != '/') strcat(out, "/");
+    return strcat(out, file);
 }
 
-const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
-const char *fmi2GetVersion(void) { return fmi2Version; }
+/* -- for the FMI wrappers ------------------------------------------------------------------------- */
 
-fmi2Status fmi2SetDebugLogging(fmi2Component component, fmi2Boolean on, size_t n, const fmi2String categories[])
+/* The model started from the variables' values, silently when `quiet`: 0, or 1. */
+static int start(msk_instance *c, int quiet)
 {
-    (void)n, (void)categories;
-    HEAD(component)->host.logging = on;
-    return fmi2OK;
+    int was = c->host.quiet;
+    c->host.quiet = was || quiet;
+    int failed = msk_model_start(c);
+    c->host.quiet = was;
+    return failed;
 }
 
-fmi2Status fmi2SetupExperiment(fmi2Component component, fmi2Boolean tolerance_defined, fmi2Real tolerance, fmi2Real start, fmi2Boolean stop_defined, fmi2Real stop)
+msk_instance *msk_instantiate(msk_host *host, const char *refusal, const char *token, const char *resources)
 {
-    (void)tolerance_defined, (void)tolerance, (void)stop_defined, (void)stop;
-    if (HEAD(component)->start_time) *HEAD(component)->start_time = start;
-    return fmi2OK;
+    msk_instance *c = NULL;
+    if (refusal) msk_log(host, MSK_ERROR, "%s", refusal);
+    else c = msk_model_instantiate(host, token, resources);
+    if (!c) msk_host_free(host);
+    return c;
 }
 
-fmi2Status fmi2EnterInitializationMode(fmi2Component component)
+void msk_free(msk_instance *c)
 {
-    MODE(component) = MSK_INITIALISING;
-    *HEAD(component)->stale = 1;
-    return fmi2OK;
+    if (!c) return;
+    msk_model_free(c);
+    msk_host_free(&c->host);
+    free(c);
 }
 
-fmi2Status fmi2ExitInitializationMode(fmi2Component component)
+msk_status msk_set_logging(msk_instance *c, int on)
 {
-    msk_instance *c = HEAD(component);
-    if (c->start(c, 0)) {
+    c->host.logging = on;
+    return MSK_OK;
+}
+
+void msk_setup_experiment(msk_instance *c, double start_time)
+{
+    *c->now = start_time;
+    if (c->start_time) *c->start_time = start_time;
+}
+
+msk_status msk_enter_initialisation(msk_instance *c)
+{
+    *c->mode = MSK_INITIALISING;
+    *c->stale = 1;
+    return MSK_OK;
+}
+
+msk_status msk_exit_initialisation(msk_instance *c)
+{
+    if (start(c, 0)) {
         *c->mode = MSK_FAILED;
-        msk_log(&c->host, fmi2Error, "%s: initialisation failed (see the message before)", c->host.name);
-        return fmi2Error;
+        msk_log(&c->host, MSK_ERROR, "%s: initialisation failed (see the message before)", c->host.name);
+        return MSK_ERROR;
     }
     *c->mode = MSK_STEPPING;
-    return fmi2OK;
+    return MSK_OK;
 }
 
-fmi2Status fmi2Terminate(fmi2Component component)
+msk_status msk_do_step(msk_instance *c, double t, double h)
 {
-    MODE(component) = MSK_TERMINATED;
-    return fmi2OK;
+    if (*c->mode != MSK_STEPPING) return msk_log(&c->host, MSK_ERROR, "%s called %s", c->host.api->do_step, *c->mode == MSK_FAILED ? "after a failure" : "outside step mode"), MSK_ERROR;
+    msk_status status = msk_model_step(c, t, h);
+    if (status == MSK_OK) *c->now = t + h;
+    return status;
 }
 
-fmi2Status fmi2Reset(fmi2Component component)
+msk_status msk_terminate(msk_instance *c)
 {
-    msk_instance *c = HEAD(component);
+    *c->mode = MSK_TERMINATED;
+    return MSK_OK;
+}
+
+msk_status msk_reset(msk_instance *c)
+{
     memset(c->state, 0, c->state_size);
     for (int k = 0; k < c->nvars; k++) c->values[k] = c->table[k].start;
     *c->stale = 1;
-    return fmi2OK;
+    return MSK_OK;
 }
 
-fmi2Status fmi2GetReal(fmi2Component component, const fmi2ValueReference vr[], size_t n, fmi2Real value[])
+/* Whether `vr` is the independent variable time (value reference: the table's size) of an API that declares it. */
+static int is_time(const msk_instance *c, unsigned vr) { return c->host.api->time_variable && vr == (unsigned)c->nvars; }
+
+/* MSK_ERROR (logged) unless every reference exists, has the type asked for, and, when setting, is
+ * an input, a tunable parameter, or a parameter before initialisation ends. */
+static msk_status check_refs(const msk_instance *c, const unsigned vr[], size_t n, int integer, int setting)
 {
-    msk_instance *c = HEAD(component);
-    if (check_refs(c, vr, n, 0, 0)) return fmi2Error;
+    const msk_api *api = c->host.api;
+    int initialising = *c->mode == MSK_INSTANTIATED || *c->mode == MSK_INITIALISING;
+    for (size_t i = 0; i < n; i++) {
+        if (is_time(c, vr[i])) {
+            if (integer) return msk_log(&c->host, MSK_ERROR, "time is %s, not %s", api->real, api->integer), MSK_ERROR;
+            if (setting) return msk_log(&c->host, MSK_ERROR, "time is the independent variable: it cannot be set"), MSK_ERROR;
+            continue;
+        }
+        if (vr[i] >= (unsigned)c->nvars) return msk_log(&c->host, MSK_ERROR, "valueReference %u out of range (0..%d)", vr[i], c->nvars - 1 + api->time_variable), MSK_ERROR;
+        const msk_variable *v = &c->table[vr[i]];
+        if (v->integer != integer) return msk_log(&c->host, MSK_ERROR, "%s is %s, not %s", v->name, v->integer ? api->integer : api->real, integer ? api->integer : api->real), MSK_ERROR;
+        if (!setting) continue;
+        if (v->causality == MSK_OUTPUT) return msk_log(&c->host, MSK_ERROR, "%s is an output: only inputs and parameters can be set", v->name), MSK_ERROR;
+        if (v->causality == MSK_PARAMETER && !v->tunable && !initialising)
+            return msk_log(&c->host, MSK_ERROR, "%s is a fixed parameter: it can be set before initialisation ends, not after", v->name), MSK_ERROR;
+    }
+    return MSK_OK;
+}
+
+msk_status msk_get_reals(msk_instance *c, const unsigned vr[], size_t n, double value[])
+{
+    if (check_refs(c, vr, n, 0, 0)) return MSK_ERROR;
     if (*c->mode == MSK_INITIALISING && *c->stale) { /* outputs follow the values set so far (FMI 2.0, 4.2.4) */
         *c->stale = 0;
-        c->start(c, 1);
+        start(c, 1);
     }
-    for (size_t i = 0; i < n; i++) value[i] = c->values[vr[i]];
-    return fmi2OK;
+    for (size_t i = 0; i < n; i++) value[i] = is_time(c, vr[i]) ? *c->now : c->values[vr[i]];
+    return MSK_OK;
 }
 
-fmi2Status fmi2GetInteger(fmi2Component component, const fmi2ValueReference vr[], size_t n, fmi2Integer value[])
+msk_status msk_get_integers(msk_instance *c, const unsigned vr[], size_t n, int value[])
 {
-    msk_instance *c = HEAD(component);
-    if (check_refs(c, vr, n, 1, 0)) return fmi2Error;
-    for (size_t i = 0; i < n; i++) value[i] = (fmi2Integer)c->values[vr[i]];
-    return fmi2OK;
+    if (check_refs(c, vr, n, 1, 0)) return MSK_ERROR;
+    for (size_t i = 0; i < n; i++) value[i] = (int)c->values[vr[i]];
+    return MSK_OK;
 }
 
-fmi2Status fmi2SetReal(fmi2Component component, const fmi2ValueReference vr[], size_t n, const fmi2Real value[])
+msk_status msk_set_reals(msk_instance *c, const unsigned vr[], size_t n, const double value[])
 {
-    msk_instance *c = HEAD(component);
-    if (check_refs(c, vr, n, 0, 1)) return fmi2Error;
+    if (check_refs(c, vr, n, 0, 1)) return MSK_ERROR;
     for (size_t i = 0; i < n; i++) c->values[vr[i]] = value[i];
     *c->stale = 1;
-    return fmi2OK;
+    return MSK_OK;
 }
 
-fmi2Status fmi2SetInteger(fmi2Component component, const fmi2ValueReference vr[], size_t n, const fmi2Integer value[])
+msk_status msk_set_integers(msk_instance *c, const unsigned vr[], size_t n, const int value[])
 {
-    msk_instance *c = HEAD(component);
-    if (check_refs(c, vr, n, 1, 1)) return fmi2Error;
+    if (check_refs(c, vr, n, 1, 1)) return MSK_ERROR;
     for (size_t i = 0; i < n; i++) c->values[vr[i]] = value[i];
     *c->stale = 1;
-    return fmi2OK;
+    return MSK_OK;
 }
 
-static fmi2Status none_of(fmi2Component component, size_t n, const char *kind)
+msk_status msk_none_of(msk_instance *c, size_t n, const char *type)
 {
-    if (n) return msk_log(&HEAD(component)->host, fmi2Error, "this FMU has no %s variables", kind), fmi2Error;
-    return fmi2OK;
+    if (n) return msk_log(&c->host, MSK_ERROR, "this FMU has no %s variables", type), MSK_ERROR;
+    return MSK_OK;
 }
 
-fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Boolean value[]) { return (void)vr, (void)value, none_of(c, n, "Boolean"); }
-fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2String value[]) { return (void)vr, (void)value, none_of(c, n, "String"); }
-fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Boolean value[]) { return (void)vr, (void)value, none_of(c, n, "Boolean"); }
-fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2String value[]) { return (void)vr, (void)value, none_of(c, n, "String"); }
+msk_status msk_refuse_call(msk_instance *c, const char *function, const char *why) { return msk_log(&c->host, MSK_ERROR, "%s: %s", function, why), MSK_ERROR; }
 
-fmi2Status fmi2CancelStep(fmi2Component component) { return msk_log(&HEAD(component)->host, fmi2Error, "fmi2CancelStep: steps are never asynchronous here"), fmi2Error; }
-
-fmi2Status fmi2SetRealInputDerivatives(fmi2Component component, const fmi2ValueReference vr[], size_t n, const fmi2Integer order[], const fmi2Real value[])
-{
-    (void)vr, (void)n, (void)order, (void)value;
-    return msk_log(&HEAD(component)->host, fmi2Error, "input derivatives are not supported (canInterpolateInputs is false)"), fmi2Error;
-}
-
-fmi2Status fmi2GetRealOutputDerivatives(fmi2Component component, const fmi2ValueReference vr[], size_t n, const fmi2Integer order[], fmi2Real value[])
-{
-    (void)vr, (void)n, (void)order, (void)value;
-    return msk_log(&HEAD(component)->host, fmi2Error, "output derivatives are not supported (maxOutputDerivativeOrder is 0)"), fmi2Error;
-}
-
-fmi2Status fmi2GetDirectionalDerivative(fmi2Component component, const fmi2ValueReference u[], size_t nu, const fmi2ValueReference z[], size_t nz, const fmi2Real du[], fmi2Real dz[])
-{
-    (void)u, (void)nu, (void)z, (void)nz, (void)du, (void)dz;
-    return msk_log(&HEAD(component)->host, fmi2Error, "directional derivatives are not provided"), fmi2Error;
-}
-
-fmi2Status fmi2GetStatus(fmi2Component component, const fmi2StatusKind kind, fmi2Status *value)
-{
-    (void)component, (void)kind;
-    *value = fmi2OK;
-    return fmi2OK;
-}
-
-fmi2Status fmi2GetRealStatus(fmi2Component component, const fmi2StatusKind kind, fmi2Real *value)
-{
-    if (kind != fmi2LastSuccessfulTime || !HEAD(component)->time) return fmi2Discard;
-    *value = *HEAD(component)->time;
-    return fmi2OK;
-}
-
-fmi2Status fmi2GetIntegerStatus(fmi2Component component, const fmi2StatusKind kind, fmi2Integer *value)
-{
-    (void)component, (void)kind, (void)value;
-    return fmi2Discard;
-}
-
-fmi2Status fmi2GetBooleanStatus(fmi2Component component, const fmi2StatusKind kind, fmi2Boolean *value)
-{
-    if (kind != fmi2Terminated) return fmi2Discard;
-    *value = MODE(component) == MSK_FAILED; /* after a refused step the simulation cannot go on */
-    return fmi2OK;
-}
-
-fmi2Status fmi2GetStringStatus(fmi2Component component, const fmi2StatusKind kind, fmi2String *value)
-{
-    (void)component, (void)kind, (void)value;
-    return fmi2Discard;
-}
-
-/* -- FMU states: a copy of the instance's state record; serialised behind a header with the GUID */
+/* -- FMU states ------------------------------------------------------------------------------------ */
 
 #define STATE_MAGIC 0x534b534dU /* "MSKS" */
 
 typedef struct {
     unsigned magic;
     unsigned size;
-    char guid[64];
+    char token[64];
 } state_header;
 
-fmi2Status fmi2GetFMUstate(fmi2Component component, fmi2FMUstate *state)
+msk_status msk_get_state(msk_instance *c, void **state)
 {
-    msk_instance *c = HEAD(component);
     if (!*state) *state = malloc(c->state_size);
     memcpy(*state, c->state, c->state_size);
-    return fmi2OK;
+    return MSK_OK;
 }
 
-fmi2Status fmi2FreeFMUstate(fmi2Component component, fmi2FMUstate *state)
+msk_status msk_set_state(msk_instance *c, const void *state) { return msk_model_restore(c, state); }
+
+msk_status msk_free_state(void **state)
 {
-    (void)component;
     free(*state);
     *state = NULL;
-    return fmi2OK;
+    return MSK_OK;
 }
 
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component component, fmi2FMUstate state, size_t *size)
-{
-    (void)state;
-    *size = sizeof(state_header) + HEAD(component)->state_size;
-    return fmi2OK;
-}
+size_t msk_serialised_size(const msk_instance *c) { return sizeof(state_header) + c->state_size; }
 
-fmi2Status fmi2SerializeFMUstate(fmi2Component component, fmi2FMUstate state, fmi2Byte bytes[], size_t size)
+msk_status msk_serialise_state(msk_instance *c, const void *state, unsigned char bytes[], size_t size)
 {
-    msk_instance *c = HEAD(component);
-    size_t needed = sizeof(state_header) + c->state_size;
-    if (size < needed) return msk_log(&c->host, fmi2Error, "a serialised state needs %zu bytes, got %zu", needed, size), fmi2Error;
+    size_t needed = msk_serialised_size(c);
+    if (size < needed) return msk_log(&c->host, MSK_ERROR, "a serialised state needs %zu bytes, got %zu", needed, size), MSK_ERROR;
     state_header header = {STATE_MAGIC, (unsigned)needed, ""};
-    strncpy(header.guid, c->guid, sizeof header.guid - 1);
+    strncpy(header.token, c->token, sizeof header.token - 1);
     memcpy(bytes, &header, sizeof header);
     memcpy(bytes + sizeof header, state, c->state_size);
-    return fmi2OK;
+    return MSK_OK;
 }
 
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component component, const fmi2Byte bytes[], size_t size, fmi2FMUstate *state)
+msk_status msk_deserialise_state(msk_instance *c, const unsigned char bytes[], size_t size, void **state)
 {
-    msk_instance *c = HEAD(component);
     state_header header;
-    if (size != sizeof header + c->state_size) return msk_log(&c->host, fmi2Error, "not a state of this FMU: %zu bytes, expected %zu", size, sizeof header + c->state_size), fmi2Error;
+    if (size != msk_serialised_size(c)) return msk_log(&c->host, MSK_ERROR, "not a state of this FMU: %zu bytes, expected %zu", size, msk_serialised_size(c)), MSK_ERROR;
     memcpy(&header, bytes, sizeof header);
-    if (header.magic != STATE_MAGIC || strncmp(header.guid, c->guid, sizeof header.guid) != 0) return msk_log(&c->host, fmi2Error, "not a state of this FMU (another FMU's or another rig's)"), fmi2Error;
+    if (header.magic != STATE_MAGIC || strncmp(header.token, c->token, sizeof header.token) != 0) return msk_log(&c->host, MSK_ERROR, "not a state of this FMU (another FMU's or another rig's)"), MSK_ERROR;
     if (!*state) *state = malloc(c->state_size);
     memcpy(*state, bytes + sizeof header, c->state_size);
-    return fmi2OK;
+    return MSK_OK;
 }

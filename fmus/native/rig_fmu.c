@@ -48,7 +48,7 @@ static int set_body(const msk_host *host, mjModel *m, int body, const char *name
     for (int j = 0; j < 3; j++)
         for (int k = 0; k < 3; k++)
             if (!(fabs(H[3 * j + k] - H[3 * k + j]) <= 1e-15 + 1e-12 * fabs(H[3 * k + j]))) {
-                msk_log(host, fmi2Error, "H of body '%s' must be symmetric, got H[%d,%d] = %.17g and H[%d,%d] = %.17g", name, j + 1, k + 1, H[3 * j + k], k + 1, j + 1, H[3 * k + j]);
+                msk_log(host, MSK_ERROR, "H of body '%s' must be symmetric, got H[%d,%d] = %.17g and H[%d,%d] = %.17g", name, j + 1, k + 1, H[3 * j + k], k + 1, j + 1, H[3 * k + j]);
                 return 1;
             }
     double cc = com[0] * com[0] + com[1] * com[1] + com[2] * com[2], central[9], values[3], quat[4] = {1.0, 0.0, 0.0, 0.0};
@@ -70,7 +70,7 @@ static int set_body(const msk_host *host, mjModel *m, int body, const char *name
         mju_mat2Quat(quat, V);
     }
     if (!(values[0] > 0.0 && values[1] > 0.0 && values[2] > 0.0)) {
-        msk_log(host, fmi2Error, "the inertia of body '%s' about its centre of mass must be positive definite, got eigenvalues %.6g, %.6g, %.6g kg.m2", name, values[0], values[1], values[2]);
+        msk_log(host, MSK_ERROR, "the inertia of body '%s' about its centre of mass must be positive definite, got eigenvalues %.6g, %.6g, %.6g kg.m2", name, values[0], values[1], values[2]);
         return 1;
     }
     m->body_mass[body] = mass;
@@ -95,7 +95,7 @@ int msk_apply_rig(const msk_host *host, const mjModel *pristine, mjModel *m, mjD
         const msk_variable *v = &table[k];
         double x = values[k];
         if (v->checked && !msk_in_range(v, x)) {
-            msk_log(host, fmi2Error, "%s must be %s, got %.17g", v->label, v->allowed, x);
+            msk_log(host, MSK_ERROR, "%s must be %s, got %.17g", v->label, v->allowed, x);
             failed = 1;
             break;
         }
@@ -125,7 +125,7 @@ int msk_apply_rig(const msk_host *host, const mjModel *pristine, mjModel *m, mjD
             if (placed[v->a] == 0 || placer[v->a] == v->label) {
                 p[v->b] = x, placed[v->a] = 1, placer[v->a] = v->label;
             } else if (p[v->b] != x) { /* a second parameter placing a site shared by two muscles */
-                msk_log(host, fmi2Error, "%s and %s both place site '%s' (shared by two muscles) but differ: axis %d is %.17g and %.17g", placer[v->a], v->label, mj_id2name(m, mjOBJ_SITE, v->a), v->b + 1, p[v->b], x);
+                msk_log(host, MSK_ERROR, "%s and %s both place site '%s' (shared by two muscles) but differ: axis %d is %.17g and %.17g", placer[v->a], v->label, mj_id2name(m, mjOBJ_SITE, v->a), v->b + 1, p[v->b], x);
                 failed = 1;
             }
             break;
@@ -144,35 +144,11 @@ int msk_apply_rig(const msk_host *host, const mjModel *pristine, mjModel *m, mjD
     return failed;
 }
 
-char *msk_resource_path(const char *location, const char *file)
-{
-    const char *p = location ? location : "";
-    if (strncmp(p, "file://", 7) == 0) p += 7;
-    else if (strncmp(p, "file:", 5) == 0) p += 5;
-    if (strncmp(p, "localhost/", 10) == 0) p += 9;
-    size_t n = strlen(p);
-    char *out = malloc(n + strlen(file) + 3), *q = out;
-    for (size_t i = 0; i < n; i++) {
-        if (p[i] == '%' && i + 2 < n) {
-            char hex[3] = {p[i + 1], p[i + 2], 0};
-            *q++ = (char)strtol(hex, NULL, 16), i += 2;
-        } else {
-            *q++ = p[i];
-        }
-    }
-    if (q > out && q[-1] != '/') *q++ = '/';
-    strcpy(q, file);
-    return out;
-}
-
-mjModel *msk_load_rig_model(fmi2String name, fmi2String resources, const char *file, const fmi2CallbackFunctions *callbacks, int logging)
+mjModel *msk_load_rig_model(const msk_host *host, const char *resources, const char *file)
 {
     char *path = msk_resource_path(resources, file);
     mjModel *model = mj_loadModel(path, NULL);
-    if (!model) {
-        msk_host probe = {*callbacks, (char *)name, logging};
-        msk_log(&probe, fmi2Error, "cannot load the rig's MuJoCo model %s", path);
-    }
+    if (!model) msk_log(host, MSK_ERROR, "cannot load the rig's MuJoCo model %s", path);
     free(path);
     return model;
 }

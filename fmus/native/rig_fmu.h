@@ -32,13 +32,10 @@ enum { MSK_F_TAU_S, MSK_F_TAU_C, MSK_F_MU_V, MSK_F_OMEGA_S, MSK_F_DELTA_S, MSK_F
  * parameter within its range, the bodies' masses, centres of mass and inertias (plant.Rig.modified),
  * the sites, gravity; mj_setConst. The muscle and joint-friction parameters the table declares go
  * into raw[field][muscle] and friction[field][dof] (the others are left as they were). 0, or 1 after
- * logging why (fmi2Error). */
+ * logging why (an error). */
 int msk_apply_rig(const msk_host *host, const mjModel *pristine, mjModel *model, mjData *data, const msk_variable *table, int nvars, const double *values, int nm, int nv, double raw[][nm], double friction[][nv]);
 
-/* The path of `file` in the FMU's resources, from the fmi2Instantiate location (file:///path or
- * file:/path, percent-escapes decoded); malloc'ed. */
-char *msk_resource_path(const char *location, const char *file);
-/* The rig's compiled MuJoCo model `file` of the FMU's resources, or NULL after logging why (fmi2Error). */
-mjModel *msk_load_rig_model(fmi2String name, fmi2String resources, const char *file, const fmi2CallbackFunctions *callbacks, int logging);
+/* The rig's compiled MuJoCo model `file` in the FMU's resources folder, or NULL after logging why (an error). */
+mjModel *msk_load_rig_model(const msk_host *host, const char *resources, const char *file);
 
 #endif

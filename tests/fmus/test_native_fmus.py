@@ -150,11 +150,11 @@ def test_the_native_plant_fmu_carries_its_sources_mujoco_and_its_rig(native_dirs
     assert md.guid != python.guid and not md.coSimulation.needsExecutionTool
     with zipfile.ZipFile(fmu) as archive:
         names = set(archive.namelist())
-    assert {"binaries/linux64/Plant.so", "sources/msk_plant.c", "sources/plant_fmi2.c", "sources/plant_layout.h", "sources/BUILD.txt", "resources/rig/model.mjb"} <= names
+    assert {"binaries/linux64/Plant.so", "sources/msk_plant.c", "sources/plant_model.c", "sources/plant_layout.h", "sources/BUILD.txt", "resources/rig/model.mjb"} <= names
     assert any(n.startswith("binaries/linux64/libmujoco.so") for n in names)
     with zipfile.ZipFile(fmu) as archive:
         root = ElementTree.fromstring(archive.read("modelDescription.xml"))
-    assert {f.get("name") for f in root.findall("CoSimulation/SourceFiles/File")} == {"msk_plant.c", "msk_sensors.c", "plant_fmi2.c", "rig_fmu.c", "msk_fmu.c"}
+    assert {f.get("name") for f in root.findall("CoSimulation/SourceFiles/File")} == {"msk_plant.c", "msk_sensors.c", "plant_model.c", "rig_fmu.c", "msk_fmu.c", "msk_fmi2.c"}
 
 
 @pytest.mark.parametrize("name", CENTRAL)
@@ -162,9 +162,9 @@ def test_a_native_central_controller_carries_the_kernel_its_laws_mujoco_and_its_
     with zipfile.ZipFile(native_dirs["arm"] / f"{name}.fmu") as archive:
         names = set(archive.namelist())
         root = ElementTree.fromstring(archive.read("modelDescription.xml"))
-    assert {f"binaries/linux64/{name}.so", "sources/msk_central.c", "sources/msk_plant.c", "sources/central_fmi2.c", "sources/central_layout.h", "resources/rig/model.mjb"} <= names
+    assert {f"binaries/linux64/{name}.so", "sources/msk_central.c", "sources/msk_plant.c", "sources/central_model.c", "sources/central_layout.h", "resources/rig/model.mjb"} <= names
     assert any(n.startswith("binaries/linux64/libmujoco.so") for n in names)
-    assert {f.get("name") for f in root.findall("CoSimulation/SourceFiles/File")} == {"msk_plant.c", "msk_central.c", "central_fmi2.c", "rig_fmu.c", "msk_fmu.c"}
+    assert {f.get("name") for f in root.findall("CoSimulation/SourceFiles/File")} == {"msk_plant.c", "msk_central.c", "central_model.c", "rig_fmu.c", "msk_fmu.c", "msk_fmi2.c"}
 
 
 def test_a_c_host_with_no_python_runs_the_paper_loop_plant_like_the_python_fmu(native_dirs, c_host, tmp_path):

@@ -1,13 +1,13 @@
-/* The native central controller FMUs (CFC, DSC, AdaptiveDSC): FMI 2.0 Co-Simulation over the compiled
- * central laws (controllers/native/msk_central.c), the code the library's CFCCentral, DSCCentral and
- * AdaptiveDSCCentral run; no Python.
+/* The native central controller FMUs' model (CFC, DSC, AdaptiveDSC): the compiled central laws
+ * (controllers/native/msk_central.c), the code the library's CFCCentral, DSCCentral and
+ * AdaptiveDSCCentral run, under the model layer (msk_fmu.h), in FMI 2.0 or FMI 3.0 Co-Simulation; no Python.
  *
  * As the Python FMUs (fmus/cfc_fmu.py, dsc_fmu.py, adaptivedsc_fmu.py): the controller's model of the
  * rig is the rig's MuJoCo model with the FMU's rig parameters applied (rig_fmu.c, each checked against
  * its allowed range; a mismatch is a change of these parameters); the gains tunable, re-read and
  * checked at every step; a known muscle failure excludes that muscle from fail_time on; the outputs
  * after initialisation are one step of a copy of the law from the initial inputs.
- * fmi2Error for a bad parameter or call, fmi2Discard for a refused step, each with one message.
+ * An error for a bad parameter or call, a discard for a refused step, each with one message.
  */
 #include <math.h>
 #include <stdio.h>
@@ -36,7 +36,8 @@ static const double COEF[] = MSK_COEF;
 
 /* What an FMU state holds: everything that changes after instantiation. */
 typedef struct {
-    int mode, ready, stale; /* mode first: msk_fmu.c reads it */
+    int mode, ready, stale;
+    double now;
     double values[MSK_NVARS];
     double omega_filtered[MSK_NV], theta_jf[AT_LEAST_ONE(MSK_NV * NJF)], theta_mf[AT_LEAST_ONE(MSK_NM * NMF)];
     unsigned char disabled[MSK_NM];
@@ -44,7 +45,7 @@ typedef struct {
 } snapshot;
 
 typedef struct {
-    msk_instance base; /* first: the FMI functions of msk_fmu.c work on it */
+    msk_instance base; /* first: the model layer (msk_fmu.c) works on it */
     mjModel *pristine, *model;
     mjData *data;
     snapshot s;
@@ -66,7 +67,7 @@ typedef struct {
 /* -- gains, state and the law -------------------------------------------------------------------- */
 
 /* The gains from the variables, each checked, into the law; 0, or 1 (logged with `status`). */
-static int read_gains(instance *c, fmi2Status status)
+static int read_gains(instance *c, msk_status status)
 {
     for (int k = 0; k < MSK_NVARS; k++) {
         const msk_variable *v = &MSK_VARIABLES[k];
@@ -109,21 +110,19 @@ static void publish(instance *c, const snapshot *s)
     }
 }
 
-/* Initialise from the variables' values and publish the first outputs; 0, or 1 (logged unless quiet). */
-static int start(msk_instance *base, int quiet)
+/* Initialise from the variables' values and publish the first outputs; 0, or 1 (logged). */
+int msk_model_start(msk_instance *base)
 {
     instance *c = (instance *)base;
-    fmi2CallbackLogger logger = c->base.host.callbacks.logger;
-    if (quiet) c->base.host.callbacks.logger = NULL;
     static const double network[4][AT_LEAST_ONE(NJF > NMF ? NJF : NMF)] = MSK_NETWORKS;
     double raw[MSK_MUSCLE_FIELDS][MSK_NM], friction[MSK_FRICTION_FIELDS][MSK_NV];
     memset(raw, 0, sizeof raw);
     int failed = msk_apply_rig(&c->base.host, c->pristine, c->model, c->data, MSK_VARIABLES, MSK_NVARS, c->s.values, MSK_NM, MSK_NV, raw, friction);
     if (!failed) {
         c->fail_muscle = (int)msk_role_value(&c->base, MSK_ROLE_FAIL_MUSCLE, 0), c->fail_time = msk_role_value(&c->base, MSK_ROLE_FAIL_TIME, 0);
-        if (c->fail_muscle < 0 || c->fail_muscle > MSK_NM) failed = (msk_log(&c->base.host, fmi2Error, "fail_muscle must be an integer in [0, %d] (0: none), got %d", MSK_NM, c->fail_muscle), 1);
+        if (c->fail_muscle < 0 || c->fail_muscle > MSK_NM) failed = (msk_log(&c->base.host, MSK_ERROR, "fail_muscle must be an integer in [0, %d] (0: none), got %d", MSK_NM, c->fail_muscle), 1);
     }
-    if (!failed) failed = read_gains(c, fmi2Error);
+    if (!failed) failed = read_gains(c, MSK_ERROR);
     if (!failed) {
         for (int i = 0; i < MSK_NM; i++) c->K[i] = raw[MSK_F_K][i], c->f_min[i] = raw[MSK_F_F_MIN][i];
         c->skeleton = (msk_plant){.model = c->model, .data = c->data, .nq = MSK_NQ, .nv = MSK_NV, .m = MSK_NM, .njoint = c->njoint, .joints = c->joints, /* the skeleton's fields only */
@@ -139,15 +138,14 @@ static int start(msk_instance *base, int quiet)
         c->s.filtered = 0, c->s.fallbacks = 0;
         /* the first outputs: one step of a copy of the law from the initial inputs */
         snapshot copy = c->s;
-        if (law_step(c, &copy, MSK_STEP)) failed = (msk_log(&c->base.host, fmi2Error, "force distribution got a non-finite muscle Jacobian or torque at the initial inputs"), 1);
+        if (law_step(c, &copy, MSK_STEP)) failed = (msk_log(&c->base.host, MSK_ERROR, "force distribution got a non-finite muscle Jacobian or torque at the initial inputs"), 1);
         else publish(c, &copy);
     }
     if (!failed) c->s.ready = 1, c->s.stale = 0;
-    c->base.host.callbacks.logger = logger;
     return failed;
 }
 
-/* -- FMI 2.0 ------------------------------------------------------------------------------------- */
+/* -- the model's life ---------------------------------------------------------------------------- */
 
 static void bind(instance *c)
 {
@@ -160,14 +158,13 @@ static void bind(instance *c)
     }
 }
 
-fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources, const fmi2CallbackFunctions *callbacks, fmi2Boolean visible, fmi2Boolean logging)
+msk_instance *msk_model_instantiate(const msk_host *host, const char *token, const char *resources)
 {
-    (void)visible;
-    if (msk_refuse_instantiation(name, type, guid, MSK_GUID, callbacks, logging)) return NULL;
-    mjModel *model = msk_load_rig_model(name, resources, MSK_RIG_MODEL, callbacks, logging);
+    if (msk_refuse_token(host, token, MSK_TOKEN)) return NULL;
+    mjModel *model = msk_load_rig_model(host, resources, MSK_RIG_MODEL);
     if (!model) return NULL;
     instance *c = calloc(1, sizeof(instance));
-    msk_instance_setup(&c->base, name, callbacks, logging, MSK_VARIABLES, MSK_NVARS, &c->s, sizeof c->s, &c->s.mode, &c->s.stale, c->s.values, start, MSK_GUID);
+    msk_instance_setup(&c->base, host, MSK_TOKEN, MSK_VARIABLES, MSK_NVARS, &c->s, sizeof c->s, &c->s.mode, &c->s.stale, &c->s.now, c->s.values);
     c->pristine = model;
     c->model = mj_copyModel(NULL, model);
     c->data = mj_makeData(model);
@@ -175,48 +172,43 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
     c->njoint = MSK_NJOINT;
     c->work = calloc(msk_central_work_size(MSK_NQ, MSK_NV, MSK_NM, NJF, NMF), sizeof(double));
     bind(c);
-    return c;
+    return &c->base;
 }
 
-void fmi2FreeInstance(fmi2Component component)
+void msk_model_free(msk_instance *base)
 {
-    instance *c = component;
-    if (!c) return;
+    instance *c = (instance *)base;
     mj_deleteData(c->data);
     mj_deleteModel(c->model);
     mj_deleteModel(c->pristine);
     free(c->work);
-    msk_host_free(&c->base.host);
-    free(c);
 }
 
-fmi2Status fmi2DoStep(fmi2Component component, fmi2Real t, fmi2Real h, fmi2Boolean no_set_prior)
+msk_status msk_model_step(msk_instance *base, double t, double h)
 {
-    (void)no_set_prior;
-    instance *c = component;
-    if (msk_check_stepping(&c->base)) return fmi2Error;
-    if (msk_refuse_nonfinite_inputs(&c->base, t, "input")) return fmi2Discard;
-    int refused = read_gains(c, fmi2Discard);
+    instance *c = (instance *)base;
+    if (msk_refuse_nonfinite_inputs(&c->base, t, "input")) return MSK_DISCARD;
+    int refused = read_gains(c, MSK_DISCARD);
     if (!refused) {
         /* a muscle known to fail gets no force from fail_time on */
         if (c->fail_muscle > 0 && t >= c->fail_time - 1e-12) c->s.disabled[c->fail_muscle - 1] = 1;
         if (law_step(c, &c->s, h)) {
-            msk_log(&c->base.host, fmi2Discard, "%s: step at t = %g s refused: force distribution got a non-finite muscle Jacobian or torque", c->base.host.name, t);
+            msk_log(&c->base.host, MSK_DISCARD, "%s: step at t = %g s refused: force distribution got a non-finite muscle Jacobian or torque", c->base.host.name, t);
             refused = 1;
         }
     }
     if (refused) {
         c->s.mode = MSK_FAILED;
-        return fmi2Discard;
+        return MSK_DISCARD;
     }
     publish(c, &c->s);
-    return fmi2OK;
+    return MSK_OK;
 }
 
 /* -- FMU state ---------------------------------------------------------------------------------- */
 
-fmi2Status fmi2SetFMUstate(fmi2Component component, fmi2FMUstate state)
+msk_status msk_model_restore(msk_instance *base, const void *state)
 {
     const snapshot *s = state; /* its parameters (the model) first, then the state exactly */
-    return msk_restore_state(component, s, s->ready, s->values);
+    return msk_restore_state(base, s, s->ready, s->values);
 }

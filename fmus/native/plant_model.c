@@ -1,4 +1,5 @@
-/* The native Plant FMU: FMI 2.0 Co-Simulation over the plant's compiled kernel (msk_plant.c), no Python.
+/* The native Plant FMU's model: the plant's compiled kernel (msk_plant.c) under the model layer
+ * (msk_fmu.h), in FMI 2.0 or FMI 3.0 Co-Simulation (msk_fmi2.c, msk_fmi3.c); no Python.
  *
  * What the Python Plant FMU (fmus/plant_fmu.py over plant.Plant) does at initialisation is done
  * here in C: the rig's parameters applied to its MuJoCo model (masses, centres of mass, inertias,
@@ -7,8 +8,8 @@
  * and the automatic substep rule; the tendon failure and the sensors (msk_sensors.c). Then every
  * step is the kernel's msk_plant_step, the same code the library runs.
  *
- * Status codes: fmi2Error for a bad parameter (at fmi2ExitInitializationMode) or a bad call,
- * fmi2Discard for a refused step (non-finite voltage, unstable step size, diverged state), each
+ * Status codes: an error for a bad parameter (at the end of initialisation) or a bad call, a
+ * discard for a refused step (non-finite voltage, unstable step size, diverged state), each
  * with one log message naming the variable, the value and what is allowed.
  */
 #include <math.h>
@@ -17,7 +18,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fmi2Functions.h"
 #include "msk_plant.h"
 #include "msk_sensors.h"
 #include "plant_fmu.h"
@@ -35,7 +35,8 @@ static const double COEF[] = MSK_COEF;
 
 /* What an FMU state holds: everything that changes after instantiation. */
 typedef struct {
-    int mode, ready, stale; /* mode first: msk_fmu.c reads it */
+    int mode, ready, stale;
+    double now;
     double values[MSK_NVARS];
     double x[N_STATE], time, active[MSK_NM], stats[3], v_prev[MSK_NM];
     int substeps;
@@ -46,7 +47,7 @@ typedef struct {
 } snapshot;
 
 typedef struct {
-    msk_instance base; /* first: the FMI functions of msk_fmu.c work on it */
+    msk_instance base; /* first: the model layer (msk_fmu.c) works on it */
     mjModel *pristine, *model;
     mjData *data;
     snapshot s;
@@ -90,11 +91,11 @@ static int initialise(instance *c)
     c->substeps_parameter = (int)msk_role_value(&c->base, MSK_ROLE_SUBSTEPS, 0);
     c->fail_muscle = (int)msk_role_value(&c->base, MSK_ROLE_FAIL_MUSCLE, 0);
     c->fail_time = msk_role_value(&c->base, MSK_ROLE_FAIL_TIME, 0);
-    if (tendon != 1 && tendon != 2) return msk_log(&c->base.host, fmi2Error, "tendon_friction must be 1 (loss) or 2 (coulomb), got %d", tendon), 1;
-    if (mode != 1 && mode != 2) return msk_log(&c->base.host, fmi2Error, "fail_mode must be 1 (snap) or 2 (stuck sensor), got %d", mode), 1;
-    if (c->substeps_parameter < 0) return msk_log(&c->base.host, fmi2Error, "substeps must be an integer >= 0 (0: automatic), got %d", c->substeps_parameter), 1;
-    if (c->fail_muscle < 0 || c->fail_muscle > MSK_NM) return msk_log(&c->base.host, fmi2Error, "fail_muscle must be in [0, %d], got %d", MSK_NM, c->fail_muscle), 1;
-    if (seed < 0) return msk_log(&c->base.host, fmi2Error, "noise_seed must be an integer >= 0, got %.0f", seed), 1;
+    if (tendon != 1 && tendon != 2) return msk_log(&c->base.host, MSK_ERROR, "tendon_friction must be 1 (loss) or 2 (coulomb), got %d", tendon), 1;
+    if (mode != 1 && mode != 2) return msk_log(&c->base.host, MSK_ERROR, "fail_mode must be 1 (snap) or 2 (stuck sensor), got %d", mode), 1;
+    if (c->substeps_parameter < 0) return msk_log(&c->base.host, MSK_ERROR, "substeps must be an integer >= 0 (0: automatic), got %d", c->substeps_parameter), 1;
+    if (c->fail_muscle < 0 || c->fail_muscle > MSK_NM) return msk_log(&c->base.host, MSK_ERROR, "fail_muscle must be in [0, %d], got %d", MSK_NM, c->fail_muscle), 1;
+    if (seed < 0) return msk_log(&c->base.host, MSK_ERROR, "noise_seed must be an integer >= 0, got %.0f", seed), 1;
     /* the pose, ball quaternions normalised (plant.check_pose) */
     double *x = c->s.x;
     memset(x, 0, sizeof c->s.x);
@@ -104,10 +105,10 @@ static int initialise(instance *c)
         if (c->joints[3 * r] == MSK_BALL) {
             double n = sqrt(x[a] * x[a] + x[a + 1] * x[a + 1] + x[a + 2] * x[a + 2] + x[a + 3] * x[a + 3]);
             if (!isfinite(n) || fabs(n - 1.0) > 1e-6)
-                return msk_log(&c->base.host, fmi2Error, "alpha0 of joint '%s' must be a unit quaternion (norm 1 within 1e-6), got norm %.6g", mj_id2name(m, mjOBJ_JOINT, r), n), 1;
+                return msk_log(&c->base.host, MSK_ERROR, "alpha0 of joint '%s' must be a unit quaternion (norm 1 within 1e-6), got norm %.6g", mj_id2name(m, mjOBJ_JOINT, r), n), 1;
             for (int k = 0; k < 4; k++) x[a + k] /= n;
         } else if (!isfinite(x[a])) {
-            return msk_log(&c->base.host, fmi2Error, "alpha0 of joint '%s' must be finite, got %.17g", mj_id2name(m, mjOBJ_JOINT, r), x[a]), 1;
+            return msk_log(&c->base.host, MSK_ERROR, "alpha0 of joint '%s' must be finite, got %.17g", mj_id2name(m, mjOBJ_JOINT, r), x[a]), 1;
         }
     }
     /* the pretension of eq. 14 at alpha0: -L^T ((1 - mu_c) f_0) = tau_G under the loss reading, -L^T f_0 = tau_G under the coulomb one */
@@ -121,7 +122,7 @@ static int initialise(instance *c)
     if (msk_least_norm_forces(MSK_NM, MSK_NV, c->L, tau_G, lo, f0, work)) {
         char torques[512] = "";
         for (int j = 0; j < MSK_NV; j++) snprintf(torques + strlen(torques), sizeof torques - strlen(torques), "%s%.4g", j ? ", " : "", tau_G[j]);
-        return msk_log(&c->base.host, fmi2Error, "the muscles cannot hold the pose alpha0: it needs the joint torques [%s] N m against gravity, and no muscle forces >= f_min produce them", torques), 1;
+        return msk_log(&c->base.host, MSK_ERROR, "the muscles cannot hold the pose alpha0: it needs the joint torques [%s] N m against gravity, and no muscle forces >= f_min produce them", torques), 1;
     }
     for (int i = 0; i < MSK_NM; i++) f0[i] /= transmission[i];
     /* the kernel's tables (plant.Plant) */
@@ -163,7 +164,7 @@ static int initialise(instance *c)
         double K = raw[MSK_F_K][i], K_nl = raw[MSK_F_K_NL][i];
         double extension = K_nl == 0.0 ? f0[i] / K : (sqrt(K * K + 4.0 * K_nl * f0[i]) - K) / (2.0 * K_nl);
         c->l_rest[i] = c->l[i] - extension;
-        if (!(c->l_rest[i] > 0.0)) return msk_log(&c->base.host, fmi2Error, "the pretension stretches muscle %d beyond its length (rest length %.6g m <= 0)", i + 1, c->l_rest[i]), 1;
+        if (!(c->l_rest[i] > 0.0)) return msk_log(&c->base.host, MSK_ERROR, "the pretension stretches muscle %d beyond its length (rest length %.6g m <= 0)", i + 1, c->l_rest[i]), 1;
     }
     msk_muscle_state(p, x);
     c->s.time = 0.0;
@@ -201,31 +202,26 @@ static void bind_outputs(instance *c)
     }
 }
 
-/* Initialise and publish; on failure log (unless quiet) and return 1. */
-static int start(msk_instance *base, int quiet)
+/* Initialise and publish; on failure log and return 1. */
+int msk_model_start(msk_instance *base)
 {
     instance *c = (instance *)base;
-    fmi2CallbackLogger logger = c->base.host.callbacks.logger;
-    if (quiet) c->base.host.callbacks.logger = NULL;
-    int failed = initialise(c);
-    c->base.host.callbacks.logger = logger;
-    if (failed) return 1;
+    if (initialise(c)) return 1;
     publish(c);
     c->s.ready = 1;
     c->s.stale = 0;
     return 0;
 }
 
-/* -- FMI 2.0 ------------------------------------------------------------------------------------- */
+/* -- the model's life ---------------------------------------------------------------------------- */
 
-fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources, const fmi2CallbackFunctions *callbacks, fmi2Boolean visible, fmi2Boolean logging)
+msk_instance *msk_model_instantiate(const msk_host *host, const char *token, const char *resources)
 {
-    (void)visible;
-    if (msk_refuse_instantiation(name, type, guid, MSK_GUID, callbacks, logging)) return NULL;
-    mjModel *model = msk_load_rig_model(name, resources, MSK_RIG_MODEL, callbacks, logging);
+    if (msk_refuse_token(host, token, MSK_TOKEN)) return NULL;
+    mjModel *model = msk_load_rig_model(host, resources, MSK_RIG_MODEL);
     if (!model) return NULL;
     instance *c = calloc(1, sizeof(instance));
-    msk_instance_setup(&c->base, name, callbacks, logging, MSK_VARIABLES, MSK_NVARS, &c->s, sizeof c->s, &c->s.mode, &c->s.stale, c->s.values, start, MSK_GUID);
+    msk_instance_setup(&c->base, host, MSK_TOKEN, MSK_VARIABLES, MSK_NVARS, &c->s, sizeof c->s, &c->s.mode, &c->s.stale, &c->s.now, c->s.values);
     c->base.time = &c->s.time;
     c->pristine = model;
     c->model = mj_copyModel(NULL, model);
@@ -233,40 +229,35 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
     memcpy(c->joints, JOINT_TABLE, sizeof JOINT_TABLE);
     c->njoint = MSK_NJOINT;
     bind_outputs(c);
-    return c;
+    return &c->base;
 }
 
-void fmi2FreeInstance(fmi2Component component)
+void msk_model_free(msk_instance *base)
 {
-    instance *c = component;
-    if (!c) return;
+    instance *c = (instance *)base;
     mj_deleteData(c->data);
     mj_deleteModel(c->model);
     mj_deleteModel(c->pristine);
-    msk_host_free(&c->base.host);
-    free(c);
 }
 
 /* -- stepping ------------------------------------------------------------------------------------- */
 
-static fmi2Status refuse(instance *c, double t, const char *format, ...)
+static msk_status refuse(instance *c, double t, const char *format, ...)
 {
     char message[900];
     va_list args;
     va_start(args, format);
     vsnprintf(message, sizeof message, format, args);
     va_end(args);
-    msk_log(&c->base.host, fmi2Discard, "%s: step at t = %g s refused: %s", c->base.host.name, t, message);
+    msk_log(&c->base.host, MSK_DISCARD, "%s: step at t = %g s refused: %s", c->base.host.name, t, message);
     c->s.mode = MSK_FAILED;
-    return fmi2Discard;
+    return MSK_DISCARD;
 }
 
-fmi2Status fmi2DoStep(fmi2Component component, fmi2Real t, fmi2Real h, fmi2Boolean no_set_prior)
+msk_status msk_model_step(msk_instance *base, double t, double h)
 {
-    (void)no_set_prior;
-    instance *c = component;
-    if (msk_check_stepping(&c->base)) return fmi2Error;
-    if (msk_refuse_nonfinite_inputs(&c->base, t, "voltage input")) return fmi2Discard;
+    instance *c = (instance *)base;
+    if (msk_refuse_nonfinite_inputs(&c->base, t, "voltage input")) return MSK_DISCARD;
     for (int i = 0; i < MSK_NM; i++) c->v[i] = c->s.values[c->inputs[i]];
     if (!(isfinite(h) && h > 0.0)) return refuse(c, t, "step size must be > 0 s, got %g", h);
     if (h != c->s.checked_step) { /* the RK4 stability rule (plant.Plant.check_step) */
@@ -281,23 +272,21 @@ fmi2Status fmi2DoStep(fmi2Component component, fmi2Real t, fmi2Real h, fmi2Boole
     if (status == 2) return refuse(c, t, "the plant state became non-finite at t = %g s (diverged)", c->s.time + h);
     c->s.time += h;
     publish(c);
-    return fmi2OK;
+    return MSK_OK;
 }
 
 /* -- FMU state ---------------------------------------------------------------------------------- */
 
-
-static fmi2Status restore(instance *c, const snapshot *s)
+msk_status msk_model_restore(msk_instance *base, const void *state)
 {
+    instance *c = (instance *)base;
+    const snapshot *s = state;
     int initialised = s->ready && (s->mode == MSK_STEPPING || s->mode == MSK_TERMINATED || s->mode == MSK_FAILED);
     if (initialised) { /* the parameters of the saved state, then its dynamic state exactly */
         memcpy(c->s.values, s->values, sizeof s->values);
-        if (start(&c->base, 0)) return fmi2Error;
+        if (msk_model_start(&c->base)) return MSK_ERROR;
     }
     c->s = *s;
     if (initialised) msk_muscle_state(&c->plant, c->s.x); /* the forces and lengths of the restored state */
-    return fmi2OK;
+    return MSK_OK;
 }
-
-fmi2Status fmi2SetFMUstate(fmi2Component component, fmi2FMUstate state) { return restore(component, state); }
-

@@ -1,5 +1,5 @@
-/* The native Reference FMU: FMI 2.0 Co-Simulation over the compiled trajectories
- * (controllers/native/msk_trajectory.c); no Python.
+/* The native Reference FMU's model: the compiled trajectories (controllers/native/msk_trajectory.c)
+ * under the model layer (msk_fmu.h), in FMI 2.0 or FMI 3.0 Co-Simulation; no Python.
  *
  * As the Python Reference FMU (fmus/reference_fmu.py): every joint along the paper's profile from the
  * rig's home pose, its peak and axis per joint and its period parameters, or the table the FMU was
@@ -7,7 +7,7 @@
  * reference_layout.h); the trajectory checked against the joints' ranges at its sample times at
  * initialisation. The drives' limits along it (a bounded statics problem on the rig's inverse
  * dynamics) are checked when the FMU is built, for its start values, and by this project's master
- * before every run; see docs/fmus.md. fmi2Error for a bad parameter or a trajectory that leaves the
+ * before every run; see docs/fmus.md. An error for a bad parameter or a trajectory that leaves the
  * workspace, with one message.
  */
 #include <math.h>
@@ -23,12 +23,13 @@
 #define TOLERANCE 1e-9 /* rad: rounding at the bounds (controllers.workspace) */
 
 typedef struct {
-    int mode, ready, stale; /* mode first: msk_fmu.c reads it */
+    int mode, ready, stale;
+    double now;
     double values[MSK_NVARS];
 } snapshot;
 
 typedef struct {
-    msk_instance base; /* first: the FMI functions of msk_fmu.c work on it */
+    msk_instance base; /* first: the model layer (msk_fmu.c) works on it */
     snapshot s;
     msk_joint_motion joints[MSK_NJOINT];
     msk_trajectory trajectory;
@@ -88,23 +89,21 @@ static int check_workspace(instance *c)
         double t = k == samples - 1 ? c->trajectory.duration : k * (c->trajectory.duration / (samples - 1));
 #endif
         msk_trajectory_at(&c->trajectory, t, c->alpha, c->omega, c->omega_dot);
-        if (outside(c->alpha, problem, sizeof problem)) return msk_log(&c->base.host, fmi2Error, "the trajectory leaves the workspace at t = %.3f s: %s; give a smaller amplitude or another home pose", t, problem), 1;
+        if (outside(c->alpha, problem, sizeof problem)) return msk_log(&c->base.host, MSK_ERROR, "the trajectory leaves the workspace at t = %.3f s: %s; give a smaller amplitude or another home pose", t, problem), 1;
     }
     return 0;
 }
 
-/* Initialise from the variables' values and publish the first outputs; 0, or 1 (logged unless quiet). */
-static int start(msk_instance *base, int quiet)
+/* Initialise from the variables' values and publish the first outputs; 0, or 1 (logged). */
+int msk_model_start(msk_instance *base)
 {
     instance *c = (instance *)base;
-    fmi2CallbackLogger logger = c->base.host.callbacks.logger;
-    if (quiet) c->base.host.callbacks.logger = NULL;
     int failed = 0;
     memcpy(c->joints, JOINTS, sizeof JOINTS);
     for (int k = 0; k < MSK_NVARS && !failed; k++) {
         const msk_variable *v = &MSK_VARIABLES[k];
         double x = c->s.values[k];
-        if (v->checked && !msk_in_range(v, x)) failed = (msk_log(&c->base.host, fmi2Error, "%s must be %s, got %.17g", v->label, v->allowed, x), 1);
+        if (v->checked && !msk_in_range(v, x)) failed = (msk_log(&c->base.host, MSK_ERROR, "%s must be %s, got %.17g", v->label, v->allowed, x), 1);
         else if (v->role == MSK_ROLE_AXIS) c->joints[v->a].axis_deg = x;
         else if (v->role == MSK_ROLE_AMPLITUDE) c->joints[v->a].peak_deg = x;
         else if (v->role == MSK_ROLE_DURATION) c->trajectory.duration = x;
@@ -120,43 +119,33 @@ static int start(msk_instance *base, int quiet)
         publish(c, c->start_time);
         c->s.ready = 1, c->s.stale = 0;
     }
-    c->base.host.callbacks.logger = logger;
     return failed;
 }
 
-/* -- FMI 2.0 ------------------------------------------------------------------------------------- */
+/* -- the model's life ---------------------------------------------------------------------------- */
 
-fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources, const fmi2CallbackFunctions *callbacks, fmi2Boolean visible, fmi2Boolean logging)
+msk_instance *msk_model_instantiate(const msk_host *host, const char *token, const char *resources)
 {
-    (void)visible, (void)resources;
-    if (msk_refuse_instantiation(name, type, guid, MSK_GUID, callbacks, logging)) return NULL;
+    (void)resources;
+    if (msk_refuse_token(host, token, MSK_TOKEN)) return NULL;
     instance *c = calloc(1, sizeof(instance));
-    msk_instance_setup(&c->base, name, callbacks, logging, MSK_VARIABLES, MSK_NVARS, &c->s, sizeof c->s, &c->s.mode, &c->s.stale, c->s.values, start, MSK_GUID);
+    msk_instance_setup(&c->base, host, MSK_TOKEN, MSK_VARIABLES, MSK_NVARS, &c->s, sizeof c->s, &c->s.mode, &c->s.stale, &c->s.now, c->s.values);
     c->base.start_time = &c->start_time;
     double *outputs[3] = {c->alpha, c->omega, c->omega_dot};
     for (int k = 0; k < MSK_NVARS; k++) c->sources[k] = MSK_VARIABLES[k].role == MSK_ROLE_OUTPUT ? outputs[MSK_VARIABLES[k].a] + MSK_VARIABLES[k].b : NULL;
-    return c;
+    return &c->base;
 }
 
-void fmi2FreeInstance(fmi2Component component)
+void msk_model_free(msk_instance *c) { (void)c; }
+
+msk_status msk_model_step(msk_instance *base, double t, double h)
 {
-    instance *c = component;
-    if (!c) return;
-    msk_host_free(&c->base.host);
-    free(c);
+    publish((instance *)base, t + h);
+    return MSK_OK;
 }
 
-fmi2Status fmi2DoStep(fmi2Component component, fmi2Real t, fmi2Real h, fmi2Boolean no_set_prior)
-{
-    (void)no_set_prior;
-    instance *c = component;
-    if (msk_check_stepping(&c->base)) return fmi2Error;
-    publish(c, t + h);
-    return fmi2OK;
-}
-
-fmi2Status fmi2SetFMUstate(fmi2Component component, fmi2FMUstate state)
+msk_status msk_model_restore(msk_instance *base, const void *state)
 {
     const snapshot *s = state; /* its parameters (the trajectory) first, then the state exactly */
-    return msk_restore_state(component, s, s->ready, s->values);
+    return msk_restore_state(base, s, s->ready, s->values);
 }

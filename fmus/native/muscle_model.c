@@ -1,11 +1,11 @@
-/* The native muscle-level FMUs (ForceControl, CFCMuscles, DSCMuscle, DSCMuscles): FMI 2.0
- * Co-Simulation over the compiled muscle laws (controllers/native/msk_muscle.c), the code the
- * library's ForceController and DSCMuscle run; no Python.
+/* The native muscle-level FMUs' model (ForceControl, CFCMuscles, DSCMuscle, DSCMuscles): the compiled
+ * muscle laws (controllers/native/msk_muscle.c), the code the library's ForceController and DSCMuscle
+ * run, under the model layer (msk_fmu.h), in FMI 2.0 or FMI 3.0 Co-Simulation; no Python.
  *
  * As the Python FMUs (fmus/muscle_slave.py): the drive of the muscle(s) from the rig's parameters,
  * each checked against its allowed range; the gains tunable, re-read and checked at every step;
  * the outputs after initialisation are one step of a copy of the law from the initial inputs.
- * fmi2Error for a bad parameter or call, fmi2Discard for a refused step, each with one message.
+ * An error for a bad parameter or call, a discard for a refused step, each with one message.
  */
 #include <math.h>
 #include <stdio.h>
@@ -27,14 +27,15 @@
 #endif
 
 typedef struct {
-    int mode, ready, stale; /* mode first: msk_fmu.c reads it */
+    int mode, ready, stale;
+    double now;
     double values[MSK_NVARS];
     double law[N_STATE]; /* force: integral, filtered; DSC: s1, s2 */
     int started;         /* DSC: whether the filters have started */
 } snapshot;
 
 typedef struct {
-    msk_instance base; /* first: the FMI functions of msk_fmu.c work on it */
+    msk_instance base; /* first: the model layer (msk_fmu.c) works on it */
     snapshot s;
     double drive[5 * MSK_SLOTS]; /* force: feed-forward, v_max per slot; DSC: g1, g2, damping, r_s / J_T, v_max per slot */
     double gains[N_GAINS];
@@ -43,7 +44,7 @@ typedef struct {
 } instance;
 
 /* The gains from the variables, each checked; 0, or 1 (logged with `status`). */
-static int read_gains(instance *c, fmi2Status status)
+static int read_gains(instance *c, msk_status status)
 {
     for (int k = 0; k < MSK_NVARS; k++) {
         const msk_variable *v = &MSK_VARIABLES[k];
@@ -79,27 +80,25 @@ static void publish(instance *c, const double *v)
     for (int i = 0; i < MSK_SLOTS; i++) c->s.values[c->voltage_vr[i]] = v[i];
 }
 
-/* Initialise from the variables' values and publish the first outputs; 0, or 1 (logged unless quiet). */
-static int start(msk_instance *base, int quiet)
+/* Initialise from the variables' values and publish the first outputs; 0, or 1 (logged). */
+int msk_model_start(msk_instance *base)
 {
     instance *c = (instance *)base;
-    fmi2CallbackLogger logger = c->base.host.callbacks.logger;
-    if (quiet) c->base.host.callbacks.logger = NULL;
     int failed = 0, muscle = 0;
     double raw[MSK_DRIVE_FIELDS][MSK_RIG_MUSCLES];
     for (int k = 0; k < MSK_NVARS && !failed; k++) {
         const msk_variable *v = &MSK_VARIABLES[k];
         double x = c->s.values[k];
         if (v->role == MSK_ROLE_DRIVE) {
-            if (!msk_in_range(v, x)) failed = (msk_log(&c->base.host, fmi2Error, "%s must be %s, got %.17g", v->label, v->allowed, x), 1);
+            if (!msk_in_range(v, x)) failed = (msk_log(&c->base.host, MSK_ERROR, "%s must be %s, got %.17g", v->label, v->allowed, x), 1);
             for (int j = 0; j < MSK_RIG_MUSCLES; j++)
                 if (v->b < 0 || v->b == j) raw[v->a][j] = x;
         } else if (v->role == MSK_ROLE_MUSCLE) {
             muscle = (int)x;
-            if (muscle < 1 || muscle > MSK_RIG_MUSCLES) failed = (msk_log(&c->base.host, fmi2Error, "muscle must be an integer in [1, %d], got %d", MSK_RIG_MUSCLES, muscle), 1);
+            if (muscle < 1 || muscle > MSK_RIG_MUSCLES) failed = (msk_log(&c->base.host, MSK_ERROR, "muscle must be an integer in [1, %d], got %d", MSK_RIG_MUSCLES, muscle), 1);
         }
     }
-    if (!failed) failed = read_gains(c, fmi2Error);
+    if (!failed) failed = read_gains(c, MSK_ERROR);
     if (!failed) {
         for (int i = 0; i < MSK_SLOTS; i++) {
             int j = MSK_PER_MUSCLE ? muscle - 1 : i;
@@ -132,57 +131,46 @@ static int start(msk_instance *base, int quiet)
         c->s.ready = 1;
         c->s.stale = 0;
     }
-    c->base.host.callbacks.logger = logger;
     return failed;
 }
 
-/* -- FMI 2.0 ------------------------------------------------------------------------------------- */
+/* -- the model's life ---------------------------------------------------------------------------- */
 
-fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources, const fmi2CallbackFunctions *callbacks, fmi2Boolean visible, fmi2Boolean logging)
+msk_instance *msk_model_instantiate(const msk_host *host, const char *token, const char *resources)
 {
-    (void)visible, (void)resources;
-    if (msk_refuse_instantiation(name, type, guid, MSK_GUID, callbacks, logging)) return NULL;
+    (void)resources;
+    if (msk_refuse_token(host, token, MSK_TOKEN)) return NULL;
     instance *c = calloc(1, sizeof(instance));
-    msk_instance_setup(&c->base, name, callbacks, logging, MSK_VARIABLES, MSK_NVARS, &c->s, sizeof c->s, &c->s.mode, &c->s.stale, c->s.values, start, MSK_GUID);
+    msk_instance_setup(&c->base, host, MSK_TOKEN, MSK_VARIABLES, MSK_NVARS, &c->s, sizeof c->s, &c->s.mode, &c->s.stale, &c->s.now, c->s.values);
     for (int k = 0; k < MSK_NVARS; k++) {
         const msk_variable *v = &MSK_VARIABLES[k];
         if (v->role == MSK_ROLE_SIGNAL && v->a >= 0) c->signal_vr[v->a][v->b] = k;
         if (v->role == MSK_ROLE_VOLTAGE) c->voltage_vr[v->b] = k;
     }
-    return c;
+    return &c->base;
 }
 
-void fmi2FreeInstance(fmi2Component component)
-{
-    instance *c = component;
-    if (!c) return;
-    msk_host_free(&c->base.host);
-    free(c);
-}
+void msk_model_free(msk_instance *c) { (void)c; }
 
-fmi2Status fmi2DoStep(fmi2Component component, fmi2Real t, fmi2Real h, fmi2Boolean no_set_prior)
+msk_status msk_model_step(msk_instance *base, double t, double h)
 {
-    (void)no_set_prior;
-    instance *c = component;
-    if (msk_check_stepping(&c->base)) return fmi2Error;
-    if (msk_refuse_nonfinite_inputs(&c->base, t, "input")) return fmi2Discard;
-    if (read_gains(c, fmi2Discard)) {
+    instance *c = (instance *)base;
+    if (msk_refuse_nonfinite_inputs(&c->base, t, "input")) return MSK_DISCARD;
+    if (read_gains(c, MSK_DISCARD)) {
         c->s.mode = MSK_FAILED;
-        return fmi2Discard;
+        return MSK_DISCARD;
     }
     double v[MSK_SLOTS];
     read_signals(c);
     law_step(c, c->s.law, &c->s.started, h, v);
     publish(c, v);
-    return fmi2OK;
+    return MSK_OK;
 }
 
 /* -- FMU state ---------------------------------------------------------------------------------- */
 
-
-fmi2Status fmi2SetFMUstate(fmi2Component component, fmi2FMUstate state)
+msk_status msk_model_restore(msk_instance *base, const void *state)
 {
     const snapshot *s = state; /* its parameters (the drive) first, then the state exactly */
-    return msk_restore_state(component, s, s->ready, s->values);
+    return msk_restore_state(base, s, s->ready, s->values);
 }
-
