@@ -307,6 +307,7 @@ def main(argv=None) -> int:
         action="store_true",
         help="build every FMU native (Plant, Reference, CFC, DSC, AdaptiveDSC and the muscle-level ones): C binaries with their sources; no Python at run time",
     )
+    build.add_argument("--fmi", type=int, choices=(2, 3), default=2, help="with --native: the FMI version of the FMUs, 2.0 or 3.0 Co-Simulation (default: 2)")
 
     import_rig = commands.add_parser("import-rig", help="translate a published MuJoCo model (MyoSuite, MuJoCo's model folder) into a rig, with a report")
     import_rig.add_argument("source", help="the MJCF file as published")
@@ -464,10 +465,13 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         from fmus.build import build_all
 
         try:
+            if args.fmi == 3 and not args.native:
+                print("error: --fmi 3 builds the native FMUs (add --native); the Python FMUs are FMI 2.0 only", file=sys.stderr)
+                return 2
             if args.native:
                 from fmus.native import build_native
 
-                for path in build_native(Path(args.out), args.rig, trajectory=args.trajectory):
+                for path in build_native(Path(args.out), args.rig, trajectory=args.trajectory, fmi_version=args.fmi):
                     print(path)
                 return 0
             for path in build_all(Path(args.out), rig=args.rig, trajectory=args.trajectory):

@@ -22,24 +22,29 @@ def _fmus():
 PROJECT_FMUS = tuple(_fmus())
 
 
-def project_fmu_dir(progress=None, rig="paper", trajectory=None, native: bool = False) -> Path:
+def project_fmu_dir(progress=None, rig="paper", trajectory=None, native: bool = False, fmi_version: int = 2) -> Path:
     """A folder holding every project FMU built for ``rig`` from the current sources (built once, then reused).
 
     ``rig`` is a rig, its name or an MJCF path; a bad rig file raises its error before anything is built.
     ``trajectory``, the path of a CSV table: the Reference FMU carries it (the other FMUs are the rig's).
     ``native``: every FMU is the native one (:func:`fmus.native.build_native`; C, no Python at run time),
     built from the Python FMUs of this folder (their model descriptions, and the table their Reference carries).
+    ``fmi_version``: 2, or 3 for the native FMUs as FMI 3.0 Co-Simulation FMUs (the Python FMUs are FMI 2.0 only).
     """
     from fmus.build import build_all, build_fmu, check_table
     from plant import load_rig
     from plant.compiled import cache_root
 
+    if fmi_version not in (2, 3):
+        raise ValueError(f"fmi_version must be 2 or 3, got {fmi_version!r}")
+    if fmi_version == 3 and not native:
+        raise ValueError("the project's Python FMUs are FMI 2.0 only: FMI 3.0 FMUs are the native ones (native=True)")
     rig = load_rig(rig)
     if native:
         from fmus.native import NATIVE_FMUS, build_native
 
         plain = project_fmu_dir(progress, rig, trajectory)
-        target = plain.with_name(f"{plain.name}-native")
+        target = plain.with_name(f"{plain.name}-native" + ("-fmi3" if fmi_version == 3 else ""))
         if not all((target / f"{name}.fmu").is_file() for name in PROJECT_FMUS):
             if progress:
                 progress(f"building the native FMUs into {target}")
@@ -48,7 +53,7 @@ def project_fmu_dir(progress=None, rig="paper", trajectory=None, native: bool = 
                 for name in PROJECT_FMUS:
                     if name not in NATIVE_FMUS:
                         shutil.copy2(plain / f"{name}.fmu", staging / f"{name}.fmu")
-                build_native(staging, rig, python_fmus=plain)
+                build_native(staging, rig, python_fmus=plain, fmi_version=fmi_version)
 
             _publish(target, fill_native)
         return target

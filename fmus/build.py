@@ -141,10 +141,13 @@ def _complete_model_description(xml: bytes, table, feedthrough: bool, rig=None, 
 
 
 def fmu_rig_info(fmu: str | Path) -> dict | None:
-    """The rig an FMU was built for, from its model description: ``{"name", "sha256", ...}``, or None."""
+    """The rig an FMU was built for, from its model description (FMI 2.0's ``VendorAnnotations``, FMI 3.0's
+    ``Annotations``): ``{"name", "sha256", ...}``, or None."""
     with zipfile.ZipFile(fmu) as archive:
         root = ET.fromstring(archive.read("modelDescription.xml"))
     rig = root.find(f"VendorAnnotations/Tool[@name='{TOOL}']/Rig")
+    if rig is None:
+        rig = root.find(f"Annotations/Annotation[@type='{TOOL}']/Rig")
     return None if rig is None else dict(rig.attrib)
 
 

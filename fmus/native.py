@@ -1,31 +1,34 @@
-"""Native FMUs: ``cosim build --native [--rig R] [--trajectory T]`` writes all nine FMUs with C
+"""Native FMUs: ``cosim build --native [--fmi 2|3] [--rig R] [--trajectory T]`` writes all nine FMUs with C
 binaries (Plant, Reference, CFC, DSC, AdaptiveDSC, ForceControl, CFCMuscles, DSCMuscle, DSCMuscles);
 no Python at run time.
 
 Each has its Python FMU's model description (the same variables, value references, units and start
 values; its GUID by the same rule under the name ``<FMU> (native)``) and runs the library's own
-compiled code through a thin FMI wrapper:
+compiled code as its model, under one FMI-agnostic model layer (``fmus/native/msk_fmu.c``) and a thin
+FMI wrapper over it: ``msk_fmi2.c`` (FMI 2.0, the default) or ``msk_fmi3.c`` (FMI 3.0 Co-Simulation:
+the same variables as scalars, Float64 and Int32, and the independent variable ``time`` after them;
+its own instantiation token). The models:
 
-- the plant's kernel (``plant/native/msk_plant.c``, what :class:`plant.Plant` runs) under
+- the plant's kernel (``plant/native/msk_plant.c``, what :class:`plant.Plant` runs) in
   ``fmus/native/plant_model.c``;
 - the central laws (``controllers/native/msk_central.c`` over the kernel's model terms and eq. 14,
   what :class:`~controllers.cfc.CFCCentral`, :class:`~controllers.dsc.DSCCentral` and
-  :class:`~controllers.adaptive.AdaptiveDSCCentral` run) under ``fmus/native/central_model.c``, the
+  :class:`~controllers.adaptive.AdaptiveDSCCentral` run) in ``fmus/native/central_model.c``, the
   controller's model of the rig the rig's MuJoCo model with the FMU's rig parameters applied by the
   code the Plant uses for its own (``fmus/native/rig_fmu.c``);
 - the muscle laws (``controllers/native/msk_muscle.c``, what :class:`~controllers.cfc.ForceController`
-  and :class:`~controllers.dsc.DSCMuscle` run) under ``fmus/native/muscle_model.c``;
+  and :class:`~controllers.dsc.DSCMuscle` run) in ``fmus/native/muscle_model.c``;
 - the trajectories (``controllers/native/msk_trajectory.c``: the profile, and a table's piecewise
-  polynomials as the library fitted them when the FMU was built, carried in its layout) under
+  polynomials as the library fitted them when the FMU was built, carried in its layout) in
   ``fmus/native/reference_model.c``; the tests hold its samples equal to the library's.
 
-An FMU carries ``binaries/linux64/<FMU>.so`` (and, for the Plant and the central controllers,
-MuJoCo's shared library beside it, found through the library's ``$ORIGIN`` run path: no environment
-variables); ``resources/rig/``, the rig file (and its assets; the Plant's and the central controllers'
-with its compiled MuJoCo model); ``sources/``: every C source and header it was built from, the
-generated variable table (``*_layout.h``), the FMI headers (and MuJoCo's headers, and for the plant
-numpy's distributions library, its normal draws) and ``BUILD.txt``, the command that built it, so that
-another tool can rebuild it.
+An FMU carries ``binaries/linux64/<FMU>.so`` (FMI 3.0: ``binaries/x86_64-linux/``; and, for the Plant
+and the central controllers, MuJoCo's shared library beside it, found through the library's ``$ORIGIN``
+run path: no environment variables); ``resources/rig/``, the rig file (and its assets; the Plant's and
+the central controllers' with its compiled MuJoCo model); ``sources/``: every C source and header it
+was built from, the generated variable table (``*_layout.h``), the FMI headers (and MuJoCo's headers,
+and for the plant numpy's distributions library, its normal draws), ``BUILD.txt``, the command that
+built it, so that another tool can rebuild it, and for FMI 3.0 ``buildDescription.xml``.
 """
 
 from __future__ import annotations
@@ -45,7 +48,7 @@ import numpy as np
 
 from .build import child
 
-__all__ = ["NATIVE_FMUS", "NATIVE_SOURCES", "build_native", "layout_header"]
+__all__ = ["NATIVE_FMUS", "NATIVE_SOURCES", "PLATFORMS", "TIME", "build_native", "layout_header"]
 
 #: The FMI wrapper's sources.
 NATIVE_SOURCES = Path(__file__).with_name("native")
@@ -65,6 +68,25 @@ NATIVE_FMUS = {
 }
 #: The central controllers among them.
 CENTRAL_FMUS = ("CFC", "DSC", "AdaptiveDSC")
+#: The FMI versions a native FMU is built for, and the folder of ``binaries/`` its library goes in.
+PLATFORMS = {2: "linux64", 3: "x86_64-linux"}
+#: FMI 2.0's variable types as FMI 3.0 names them.
+_FMI3_TYPES = {"Real": "Float64", "Integer": "Int32"}
+#: The model description's attributes an FMI 3.0 one keeps.
+_FMI3_HEADER = ("modelName", "description", "author", "version", "copyright", "license", "generationTool", "generationDateAndTime", "variableNamingConvention")
+#: What an FMI 3.0 native FMU can do (and, false, what it does not: events, intermediate update, early return).
+_FMI3_CAPABILITIES = {
+    "needsExecutionTool": "false",
+    "canBeInstantiatedOnlyOncePerProcess": "false",
+    "canGetAndSetFMUState": "true",
+    "canSerializeFMUState": "true",
+    "canHandleVariableCommunicationStepSize": "true",
+    "providesIntermediateUpdate": "false",
+    "mightReturnEarlyFromDoStep": "false",
+    "hasEventMode": "false",
+}
+#: The independent variable of an FMI 3.0 native FMU, after the FMI 2.0 build's variables (value reference: their number).
+TIME = "time"
 
 _OUTPUTS = ("alpha", "omega", "f", "theta_dot", "theta", "l", "alpha_m", "omega_m", "f_m", "theta_dot_m", "voltage_noise")
 _NOISE = ("force", "omega", "orientation", "spindle")
@@ -315,9 +337,9 @@ def _allowed(base: str, gains=(), own=None):
     return None
 
 
-def layout_header(rig, slave, table, guid: str, defines: dict[str, object], declarations: Sequence[str] = ()) -> str:
-    """The FMU's ``*_layout.h``: its sizes (``defines``), constant arrays (``declarations``), GUID and the
-    meaning of every value reference."""
+def layout_header(rig, slave, table, token: str, defines: dict[str, object], declarations: Sequence[str] = ()) -> str:
+    """The FMU's ``*_layout.h``: its sizes (``defines``), constant arrays (``declarations``), GUID or
+    instantiation token and the meaning of every value reference."""
     kind = _kind(slave.__name__)
     meaning = {"plant": _plant_meaning, "central": _central_meaning, "muscle": _muscle_meaning, "reference": _reference_meaning}[kind]
     gains = _central_gains(slave.__name__) if kind == "central" else (slave.gain_class,) if kind == "muscle" else ()
@@ -342,7 +364,7 @@ def layout_header(rig, slave, table, guid: str, defines: dict[str, object], decl
             f"#define {guard}",
             f'#include "{kind}_fmu.h"',
             "#include <math.h>",
-            f"#define MSK_TOKEN {_c_string(guid)}",
+            f"#define MSK_TOKEN {_c_string(token)}",
             *(f"#define {k} {v}" for k, v in defines.items()),
             *declarations,
             f"#define MSK_NVARS {len(table)}",
@@ -377,14 +399,15 @@ def _numpy_random() -> tuple[Path, Path]:
     return folder / "lib" / "libnpyrandom.a", folder / "LICENSE.md"
 
 
-def _fmi_headers() -> list[Path]:
+def _fmi_headers(fmi_version: int) -> list[Path]:
+    """The FMI headers of ``fmi_version`` (FMPy's copies)."""
     import fmpy
 
-    return sorted((Path(fmpy.__file__).parent / "c-code").glob("fmi2*.h"))
+    return sorted((Path(fmpy.__file__).parent / "c-code").glob(f"fmi{fmi_version}*.h"))
 
 
-def _model_description(python_fmu: Path, guid: str, sources: list[str]) -> bytes:
-    """The Python FMU's model description, made the native one's."""
+def _native_root(python_fmu: Path, guid: str, sources: list[str]) -> ET.Element:
+    """The Python FMU's model description, made the native one's (FMI 2.0)."""
     with zipfile.ZipFile(python_fmu) as archive:
         root = ET.fromstring(archive.read("modelDescription.xml"))
     root.set("guid", guid)
@@ -408,15 +431,102 @@ def _model_description(python_fmu: Path, guid: str, sources: list[str]) -> bytes
     files = ET.SubElement(cs, "SourceFiles")
     for name in sources:
         ET.SubElement(files, "File", name=name)
+    return root
+
+
+def _pretty(root: ET.Element) -> bytes:
+    """An XML document, indented by two spaces."""
     for element in root.iter():
         element.text = element.text.strip() or None if element.text else None
         element.tail = None
     return minidom.parseString(ET.tostring(root, encoding="UTF-8")).toprettyxml(indent="  ", encoding="UTF-8")
 
 
-def build_native(out: Path, rig="paper", names=tuple(NATIVE_FMUS), python_fmus: Path | None = None, trajectory=None) -> list[Path]:
+def _model_description(python_fmu: Path, guid: str, sources: list[str]) -> bytes:
+    """The Python FMU's model description, made the native one's."""
+    return _pretty(_native_root(python_fmu, guid, sources))
+
+
+def _model_description_fmi3(python_fmu: Path, token: str) -> bytes:
+    """The FMI 3.0 model description of the native FMU whose FMI 2.0 one :func:`_model_description` writes:
+    the same variables, scalars (Real as Float64, Integer as Int32) with their names, value references,
+    causalities, variabilities, initial and start values and units, then the independent variable
+    :data:`TIME`; the ModelStructure's outputs and initial unknowns by value reference; the rig in
+    ``Annotations``."""
+    from .build import TOOL, UNITS
+
+    old = _native_root(python_fmu, token, [])
+    header = {k: v for k, v in old.attrib.items() if k in _FMI3_HEADER}
+    root = ET.Element("fmiModelDescription", {"fmiVersion": "3.0", **header, "instantiationToken": token})
+    ET.SubElement(root, "CoSimulation", {"modelIdentifier": child(old, "CoSimulation").attrib["modelIdentifier"], **_FMI3_CAPABILITIES})
+    if old.find("TypeDefinitions") is not None:
+        raise ValueError("the native FMI 3.0 model description does not translate TypeDefinitions: add them to fmus/native.py")
+    units = old.find("UnitDefinitions")
+    if units is None:
+        units = ET.Element("UnitDefinitions")
+    if units.find("Unit[@name='s']") is None:  # the unit of time
+        ET.SubElement(ET.SubElement(units, "Unit", name="s"), "BaseUnit", {k: str(int(v)) for k, v in UNITS["s"].items()})
+    root.append(units)
+    for name in ("LogCategories", "DefaultExperiment"):
+        if old.find(name) is not None:
+            root.append(child(old, name))
+    scalars = old.findall("ModelVariables/ScalarVariable")
+    variables = ET.SubElement(root, "ModelVariables")
+    for scalar in scalars:
+        (value,) = list(scalar)
+        if value.tag not in _FMI3_TYPES or "derivative" in value.attrib or scalar.get("name") == TIME:
+            raise ValueError(f"the native FMI 3.0 model description has no place for the {value.tag} {scalar.get('name')!r}: add it to fmus/native.py")
+        ET.SubElement(variables, _FMI3_TYPES[value.tag], {**scalar.attrib, **value.attrib})
+    ET.SubElement(variables, "Float64", name=TIME, valueReference=str(len(scalars)), causality="independent", variability="continuous", unit="s", description="simulation time")
+    structure = ET.SubElement(root, "ModelStructure")
+
+    def reference(index: str) -> str:  # FMI 2.0 names a variable by its index (from 1), FMI 3.0 by its value reference
+        return scalars[int(index) - 1].attrib["valueReference"]
+
+    for fmi2, fmi3 in (("Outputs", "Output"), ("InitialUnknowns", "InitialUnknown")):
+        for unknown in old.findall(f"ModelStructure/{fmi2}/Unknown"):
+            attributes = {"valueReference": reference(unknown.attrib["index"])}
+            if "dependencies" in unknown.attrib:
+                attributes["dependencies"] = " ".join(reference(i) for i in unknown.attrib["dependencies"].split())
+            if "dependenciesKind" in unknown.attrib:
+                attributes["dependenciesKind"] = unknown.attrib["dependenciesKind"]
+            ET.SubElement(structure, fmi3, attributes)
+    tool = old.find(f"VendorAnnotations/Tool[@name='{TOOL}']")
+    if tool is not None:
+        ET.SubElement(ET.SubElement(root, "Annotations"), "Annotation", type=TOOL).extend(list(tool))
+    return _pretty(root)
+
+
+def _libraries(mujoco: bool, plant: bool) -> list[dict[str, str]]:
+    """The libraries a native FMU links besides its sources (buildDescription.xml's ``Library`` elements)."""
+    import mujoco as mj
+
+    found = [{"name": "mujoco", "version": mj.__version__, "description": "MuJoCo's shared library, in binaries/x86_64-linux"}] if mujoco else []
+    if plant:
+        found.append({"name": "npyrandom", "description": "numpy's distributions library, sources/libnpyrandom.a (licence: sources/LICENSE-numpy-random.md)"})
+    return [*found, {"name": "m", "external": "true", "description": "the C mathematics library"}]
+
+
+def _build_description(name: str, sources: list[str], libraries: list[dict[str, str]]) -> bytes:
+    """``sources/buildDescription.xml`` (FMI 3.0): the C sources of ``name``, built with the kernel's flags,
+    and its ``libraries`` (the attributes of each ``Library``)."""
+    from plant.compiled import CFLAGS
+
+    root = ET.Element("fmiBuildDescription", fmiVersion="3.0")
+    configuration = ET.SubElement(root, "BuildConfiguration", modelIdentifier=name, platform=PLATFORMS[3])
+    files = ET.SubElement(configuration, "SourceFileSet", language="C99", compilerOptions=" ".join(CFLAGS))
+    for source in sources:
+        ET.SubElement(files, "SourceFile", name=source)
+    ET.SubElement(files, "IncludeDirectory", name=".")
+    for library in libraries:
+        ET.SubElement(configuration, "Library", library)
+    return _pretty(root)
+
+
+def build_native(out: Path, rig="paper", names=tuple(NATIVE_FMUS), python_fmus: Path | None = None, trajectory=None, fmi_version: int = 2) -> list[Path]:
     """Build the native FMUs ``names`` (default: all of :data:`NATIVE_FMUS`) for ``rig`` (a rig, its
-    name or an MJCF path) into ``out/<name>.fmu``.
+    name or an MJCF path) into ``out/<name>.fmu``, FMI 2.0 or (``fmi_version=3``) FMI 3.0 Co-Simulation
+    FMUs from the same C sources (the model layer under ``msk_fmi2.c`` or ``msk_fmi3.c``).
 
     Each takes its Python twin's model description: from ``python_fmus`` (a folder of the Python
     FMUs built for this rig from these sources, as :func:`cosim.fmucache.project_fmu_dir` holds
@@ -427,14 +537,16 @@ def build_native(out: Path, rig="paper", names=tuple(NATIVE_FMUS), python_fmus: 
     """
     from plant import load_rig
 
+    if fmi_version not in PLATFORMS:
+        raise ValueError(f"fmi_version must be 2 or 3, got {fmi_version!r}")
     rig = load_rig(rig)
     unknown = [n for n in names if n not in NATIVE_FMUS]
     if unknown:
         raise ValueError(f"no native build of {', '.join(unknown)}; native FMUs: {', '.join(NATIVE_FMUS)}")
-    return [_build_one(name, Path(out), rig, python_fmus, trajectory) for name in names]
+    return [_build_one(name, Path(out), rig, python_fmus, trajectory, fmi_version) for name in names]
 
 
-def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory=None) -> Path:
+def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory, fmi_version: int) -> Path:
     import mujoco
 
     from controllers.adaptive import joint_friction_network, tendon_friction_network
@@ -484,19 +596,20 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory=N
             "MSK_STEP": repr(slave.default_experiment.step_size),
         }
         own = [*MUSCLE_SOURCES, *(NATIVE_SOURCES / f for f in ("muscle_model.c", "muscle_fmu.h"))]
-    c_files = [*own, *(NATIVE_SOURCES / f for f in ("msk_fmu.c", "msk_fmu.h", "msk_fmi2.c")), *_fmi_headers()]
+    c_files = [*own, *(NATIVE_SOURCES / f for f in ("msk_fmu.c", "msk_fmu.h", f"msk_fmi{fmi_version}.c")), *_fmi_headers(fmi_version)]
     with tempfile.TemporaryDirectory(prefix="msk-native-") as tmp:
         staging = Path(tmp)
         python_fmu = python_fmus / f"{name}.fmu" if python_fmus is not None else build_fmu(name, staging / "python", rig, trajectory)
         fmu = staging / "fmu"
-        sources, binaries = fmu / "sources", fmu / "binaries" / "linux64"
+        sources, binaries = fmu / "sources", fmu / "binaries" / PLATFORMS[fmi_version]
         for folder in (sources, binaries):
             folder.mkdir(parents=True)
         for path in c_files:
             shutil.copy2(path, sources / path.name)
         table_text = _carried_table(python_fmu) if kind == "reference" else None
         carried = f":{hashlib.sha256(table_text).hexdigest()[:12]}" if table_text is not None else ""  # a table's Reference has a GUID of its own
-        guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"msk-cosim:{name} (native):{rig.digest}:{source_hash()}{carried}")) + "}"
+        version = "" if fmi_version == 2 else ", FMI 3.0"  # an FMI 3.0 build's instantiation token is its own
+        token = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"msk-cosim:{name} (native{version}):{rig.digest}:{source_hash()}{carried}")) + "}"
         declarations: list[str] = []
         if kind == "reference":
             defines, declarations = _reference_trajectory(rig, table_text)
@@ -504,7 +617,7 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory=N
                 (fmu / "resources").mkdir(parents=True, exist_ok=True)
                 (fmu / "resources" / TRAJECTORY_FILE).write_bytes(table_text)
             write_rig(fmu / "resources" / RIG_FILE, rig)  # the rig it was built for, as its Python twin carries it
-        (sources / f"{kind}_layout.h").write_text(layout_header(rig, slave, table, guid, defines, declarations))
+        (sources / f"{kind}_layout.h").write_text(layout_header(rig, slave, table, token, defines, declarations))
         libraries, extra = [], ["-fvisibility=hidden"]
         if with_model:
             (sources / "mujoco").mkdir()
@@ -532,7 +645,11 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory=N
             + "\n"
         )
         listed = sorted(p.name for p in compiled)
-        (fmu / "modelDescription.xml").write_bytes(_model_description(python_fmu, guid, listed))
+        if fmi_version == 2:
+            (fmu / "modelDescription.xml").write_bytes(_model_description(python_fmu, token, listed))
+        else:
+            (fmu / "modelDescription.xml").write_bytes(_model_description_fmi3(python_fmu, token))
+            (sources / "buildDescription.xml").write_bytes(_build_description(name, listed, _libraries(with_model, plant)))
         target = out / f"{name}.fmu"
         with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as archive:
             for path in sorted(fmu.rglob("*")):

@@ -25,7 +25,7 @@ from cosim.fmucache import project_fmu_dir
 from plant import load_rig
 from plant.faults import MuscleFailure, SensorNoise
 
-HOST_SOURCE = Path(__file__).parent / "host" / "fmi2_host.c"
+HOST_SOURCE = Path(__file__).parent / "host" / "fmi_host.c"
 
 
 @pytest.fixture(scope="module")
@@ -36,7 +36,7 @@ def native_dirs() -> dict[str, Path]:
 
 @pytest.fixture(scope="module")
 def c_host(tmp_path_factory) -> Path:
-    exe = tmp_path_factory.mktemp("native-host") / "fmi2_host"
+    exe = tmp_path_factory.mktemp("native-host") / "fmi_host"
     subprocess.run(["cc", "-O2", str(HOST_SOURCE), "-o", str(exe), "-ldl"], check=True)
     return exe
 

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 
-HOST_SOURCE = Path(__file__).parent / "host" / "fmi2_host.c"
+HOST_SOURCE = Path(__file__).parent / "host" / "fmi_host.c"
 
 
 def libpython() -> Path:
@@ -23,7 +23,7 @@ def libpython() -> Path:
 def host(tmp_path_factory) -> Path:
     if shutil.which("gcc") is None or not libpython().is_file():
         pytest.skip("needs gcc and a shared libpython")
-    exe = tmp_path_factory.mktemp("host") / "fmi2_host"
+    exe = tmp_path_factory.mktemp("host") / "fmi_host"
     subprocess.run(["gcc", "-O1", "-Wall", "-Werror", "-o", str(exe), str(HOST_SOURCE), "-ldl"], check=True)
     return exe
 
