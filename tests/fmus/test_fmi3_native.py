@@ -303,8 +303,12 @@ def test_the_c_hosts_fmi3_variant_runs_the_native_plant_like_fmpy_with_no_python
     assert np.ptp(from_host[:, 1]) > 1e-3  # the voltages moved the joint
 
 
-def test_cosim_build_fmi3_needs_native(capsys, tmp_path):
-    assert main(["build", "--fmi", "3", "--out", str(tmp_path)]) == 2
+def test_cosim_build_native_fmi3_writes_the_nine_fmi3_fmus_and_fmi3_needs_native(capsys, tmp_path):
+    assert main(["build", "--native", "--fmi", "3", "--out", str(tmp_path / "fmi3")]) == 0
+    built = sorted(tmp_path.joinpath("fmi3").glob("*.fmu"))
+    assert [f.stem for f in built] == sorted(NATIVE_FMUS)
+    assert all(read_model_description(f).fmiVersion == "3.0" and validate_fmu(str(f)) == [] for f in built)
+    assert main(["build", "--fmi", "3", "--out", str(tmp_path / "python")]) == 2
     assert "--fmi 3 builds the native FMUs (add --native)" in capsys.readouterr().err
     with pytest.raises(ValueError, match=r"FMI 2\.0 only"):
         project_fmu_dir(fmi_version=3)
