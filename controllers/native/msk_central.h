@@ -1,6 +1,6 @@
 /* The central control laws, compiled: one implementation for the library
  * (controllers.cfc.CFCCentral, controllers.dsc.DSCCentral, controllers.adaptive.AdaptiveDSCCentral,
- * through ctypes) and the native CFC, DSC and AdaptiveDSC FMUs (fmus/native/central_fmi2.c).
+ * through ctypes) and the native CFC, DSC and AdaptiveDSC FMUs (fmus/native/central_model.c).
  *
  * The controller's model of the rig is a skeleton of the plant's kernel (msk_plant.h: its MuJoCo
  * model and data; the skeleton fields only), evaluated with the kernel's msk_model_terms; the force

@@ -1,4 +1,4 @@
-/* The reference trajectories, compiled for the native Reference FMU (fmus/native/reference_fmi2.c):
+/* The reference trajectories, compiled for the native Reference FMU (fmus/native/reference_model.c):
  * the paper's profile for every joint of a rig (controllers.trajectory.RigTrajectory) and a user's
  * table (controllers.trajectory.TableTrajectory) from the piecewise polynomials the library fitted
  * when the FMU was built. The tests hold these samples equal to the library's.

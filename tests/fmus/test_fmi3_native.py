@@ -312,3 +312,21 @@ def test_cosim_build_native_fmi3_writes_the_nine_fmi3_fmus_and_fmi3_needs_native
     assert "--fmi 3 builds the native FMUs (add --native)" in capsys.readouterr().err
     with pytest.raises(ValueError, match=r"FMI 2\.0 only"):
         project_fmu_dir(fmi_version=3)
+
+
+LOOPS = [("paper", "dsc", "bank", "low"), ("paper", "adsc", "bank", "high"), ("paper", "cfc", "distributed", "low"), ("paper", "dsc", "distributed", "high"), ("arm", "adsc", "bank", None)]
+
+
+@pytest.mark.parametrize("rig, loop, layout, friction", LOOPS)
+def test_the_projects_loops_from_fmi3_native_fmus_equal_the_fmi2_loops_bit_for_bit(fmi3_dirs, rig, loop, layout, friction):
+    """The master steps the FMI 3.0 builds (fmi3GetFloat64, fmi3DoStep) as it steps the FMI 2.0 ones: every recorded
+    series of the loop is the same to the bit, and so is its metric."""
+    import cosim
+
+    three = cosim.run(loop, friction=friction, stop_time=3.0, fmu_dir=fmi3_dirs[rig], layout=layout, rig=rig)
+    two = cosim.run(loop, friction=friction, stop_time=3.0, fmu_dir=project_fmu_dir(rig=rig, native=True), layout=layout, rig=rig)
+    assert {read_model_description(f).fmiVersion for f in fmi3_dirs[rig].glob("*.fmu")} == {"3.0"}
+    assert set(three.series) == set(two.series) and len(three.series) > 10
+    for name, series in two.series.items():
+        np.testing.assert_array_equal(three.series[name], series, err_msg=name)
+    assert three.metrics["mean_error"] == two.metrics["mean_error"] and np.ptp(three.alpha[:, 1]) > 1e-3
