@@ -69,12 +69,7 @@ typedef struct {
 /* The gains from the variables, each checked, into the law; 0, or 1 (logged with `status`). */
 static int read_gains(instance *c, msk_status status)
 {
-    for (int k = 0; k < MSK_NVARS; k++) {
-        const msk_variable *v = &MSK_VARIABLES[k];
-        if (v->role != MSK_ROLE_GAIN) continue;
-        if (!msk_in_range(v, c->s.values[k])) return msk_log(&c->base.host, status, "%s must be %s, got %.17g", v->label, v->allowed, c->s.values[k]), 1;
-        c->gains[v->a] = c->s.values[k];
-    }
+    if (msk_read_checked(&c->base, MSK_ROLE_GAIN, c->gains, status)) return 1;
     msk_central *law = &c->law;
     const double *g = c->gains;
     law->P = g[MSK_G_P], law->D = g[MSK_G_D], law->T_omega = g[MSK_G_T_OMEGA], law->Lambda1 = g[MSK_G_LAMBDA1], law->K_d = g[MSK_G_K_D];

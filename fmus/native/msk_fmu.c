@@ -53,6 +53,17 @@ void msk_instance_setup(msk_instance *c, const msk_host *host, const char *token
     *stale = 1;
 }
 
+int msk_read_checked(const msk_instance *c, int role, double *out, msk_status status)
+{
+    for (int k = 0; k < c->nvars; k++) {
+        const msk_variable *v = &c->table[k];
+        if (v->role != role) continue;
+        if (!msk_in_range(v, c->values[k])) return msk_log(&c->host, status, "%s must be %s, got %.17g", v->label, v->allowed, c->values[k]), 1;
+        out[v->a] = c->values[k];
+    }
+    return 0;
+}
+
 double msk_role_value(const msk_instance *c, int role, int a)
 {
     for (int k = 0; k < c->nvars; k++)

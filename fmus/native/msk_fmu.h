@@ -102,6 +102,9 @@ int msk_refuse_token(const msk_host *host, const char *token, const char *expect
 void msk_instance_setup(msk_instance *c, const msk_host *host, const char *token, const msk_variable *table, int nvars, void *state, size_t state_size, int *mode, int *stale, double *now, double *values);
 /* The value of the first variable of role `role` and index `a` (0 when the table has none). */
 double msk_role_value(const msk_instance *c, int role, int a);
+/* The values of the variables of role `role` into out[a], each checked against its range; 0, or 1 after
+ * logging with `status` the first one outside ("K_d must be > 0 1/s, got -1"). */
+int msk_read_checked(const msk_instance *c, int role, double *out, msk_status status);
 /* Put back a saved state record: when it was initialised (`ready`), the model is started again from its
  * saved values (its parameters) first; then the whole record is copied. MSK_ERROR when the start fails. */
 msk_status msk_restore_state(msk_instance *c, const void *state, int ready, const double *values);

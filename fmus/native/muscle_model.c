@@ -44,16 +44,7 @@ typedef struct {
 } instance;
 
 /* The gains from the variables, each checked; 0, or 1 (logged with `status`). */
-static int read_gains(instance *c, msk_status status)
-{
-    for (int k = 0; k < MSK_NVARS; k++) {
-        const msk_variable *v = &MSK_VARIABLES[k];
-        if (v->role != MSK_ROLE_GAIN) continue;
-        if (!msk_in_range(v, c->s.values[k])) return msk_log(&c->base.host, status, "%s must be %s, got %.17g", v->label, v->allowed, c->s.values[k]), 1;
-        c->gains[v->a] = c->s.values[k];
-    }
-    return 0;
-}
+static int read_gains(instance *c, msk_status status) { return msk_read_checked(&c->base, MSK_ROLE_GAIN, c->gains, status); }
 
 /* One step of the law from the current signals, on the state `law`, `started`. */
 static void law_step(instance *c, double *law, int *started, double h, double *v)
