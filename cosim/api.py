@@ -331,6 +331,7 @@ def run(
     tendon_friction: str | None = None,
     trajectory=None,
     native: bool = False,
+    fmi_version: int = 2,
 ) -> CosimResult:
     """Run a closed loop through its FMUs with the multi-rate master.
 
@@ -381,6 +382,8 @@ def run(
     native : bool
         Without ``fmu_dir``: the native FMUs (C, no Python at run time; ``cosim build --native``)
         instead of the Python ones.
+    fmi_version : int
+        With ``native``: 2, or 3 for the native FMUs as FMI 3.0 Co-Simulation FMUs (``cosim build --native --fmi 3``).
 
     Raises
     ------
@@ -400,7 +403,7 @@ def run(
         overrides = {**profile_overrides(trajectory), **(overrides or {})}
     elif trajectory is not None:
         table = Path(trajectory)
-    fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir(rig=rig, trajectory=table, native=native)
+    fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir(rig=rig, trajectory=table, native=native, fmi_version=fmi_version)
     if tendon_friction is not None:
         overrides = {**tendon_friction_overrides(tendon_friction), **(overrides or {})}
     with Master(system, fmu_dir, algorithm) as master:

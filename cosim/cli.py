@@ -167,6 +167,7 @@ def _run(args) -> int:
             tendon_friction=args.tendon_friction,
             trajectory=args.trajectory,
             native=args.native,
+            fmi_version=args.fmi,
             record_interval=args.record_interval,
         )
     except Interrupted as error:  # Ctrl-C or SIGTERM: what was computed, one line, the shell's exit code
@@ -295,7 +296,7 @@ def _export_ssp(args) -> int:
         rig = load_rig(args.rig)
         system = load_system(args.loop, args.layout, rig)
         preset = friction_overrides(args.friction, rig) if any(c.name == "plant" for c in system.components) else {}
-        path = export_ssp(system, args.out, args.fmu_dir or project_fmu_dir(rig=rig, native=args.native), split_overrides({**preset, **parse_set(args.set)}), args.step)
+        path = export_ssp(system, args.out, args.fmu_dir or project_fmu_dir(rig=rig, native=args.native, fmi_version=args.fmi), split_overrides({**preset, **parse_set(args.set)}), args.step)
     except (CosimError, ValueError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
@@ -348,6 +349,7 @@ def main(argv=None) -> int:
         help="sampling interval of the recorded series (s), a multiple of the base tick (default: 5 ms where that is one, else the smallest component step)",
     )
     run.add_argument("--native", action="store_true", help="the native FMUs (C, no Python; built on demand) instead of the Python ones")
+    run.add_argument("--fmi", type=int, choices=(2, 3), default=2, help="with --native: the FMUs' FMI version, 2.0 or 3.0 Co-Simulation (default: 2)")
     run.add_argument("--out", default=None, help="output folder (default: results/LOOP-FRICTION)")
     run.add_argument("--checkpoint", default=None, metavar="FILE", help="write the whole co-simulation to FILE as it runs")
     run.add_argument("--checkpoint-every", type=float, default=None, metavar="S", help="checkpoint interval in simulated seconds (default: half the stop time)")
@@ -394,6 +396,7 @@ def main(argv=None) -> int:
     ssp.add_argument("--step", type=float, default=None, metavar="S", help="one communication step for every component (default: each its own)")
     ssp.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's for the rig, built on demand)")
     ssp.add_argument("--native", action="store_true", help="the project's native FMUs (C, no Python at run time) instead of the Python ones")
+    ssp.add_argument("--fmi", type=int, choices=(2, 3), default=2, help="with --native: the FMUs' FMI version, 2.0 or 3.0 Co-Simulation (default: 2)")
 
     sweep = commands.add_parser("sweep", help="many independent runs on Dask: a grid or Monte Carlo samples")
     sweep.add_argument("loop", help="cfc, dsc or adsc")

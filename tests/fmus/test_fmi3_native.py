@@ -330,3 +330,17 @@ def test_the_projects_loops_from_fmi3_native_fmus_equal_the_fmi2_loops_bit_for_b
     for name, series in two.series.items():
         np.testing.assert_array_equal(three.series[name], series, err_msg=name)
     assert three.metrics["mean_error"] == two.metrics["mean_error"] and np.ptp(three.alpha[:, 1]) > 1e-3
+
+
+def test_cosim_run_native_fmi3_writes_the_fmi2_runs_numbers(fmi3_dirs, tmp_path, capsys):
+    from fmpy.util import read_csv
+
+    for version in (2, 3):
+        assert main(["run", "dsc", "--native", "--fmi", str(version), "--stop-time", "1", "--layout", "bank", "--out", str(tmp_path / f"fmi{version}")]) == 0
+    two, three = (read_csv(str(tmp_path / f"fmi{v}" / "results.csv")) for v in (2, 3))
+    assert two.dtype.names == three.dtype.names
+    for name in two.dtype.names:
+        np.testing.assert_array_equal(three[name], two[name], err_msg=name)
+    capsys.readouterr()
+    assert main(["run", "dsc", "--fmi", "3", "--stop-time", "1", "--out", str(tmp_path / "python")]) == 2
+    assert "FMI 2.0 only" in capsys.readouterr().err
