@@ -80,9 +80,13 @@ def peak_rss_mb(argv) -> float:
     return usage.ru_maxrss / 1024.0
 
 
-def test_a_ten_minute_run_streams_to_disk_in_the_memory_of_a_one_minute_run(fmu_dir, tmp_path):
+def test_a_ten_minute_run_streams_to_disk_in_the_memory_of_a_one_minute_run(tmp_path):
+    from cosim.fmucache import project_fmu_dir
+
+    native = project_fmu_dir(native=True)  # the master's memory is what is measured: the native FMUs run it three times faster
+
     def argv(stop, out):
-        return [sys.executable, "-m", "cosim.cli", "run", "cfc", "--layout", "bank", "--stream", "--stop-time", str(stop), "--fmu-dir", str(fmu_dir), "--out", str(out)]
+        return [sys.executable, "-m", "cosim.cli", "run", "cfc", "--layout", "bank", "--stream", "--stop-time", str(stop), "--fmu-dir", str(native), "--out", str(out)]
 
     one = peak_rss_mb(argv(60, tmp_path / "one"))
     ten = peak_rss_mb(argv(600, tmp_path / "ten"))
