@@ -344,3 +344,29 @@ def test_cosim_run_native_fmi3_writes_the_fmi2_runs_numbers(fmi3_dirs, tmp_path,
     capsys.readouterr()
     assert main(["run", "dsc", "--fmi", "3", "--stop-time", "1", "--out", str(tmp_path / "python")]) == 2
     assert "FMI 2.0 only" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("container_version", [3, 2])
+def test_fmu_container_runs_the_loop_of_fmi3_native_fmus_like_this_master(fmi3_dirs, tmp_path, container_version):
+    """The DSC loop of FMI 3.0 native FMUs packed by FMU Container (fmu-manipulation-toolbox) into an FMI 3.0
+    container, and into an FMI 2.0 one (it warns, and runs): FMPy runs either equal to this master's Jacobi."""
+    import shutil
+    import sys
+
+    import cosim
+
+    beside = Path(sys.executable).parent / "fmucontainer"
+    tool = str(beside) if beside.exists() else shutil.which("fmucontainer")
+    assert tool is not None, "FMU Container (fmu-manipulation-toolbox) is in the test extra"
+    ssp = tmp_path / "dsc3.ssp"
+    assert main(["export-ssp", "dsc", str(ssp), "--layout", "bank", "--step", "0.001", "--native", "--fmi", "3"]) == 0
+    done = subprocess.run([tool, "-container", f"{ssp.name}:0.001", "-fmi", str(container_version), "-auto-local"], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    container = tmp_path / "dsc3.fmu"
+    assert read_model_description(str(container)).fmiVersion == f"{container_version}.0"
+    names = [f"plant.alpha_m[{k}]" for k in range(1, 5)]
+    theirs = simulate_fmu(str(container), stop_time=1.0, output_interval=0.005, output=names)
+    ours = cosim.run(ssp, stop_time=1.0, algorithm="jacobi")
+    for name in names:
+        np.testing.assert_array_equal(ours[name], theirs[name], err_msg=name)
+    assert np.ptp(theirs["plant.alpha_m[2]"]) > 1e-3
