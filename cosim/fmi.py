@@ -265,6 +265,8 @@ class Instance:
         self._get_real = self._function(self._float, False)
         if self.fmi3:
             self._do_step3 = CFUNCTYPE(c_int, c_void_p, c_double, c_double, c_bool, POINTER(c_bool), POINTER(c_bool), POINTER(c_bool), POINTER(c_double))(("fmi3DoStep", self.slave.dll))
+            self._flags = (c_bool(), c_bool(), c_bool(), c_double())  # fmi3DoStep's eventHandlingNeeded, terminateSimulation, earlyReturn, lastSuccessfulTime
+            self._flag_refs = tuple(byref(flag) for flag in self._flags)
         else:
             self._do_step = CFUNCTYPE(c_int, c_void_p, c_double, c_double, c_int)(("fmi2DoStep", self.slave.dll))
         self.bind([], [])
@@ -273,13 +275,15 @@ class Instance:
         self.log.append(f"[{STATUS[status]}] {message.decode('utf-8', 'replace')}")
 
     def _function(self, kind: str, setting: bool):
-        """The FMU's get or set function of variable type ``kind`` as ``f(instance, vr, n, values) -> status``."""
+        """The FMU's get or set function of variable type ``kind``, called as ``f(instance, *self._args(vr, n, values))``."""
         calls = self.fmu.types[kind]
         name = f"fmi{3 if self.fmi3 else 2}{'Set' if setting else 'Get'}{calls.function}"
-        if not self.fmi3:
-            return CFUNCTYPE(c_int, c_void_p, POINTER(c_uint), c_size_t, POINTER(calls.ctype))((name, self.slave.dll))
-        raw = CFUNCTYPE(c_int, c_void_p, POINTER(c_uint), c_size_t, POINTER(calls.ctype), c_size_t)((name, self.slave.dll))
-        return lambda instance, vr, n, values: raw(instance, vr, n, values, n)  # scalars: as many values as references
+        counts = (c_size_t, c_size_t) if self.fmi3 else (c_size_t,)  # FMI 3.0: the number of values after the values
+        return CFUNCTYPE(c_int, c_void_p, POINTER(c_uint), counts[0], POINTER(calls.ctype), *counts[1:])((name, self.slave.dll))
+
+    def _args(self, vr, n: int, values) -> tuple:
+        """A get or set function's arguments after the instance (FMI 3.0: as many values as references, every variable a scalar)."""
+        return (vr, n, values, n) if self.fmi3 else (vr, n, values)
 
     def _call(self, what: str, fn, *args, time: float | None = None):
         """``fn(*args)``, an FMI call; a failure becomes a :class:`CosimError` naming ``what``, the time and the FMU's log."""
@@ -363,19 +367,18 @@ class Instance:
         self._simple_inputs = len(ins.get(self._float, [])) == len(inputs)  # inputs written from the bus with one call
         self._reals = self.outputs if self._simple_outputs else np.zeros(len(reals))
         self._in_ptr = self.inputs.ctypes.data_as(POINTER(c_double))
-        self._n_reals = len(reals)
         self._real_ptr = self._reals.ctypes.data_as(POINTER(c_double))
+        self._in_args, self._real_args = self._args(self._in_vr, len(inputs), self._in_ptr), self._args(self._real_vr, len(reals), self._real_ptr)
 
         def typed_calls(groups, names, setting):
-            """Per type: its FMI call, references, buffer (and its address) and positions among ``names``."""
+            """Per type: its FMI call, the call's arguments (references, buffer address, counts), the buffer and its positions among ``names``."""
             out = []
             for kind, group in groups.items():
                 if group and (setting or kind != self._float):
                     calls = self.fmu.types[kind]
                     buffer = np.zeros(len(group), dtype=calls.dtype)
-                    out.append(
-                        (kind, self._function(kind, setting), refs(group), len(group), buffer.ctypes.data_as(POINTER(calls.ctype)), buffer, np.array([names.index(n) for n in group], dtype=int))
-                    )
+                    arguments = self._args(refs(group), len(group), buffer.ctypes.data_as(POINTER(calls.ctype)))
+                    out.append((kind, self._function(kind, setting), arguments, buffer, np.array([names.index(n) for n in group], dtype=int)))
             return out
 
         # the inputs when not all floats, the outputs of the other types: one call per type, set up once
@@ -408,25 +411,25 @@ class Instance:
         if not n:
             return
         if self._simple_inputs:
-            status = self._set_real(self.slave.component, self._in_vr, n, self._in_ptr)
+            status = self._set_real(self.slave.component, *self._in_args)
             if status > 1:
                 raise self._failed(self._prefix(f"Set{self._float}"), status, time)
             return
-        for kind, call, vr, count, pointer, buffer, index in self._typed_inputs:  # one call per type
+        for kind, call, arguments, buffer, index in self._typed_inputs:  # one call per type
             buffer[:] = self.inputs[index]
-            if (status := call(self.slave.component, vr, count, pointer)) > 1:
+            if (status := call(self.slave.component, *arguments)) > 1:
                 raise self._failed(self._prefix(f"Set{self.fmu.types[kind].function}"), status, time)
 
     def read_outputs(self, time: float | None = None) -> None:
         n = len(self._real_index)
         if n:
-            status = self._get_real(self.slave.component, self._real_vr, n, self._real_ptr)
+            status = self._get_real(self.slave.component, *self._real_args)
             if status > 1:
                 raise self._failed(self._prefix(f"Get{self._float}"), status, time)
             if not self._simple_outputs:
                 self.outputs[self._real_index] = self._reals
-        for kind, call, vr, count, pointer, buffer, index in self._typed_outputs:
-            if (status := call(self.slave.component, vr, count, pointer)) > 1:
+        for kind, call, arguments, buffer, index in self._typed_outputs:
+            if (status := call(self.slave.component, *arguments)) > 1:
                 raise self._failed(self._prefix(f"Get{self.fmu.types[kind].function}"), status, time)
             self.outputs[index] = buffer
 
@@ -449,7 +452,7 @@ class Instance:
                 self._call(self._prefix("SetString"), self.slave.setString, [vr], [value], time=time)
         if not self._simple_inputs:
             self.write_inputs(time)
-        elif n and (status := self._set_real(component, self._in_vr, n, self._in_ptr)) > 1:
+        elif n and (status := self._set_real(component, *self._in_args)) > 1:
             raise self._failed(self._prefix(f"Set{self._float}"), status, time)
         if self.fmi3:
             self._step3(component, time)
@@ -459,7 +462,7 @@ class Instance:
             else:
                 raise self._failed("fmi2DoStep", status, time)
         if self._simple_outputs:
-            if (status := self._get_real(component, self._real_vr, self._n_reals, self._real_ptr)) > 1:
+            if (status := self._get_real(component, *self._real_args)) > 1:
                 raise self._failed(self._prefix(f"Get{self._float}"), status, time)
         else:
             self.read_outputs(time)
@@ -469,8 +472,11 @@ class Instance:
         """``fmi3DoStep``: a step that ends with ``terminateSimulation`` having reached its end, or returned early
         past its start, ends the simulation there (:attr:`ended_at`), as FMI 2.0's terminated step; a step refused
         (terminated without advancing), failed, or returning early though the master did not allow it raises."""
-        event, terminate, early, reached = c_bool(False), c_bool(False), c_bool(False), c_double(math.nan)
-        status = self._do_step3(component, time, self.step, True, byref(event), byref(terminate), byref(early), byref(reached))
+        _, terminate, early, reached = self._flags
+        terminate.value = early.value = False
+        status = self._do_step3(component, time, self.step, True, *self._flag_refs)
+        if status <= 1 and not terminate.value and not early.value:
+            return
         end = time + self.step
         completed = reached.value >= end - 1e-9 * max(1.0, abs(end))
         if terminate.value and status <= 2 and (completed or (early.value and reached.value > time)):
