@@ -436,10 +436,14 @@ class Instance:
     def settle(self, time: float) -> None:
         """Set the inputs and read the outputs without a step: a direct-feedthrough component's outputs at
         the stop time, after its last step (both versions allow this after the last ``DoStep``)."""
-        for vr, source, source_vr in self.string_inputs:
-            self._call(self._prefix("SetString"), self.slave.setString, [vr], [source.get_string(source_vr)], time=time)
+        self._write_strings(time)
         self.write_inputs(time)
         self.read_outputs(time)
+
+    def _write_strings(self, time: float) -> None:
+        """Each String input the current text of its source (:attr:`string_inputs`)."""
+        for vr, source, source_vr in self.string_inputs:
+            self._call(self._prefix("SetString"), self.slave.setString, [vr], [source.get_string(source_vr)], time=time)
 
     def do_step(self, time: float) -> bool:
         """Set the inputs, step from ``time`` by :attr:`step`, read the outputs; True when the FMU
@@ -447,9 +451,7 @@ class Instance:
         component = self.slave.component
         n = len(self.inputs)
         if self.string_inputs:
-            for vr, source, source_vr in self.string_inputs:
-                value = source.get_string(source_vr)
-                self._call(self._prefix("SetString"), self.slave.setString, [vr], [value], time=time)
+            self._write_strings(time)
         if not self._simple_inputs:
             self.write_inputs(time)
         elif n and (status := self._set_real(component, *self._in_args)) > 1:
