@@ -236,13 +236,6 @@ def _label(settings: dict, folder: Path, rig: str) -> str:
     return ", ".join(parts)
 
 
-def _strokes(arrays: Sequence[np.ndarray]) -> np.ndarray:
-    """Polylines as one (k, 3) array, NaN rows between them (one matplotlib line draws them all)."""
-    if not arrays:
-        return np.full((1, 3), np.nan)
-    return np.vstack([row for a in arrays for row in (a, np.full((1, 3), np.nan))])
-
-
 @dataclass(frozen=True)
 class _Frame:
     """One run's geometry at one frame (world frame, m): links, outlines, muscle paths, joints; the ghost's links and outlines."""
@@ -260,7 +253,7 @@ def _frames(motion: RunMotion, times: np.ndarray) -> list[_Frame]:
     """The geometry of ``motion`` at the recorded sample nearest each of ``times`` (s); after its end, its last."""
     from plant.mjskeleton import MuJoCoSkeleton
 
-    from .draw import pose_geometry
+    from .draw import pose_geometry, strokes
 
     t = motion.time
     later = np.clip(np.searchsorted(t, times), 0, len(t) - 1)
@@ -270,11 +263,11 @@ def _frames(motion: RunMotion, times: np.ndarray) -> list[_Frame]:
     frames = []
     for k in samples:
         g = pose_geometry(skeleton, motion.alpha[k])
-        links, outlines, paths, joints = _strokes(g["segments"]), _strokes(g["outlines"]), g["paths"], g["joints"]
+        links, outlines, paths, joints = strokes(g["segments"]), strokes(g["outlines"]), g["paths"], g["joints"]
         ghost_links = ghost_outlines = None
         if motion.alpha_d is not None:
             ghost = pose_geometry(skeleton, motion.alpha_d[k])
-            ghost_links, ghost_outlines = _strokes(ghost["segments"]), _strokes(ghost["outlines"])
+            ghost_links, ghost_outlines = strokes(ghost["segments"]), strokes(ghost["outlines"])
         frames.append(_Frame(links, outlines, paths, joints, ghost_links, ghost_outlines, int(k)))
     return frames
 

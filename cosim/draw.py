@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["draw_rig", "pose_geometry", "rig_drawing"]
+__all__ = ["draw_rig", "pose_geometry", "rig_drawing", "strokes"]
 
 #: Points on each ellipse of a sphere's or an ellipsoid's outline.
 ELLIPSE_POINTS = 25
@@ -22,7 +22,14 @@ _CIRCLE = np.linspace(0.0, 2.0 * np.pi, ELLIPSE_POINTS)
 #: A unit box's 12 edges as corner pairs (corners are the sign patterns of x, y, z).
 _CORNERS = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
 _EDGES = [(a, b) for a in range(8) for b in range(a + 1, 8) if np.sum(_CORNERS[a] != _CORNERS[b]) == 1]
-_BREAK = np.full((1, 3), np.nan)
+
+
+def strokes(arrays) -> np.ndarray:
+    """Polylines (each a (k, 3) array) as one array with a NaN row after each: one matplotlib line draws them all
+    (a NaN row alone when there are none)."""
+    if not len(arrays):
+        return np.full((1, 3), np.nan)
+    return np.vstack([row for a in arrays for row in (a, np.full((1, 3), np.nan))])
 
 
 def _outline(kind: int, size: np.ndarray, aabb: np.ndarray) -> np.ndarray | None:
@@ -33,14 +40,14 @@ def _outline(kind: int, size: np.ndarray, aabb: np.ndarray) -> np.ndarray | None
         return None
     if kind in (int(mujoco.mjtGeom.mjGEOM_SPHERE), int(mujoco.mjtGeom.mjGEOM_ELLIPSOID)):
         radii = np.full(3, size[0]) if kind == int(mujoco.mjtGeom.mjGEOM_SPHERE) else size[:3]
-        strokes = []
+        rings = []
         for a, b in ((0, 1), (0, 2), (1, 2)):
             ring = np.zeros((ELLIPSE_POINTS, 3))
             ring[:, a], ring[:, b] = radii[a] * np.cos(_CIRCLE), radii[b] * np.sin(_CIRCLE)
-            strokes += [ring, _BREAK]
-        return np.vstack(strokes)
+            rings.append(ring)
+        return strokes(rings)
     corners = aabb[:3] + _CORNERS * aabb[3:]  # MuJoCo's bounding box in the geom's frame: centre, half sizes
-    return np.vstack([row for a, b in _EDGES for row in (corners[[a, b]], _BREAK)])
+    return strokes([corners[[a, b]] for a, b in _EDGES])
 
 
 def pose_geometry(skeleton, pose) -> dict:
