@@ -370,3 +370,18 @@ def test_fmu_container_runs_the_loop_of_fmi3_native_fmus_like_this_master(fmi3_d
     for name in names:
         np.testing.assert_array_equal(ours[name], theirs[name], err_msg=name)
     assert np.ptp(theirs["plant.alpha_m[2]"]) > 1e-3
+
+
+def test_an_imported_published_rigs_loop_from_fmi3_native_fmus_equals_its_fmi2_loop(tmp_path):
+    """MyoSuite's finger as imported (four joints, seven muscles, a rig nobody designed these builds for): the DSC loop
+    of its FMI 3.0 native FMUs equals the loop of its FMI 2.0 ones in every recorded series."""
+    import cosim
+    from cosim.rig_import import import_rig
+
+    finger = tmp_path / "finger.xml"
+    import_rig(Path(__file__).resolve().parents[1] / "data" / "myosuite" / "finger" / "myofinger_v0.xml", finger)
+    two, three = (cosim.run("dsc", stop_time=1.0, rig=str(finger), native=True, fmi_version=v, layout="bank") for v in (2, 3))
+    assert len(two.series) > 50
+    for name, series in two.series.items():
+        np.testing.assert_array_equal(three.series[name], series, err_msg=name)
+    assert not three.metrics["diverged"] and three.metrics["mean_error"] < 0.01
