@@ -256,51 +256,52 @@ def _refused(unzipped: str, token: str, **options) -> list[str]:
     return messages
 
 
-def test_the_c_hosts_fmi3_variant_runs_the_native_plant_like_fmpy_with_no_python(fmi3_dirs, open_slave3, tmp_path):
-    """The C host (tests/fmus/host/fmi_host.c) in an environment that names no Python, stepping the FMI 3.0
-    Plant under 600 rows of moving voltages: every output equal to FMPy's FMU3Slave run, no libpython mapped,
-    MuJoCo from the FMU's own binaries."""
-    fmu = fmi3_dirs["paper"] / "Plant.fmu"
-    md = read_model_description(fmu)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    volts = [f"v[{i}]" for i in range(1, 6)]
-    outputs = [f"alpha[{k}]" for k in range(1, 5)] + [f"omega[{k}]" for k in range(1, 4)] + [f"f[{i}]" for i in range(1, 6)] + [TIME]
-    rows = np.array([[1.0 + math.sin(1e-2 * k * (i + 1)) for i in range(5)] for k in range(600)])
-    (tmp_path / "v.csv").write_text("\n".join(",".join(repr(float(x)) for x in row) for row in rows) + "\n")
-    exe = tmp_path / "fmi_host"
+@pytest.fixture(scope="module")
+def fmi_host(tmp_path_factory) -> Path:
+    exe = tmp_path_factory.mktemp("fmi-host") / "fmi_host"
     subprocess.run(["cc", "-O2", "-Wall", "-Werror", str(HOST_SOURCE), "-o", str(exe), "-ldl"], check=True)
-    folder = tmp_path / "Plant"
+    return exe
+
+
+@pytest.mark.parametrize("name", NATIVE_FMUS)
+def test_the_c_hosts_fmi3_variant_runs_each_native_fmu_like_fmpy_with_no_python(fmi3_dirs, fmi_host, open_slave3, tmp_path, name):
+    """The C host (tests/fmus/host/fmi_host.c) in an environment that names no Python, stepping each FMI 3.0 native
+    FMU at its own step under 300 rows of moving inputs (the Plant: voltages of 0.5 to 2.5 V): every Float64 output
+    equal to FMPy's FMU3Slave run, no libpython mapped, MuJoCo (where the FMU carries it) from its own binaries."""
+    fmu = fmi3_dirs["paper"] / f"{name}.fmu"
+    md = read_model_description(fmu)
+    step, steps = float(md.defaultExperiment.stepSize), 300
+    inputs = [v for v in md.modelVariables if v.causality == "input"]
+    outputs = [v for v in md.modelVariables if v.causality == "output" and v.type == "Float64"] + [v for v in md.modelVariables if v.name == TIME]
+    rows = np.array([list(_drive(name, md, k).values()) for k in range(steps)]).reshape(steps, len(inputs))
+    (tmp_path / "in.csv").write_text("\n".join(",".join(repr(float(x)) for x in row) for row in rows) + "\n")
+    folder = tmp_path / name
     with zipfile.ZipFile(fmu) as archive:
         archive.extractall(folder)
-    argv = [
-        str(exe),
-        str(folder),
-        "Plant",
-        md.guid,
-        "0.001",
-        str(len(rows)),
-        ",".join(str(vr[v]) for v in volts),
-        ",".join(["0.0"] * 5),
-        ",".join(str(vr[o]) for o in outputs),
-        str(tmp_path / "v.csv"),
-    ]
+    references = ",".join(str(v.valueReference) for v in inputs) or "-"
+    starts = ",".join(repr(float(v.start)) for v in inputs) or "-"
+    # without inputs (the Reference) the host prints the outputs once, after the last step
+    argv = [str(fmi_host), str(folder), name, md.guid, repr(step), str(steps), references, starts, ",".join(str(v.valueReference) for v in outputs), *([str(tmp_path / "in.csv")] if inputs else [])]
     done = subprocess.run(argv, env={"PATH": "/usr/bin:/bin"}, check=False, capture_output=True, text=True, timeout=300, cwd=tmp_path)
     assert done.returncode == 0, done.stderr[-2000:]
     from_host = np.array([[float(x) for x in line.split(",")] for line in done.stdout.strip().splitlines()])
     mapped = [Path(line.split(" ", 1)[1].strip()) for line in done.stderr.splitlines() if line.startswith("mapped ")]
     assert mapped and not [m for m in mapped if "python" in m.name.lower()]
-    assert any(m.name.startswith("libmujoco") and m.parent == folder / "binaries" / "x86_64-linux" for m in mapped)
+    if any((folder / "binaries" / "x86_64-linux").glob("libmujoco*")):
+        assert any(m.name.startswith("libmujoco") and m.parent == folder / "binaries" / "x86_64-linux" for m in mapped)
     s = open_slave3(fmu)
     s.slave.enterInitializationMode(startTime=0.0)
-    s.slave.setFloat64([vr[v] for v in volts], [0.0] * 5)
+    if inputs:
+        s.slave.setFloat64([v.valueReference for v in inputs], [float(v.start) for v in inputs])
     s.slave.exitInitializationMode()
     expected = []
     for k, row in enumerate(rows):
-        s.slave.setFloat64([vr[v] for v in volts], list(row))
-        s.slave.doStep(k * 1e-3, 1e-3)
-        expected.append(s.slave.getFloat64([vr[o] for o in outputs]))
-    np.testing.assert_array_equal(from_host, np.array(expected))
-    assert np.ptp(from_host[:, 1]) > 1e-3  # the voltages moved the joint
+        if inputs:
+            s.slave.setFloat64([v.valueReference for v in inputs], list(row))
+        s.slave.doStep(k * step, step)
+        expected.append(s.slave.getFloat64([v.valueReference for v in outputs]))
+    np.testing.assert_array_equal(from_host, np.array(expected if inputs else expected[-1:]))
+    assert np.ptp(np.array(expected)[:, :-1], axis=0).max() > 1e-6  # the outputs moved
 
 
 def test_cosim_build_native_fmi3_writes_the_nine_fmi3_fmus_and_fmi3_needs_native(capsys, tmp_path):
