@@ -258,7 +258,7 @@ def load_trajectory(rig, path) -> TableTrajectory:
                 used.update(qv)
     unknown = [c for c in columns if c not in used]
     if unknown:
-        expected = []
+        expected: list[str] = []
         for name, kind in kinds.items():
             expected += [name, f"{name}_deg"] if kind == "hinge" else [f"{name}_rx|ry|rz", f"{name}_qw|qx|qy|qz"]
         raise TrajectoryFileError(f"trajectory {source}: column {unknown[0]!r} names no joint coordinate of rig '{rig.name}'; columns: {', '.join(expected)}")

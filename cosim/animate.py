@@ -422,10 +422,10 @@ class RunAnimation:
         entries = [
             (SLACK_COLOUR, 1.0, f"muscle slack (< {SLACK_FORCE:g} N)"),
             (plasma(TAUT_RANGE[0]), 2.2, "at its pretension f_min"),
-            (plasma(np.mean(TAUT_RANGE)), 2.2, "taut (colour: log of force)"),
+            (plasma(float(np.mean(TAUT_RANGE))), 2.2, "taut (colour: log of force)"),
             (LIMIT_COLOUR, 2.2, f">= {NEAR_LIMIT:.0%} of its drive's holding force"),
         ]
-        handles = [Line2D([], [], color=tuple(c), lw=w) for c, w, _ in entries] + [Line2D([], [], color="0.45", lw=7, alpha=0.25)]
+        handles = [Line2D([], [], color=c, lw=w) for c, w, _ in entries] + [Line2D([], [], color="0.45", lw=7, alpha=0.25)]
         labels = [text for *_, text in entries] + ["the reference pose"]
         self.figure.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=len(labels), fontsize=8, frameon=False)
         if one:

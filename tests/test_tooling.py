@@ -1,16 +1,22 @@
 """The code's own checks, run with the tests so that CI runs them: ruff (lint and format), mypy over the
 packages, and the API reference built from the docstrings with warnings as errors. Their configuration is
-in pyproject.toml (ruff, mypy) and docs/api/conf.py (Sphinx)."""
+in pyproject.toml (ruff, mypy) and docs/api/conf.py (Sphinx); their versions are pinned in the test extra,
+so that the verdict depends on the commit alone (``.ci/latest`` runs these checks under the newest releases)."""
 
 import shutil
 import subprocess
 import sys
+import tomllib
+from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
 import pytest
+from packaging.requirements import Requirement
+from packaging.utils import canonicalize_name
 
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
+CHECKERS = ("ruff", "mypy", "sphinx", "numpydoc")  # the tools whose verdict changes with their version
 
 
 def _tool(name: str) -> str:
@@ -42,3 +48,22 @@ def test_the_api_reference_builds_without_a_warning(tmp_path):
     assert done.returncode == 0, done.stdout[-4000:] + done.stderr[-4000:]
     assert (tmp_path / "html" / "generated" / "controllers.dsc.html").is_file()
     assert "DSCCentral" in (tmp_path / "html" / "generated" / "controllers.dsc.html").read_text()
+
+
+def test_the_checkers_are_pinned_and_installed_at_their_pins():
+    """Each checker appears in the test extra as ``name==version``, and that version is the one installed."""
+    extra = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["optional-dependencies"]["test"]
+    wanted = {canonicalize_name(r.name): r for r in map(Requirement, extra)}
+    problems = []
+    for name in CHECKERS:
+        spec = list(wanted[name].specifier) if name in wanted else []
+        if len(spec) != 1 or spec[0].operator != "==":
+            problems.append(f"{name} is not pinned with == in the test extra (got {wanted[name] if name in wanted else 'nothing'})")
+            continue
+        try:
+            installed = version(name)
+        except PackageNotFoundError:
+            installed = "not installed"
+        if installed != spec[0].version:
+            problems.append(f"{name} is pinned at {spec[0].version} but {installed} is installed")
+    assert not problems, "; ".join(problems) + ": pin each checker with == in pyproject.toml's test extra and reinstall (pip install -e '.[test]')"
