@@ -312,6 +312,13 @@ def result_from(system: SystemDescription, recording: Recording, settings: dict,
     return result
 
 
+def _with_host(platforms, fmi_version: int) -> list[str] | None:
+    """``platforms`` (None, ``"all"`` or FMI 3.0 platform tuples) with this machine's among them, or None."""
+    from plant.toolchain import parse_platforms
+
+    return None if platforms is None else [p.name for p in parse_platforms(platforms, fmi_version, with_host=True)]
+
+
 def run(
     loop: str | Path | SystemDescription = "dsc",
     friction: str | None = None,
@@ -332,6 +339,7 @@ def run(
     trajectory=None,
     native: bool = False,
     fmi_version: int = 2,
+    platforms=None,
 ) -> CosimResult:
     """Run a closed loop through its FMUs with the multi-rate master.
 
@@ -384,6 +392,10 @@ def run(
         instead of the Python ones.
     fmi_version : int
         With ``native``: 2, or 3 for the native FMUs as FMI 3.0 Co-Simulation FMUs (``cosim build --native --fmi 3``).
+    platforms : str or list of str, optional
+        With ``native``: the platforms each FMU built has a binary for (``"all"`` or FMI 3.0 platform
+        tuples, ``cosim build --native --platforms``), this machine's among them (the one this master runs).
+        Default: this machine's.
 
     Raises
     ------
@@ -403,7 +415,7 @@ def run(
         overrides = {**profile_overrides(trajectory), **(overrides or {})}
     elif trajectory is not None:
         table = Path(trajectory)
-    fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir(rig=rig, trajectory=table, native=native, fmi_version=fmi_version)
+    fmu_dir = Path(fmu_dir) if fmu_dir else project_fmu_dir(rig=rig, trajectory=table, native=native, fmi_version=fmi_version, platforms=_with_host(platforms, fmi_version))
     if tendon_friction is not None:
         overrides = {**tendon_friction_overrides(tendon_friction), **(overrides or {})}
     with Master(system, fmu_dir, algorithm) as master:

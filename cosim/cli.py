@@ -168,6 +168,7 @@ def _run(args) -> int:
             trajectory=args.trajectory,
             native=args.native,
             fmi_version=args.fmi,
+            platforms=_platforms(args),
             record_interval=args.record_interval,
         )
     except Interrupted as error:  # Ctrl-C or SIGTERM: what was computed, one line, the shell's exit code
@@ -276,7 +277,7 @@ def _export(args) -> int:
         rig = load_rig(args.rig)
         system = load_system(args.loop, rig=rig)
         preset = friction_overrides(args.friction, rig) if any(c.name == "plant" for c in system.components) else {}
-        path = export_osp(system, args.dir, args.fmu_dir or project_fmu_dir(rig=rig, native=args.native), split_overrides({**preset, **parse_set(args.set)}))
+        path = export_osp(system, args.dir, args.fmu_dir or project_fmu_dir(rig=rig, native=args.native, platforms=_platforms(args)), split_overrides({**preset, **parse_set(args.set)}))
     except (CosimError, ValueError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 1
@@ -296,12 +297,25 @@ def _export_ssp(args) -> int:
         rig = load_rig(args.rig)
         system = load_system(args.loop, args.layout, rig)
         preset = friction_overrides(args.friction, rig) if any(c.name == "plant" for c in system.components) else {}
-        path = export_ssp(system, args.out, args.fmu_dir or project_fmu_dir(rig=rig, native=args.native, fmi_version=args.fmi), split_overrides({**preset, **parse_set(args.set)}), args.step)
+        path = export_ssp(
+            system,
+            args.out,
+            args.fmu_dir or project_fmu_dir(rig=rig, native=args.native, fmi_version=args.fmi, platforms=_platforms(args)),
+            split_overrides({**preset, **parse_set(args.set)}),
+            args.step,
+        )
     except (CosimError, ValueError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
     print(path)
     return 0
+
+
+def _platforms(args):
+    """``--platforms``, which only the native FMUs have: :class:`ValueError` without ``--native``."""
+    if args.platforms is not None and not args.native:
+        raise ValueError("--platforms names the native FMUs' platforms (add --native); the Python FMUs run wherever their Python does")
+    return args.platforms
 
 
 def main(argv=None) -> int:
@@ -318,6 +332,12 @@ def main(argv=None) -> int:
         help="build every FMU native (Plant, Reference, CFC, DSC, AdaptiveDSC and the muscle-level ones): C binaries with their sources; no Python at run time",
     )
     build.add_argument("--fmi", type=int, choices=(2, 3), default=2, help="with --native: the FMI version of the FMUs, 2.0 or 3.0 Co-Simulation (default: 2)")
+    build.add_argument(
+        "--platforms",
+        default=None,
+        metavar="all|P1,P2,...",
+        help="with --native: the platforms each FMU carries a binary for: all, or a comma list of x86_64-linux, aarch64-linux (FMI 3.0 only), x86_64-windows, aarch64-darwin (default: this machine's)",
+    )
 
     import_rig = commands.add_parser("import-rig", help="translate a published MuJoCo model (MyoSuite, MuJoCo's model folder) into a rig, with a report")
     import_rig.add_argument("source", help="the MJCF file as published")
@@ -350,6 +370,12 @@ def main(argv=None) -> int:
     )
     run.add_argument("--native", action="store_true", help="the native FMUs (C, no Python; built on demand) instead of the Python ones")
     run.add_argument("--fmi", type=int, choices=(2, 3), default=2, help="with --native: the FMUs' FMI version, 2.0 or 3.0 Co-Simulation (default: 2)")
+    run.add_argument(
+        "--platforms",
+        default=None,
+        metavar="all|P1,P2,...",
+        help="with --native: the platforms each FMU carries a binary for: all, or a comma list of x86_64-linux, aarch64-linux (FMI 3.0 only), x86_64-windows, aarch64-darwin (default: this machine's)",
+    )
     run.add_argument("--out", default=None, help="output folder (default: results/LOOP-FRICTION)")
     run.add_argument("--checkpoint", default=None, metavar="FILE", help="write the whole co-simulation to FILE as it runs")
     run.add_argument("--checkpoint-every", type=float, default=None, metavar="S", help="checkpoint interval in simulated seconds (default: half the stop time)")
@@ -384,6 +410,12 @@ def main(argv=None) -> int:
     export.add_argument("--set", action="append", default=[], metavar="COMPONENT.PARAM=VALUE", help="override a parameter (repeatable)")
     export.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's, built on demand)")
     export.add_argument("--native", action="store_true", help="the project's native FMUs (C, no Python at run time) instead of the Python ones")
+    export.add_argument(
+        "--platforms",
+        default=None,
+        metavar="all|P1,P2,...",
+        help="with --native: the platforms each FMU carries a binary for: all, or a comma list of x86_64-linux, aarch64-linux (FMI 3.0 only), x86_64-windows, aarch64-darwin (default: this machine's)",
+    )
     export.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
 
     ssp = commands.add_parser("export-ssp", help="write a loop and its FMUs as an SSP archive (.ssp) for other tools")
@@ -397,6 +429,12 @@ def main(argv=None) -> int:
     ssp.add_argument("--fmu-dir", default=None, help="folder of FMUs (default: the project's for the rig, built on demand)")
     ssp.add_argument("--native", action="store_true", help="the project's native FMUs (C, no Python at run time) instead of the Python ones")
     ssp.add_argument("--fmi", type=int, choices=(2, 3), default=2, help="with --native: the FMUs' FMI version, 2.0 or 3.0 Co-Simulation (default: 2)")
+    ssp.add_argument(
+        "--platforms",
+        default=None,
+        metavar="all|P1,P2,...",
+        help="with --native: the platforms each FMU carries a binary for: all, or a comma list of x86_64-linux, aarch64-linux (FMI 3.0 only), x86_64-windows, aarch64-darwin (default: this machine's)",
+    )
 
     sweep = commands.add_parser("sweep", help="many independent runs on Dask: a grid or Monte Carlo samples")
     sweep.add_argument("loop", help="cfc, dsc or adsc")
@@ -496,10 +534,11 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             if args.fmi == 3 and not args.native:
                 print("error: --fmi 3 builds the native FMUs (add --native); the Python FMUs are FMI 2.0 only", file=sys.stderr)
                 return 2
+            _platforms(args)
             if args.native:
                 from fmus.native import build_native
 
-                for path in build_native(Path(args.out), args.rig, trajectory=args.trajectory, fmi_version=args.fmi):
+                for path in build_native(Path(args.out), args.rig, trajectory=args.trajectory, fmi_version=args.fmi, platforms=args.platforms):
                     print(path)
                 return 0
             for path in build_all(Path(args.out), rig=args.rig, trajectory=args.trajectory):

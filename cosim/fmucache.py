@@ -22,7 +22,7 @@ def _fmus():
 PROJECT_FMUS = tuple(_fmus())
 
 
-def project_fmu_dir(progress=None, rig="paper", trajectory=None, native: bool = False, fmi_version: int = 2) -> Path:
+def project_fmu_dir(progress=None, rig="paper", trajectory=None, native: bool = False, fmi_version: int = 2, platforms=None) -> Path:
     """A folder holding every project FMU built for ``rig`` from the current sources (built once, then reused).
 
     ``rig`` is a rig, its name or an MJCF path; a bad rig file raises its error before anything is built.
@@ -30,6 +30,8 @@ def project_fmu_dir(progress=None, rig="paper", trajectory=None, native: bool = 
     ``native``: every FMU is the native one (:func:`fmus.native.build_native`; C, no Python at run time),
     built from the Python FMUs of this folder (their model descriptions, and the table their Reference carries).
     ``fmi_version``: 2, or 3 for the native FMUs as FMI 3.0 Co-Simulation FMUs (the Python FMUs are FMI 2.0 only).
+    ``platforms``: with ``native``, the platforms each native FMU has a binary for (:func:`plant.toolchain.parse_platforms`:
+    None, this machine's; ``"all"``; or FMI 3.0 platform tuples).
     """
     from fmus.build import build_all, build_fmu, check_table
     from plant import load_rig
@@ -39,12 +41,17 @@ def project_fmu_dir(progress=None, rig="paper", trajectory=None, native: bool = 
         raise ValueError(f"fmi_version must be 2 or 3, got {fmi_version!r}")
     if fmi_version == 3 and not native:
         raise ValueError("the project's Python FMUs are FMI 2.0 only: FMI 3.0 FMUs are the native ones (native=True)")
+    if platforms is not None and not native:
+        raise ValueError("platforms are those of the native FMUs (native=True); the Python FMUs run wherever their Python does")
     rig = load_rig(rig)
     if native:
         from fmus.native import NATIVE_FMUS, build_native
+        from plant.toolchain import host_platform, parse_platforms
 
+        chosen = parse_platforms(platforms, fmi_version)
         plain = project_fmu_dir(progress, rig, trajectory)
-        target = plain.with_name(f"{plain.name}-native" + ("-fmi3" if fmi_version == 3 else ""))
+        others = "" if chosen == (host_platform(),) else "-" + "+".join(sorted(p.name for p in chosen))
+        target = plain.with_name(f"{plain.name}-native" + ("-fmi3" if fmi_version == 3 else "") + others)
         if not all((target / f"{name}.fmu").is_file() for name in PROJECT_FMUS):
             if progress:
                 progress(f"building the native FMUs into {target}")
@@ -53,7 +60,7 @@ def project_fmu_dir(progress=None, rig="paper", trajectory=None, native: bool = 
                 for name in PROJECT_FMUS:
                     if name not in NATIVE_FMUS:
                         shutil.copy2(plain / f"{name}.fmu", staging / f"{name}.fmu")
-                build_native(staging, rig, python_fmus=plain, fmi_version=fmi_version)
+                build_native(staging, rig, python_fmus=plain, fmi_version=fmi_version, platforms=[p.name for p in chosen])
 
             _publish(target, fill_native)
         return target

@@ -1,7 +1,12 @@
-"""FMI 2.0 co-simulation FMUs: thin pythonfmu slaves over :mod:`plant` and :mod:`controllers`.
+"""The project's co-simulation FMUs, each wrapping :mod:`plant` and :mod:`controllers`, in two builds:
 
-``python -m fmus --out DIR`` builds all of them (:mod:`fmus.build`). This package
-ships inside every FMU, so importing it must stay cheap.
+- FMI 2.0 FMUs that run the library's Python, thin pythonfmu slaves (``python -m fmus --out DIR``,
+  :mod:`fmus.build`);
+- native FMUs, FMI 2.0 or 3.0, that run the library's compiled C with no Python in the host, with
+  binaries for Linux (x86_64, aarch64), Windows (x86_64) and macOS (arm64) in one FMU
+  (``cosim build --native [--fmi 3] [--platforms all]``, :mod:`fmus.native`).
+
+This package ships inside every Python FMU, so importing it must stay cheap.
 """
 
 #: FMU name (modelIdentifier and file name ``<name>.fmu``) -> slave script in this folder.

@@ -1,5 +1,5 @@
-"""Native FMUs: ``cosim build --native [--fmi 2|3] [--rig R] [--trajectory T]`` writes all nine FMUs with C
-binaries (Plant, Reference, CFC, DSC, AdaptiveDSC, ForceControl, CFCMuscles, DSCMuscle, DSCMuscles);
+"""Native FMUs: ``cosim build --native [--fmi 2|3] [--platforms all|P,...] [--rig R] [--trajectory T]`` writes
+all nine FMUs with C binaries (Plant, Reference, CFC, DSC, AdaptiveDSC, ForceControl, CFCMuscles, DSCMuscle, DSCMuscles);
 no Python at run time.
 
 Each has its Python FMU's model description (the same variables, value references, units and start
@@ -22,13 +22,15 @@ its own instantiation token). The models:
   polynomials as the library fitted them when the FMU was built, carried in its layout) in
   ``fmus/native/reference_model.c``; the tests hold its samples equal to the library's.
 
-An FMU carries ``binaries/linux64/<FMU>.so`` (FMI 3.0: ``binaries/x86_64-linux/``; and, for the Plant
-and the central controllers, MuJoCo's shared library beside it, found through the library's ``$ORIGIN``
-run path: no environment variables); ``resources/rig/``, the rig file (and its assets; the Plant's and
+An FMU carries a binary for each of its platforms (:data:`plant.toolchain.PLATFORMS`; by default this
+machine's): ``binaries/<folder>/<FMU>.so``, ``.dll`` or ``.dylib`` (FMI 2.0's ``linux64``, ``win64``,
+``darwin64``; FMI 3.0's platform tuples), and for the Plant and the central controllers MuJoCo's library
+for that platform beside it (found through ``$ORIGIN``, ``@loader_path`` or, on Windows, the binary's
+folder: no environment variables); ``resources/rig/``, the rig file (and its assets; the Plant's and
 the central controllers' with its compiled MuJoCo model); ``sources/``: every C source and header it
-was built from, the generated variable table (``*_layout.h``), the FMI headers (and MuJoCo's headers,
-and for the plant numpy's distributions library, its normal draws), ``BUILD.txt``, the command that
-built it, so that another tool can rebuild it, and for FMI 3.0 ``buildDescription.xml``.
+was built from, the generated variable table (``*_layout.h``), the FMI headers (and MuJoCo's headers),
+``BUILD.txt``, the command that built each binary, so that another tool can rebuild it, and for FMI 3.0
+``buildDescription.xml``.
 """
 
 from __future__ import annotations
@@ -48,7 +50,7 @@ import numpy as np
 
 from .build import child
 
-__all__ = ["NATIVE_FMUS", "NATIVE_SOURCES", "PLATFORMS", "TIME", "build_native", "layout_header"]
+__all__ = ["NATIVE_FMUS", "NATIVE_SOURCES", "TIME", "build_native", "layout_header"]
 
 #: The FMI wrapper's sources.
 NATIVE_SOURCES = Path(__file__).with_name("native")
@@ -68,8 +70,6 @@ NATIVE_FMUS = {
 }
 #: The central controllers among them.
 CENTRAL_FMUS = ("CFC", "DSC", "AdaptiveDSC")
-#: The FMI versions a native FMU is built for, and the folder of ``binaries/`` its library goes in.
-PLATFORMS = {2: "linux64", 3: "x86_64-linux"}
 #: FMI 2.0's variable types as FMI 3.0 names them.
 _FMI3_TYPES = {"Real": "Float64", "Integer": "Int32"}
 #: The model description's attributes an FMI 3.0 one keeps.
@@ -391,14 +391,6 @@ def _networks_initializer() -> str:
     return "{" + ", ".join("{" + ", ".join(_c_double(float(x)) for x in row) + "}" for row in rows) + "}"
 
 
-def _numpy_random() -> tuple[Path, Path]:
-    """numpy's distributions library (``libnpyrandom.a``) and its licence."""
-    import numpy
-
-    folder = Path(numpy.__file__).parent / "random"
-    return folder / "lib" / "libnpyrandom.a", folder / "LICENSE.md"
-
-
 def _fmi_headers(fmi_version: int) -> list[Path]:
     """The FMI headers of ``fmi_version`` (FMPy's copies)."""
     import fmpy
@@ -497,62 +489,87 @@ def _model_description_fmi3(python_fmu: Path, token: str) -> bytes:
     return _pretty(root)
 
 
-def _libraries(mujoco: bool, plant: bool) -> list[dict[str, str]]:
-    """The libraries a native FMU links besides its sources (buildDescription.xml's ``Library`` elements)."""
+def _compile(name: str, compiled: list[Path], sources: Path, binaries: Path, platform, with_model: bool) -> list[str]:
+    """The binary of ``name`` for ``platform`` compiled from ``compiled`` into ``binaries`` (with the kernel's
+    flags, the FMI functions its only exports), beside it MuJoCo's library for that platform when the model
+    loads one (found through ``$ORIGIN``, ``@loader_path`` or, on Windows, the binary's folder); the command."""
+    from plant.toolchain import bundled_path, compile_shared, mujoco_library
+
+    binaries.mkdir(parents=True)
+    libraries = []
+    if with_model:
+        library = mujoco_library(platform)
+        bundled = binaries / bundled_path(platform, library)
+        bundled.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(library, bundled)
+        libraries = [bundled]
+    rpath = "@loader_path" if platform.system == "darwin" else "$ORIGIN"
+    return compile_shared(compiled, binaries / f"{name}{platform.suffix}", [sources], libraries, rpath, extra=["-fvisibility=hidden"], platform=platform)
+
+
+def _readable(argument: str, sources: Path, fmu: Path) -> str:
+    """An argument of a build command as ``sources/BUILD.txt`` gives it: relative to ``sources/``, zig as ``python -m ziglang``."""
+    import sys
+
+    return "python" if argument == sys.executable else str(argument).replace(str(sources) + "/", "").replace(str(fmu) + "/", "../")
+
+
+def _build_description(name: str, sources: list[str], platforms, with_model: bool) -> bytes:
+    """``sources/buildDescription.xml`` (FMI 3.0): for each of ``platforms`` the C sources of ``name``, built
+    with the kernel's flags, and the libraries it links."""
     import mujoco as mj
 
-    found = [{"name": "mujoco", "version": mj.__version__, "description": "MuJoCo's shared library, in binaries/x86_64-linux"}] if mujoco else []
-    if plant:
-        found.append({"name": "npyrandom", "description": "numpy's distributions library, sources/libnpyrandom.a (licence: sources/LICENSE-numpy-random.md)"})
-    return [*found, {"name": "m", "external": "true", "description": "the C mathematics library"}]
-
-
-def _build_description(name: str, sources: list[str], libraries: list[dict[str, str]]) -> bytes:
-    """``sources/buildDescription.xml`` (FMI 3.0): the C sources of ``name``, built with the kernel's flags,
-    and its ``libraries`` (the attributes of each ``Library``)."""
-    from plant.compiled import CFLAGS
+    from plant.toolchain import cflags
 
     root = ET.Element("fmiBuildDescription", fmiVersion="3.0")
-    configuration = ET.SubElement(root, "BuildConfiguration", modelIdentifier=name, platform=PLATFORMS[3])
-    files = ET.SubElement(configuration, "SourceFileSet", language="C99", compilerOptions=" ".join(CFLAGS))
-    for source in sources:
-        ET.SubElement(files, "SourceFile", name=source)
-    ET.SubElement(files, "IncludeDirectory", name=".")
-    for library in libraries:
-        ET.SubElement(configuration, "Library", library)
+    for platform in platforms:
+        configuration = ET.SubElement(root, "BuildConfiguration", modelIdentifier=name, platform=platform.name)
+        files = ET.SubElement(configuration, "SourceFileSet", language="C99", compilerOptions=" ".join(cflags(platform)))
+        for source in sources:
+            ET.SubElement(files, "SourceFile", name=source)
+        ET.SubElement(files, "IncludeDirectory", name=".")
+        if with_model:
+            ET.SubElement(configuration, "Library", name="mujoco", version=mj.__version__, description=f"MuJoCo's shared library, in binaries/{platform.name}")
+        if platform.system != "windows":
+            ET.SubElement(configuration, "Library", name="m", external="true", description="the C mathematics library")
     return _pretty(root)
 
 
-def build_native(out: Path, rig="paper", names=tuple(NATIVE_FMUS), python_fmus: Path | None = None, trajectory=None, fmi_version: int = 2) -> list[Path]:
+def build_native(out: Path, rig="paper", names=tuple(NATIVE_FMUS), python_fmus: Path | None = None, trajectory=None, fmi_version: int = 2, platforms: str | Sequence[str] | None = None) -> list[Path]:
     """Build the native FMUs ``names`` (default: all of :data:`NATIVE_FMUS`) for ``rig`` (a rig, its
     name or an MJCF path) into ``out/<name>.fmu``, FMI 2.0 or (``fmi_version=3``) FMI 3.0 Co-Simulation
-    FMUs from the same C sources (the model layer under ``msk_fmi2.c`` or ``msk_fmi3.c``).
+    FMUs from the same C sources (the model layer under ``msk_fmi2.c`` or ``msk_fmi3.c``), each with a
+    binary for every one of ``platforms`` (:func:`plant.toolchain.parse_platforms`: None, this machine's;
+    ``"all"``; or FMI 3.0 platform tuples).
 
     Each takes its Python twin's model description: from ``python_fmus`` (a folder of the Python
     FMUs built for this rig from these sources, as :func:`cosim.fmucache.project_fmu_dir` holds
     them), else from a Python FMU built for the purpose (the Reference with ``trajectory``, a CSV
     table, when given: the native Reference then follows the table's fitted polynomials).
 
-    Raises :class:`plant.compiled.KernelError` when there is no C compiler or it fails.
+    Raises :class:`plant.compiled.KernelError` when there is no C compiler, it fails, or MuJoCo's library
+    for a platform cannot be fetched.
     """
     from plant import load_rig
+    from plant.toolchain import parse_platforms
 
-    if fmi_version not in PLATFORMS:
+    if fmi_version not in (2, 3):
         raise ValueError(f"fmi_version must be 2 or 3, got {fmi_version!r}")
+    chosen = parse_platforms(platforms, fmi_version)
     rig = load_rig(rig)
     unknown = [n for n in names if n not in NATIVE_FMUS]
     if unknown:
         raise ValueError(f"no native build of {', '.join(unknown)}; native FMUs: {', '.join(NATIVE_FMUS)}")
-    return [_build_one(name, Path(out), rig, python_fmus, trajectory, fmi_version) for name in names]
+    return [_build_one(name, Path(out), rig, python_fmus, trajectory, fmi_version, chosen) for name in names]
 
 
-def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory, fmi_version: int) -> Path:
+def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory, fmi_version: int, platforms) -> Path:
     import mujoco
 
     from controllers.adaptive import joint_friction_network, tendon_friction_network
     from controllers.compiled import CENTRAL_SOURCES, MUSCLE_SOURCES, TRAJECTORY_SOURCES
     from plant.compiled import NATIVE_SOURCES as KERNEL_SOURCES
-    from plant.compiled import compile_shared, mujoco_include, mujoco_library
+    from plant.compiled import mujoco_include
     from plant.mjskeleton import DH_STEP
 
     from . import FMUS
@@ -568,7 +585,7 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory, 
     table = slave.variables(rig)
     if plant:
         defines = {"MSK_RIG_MODEL": _c_string(RIG_MODEL), "MSK_NQ": rig.nq, "MSK_NV": rig.nv, "MSK_NM": rig.n_muscles, **_skeleton_defines(rig)}
-        own = [*sorted(KERNEL_SOURCES.glob("*.[ch]")), *(NATIVE_SOURCES / f for f in ("plant_model.c", "plant_fmu.h", "rig_fmu.c", "rig_fmu.h", "msk_sensors.c", "msk_sensors.h"))]
+        own = [*sorted(KERNEL_SOURCES.glob("*.[ch]")), *(NATIVE_SOURCES / f for f in ("plant_model.c", "plant_fmu.h", "rig_fmu.c", "rig_fmu.h", "msk_sensors.c", "msk_sensors.h", "npy_normal.c"))]
     elif kind == "reference":
         defines = {}  # from the Python twin (the table it carries), below
         own = [*TRAJECTORY_SOURCES, *(NATIVE_SOURCES / f for f in ("reference_model.c", "reference_fmu.h"))]
@@ -601,9 +618,8 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory, 
         staging = Path(tmp)
         python_fmu = python_fmus / f"{name}.fmu" if python_fmus is not None else build_fmu(name, staging / "python", rig, trajectory)
         fmu = staging / "fmu"
-        sources, binaries = fmu / "sources", fmu / "binaries" / PLATFORMS[fmi_version]
-        for folder in (sources, binaries):
-            folder.mkdir(parents=True)
+        sources = fmu / "sources"
+        sources.mkdir(parents=True)
         for path in c_files:
             shutil.copy2(path, sources / path.name)
         table_text = _carried_table(python_fmu) if kind == "reference" else None
@@ -618,38 +634,27 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory, 
                 (fmu / "resources" / TRAJECTORY_FILE).write_bytes(table_text)
             write_rig(fmu / "resources" / RIG_FILE, rig)  # the rig it was built for, as its Python twin carries it
         (sources / f"{kind}_layout.h").write_text(layout_header(rig, slave, table, token, defines, declarations))
-        libraries, extra = [], ["-fvisibility=hidden"]
         if with_model:
             (sources / "mujoco").mkdir()
             for header in (mujoco_include() / "mujoco").glob("*.h"):
                 shutil.copy2(header, sources / "mujoco" / header.name)
-            library = mujoco_library()
-            shutil.copy2(library, binaries / library.name)
-            libraries, extra = [binaries / library.name], [*extra, "-Wl,--exclude-libs,ALL"]
-            if plant:
-                npyrandom, licence = _numpy_random()
-                shutil.copy2(npyrandom, sources / npyrandom.name)
-                shutil.copy2(licence, sources / "LICENSE-numpy-random.md")
-                extra.insert(1, str(sources / npyrandom.name))
             resources = fmu / "resources" / RIG_FILE
             write_rig(resources, rig)
             mujoco.mj_saveModel(rig.model, str(resources / "model.mjb"), None)
         compiled = [sources / p.name for p in c_files if p.suffix == ".c"]
-        command = compile_shared(compiled, binaries / f"{name}.so", [sources], libraries, "$ORIGIN", extra=extra)
+        commands = [_compile(name, compiled, sources, fmu / "binaries" / platform.folder(fmi_version), platform, with_model) for platform in platforms]
         (sources / "BUILD.txt").write_text(
-            "Rebuild the binary from this folder, sources/ (a C99 compiler"
-            + ("; MuJoCo's shared library of the same version beside the result" if with_model else "")
-            + ("; libnpyrandom.a is numpy's distributions library, its licence LICENSE-numpy-random.md" if plant else "")
-            + "):\n\n"
-            + " ".join(str(a).replace(str(sources) + "/", "").replace(str(fmu) + "/", "../") for a in command)
-            + "\n"
+            "Rebuild a binary from this folder, sources/ (a C99 compiler"
+            + ("; MuJoCo's shared library of the same version where the command links it, found there at run time" if with_model else "")
+            + "), for the platform it names:\n\n"
+            + "".join(f"{platform.name}: " + " ".join(_readable(a, sources, fmu) for a in command) + "\n" for platform, command in zip(platforms, commands))
         )
         listed = sorted(p.name for p in compiled)
         if fmi_version == 2:
             (fmu / "modelDescription.xml").write_bytes(_model_description(python_fmu, token, listed))
         else:
             (fmu / "modelDescription.xml").write_bytes(_model_description_fmi3(python_fmu, token))
-            (sources / "buildDescription.xml").write_bytes(_build_description(name, listed, _libraries(with_model, plant)))
+            (sources / "buildDescription.xml").write_bytes(_build_description(name, listed, platforms, with_model))
         target = out / f"{name}.fmu"
         with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as archive:
             for path in sorted(fmu.rglob("*")):

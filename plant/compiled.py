@@ -1,14 +1,14 @@
-"""The plant's compiled kernel (``plant/native/msk_plant.c``): built with the system C compiler on first use.
+"""The plant's compiled kernel (``plant/native/msk_plant.c``): built with the C compiler on first use.
 
 The library (:class:`plant.Plant`, :class:`plant.MuJoCoSkeleton`) and the native Plant FMU
 (``cosim build --native``) run this one C implementation of the plant, which calls MuJoCo's C
 API (headers and ``libmujoco`` from the ``mujoco`` wheel). The shared library is compiled once
-into a folder named by the hash of its sources, the compiler flags and the MuJoCo version, under
+into a folder named by the hash of its sources, the compiler and its flags and the MuJoCo version, under
 a user cache directory, and shared by every process, test and Python FMU from then on.
 
 The cache root is ``$MSK_COSIM_CACHE`` if set, else ``$XDG_CACHE_HOME/msk-cosim`` or
 ``~/.cache/msk-cosim``, else the system temporary directory. The compiler is ``$CC`` if set,
-else ``cc``, ``gcc`` or ``clang``, the first found.
+else ``cc``, ``gcc`` or ``clang``, the first found, else ``zig cc`` (:mod:`plant.toolchain`).
 """
 
 from __future__ import annotations
@@ -17,8 +17,6 @@ import ctypes
 import functools
 import hashlib
 import os
-import shutil
-import subprocess
 import tempfile
 from collections.abc import Sequence
 from ctypes import POINTER, c_double, c_int, c_void_p
@@ -27,80 +25,13 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike
 
-__all__ = ["CFLAGS", "NATIVE_SOURCES", "KernelError", "KernelPlant", "cache_root", "cached_library", "kernel_library", "least_norm_forces", "mujoco_include", "mujoco_library"]
+from . import toolchain
+from .toolchain import CFLAGS, KernelError, cache_root, compile_shared, mujoco_include, mujoco_library
+
+__all__ = ["CFLAGS", "NATIVE_SOURCES", "KernelError", "KernelPlant", "cache_root", "cached_library", "compile_shared", "kernel_library", "least_norm_forces", "mujoco_include", "mujoco_library"]
 
 #: The kernel's C sources (shipped inside every FMU that runs the plant).
 NATIVE_SOURCES = Path(__file__).with_name("native")
-#: Flags of every build of the kernel: no contraction into fused multiply-adds, so that every
-#: build (library, native FMU, another tool's rebuild from the FMU's sources) rounds alike.
-CFLAGS = ("-O2", "-ffp-contract=off", "-fPIC", "-std=c99", "-Wall", "-Werror=implicit-function-declaration")
-
-
-class KernelError(RuntimeError):
-    """The compiled kernel cannot be built here (no C compiler, or the compiler failed)."""
-
-
-def cache_root() -> Path:
-    """The directory under which compiled artefacts are kept."""
-    if os.environ.get("MSK_COSIM_CACHE"):
-        return Path(os.environ["MSK_COSIM_CACHE"])
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "msk-cosim"
-
-
-def _writable_dir(candidates: list[Path]) -> Path:
-    for d in candidates:
-        try:
-            d.mkdir(parents=True, exist_ok=True)
-            probe = d / f".probe-{os.getpid()}"
-            probe.write_text("")
-            probe.unlink()
-            return d
-        except OSError:
-            continue
-    raise OSError(f"no writable cache directory among {[str(d) for d in candidates]}")
-
-
-def mujoco_library() -> Path:
-    """Path of the MuJoCo shared library that the ``mujoco`` package loaded."""
-    import mujoco
-
-    folder = Path(mujoco.__file__).parent
-    candidates = sorted(folder.glob(f"libmujoco.so.{mujoco.__version__}")) + sorted(folder.glob("libmujoco*.so*")) + sorted(folder.glob("*mujoco*.dylib")) + sorted(folder.glob("mujoco*.dll"))
-    if not candidates:
-        raise ImportError(f"no MuJoCo shared library found beside {mujoco.__file__}")
-    return candidates[0]
-
-
-def mujoco_include() -> Path:
-    """MuJoCo's C headers, shipped in its wheel (``include/mujoco/mujoco.h``)."""
-    import mujoco
-
-    return Path(mujoco.__file__).parent / "include"
-
-
-def compiler() -> str:
-    """The C compiler: ``$CC``, else the first of ``cc``, ``gcc``, ``clang`` on the path; :class:`KernelError` if none."""
-    for name in ([os.environ["CC"]] if os.environ.get("CC") else []) + ["cc", "gcc", "clang"]:
-        found = shutil.which(name)
-        if found:
-            return found
-    raise KernelError("no C compiler found: the plant's kernel is C, built on first use; install gcc or clang (e.g. apt install gcc), or set CC")
-
-
-def compile_shared(sources: list[Path], target: Path, include: list[Path], libraries: list[Path], rpath: str, extra: Sequence[str] = ()) -> list[str]:
-    """Compile C ``sources`` into the shared library ``target`` linked against ``libraries`` (by file), with
-    ``rpath`` and ``extra`` arguments; returns the command."""
-    command = [compiler(), *CFLAGS, "-shared", *(f"-I{d}" for d in include), *map(str, sources), *extra, "-o", str(target)]
-    for library in libraries:
-        command += [f"-L{library.parent}", f"-l:{library.name}"]
-    command += [f"-Wl,-rpath,{rpath}", "-lm"]
-    done = subprocess.run(command, check=False, capture_output=True, text=True)
-    if done.returncode != 0:
-        lines = done.stderr.strip().splitlines() or ["(no message)"]
-        first = next((line for line in lines if "error" in line), lines[0])
-        raise KernelError(f"compiling {sources[0].name} failed ({Path(command[0]).name} exit {done.returncode}): {first}")
-    return command
 
 
 def cached_library(sources: Path | Sequence[Path], name: str, signatures, mujoco: bool) -> ctypes.CDLL:
@@ -113,13 +44,13 @@ def cached_library(sources: Path | Sequence[Path], name: str, signatures, mujoco
     """
     files = sorted(sources.glob("*.[ch]")) if isinstance(sources, Path) else list(sources)
     folders = list(dict.fromkeys(p.parent for p in files))
-    key = b"".join(p.read_bytes() for p in files) + " ".join(CFLAGS).encode()
+    key = b"".join(p.read_bytes() for p in files) + " ".join(CFLAGS).encode() + toolchain.compiler_identity().encode()
     if mujoco:
         import mujoco as mj
 
         key += mj.__version__.encode()
     digest = hashlib.sha256(key).hexdigest()[:16]
-    root = _writable_dir([cache_root(), Path(tempfile.gettempdir()) / f"msk-cosim-{os.getuid() if hasattr(os, 'getuid') else 'user'}"])
+    root = toolchain.writable_dir([cache_root(), Path(tempfile.gettempdir()) / f"msk-cosim-{os.getuid() if hasattr(os, 'getuid') else 'user'}"])
     folder = root / f"kernel-{digest}"
     target = folder / f"lib{name}.so"
     if not target.is_file():

@@ -1,5 +1,6 @@
 /* The FMI 2.0 Co-Simulation API of every native FMU: a thin wrapper over the model layer (msk_fmu.h),
  * one call of it per function. */
+#include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -16,13 +17,15 @@ static const msk_api API = {"Real", "Integer", "GUID", "fmi2DoStep", 0, log_mess
 
 #define INSTANCE(component) ((msk_instance *)(component))
 
-/* The folder of fmi2Instantiate's resource location (file:///path or file:/path, percent-escapes decoded); malloc'ed. */
+/* The folder of fmi2Instantiate's resource location (file:///path or file:/path, percent-escapes decoded; on
+ * Windows file:///C:/path is C:/path); malloc'ed. */
 static char *resource_folder(const char *location)
 {
     const char *p = location ? location : "";
     if (strncmp(p, "file://", 7) == 0) p += 7;
     else if (strncmp(p, "file:", 5) == 0) p += 5;
     if (strncmp(p, "localhost/", 10) == 0) p += 9;
+    if (p[0] == '/' && isalpha((unsigned char)p[1]) && p[2] == ':') p++; /* a drive letter: /C:/path */
     size_t n = strlen(p);
     char *out = malloc(n + 1), *q = out;
     for (size_t i = 0; i < n; i++) {

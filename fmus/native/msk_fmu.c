@@ -106,7 +106,7 @@ char *msk_resource_path(const char *folder, const char *file)
     size_t n = strlen(p);
     char *out = malloc(n + strlen(file) + 2);
     strcpy(out, p);
-    if (n > 0 && out[n - 1] != '/') strcat(out, "/");
+    if (n > 0 && out[n - 1] != '/' && out[n - 1] != '\\') strcat(out, "/"); /* FMI 3.0 on Windows: C:\path\ */
     return strcat(out, file);
 }
 

@@ -154,7 +154,7 @@ def test_the_native_plant_fmu_carries_its_sources_mujoco_and_its_rig(native_dirs
     assert any(n.startswith("binaries/linux64/libmujoco.so") for n in names)
     with zipfile.ZipFile(fmu) as archive:
         root = ElementTree.fromstring(archive.read("modelDescription.xml"))
-    assert {f.get("name") for f in root.findall("CoSimulation/SourceFiles/File")} == {"msk_plant.c", "msk_sensors.c", "plant_model.c", "rig_fmu.c", "msk_fmu.c", "msk_fmi2.c"}
+    assert {f.get("name") for f in root.findall("CoSimulation/SourceFiles/File")} == {"msk_plant.c", "msk_sensors.c", "npy_normal.c", "plant_model.c", "rig_fmu.c", "msk_fmu.c", "msk_fmi2.c"}
 
 
 @pytest.mark.parametrize("name", CENTRAL)

@@ -1,21 +1,22 @@
-/* A minimal FMI 2.0 and FMI 3.0 co-simulation host: dlopen and the FMI calls, nothing else.
+/* A minimal FMI 2.0 and FMI 3.0 co-simulation host: loading the FMU's library and the FMI calls, nothing else.
  *
  * usage: fmi_host UNZIPPED_DIR MODEL_IDENTIFIER TOKEN STEP N_STEPS IN_VRS IN_VALUES OUT_VRS [INPUT_ROWS]
  *   TOKEN: the GUID (FMI 2.0) or instantiation token (FMI 3.0);
  *   IN_VRS, IN_VALUES, OUT_VRS: comma-separated lists (may be "-" for none), of Real (Float64) variables.
- * An FMU with binaries/x86_64-linux/ is run as FMI 3.0, else binaries/linux64/ as FMI 2.0.
+ * An FMU with the FMI 3.0 binaries of the platform the host was built for (binaries/x86_64-linux/ID.so on
+ * x86_64 Linux) is run as FMI 3.0, else its FMI 2.0 ones (binaries/linux64/ID.so); host_platform.h names them.
  * Sets the inputs before every step, steps N_STEPS times, prints the outputs
  * (%.17g, comma-separated) on one line, terminates, frees, unloads, exits 0.
  * With INPUT_ROWS (a file of N_STEPS comma-separated rows), row k is set before step k and the
  * outputs are printed after every step, one line each. Before unloading, the shared libraries
  * the process has mapped are printed to stderr, one "mapped PATH" line each.
  */
-#include <dlfcn.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
+
+#include "host_platform.h"
 
 typedef void *fmiInstance;
 typedef unsigned int fmiValueReference;
@@ -59,7 +60,7 @@ static void logger3(void *env, fmiStatus status, const char *category, const cha
 
 /* The FMU's calls, of either version. */
 static int v3;
-static void *lib;
+static host_library lib;
 static fmiInstance instance;
 static Reals2 set_reals2, get_reals2;
 static Float64s3 set_reals3, get_reals3;
@@ -68,7 +69,7 @@ static DoStep3 do_step3;
 
 static void *symbol(const char *name)
 {
-    void *f = dlsym(lib, name);
+    void *f = host_symbol(lib, name);
     if (!f) fprintf(stderr, "missing symbol %s\n", name), exit(2);
     return f;
 }
@@ -91,7 +92,7 @@ static size_t parse_list(const char *text, double *out, size_t max)
     if (strcmp(text, "-") == 0) return 0;
     size_t n = 0;
     char *copy = strdup(text), *save = NULL;
-    for (char *tok = strtok_r(copy, ",", &save); tok && n < max; tok = strtok_r(NULL, ",", &save)) out[n++] = strtod(tok, NULL);
+    for (char *tok = host_strtok(copy, ",", &save); tok && n < max; tok = host_strtok(NULL, ",", &save)) out[n++] = strtod(tok, NULL);
     free(copy);
     return n;
 }
@@ -101,6 +102,7 @@ static size_t parse_list(const char *text, double *out, size_t max)
 
 int main(int argc, char **argv)
 {
+    host_binary_stdio();
     if (argc != 9 && argc != 10) { fprintf(stderr, "usage: %s DIR ID TOKEN STEP N_STEPS IN_VRS IN_VALUES OUT_VRS [INPUT_ROWS]\n", argv[0]); return 1; }
     const char *dir = argv[1], *id = argv[2], *token = argv[3];
     double step = strtod(argv[4], NULL);
@@ -113,22 +115,22 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < n_out; i++) out_vr[i] = (fmiValueReference)out_vr_d[i];
 
     char path[4096], resources[4096];
-    snprintf(path, sizeof path, "%s/binaries/x86_64-linux/%s.so", dir, id);
-    v3 = access(path, F_OK) == 0;
-    if (!v3) snprintf(path, sizeof path, "%s/binaries/linux64/%s.so", dir, id);
-    lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!lib) { fprintf(stderr, "dlopen: %s\n", dlerror()); return 2; }
+    int version = host_fmu_library(path, sizeof path, dir, id);
+    if (!version) { fprintf(stderr, "no %s: FMI 2.0 names no folder for %s, so this host runs FMI 3.0 FMUs only\n", path, HOST_FMI3_PLATFORM); return 2; }
+    v3 = version == 3;
+    lib = host_load(path);
+    if (!lib) { fprintf(stderr, "%s: %s\n", HOST_LOAD_CALL, host_error()); return 2; }
 
     fmiStatus status;
     fmi2CallbackFunctions callbacks = {logger2, calloc, free, NULL, NULL};
     if (v3) {
-        snprintf(resources, sizeof resources, "%s/resources/", dir);
+        host_resource_path(resources, sizeof resources, dir);
         instance = ((Instantiate3)symbol("fmi3InstantiateCoSimulation"))("host", token, resources, 0, 1, 0, 0, NULL, 0, NULL, logger3, NULL);
         if (!instance) { fprintf(stderr, "fmi3InstantiateCoSimulation failed\n"); return 3; }
         CHECK(((EnterInitializationMode3)symbol("fmi3EnterInitializationMode"))(instance, 0, 0.0, 0.0, 1, step * n_steps))
         set_reals3 = (Float64s3)symbol("fmi3SetFloat64"), get_reals3 = (Float64s3)symbol("fmi3GetFloat64"), do_step3 = (DoStep3)symbol("fmi3DoStep");
     } else {
-        snprintf(resources, sizeof resources, "file://%s/resources", dir);
+        host_resource_uri(resources, sizeof resources, dir);
         instance = ((Instantiate2)symbol("fmi2Instantiate"))("host", 1 /* fmi2CoSimulation */, token, resources, &callbacks, 0, 1);
         if (!instance) { fprintf(stderr, "fmi2Instantiate failed\n"); return 3; }
         CHECK(((SetupExperiment2)symbol("fmi2SetupExperiment"))(instance, 0, 0.0, 0.0, 1, step * n_steps))
@@ -161,14 +163,9 @@ int main(int argc, char **argv)
         fclose(rows);
     }
     fflush(stdout);
-    FILE *maps = fopen("/proc/self/maps", "r");
-    while (maps && fgets(line, sizeof line, maps)) {
-        char *so = strstr(line, "/");
-        if (so && strstr(so, ".so")) fprintf(stderr, "mapped %s", so);
-    }
-    if (maps) fclose(maps);
+    host_print_mapped();
     CHECK(((InstanceCall)symbol(v3 ? "fmi3Terminate" : "fmi2Terminate"))(instance))
     ((FreeInstance)symbol(v3 ? "fmi3FreeInstance" : "fmi2FreeInstance"))(instance);
-    dlclose(lib);
+    host_unload(lib);
     return 0;
 }

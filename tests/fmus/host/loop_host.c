@@ -1,74 +1,100 @@
-/* A multi-rate FMI 2.0 co-simulation master in C: dlopen and the FMI calls, nothing else; no Python.
+/* A multi-rate FMI 2.0 and FMI 3.0 co-simulation master in C: loading the FMUs' libraries and the FMI calls,
+ * nothing else; no Python.
  *
  * usage: loop_host PLAN
- * PLAN is a text file, one item per line (written by tests/fmus/test_native_loops.py from this project's
- * master, so that both step the same loop):
+ * PLAN is a text file, one item per line (written by tests/fmus/host/plan.py from this project's master, so
+ * that both step the same loop):
  *   tick SECONDS | ticks N | every K
  *   component NAME DIR MODEL_IDENTIFIER GUID STEP PERIOD FEEDTHROUGH   (in the master's stepping order)
  *   parameter COMPONENT R|I VR VALUE                                     (in the order the master sets them)
  *   input COMPONENT VR SOURCE SOURCE_VR
  *   record COMPONENT R|I VR
- * It steps the loop as the project's master does under Gauss-Seidel: initialisation of the components
- * without direct feedthrough first, each taking its inputs from the outputs known so far; then every
- * tick k (t = k tick) the components with direct feedthrough whose period divides k, in order, from the
- * newest outputs, the recording (every K ticks and at the end), then the others. Prints the time and the
- * recorded values (%.17g, comma-separated) one line per recorded tick on stdout, then the shared libraries
- * the process has mapped on stderr ("mapped PATH"), and exits 0.
+ * (R: Real, FMI 3.0's Float64; I: Integer, FMI 3.0's Int32; GUID: FMI 3.0's instantiation token.) A component
+ * whose unzipped FMU in DIR has the FMI 3.0 binaries of the platform the host was built for is run as FMI 3.0,
+ * else as FMI 2.0 (host_platform.h names the folders). It steps the loop as the project's master does under
+ * Gauss-Seidel: initialisation of the components without direct feedthrough first, each taking its inputs
+ * from the outputs known so far; then every tick k (t = k tick) the components with direct feedthrough whose
+ * period divides k, in order, from the newest outputs, the recording (every K ticks and at the end), then the
+ * others. Prints the time and the recorded values (%.17g, comma-separated) one line per recorded tick on
+ * stdout, then the shared libraries the process has mapped on stderr ("mapped PATH"), and exits 0.
  */
-#include <dlfcn.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-typedef void *fmi2Component;
-typedef unsigned int fmi2ValueReference;
-typedef int fmi2Status;
+#include "host_platform.h"
+
+typedef void *fmiInstance;
+typedef unsigned int fmiValueReference;
+typedef int fmiStatus; /* 0 OK, 1 warning, 2 discard, 3 error, 4 fatal */
+
+/* FMI 2.0 */
 typedef struct {
-    void (*logger)(void *, const char *, fmi2Status, const char *, const char *, ...);
+    void (*logger)(void *, const char *, fmiStatus, const char *, const char *, ...);
     void *(*allocateMemory)(size_t, size_t);
     void (*freeMemory)(void *);
-    void (*stepFinished)(void *, fmi2Status);
+    void (*stepFinished)(void *, fmiStatus);
     void *componentEnvironment;
 } fmi2CallbackFunctions;
-
-typedef fmi2Component (*Instantiate)(const char *, int, const char *, const char *, const fmi2CallbackFunctions *, int, int);
-typedef fmi2Status (*SetupExperiment)(fmi2Component, int, double, double, int, double);
-typedef fmi2Status (*ComponentCall)(fmi2Component);
-typedef fmi2Status (*SetReal)(fmi2Component, const fmi2ValueReference *, size_t, const double *);
-typedef fmi2Status (*GetReal)(fmi2Component, const fmi2ValueReference *, size_t, double *);
-typedef fmi2Status (*SetInteger)(fmi2Component, const fmi2ValueReference *, size_t, const int *);
-typedef fmi2Status (*GetInteger)(fmi2Component, const fmi2ValueReference *, size_t, int *);
-typedef fmi2Status (*DoStep)(fmi2Component, double, double, int);
-typedef void (*FreeInstance)(fmi2Component);
+typedef fmiInstance (*Instantiate2)(const char *, int, const char *, const char *, const fmi2CallbackFunctions *, int, int);
+typedef fmiStatus (*SetupExperiment2)(fmiInstance, int, double, double, int, double);
+typedef fmiStatus (*SetReal2)(fmiInstance, const fmiValueReference *, size_t, const double *);
+typedef fmiStatus (*GetReal2)(fmiInstance, const fmiValueReference *, size_t, double *);
+typedef fmiStatus (*SetInteger2)(fmiInstance, const fmiValueReference *, size_t, const int *);
+typedef fmiStatus (*GetInteger2)(fmiInstance, const fmiValueReference *, size_t, int *);
+typedef fmiStatus (*DoStep2)(fmiInstance, double, double, int);
+/* FMI 3.0 (fmi3Boolean is C99's bool, fmi3Int32 an int here) */
+typedef _Bool fmi3Boolean;
+typedef void (*LogMessage3)(void *, fmiStatus, const char *, const char *);
+typedef fmiInstance (*Instantiate3)(const char *, const char *, const char *, fmi3Boolean, fmi3Boolean, fmi3Boolean, fmi3Boolean, const fmiValueReference *, size_t, void *, LogMessage3, void *);
+typedef fmiStatus (*EnterInitializationMode3)(fmiInstance, fmi3Boolean, double, double, fmi3Boolean, double);
+typedef fmiStatus (*SetFloat643)(fmiInstance, const fmiValueReference *, size_t, const double *, size_t);
+typedef fmiStatus (*GetFloat643)(fmiInstance, const fmiValueReference *, size_t, double *, size_t);
+typedef fmiStatus (*SetInt323)(fmiInstance, const fmiValueReference *, size_t, const int *, size_t);
+typedef fmiStatus (*GetInt323)(fmiInstance, const fmiValueReference *, size_t, int *, size_t);
+typedef fmiStatus (*DoStep3)(fmiInstance, double, double, fmi3Boolean, fmi3Boolean *, fmi3Boolean *, fmi3Boolean *, double *);
+/* both */
+typedef fmiStatus (*InstanceCall)(fmiInstance);
+typedef void (*FreeInstance)(fmiInstance);
 
 #define MAX 64
 #define MAX_VARS 4096
 
 typedef struct {
     char name[64];
-    void *lib;
-    fmi2Component c;
+    host_library lib;
+    fmiInstance c;
+    int v3; /* run as FMI 3.0, else FMI 2.0 */
     double step;
     long period;
     int feedthrough;
-    Instantiate instantiate;
-    SetupExperiment setup;
-    ComponentCall enter, exit_, terminate;
-    SetReal set_real;
-    GetReal get_real;
-    SetInteger set_integer;
-    GetInteger get_integer;
-    DoStep do_step;
+    /* the FMU's calls: those of its version, called through the version-independent wrappers below */
+    Instantiate2 instantiate2;
+    SetupExperiment2 setup2;
+    InstanceCall enter2;
+    SetReal2 set_real2;
+    GetReal2 get_real2;
+    SetInteger2 set_integer2;
+    GetInteger2 get_integer2;
+    DoStep2 do_step2;
+    Instantiate3 instantiate3;
+    EnterInitializationMode3 enter3;
+    SetFloat643 set_real3;
+    GetFloat643 get_real3;
+    SetInt323 set_integer3;
+    GetInt323 get_integer3;
+    DoStep3 do_step3;
+    InstanceCall exit_, terminate;
     FreeInstance free_instance;
     /* inputs: value references and where each comes from (component, index among its outputs) */
     int n_in;
-    fmi2ValueReference in_vr[MAX_VARS];
+    fmiValueReference in_vr[MAX_VARS];
     int in_source[MAX_VARS], in_index[MAX_VARS];
     double in_value[MAX_VARS];
     /* outputs read after every step: Real ones, then Integer ones */
     int n_out, n_int;
-    fmi2ValueReference out_vr[MAX_VARS], int_vr[MAX_VARS];
+    fmiValueReference out_vr[MAX_VARS], int_vr[MAX_VARS];
     double out[MAX_VARS], snapshot[MAX_VARS];
     int ints[MAX_VARS];
 } component;
@@ -76,7 +102,7 @@ typedef struct {
 static component comps[MAX];
 static int n_comps;
 
-static void logger(void *env, const char *name, fmi2Status status, const char *category, const char *message, ...)
+static void logger2(void *env, const char *name, fmiStatus status, const char *category, const char *message, ...)
 {
     (void)env, (void)category;
     va_list args;
@@ -85,6 +111,12 @@ static void logger(void *env, const char *name, fmi2Status status, const char *c
     vfprintf(stderr, message, args);
     fprintf(stderr, "\n");
     va_end(args);
+}
+
+static void logger3(void *env, fmiStatus status, const char *category, const char *message)
+{
+    (void)category;
+    fprintf(stderr, "[%s %d] %s\n", ((component *)env)->name, status, message);
 }
 
 static int fail(const char *format, ...)
@@ -105,7 +137,7 @@ static int find(const char *name)
 }
 
 /* the index among component c's outputs of a Real output vr, added when new */
-static int output_index(component *c, fmi2ValueReference vr)
+static int output_index(component *c, fmiValueReference vr)
 {
     for (int k = 0; k < c->n_out; k++)
         if (c->out_vr[k] == vr) return k;
@@ -113,18 +145,111 @@ static int output_index(component *c, fmi2ValueReference vr)
     return c->n_out++;
 }
 
-#define SYMBOL(c, field, type, symbol)                                            \
-    if (!((c)->field = (type)dlsym((c)->lib, symbol))) fail("missing symbol %s in %s", symbol, (c)->name)
+static void *symbol(component *c, const char *name)
+{
+    void *f = host_symbol(c->lib, name);
+    if (!f) fail("missing symbol %s in %s", name, c->name);
+    return f;
+}
+
 #define CHECK(c, call, what)                                                      \
     do {                                                                          \
-        fmi2Status s_ = (call);                                                   \
+        fmiStatus s_ = (call);                                                    \
         if (s_ > 1) fail("%s: %s failed with status %d", (c)->name, what, s_);    \
     } while (0)
+/* the FMI function of c's version, by its name in FMI 3.0 and in FMI 2.0 */
+#define NAME(c, name3, name2) ((c)->v3 ? name3 : name2)
+
+/* Loads the FMU unzipped in dir (FMI 3.0 where it has this platform's FMI 3.0 binaries, else FMI 2.0),
+ * finds its calls and instantiates it as co-simulation, neither visible nor logging. */
+static void instantiate(component *c, const char *dir, const char *id, const char *guid)
+{
+    char path[8192], resources[8192];
+    int version = host_fmu_library(path, sizeof path, dir, id);
+    if (!version) fail("%s: no %s: FMI 2.0 names no folder for %s, so this host runs FMI 3.0 FMUs only", c->name, path, HOST_FMI3_PLATFORM);
+    c->v3 = version == 3;
+    if (!(c->lib = host_load(path))) fail("%s: %s", HOST_LOAD_CALL, host_error());
+    if (c->v3) {
+        c->instantiate3 = (Instantiate3)symbol(c, "fmi3InstantiateCoSimulation");
+        c->enter3 = (EnterInitializationMode3)symbol(c, "fmi3EnterInitializationMode");
+        c->exit_ = (InstanceCall)symbol(c, "fmi3ExitInitializationMode");
+        c->terminate = (InstanceCall)symbol(c, "fmi3Terminate");
+        c->set_real3 = (SetFloat643)symbol(c, "fmi3SetFloat64");
+        c->get_real3 = (GetFloat643)symbol(c, "fmi3GetFloat64");
+        c->set_integer3 = (SetInt323)symbol(c, "fmi3SetInt32");
+        c->get_integer3 = (GetInt323)symbol(c, "fmi3GetInt32");
+        c->do_step3 = (DoStep3)symbol(c, "fmi3DoStep");
+        c->free_instance = (FreeInstance)symbol(c, "fmi3FreeInstance");
+        host_resource_path(resources, sizeof resources, dir);
+        /* no event mode, no early return: each fmi3DoStep reaches its communication point */
+        c->c = c->instantiate3(c->name, guid, resources, 0, 0, 0, 0, NULL, 0, c, logger3, NULL);
+    } else {
+        static fmi2CallbackFunctions callbacks = {logger2, calloc, free, NULL, NULL};
+        c->instantiate2 = (Instantiate2)symbol(c, "fmi2Instantiate");
+        c->setup2 = (SetupExperiment2)symbol(c, "fmi2SetupExperiment");
+        c->enter2 = (InstanceCall)symbol(c, "fmi2EnterInitializationMode");
+        c->exit_ = (InstanceCall)symbol(c, "fmi2ExitInitializationMode");
+        c->terminate = (InstanceCall)symbol(c, "fmi2Terminate");
+        c->set_real2 = (SetReal2)symbol(c, "fmi2SetReal");
+        c->get_real2 = (GetReal2)symbol(c, "fmi2GetReal");
+        c->set_integer2 = (SetInteger2)symbol(c, "fmi2SetInteger");
+        c->get_integer2 = (GetInteger2)symbol(c, "fmi2GetInteger");
+        c->do_step2 = (DoStep2)symbol(c, "fmi2DoStep");
+        c->free_instance = (FreeInstance)symbol(c, "fmi2FreeInstance");
+        host_resource_uri(resources, sizeof resources, dir);
+        c->c = c->instantiate2(c->name, 1 /* fmi2CoSimulation */, guid, resources, &callbacks, 0, 0);
+    }
+    if (!c->c) fail("%s: %s failed", c->name, NAME(c, "fmi3InstantiateCoSimulation", "fmi2Instantiate"));
+}
+
+/* The experiment from 0 to stop_time, no tolerance, and initialisation mode entered. */
+static void enter_initialization(component *c, double stop_time)
+{
+    if (c->v3) {
+        CHECK(c, c->enter3(c->c, 0, 0.0, 0.0, 1, stop_time), "fmi3EnterInitializationMode");
+    } else {
+        CHECK(c, c->setup2(c->c, 0, 0.0, 0.0, 1, stop_time), "fmi2SetupExperiment");
+        CHECK(c, c->enter2(c->c), "fmi2EnterInitializationMode");
+    }
+}
+
+static void set_reals(component *c, const fmiValueReference *vr, size_t n, const double *values)
+{
+    CHECK(c, c->v3 ? c->set_real3(c->c, vr, n, values, n) : c->set_real2(c->c, vr, n, values), NAME(c, "fmi3SetFloat64", "fmi2SetReal"));
+}
+
+static void get_reals(component *c, const fmiValueReference *vr, size_t n, double *values)
+{
+    CHECK(c, c->v3 ? c->get_real3(c->c, vr, n, values, n) : c->get_real2(c->c, vr, n, values), NAME(c, "fmi3GetFloat64", "fmi2GetReal"));
+}
+
+static void set_integers(component *c, const fmiValueReference *vr, size_t n, const int *values)
+{
+    CHECK(c, c->v3 ? c->set_integer3(c->c, vr, n, values, n) : c->set_integer2(c->c, vr, n, values), NAME(c, "fmi3SetInt32", "fmi2SetInteger"));
+}
+
+static void get_integers(component *c, const fmiValueReference *vr, size_t n, int *values)
+{
+    CHECK(c, c->v3 ? c->get_integer3(c->c, vr, n, values, n) : c->get_integer2(c->c, vr, n, values), NAME(c, "fmi3GetInt32", "fmi2GetInteger"));
+}
+
+/* One communication step from t; FMI 3.0's step must end at t + h with no event, termination or early return. */
+static void do_step(component *c, double t, double h)
+{
+    if (!c->v3) {
+        CHECK(c, c->do_step2(c->c, t, h, 1), "fmi2DoStep");
+        return;
+    }
+    fmi3Boolean event, terminate, early;
+    double last;
+    CHECK(c, c->do_step3(c->c, t, h, 1, &event, &terminate, &early, &last), "fmi3DoStep");
+    if (event || terminate || early || last != t + h) fail("%s: fmi3DoStep at t = %g: event %d, terminate %d, early return %d, last successful time %.17g", c->name, t, event, terminate, early, last);
+}
 
 static void read_outputs(component *c)
 {
-    if (c->n_out) CHECK(c, c->get_real(c->c, c->out_vr, c->n_out, c->out), "fmi2GetReal");
-    if (c->n_int) CHECK(c, c->get_integer(c->c, c->int_vr, c->n_int, c->ints), "fmi2GetInteger");
+    if (c->n_out) get_reals(c, c->out_vr, c->n_out, c->out);
+    if (c->n_int) get_integers(c, c->int_vr, c->n_int, c->ints);
 }
 
 static void take_inputs(component *c, int snapshot)
@@ -137,6 +262,7 @@ static void take_inputs(component *c, int snapshot)
 
 int main(int argc, char **argv)
 {
+    host_binary_stdio();
     if (argc != 2) return fprintf(stderr, "usage: %s PLAN\n", argv[0]), 1;
     FILE *plan = fopen(argv[1], "r");
     if (!plan) return fprintf(stderr, "cannot open %s\n", argv[1]), 1;
@@ -145,7 +271,7 @@ int main(int argc, char **argv)
     char line[8192], dirs[MAX][4096], ids[MAX][256], guids[MAX][128];
     /* parameters, kept to set in order; records */
     static int p_comp[MAX_VARS], p_int[MAX_VARS];
-    static fmi2ValueReference p_vr[MAX_VARS];
+    static fmiValueReference p_vr[MAX_VARS];
     static double p_value[MAX_VARS];
     static int r_comp[MAX_VARS], r_int[MAX_VARS], r_index[MAX_VARS];
     int n_params = 0, n_records = 0;
@@ -181,42 +307,22 @@ int main(int argc, char **argv)
     }
     fclose(plan);
 
-    fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL};
-    for (int i = 0; i < n_comps; i++) {
-        component *c = &comps[i];
-        char path[8192], uri[8192];
-        snprintf(path, sizeof path, "%s/binaries/linux64/%s.so", dirs[i], ids[i]);
-        snprintf(uri, sizeof uri, "file://%s/resources", dirs[i]);
-        if (!(c->lib = dlopen(path, RTLD_NOW | RTLD_LOCAL))) fail("dlopen: %s", dlerror());
-        SYMBOL(c, instantiate, Instantiate, "fmi2Instantiate");
-        SYMBOL(c, setup, SetupExperiment, "fmi2SetupExperiment");
-        SYMBOL(c, enter, ComponentCall, "fmi2EnterInitializationMode");
-        SYMBOL(c, exit_, ComponentCall, "fmi2ExitInitializationMode");
-        SYMBOL(c, terminate, ComponentCall, "fmi2Terminate");
-        SYMBOL(c, set_real, SetReal, "fmi2SetReal");
-        SYMBOL(c, get_real, GetReal, "fmi2GetReal");
-        SYMBOL(c, set_integer, SetInteger, "fmi2SetInteger");
-        SYMBOL(c, get_integer, GetInteger, "fmi2GetInteger");
-        SYMBOL(c, do_step, DoStep, "fmi2DoStep");
-        SYMBOL(c, free_instance, FreeInstance, "fmi2FreeInstance");
-        if (!(c->c = c->instantiate(c->name, 1 /* fmi2CoSimulation */, guids[i], uri, &callbacks, 0, 0))) fail("%s: fmi2Instantiate failed", c->name);
-    }
+    for (int i = 0; i < n_comps; i++) instantiate(&comps[i], dirs[i], ids[i], guids[i]);
     /* initialisation: the components without direct feedthrough first, then the others, each in order */
     for (int pass = 0; pass < 2; pass++)
         for (int i = 0; i < n_comps; i++) {
             component *c = &comps[i];
             if (c->feedthrough != pass) continue;
-            CHECK(c, c->setup(c->c, 0, 0.0, 0.0, 1, n_ticks * tick), "fmi2SetupExperiment");
-            CHECK(c, c->enter(c->c), "fmi2EnterInitializationMode");
+            enter_initialization(c, n_ticks * tick);
             for (int k = 0; k < n_params; k++) {
                 if (p_comp[k] != i) continue;
                 int v = (int)p_value[k];
-                if (p_int[k]) CHECK(c, c->set_integer(c->c, &p_vr[k], 1, &v), "fmi2SetInteger");
-                else CHECK(c, c->set_real(c->c, &p_vr[k], 1, &p_value[k]), "fmi2SetReal");
+                if (p_int[k]) set_integers(c, &p_vr[k], 1, &v);
+                else set_reals(c, &p_vr[k], 1, &p_value[k]);
             }
             take_inputs(c, 0);
-            if (c->n_in) CHECK(c, c->set_real(c->c, c->in_vr, c->n_in, c->in_value), "fmi2SetReal");
-            CHECK(c, c->exit_(c->c), "fmi2ExitInitializationMode");
+            if (c->n_in) set_reals(c, c->in_vr, c->n_in, c->in_value);
+            CHECK(c, c->exit_(c->c), NAME(c, "fmi3ExitInitializationMode", "fmi2ExitInitializationMode"));
             read_outputs(c);
         }
     /* the loop */
@@ -229,8 +335,8 @@ int main(int argc, char **argv)
                     component *c = &comps[i];
                     if (c->feedthrough != pass || k % c->period) continue;
                     take_inputs(c, 1);
-                    if (c->n_in) CHECK(c, c->set_real(c->c, c->in_vr, c->n_in, c->in_value), "fmi2SetReal");
-                    CHECK(c, c->do_step(c->c, t, c->step, 1), "fmi2DoStep");
+                    if (c->n_in) set_reals(c, c->in_vr, c->n_in, c->in_value);
+                    do_step(c, t, c->step);
                     read_outputs(c);
                 }
             if (pass == 1 && (k % every == 0 || k == n_ticks)) { /* after the controllers, before the others */
@@ -245,14 +351,9 @@ int main(int argc, char **argv)
         }
     }
     fflush(stdout);
-    FILE *maps = fopen("/proc/self/maps", "r");
-    while (maps && fgets(line, sizeof line, maps)) {
-        char *so = strstr(line, "/");
-        if (so && strstr(so, ".so")) fprintf(stderr, "mapped %s", so);
-    }
-    if (maps) fclose(maps);
+    host_print_mapped();
     for (int i = 0; i < n_comps; i++) {
-        CHECK(&comps[i], comps[i].terminate(comps[i].c), "fmi2Terminate");
+        CHECK(&comps[i], comps[i].terminate(comps[i].c), NAME(&comps[i], "fmi3Terminate", "fmi2Terminate"));
         comps[i].free_instance(comps[i].c);
     }
     return 0;
