@@ -152,3 +152,18 @@ def test_the_kernel_and_a_native_fmu_build_with_no_c_compiler_on_the_path_and_co
     with zipfile.ZipFile(tmp_path / "fmus" / "Plant.fmu") as archive:
         assert "ziglang cc" in archive.read("sources/BUILD.txt").decode()
     assert validate_fmu(str(tmp_path / "fmus" / "Plant.fmu")) == []
+
+
+def test_export_ssp_and_export_osp_pack_the_fmus_of_every_platform(every_platform, tmp_path):
+    """``--platforms`` where FMUs are built for a loop: the SSP archive and the OSP folder carry the FMUs with every platform's binaries."""
+    ssp = tmp_path / "dsc.ssp"
+    assert main(["export-ssp", "dsc", str(ssp), "--layout", "bank", "--native", "--platforms", "all"]) == 0
+    with zipfile.ZipFile(ssp) as archive:
+        packed = [n for n in archive.namelist() if n.endswith(".fmu")]
+        for name in packed:
+            (tmp_path / Path(name).name).write_bytes(archive.read(name))
+    assert len(packed) == 4
+    assert all(set(supported_platforms(str(tmp_path / Path(n).name))) >= {"linux64", "win64", "darwin64"} for n in packed)
+    assert main(["export-osp", "dsc", str(tmp_path / "osp"), "--native", "--platforms", "x86_64-linux,x86_64-windows"]) == 0
+    written = sorted((tmp_path / "osp").glob("*.fmu"))
+    assert written and all("win64" in supported_platforms(str(f)) for f in written)

@@ -88,8 +88,12 @@ def test_the_kernels_rk4_rate_is_scipys_largest_generalised_eigenvalue(seed):
 
 
 def test_a_machine_without_a_c_compiler_gets_one_line_naming_what_to_install(tmp_path):
-    """No compiler on the path and an empty kernel cache: cosim says what to install, no traceback."""
+    """No compiler on the path, no zig cc (ziglang, a dependency, made unimportable) and an empty kernel
+    cache: cosim says what to install, no traceback. (With ziglang the kernel builds: test_platform_files.py.)"""
     env = dict(os.environ, PATH=os.path.dirname(sys.executable), MSK_COSIM_CACHE=str(tmp_path), CC="")
-    done = subprocess.run([sys.executable, "-m", "cosim", "check", "dsc", "--rig", "paper"], check=False, capture_output=True, text=True, env=env, timeout=300)
+    without_zig = "import sys; sys.modules['ziglang'] = None; from cosim.cli import main; sys.exit(main(['check', 'dsc', '--rig', 'paper']))"
+    done = subprocess.run([sys.executable, "-c", without_zig], check=False, capture_output=True, text=True, env=env, timeout=300)
     assert done.returncode == 2
-    assert done.stderr.strip().splitlines() == ["error: no C compiler found: the plant's kernel is C, built on first use; install gcc or clang (e.g. apt install gcc), or set CC"]
+    assert done.stderr.strip().splitlines() == [
+        "error: no C compiler found: the plant's kernel is C, built on first use; pip install ziglang (zig cc), or install gcc or clang (e.g. apt install gcc), or set CC"
+    ]

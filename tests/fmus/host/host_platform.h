@@ -18,7 +18,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#if defined(_WIN32) && defined(__x86_64__)
+#if defined(_WIN32) && (defined(__x86_64__) || defined(_M_X64)) /* _M_X64: MSVC */
 #define HOST_FMI2_PLATFORM "win64"
 #define HOST_FMI3_PLATFORM "x86_64-windows"
 #define HOST_LIBRARY_SUFFIX ".dll"
