@@ -19,7 +19,7 @@ def start_run(args, tmp_path, fmu_dir):
     process = subprocess.Popen([sys.executable, "-m", "cosim.cli", "run", *args, "--fmu-dir", str(fmu_dir)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     while process.poll() is None and "%" not in process.stderr.readline():  # the progress line: the loop has started
         pass
-    time.sleep(1.5)  # well inside the loop
+    time.sleep(0.3)  # inside the loop: a 30 s run of the bank DSC loop lasts about 1.2 s after its first progress line here
     return process
 
 
