@@ -37,11 +37,13 @@ from __future__ import annotations
 
 import hashlib
 import math
+import os
 import shutil
 import tempfile
 import uuid
 import zipfile
 from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from xml.dom import minidom
 from xml.etree import ElementTree as ET
@@ -642,7 +644,8 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory, 
             write_rig(resources, rig)
             mujoco.mj_saveModel(rig.model, str(resources / "model.mjb"), None)
         compiled = [sources / p.name for p in c_files if p.suffix == ".c"]
-        commands = [_compile(name, compiled, sources, fmu / "binaries" / platform.folder(fmi_version), platform, with_model) for platform in platforms]
+        with ThreadPoolExecutor(max_workers=min(len(platforms), os.cpu_count() or 1)) as pool:  # one compiler process per platform at a time
+            commands = list(pool.map(lambda platform: _compile(name, compiled, sources, fmu / "binaries" / platform.folder(fmi_version), platform, with_model), platforms))
         (sources / "BUILD.txt").write_text(
             "Rebuild a binary from this folder, sources/ (a C99 compiler"
             + ("; MuJoCo's shared library of the same version where the command links it, found there at run time" if with_model else "")
