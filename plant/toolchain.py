@@ -6,7 +6,8 @@ found, else ``zig cc`` (PyPI's ``ziglang``, a dependency): so the kernel and the
 with no C compiler of its own. A build for another platform (:data:`PLATFORMS`) is always ``zig cc
 -target``, linked against that platform's MuJoCo, the installed mujoco's version taken from MuJoCo's
 wheel for that platform (``pip download`` once, kept under :func:`cache_root`). Every build compiles with
-:data:`CFLAGS`.
+:data:`CFLAGS`. zig keeps what it builds once per target (its C library: about 90 s for Windows' MinGW)
+in ``$ZIG_GLOBAL_CACHE_DIR``, by default ``cache_root()/zig``.
 """
 
 from __future__ import annotations
