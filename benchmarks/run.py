@@ -381,7 +381,7 @@ def checks(quick: bool, cases=None) -> list[dict]:
     """Wall time of ``cosim check`` (:func:`controllers.stability.loop_stability`: a run and its Jacobians every 0.25 s)
     on the paper rig, the arm (4 dof, 9 muscles) and a ball joint with 10 muscles (target: under 10 s each), or on
     ``cases`` (name, rig, loop)."""
-    from controllers.gains import rig_gains
+    from controllers.gains import loop_defaults
     from controllers.stability import loop_stability
 
     if cases is None:
@@ -390,7 +390,7 @@ def checks(quick: bool, cases=None) -> list[dict]:
         )
     rows = []
     for name, rig, loop in cases:
-        gains = rig_gains(rig).for_loop(loop)  # the rig's default gains, derived once
+        gains = loop_defaults(loop, rig)[0]  # the rig's default gains, derived once
         loop_stability(loop, rig, stop_time=0.1, **gains)  # and its model
         start = time.perf_counter()
         result = loop_stability(loop, rig, stop_time=1.0 if quick else None, **gains)

@@ -16,7 +16,7 @@ from typing import Any
 
 from .gain_sets import BANDWIDTH, LOOP_GAINS, AdaptiveGains, CFCGains, DSCGains
 
-__all__ = ["BANDWIDTH", "LOOP_GAINS", "AdaptiveGains", "CFCGains", "DSCGains", "RigGains", "RigScales", "loop_gains", "remember_gains", "rig_dsc_gains", "rig_gains", "rig_scales"]
+__all__ = ["BANDWIDTH", "LOOP_GAINS", "AdaptiveGains", "CFCGains", "DSCGains", "RigGains", "RigScales", "loop_defaults", "loop_gains", "remember_gains", "rig_dsc_gains", "rig_gains", "rig_scales"]
 
 
 @dataclass(frozen=True)
@@ -78,7 +78,8 @@ LEARNING_SATURATION = 0.05
 #: Faster steps (central, muscle; s) tried when no filters keep the DSC loop at the 5 ms / 1 ms steps, to name one that does.
 FASTER_STEPS = ((2e-3, 1e-3), (1e-3, 1e-3), (1e-3, 5e-4))
 _GAINS: dict[str, RigGains] = {}
-_FILTERS: dict[str, tuple[DSCGains, float, tuple[str, ...]]] = {}
+#: The parts of rigs' gains this process has (:func:`_part`), by rig digest and part.
+_PARTS: dict[tuple[str, str], Any] = {}
 
 
 def remember_gains(rig, gains: RigGains) -> None:
@@ -111,7 +112,8 @@ def rig_scales(rig, trajectory=None) -> RigScales:
 
 
 def rig_gains(rig) -> RigGains:
-    """The default gains of ``rig`` (a rig, name or path), memoised by the rig's digest.
+    """The default gains of ``rig`` (a rig, name or path), each part derived once for every process
+    (:mod:`controllers.gain_cache`: on disk, by the rig's digest and the code's) and memoised here.
 
     The protocol (docs/controllers.md, "Gains for your robot"), against the paper rig's values ``*_p`` and
     scales (:func:`rig_scales`):
@@ -143,34 +145,43 @@ def rig_gains(rig) -> RigGains:
     if rig.digest == paper.digest_of:
         result = paper.gains
     else:
-        scales = rig_scales(rig)
-        if scales.transmission <= 0.0:
-            raise ValueError(f"rig '{rig.name}': no muscle moves any joint along the default trajectory (the muscle Jacobian L is zero); gains cannot be derived")
-        p = paper.gains.scales
-        w, bandwidth_notes = _bandwidth(rig, scales, p)
-        w_cfc, cfc_notes = _cfc_bandwidth(rig, w)
-        cfc, adaptive = CFCGains(P=w_cfc * w_cfc, D=2.0 * w_cfc), AdaptiveGains()
-        bandwidth_notes += cfc_notes
-        adaptive = adaptive.replace(
-            Gamma_JF=adaptive.Gamma_JF * min(1.0, scales.inertia / p.inertia),
-            Gamma_MF=adaptive.Gamma_MF * min(1.0, p.transmission / scales.transmission),
-            Theta_max_JF=adaptive.Theta_max_JF * scales.torque / p.torque,
-            Theta_max_MF=adaptive.Theta_max_MF * scales.force / p.force,
-        )
+        _, bandwidth_notes = _central_bandwidth(rig)
+        cfc, cfc_notes = _cfc_part(rig)
         dsc, share, notes = _dsc_part(rig)
-        learning, learning_notes = _learning_share(rig, dsc, adaptive)
-        adaptive = adaptive.replace(Gamma_JF=adaptive.Gamma_JF * learning, Gamma_MF=adaptive.Gamma_MF * learning)
-        result = RigGains(cfc, dsc, adaptive, share, scales, bandwidth_notes + notes + learning_notes)
+        adaptive, learning_notes = _adaptive_part(rig)
+        result = RigGains(cfc, dsc, adaptive, share, _rig_scales(rig), bandwidth_notes + cfc_notes + notes + learning_notes)
     _GAINS[rig.digest] = result
     return result
+
+
+def loop_defaults(loop: str, rig) -> tuple[dict[str, Any], tuple[str, ...]]:
+    """The default gain objects of ``loop`` on ``rig`` (as :meth:`RigGains.for_loop`) and the protocol's notes on them,
+    deriving only what the loop needs: CFC its bandwidth, DSC its filters, the adaptive DSC its filters and learning rates."""
+    from plant import load_rig
+
+    rig = load_rig(rig)
+    if loop not in LOOP_GAINS:
+        raise ValueError(f"loop must be one of {', '.join(LOOP_GAINS)}, got {loop!r}")
+    if rig.digest in _GAINS or rig.digest == _paper_gains().digest_of:
+        gains = rig_gains(rig)
+        return gains.for_loop(loop), gains.notes
+    _, notes = _central_bandwidth(rig)
+    if loop == "cfc":
+        cfc, cfc_notes = _cfc_part(rig)
+        return {"cfc": cfc}, notes + cfc_notes
+    dsc, _, dsc_notes = _dsc_part(rig)
+    if loop == "dsc":
+        return {"dsc": dsc}, notes + dsc_notes
+    adaptive, learning_notes = _adaptive_part(rig)
+    return {"dsc": dsc, "adaptive": adaptive}, notes + dsc_notes + learning_notes
 
 
 def loop_gains(loop: str, rig, cfc: CFCGains | None = None, dsc: DSCGains | None = None, adaptive: AdaptiveGains | None = None) -> tuple:
     """``(cfc, dsc, adaptive)`` a loop runs with: those given, and the rig's defaults for the ones it needs and lacks
     (derived only then: deriving them runs the rig's loops)."""
     if any({"cfc": cfc, "dsc": dsc, "adaptive": adaptive}[name] is None for name in LOOP_GAINS[loop]):
-        defaults = rig_gains(rig)
-        cfc, dsc, adaptive = cfc or defaults.cfc, dsc or defaults.dsc, adaptive or defaults.adaptive
+        defaults = loop_defaults(loop, rig)[0]
+        cfc, dsc, adaptive = cfc or defaults.get("cfc"), dsc or defaults.get("dsc"), adaptive or defaults.get("adaptive")
     return cfc, dsc, adaptive
 
 
@@ -182,18 +193,87 @@ def rig_dsc_gains(rig) -> DSCGains:
     return _GAINS[rig.digest].dsc if rig.digest in _GAINS else _dsc_part(rig)[0]
 
 
+def _part(rig, part: str, what: str | None, derive, encode, decode):
+    """A part of ``rig``'s gains, once per process (:data:`_PARTS`) and, derived, once for every process
+    (:func:`controllers.gain_cache.cached_part`; ``what`` None: a measurement, not announced)."""
+    from .gain_cache import cached_part
+
+    key = (rig.digest, part)
+    if key not in _PARTS:
+        _PARTS[key] = cached_part(rig, part, what, derive, encode, decode)
+    return _PARTS[key]
+
+
+def _rig_scales(rig) -> RigScales:
+    """:func:`rig_scales` along the rig's default trajectory, kept."""
+    return _part(rig, "scales", None, lambda: rig_scales(rig), dataclasses.asdict, lambda d: RigScales(**d))
+
+
+def _central_bandwidth(rig) -> tuple[float, tuple[str, ...]]:
+    """:func:`_bandwidth` of a rig against the paper rig's scales; ``ValueError`` where no muscle moves a joint."""
+    scales = _rig_scales(rig)
+    if scales.transmission <= 0.0:
+        raise ValueError(f"rig '{rig.name}': no muscle moves any joint along the default trajectory (the muscle Jacobian L is zero); gains cannot be derived")
+    return _bandwidth(rig, scales, _paper_gains().gains.scales)
+
+
+def _notes(data) -> tuple[str, ...]:
+    return tuple(str(n) for n in data)
+
+
+def _cfc_part(rig) -> tuple[CFCGains, tuple[str, ...]]:
+    """CFC's gains at the bandwidth of :func:`_cfc_bandwidth` and its notes (kept)."""
+    w, _ = _central_bandwidth(rig)
+    v, notes = _part(
+        rig,
+        "cfc",
+        "CFC bandwidth (15 s runs at three presets)",
+        lambda: _cfc_bandwidth(rig, w),
+        lambda x: {"bandwidth": x[0], "notes": list(x[1])},
+        lambda d: (float(d["bandwidth"]), _notes(d["notes"])),
+    )
+    return CFCGains(P=v * v, D=2.0 * v), notes
+
+
 def _dsc_part(rig) -> tuple[DSCGains, float, tuple[str, ...]]:
-    """DSC gains with the filters of :func:`_filter_share`, the share and its notes (memoised by digest)."""
-    if rig.digest not in _FILTERS:
-        paper = _paper_gains()
-        if rig.digest == paper.digest_of:
-            _FILTERS[rig.digest] = (DSCGains(), 1.0, ())
-        else:
-            w, _ = _bandwidth(rig, rig_scales(rig), paper.gains.scales)
-            dsc = DSCGains(Lambda1=w, K_d=2.0 * w)
-            share, notes = _filter_share(rig, dsc)
-            _FILTERS[rig.digest] = (dsc.replace(mu1=dsc.mu1 * share, mu2=dsc.mu2 * share), share, notes)
-    return _FILTERS[rig.digest]
+    """DSC gains with the filters of :func:`_filter_share`, the share and its notes (kept)."""
+    paper = _paper_gains()
+    if rig.digest == paper.digest_of:
+        return DSCGains(), 1.0, ()
+
+    def derive() -> tuple[DSCGains, float, tuple[str, ...]]:
+        w, _ = _central_bandwidth(rig)
+        dsc = DSCGains(Lambda1=w, K_d=2.0 * w)
+        share, notes = _filter_share(rig, dsc)
+        return dsc.replace(mu1=dsc.mu1 * share, mu2=dsc.mu2 * share), share, notes
+
+    def encode(x) -> dict[str, Any]:
+        return {"dsc": dataclasses.asdict(x[0]), "share": x[1], "notes": list(x[2])}
+
+    return _part(rig, "dsc", "DSC filters (the check along the default trajectory)", derive, encode, lambda d: (DSCGains(**d["dsc"]), float(d["share"]), _notes(d["notes"])))
+
+
+def _adaptive_part(rig) -> tuple[AdaptiveGains, tuple[str, ...]]:
+    """The adaptive laws' gains: the paper rig's scaled by the rig's scales, the learning rates times the share of
+    :func:`_learning_share` (kept), and its notes."""
+    scales, p = _rig_scales(rig), _paper_gains().gains.scales
+    adaptive = AdaptiveGains()
+    adaptive = adaptive.replace(
+        Gamma_JF=adaptive.Gamma_JF * min(1.0, scales.inertia / p.inertia),
+        Gamma_MF=adaptive.Gamma_MF * min(1.0, p.transmission / scales.transmission),
+        Theta_max_JF=adaptive.Theta_max_JF * scales.torque / p.torque,
+        Theta_max_MF=adaptive.Theta_max_MF * scales.force / p.force,
+    )
+    dsc = _dsc_part(rig)[0]
+    learning, notes = _part(
+        rig,
+        "learning",
+        "adaptive laws' learning rates (15 s runs at two presets)",
+        lambda: _learning_share(rig, dsc, adaptive),
+        lambda x: {"share": x[0], "notes": list(x[1])},
+        lambda d: (float(d["share"]), _notes(d["notes"])),
+    )
+    return adaptive.replace(Gamma_JF=adaptive.Gamma_JF * learning, Gamma_MF=adaptive.Gamma_MF * learning), notes
 
 
 #: The highest central bandwidth (rad/s) the defaults choose: 0.2 per central step of 5 ms.

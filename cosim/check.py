@@ -3,14 +3,14 @@
 Gains are given as the FMUs' parameters are set (``cosim run --set``, ``best_gains.json``):
 ``cfc.P``, ``dsc.Lambda1``, ``adsc.Gamma_JF``, ``muscles.mu1`` (or ``muscle3.mu1``: the
 muscle-level gains are one value for all muscles here). Everything else starts from the rig's
-defaults (:func:`controllers.gains.rig_gains`).
+defaults (:func:`controllers.gains.loop_defaults`: the loop's only).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 
-from controllers.gains import AdaptiveGains, CFCGains, DSCGains, rig_gains
+from controllers.gains import AdaptiveGains, CFCGains, DSCGains, loop_defaults
 from controllers.stability import LoopStability, loop_stability
 
 from .system import Value
@@ -23,8 +23,7 @@ def gains_from_overrides(loop: str, overrides: Mapping[str, Value], rig) -> dict
 
     Raises ``ValueError`` naming an override that is no gain of the loop, or muscle-level values that differ between muscles.
     """
-    defaults = rig_gains(rig)
-    gains = defaults.for_loop(loop)
+    gains = loop_defaults(loop, rig)[0]
     classes = {"cfc": CFCGains, "dsc": DSCGains, "adaptive": AdaptiveGains}
     changes: dict[str, dict[str, float]] = {key: {} for key in gains}
     muscle_values: dict[str, float] = {}

@@ -676,7 +676,7 @@ def _animate(run_dir, out=None, fps: float = 30.0, speed: float = 1.0, rig=None,
 
 def _check(args) -> int:
     """``cosim check LOOP --rig R [--friction F] [--trajectory CSV] [--gains FILE] [--set C.P=V ...]``: exit 0 when the loop keeps its trajectory (stable or marginal), 1 when lost, 2 bad input."""
-    from controllers.gains import rig_gains
+    from controllers.gains import loop_defaults
     from controllers.trajectory import load_trajectory
     from plant import load_rig
 
@@ -691,7 +691,7 @@ def _check(args) -> int:
         print(f"error: {error}", file=sys.stderr)
         return 2
     print(f"{args.loop} on {Path(str(args.rig)).name} at {args.friction} friction: " + ", ".join(f"{g}" for g in gains.values()))
-    for note in rig_gains(rig).notes:
+    for note in loop_defaults(args.loop, rig)[1]:
         print(f"note: {note}")
     print(result.report())
     return 0 if result.kept else 1

@@ -26,7 +26,7 @@ __all__ = ["RIGS", "gains_study", "run_case"]
 
 def run_case(rig: str, loop: str, friction: str, which: str) -> dict:
     """One 15 s direct run (``which``: ``"paper"`` gains or ``"derived"``), or the check of the derived gains (``"check"``)."""
-    from controllers.gains import AdaptiveGains, CFCGains, DSCGains, rig_gains
+    from controllers.gains import AdaptiveGains, CFCGains, DSCGains, loop_defaults
     from controllers.stability import loop_stability
     from plant import load_rig
 
@@ -35,10 +35,10 @@ def run_case(rig: str, loop: str, friction: str, which: str) -> dict:
     model = load_rig(rig)
     row = {"rig": model.name, "loop": loop, "friction": friction, "which": which}
     if which == "check":
-        result = loop_stability(loop, model, friction, **rig_gains(model).for_loop(loop))
+        result = loop_stability(loop, model, friction, **loop_defaults(loop, model)[0])
         return {**row, "kept": result.kept, "stable": result.stable, "lost_at": result.lost_at, "amplification": result.amplification, "radius": result.worst.radius, "verdict": result.reason()}
     paper: dict[str, dict[str, Any]] = {"cfc": {"cfc": CFCGains()}, "dsc": {"dsc": DSCGains()}, "adsc": {"dsc": DSCGains(), "adaptive": AdaptiveGains()}}
-    gains = rig_gains(model).for_loop(loop) if which == "derived" else paper[loop]
+    gains = loop_defaults(loop, model)[0] if which == "derived" else paper[loop]
     metrics = run_direct(loop, friction, 15.0, rig=model, **gains).metrics()
     return {**row, **{k: metrics[k] for k in ("mean_error", "max_error", "diverged", "diverged_at", "saturated_fraction", "max_effort")}}
 

@@ -309,12 +309,12 @@ def evaluate_all(requests: Sequence[tuple[str, str, dict, Sequence[int]]], stop_
 
 
 def default_trial(loop: str, rig="paper") -> dict:
-    """The rig's default gains (:func:`controllers.gains.rig_gains`) as a first trial, clipped into the space."""
-    from controllers.gains import rig_gains
+    """The rig's default gains (:func:`controllers.gains.loop_defaults`) as a first trial, clipped into the space."""
+    from controllers.gains import loop_defaults
 
-    gains = rig_gains(rig)
-    central = gains.cfc if loop == "cfc" else gains.dsc
-    extra = gains.adaptive if loop == "adsc" else None
+    gains = loop_defaults(loop, rig)[0]
+    central = gains["cfc"] if loop == "cfc" else gains["dsc"]
+    extra = gains.get("adaptive")
     out = {}
     for name, (lo, hi) in SPACES[loop].items():
         gain = name.partition(".")[2]
