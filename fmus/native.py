@@ -393,6 +393,21 @@ def _networks_initializer() -> str:
     return "{" + ", ".join("{" + ", ".join(_c_double(float(x)) for x in row) + "}" for row in rows) + "}"
 
 
+def _mujoco_licences() -> list[Path]:
+    """MuJoCo's licence files, as its installed distribution carries them (``mujoco-core``'s, else ``mujoco``'s)."""
+    from importlib.metadata import PackageNotFoundError, distribution
+
+    for name in ("mujoco-core", "mujoco"):
+        try:
+            files = distribution(name).files or []
+        except PackageNotFoundError:
+            continue
+        found = [Path(str(f.locate())) for f in files if Path(str(f)).name.upper().startswith("LICENSE")]
+        if found:
+            return sorted(found)
+    raise ImportError("no licence file found in the installed MuJoCo's distribution: a native FMU that carries MuJoCo carries its licence")
+
+
 def _fmi_headers(fmi_version: int) -> list[Path]:
     """The FMI headers of ``fmi_version`` (FMPy's copies)."""
     import fmpy
@@ -640,6 +655,10 @@ def _build_one(name: str, out: Path, rig, python_fmus: Path | None, trajectory, 
             (sources / "mujoco").mkdir()
             for header in (mujoco_include() / "mujoco").glob("*.h"):
                 shutil.copy2(header, sources / "mujoco" / header.name)
+            licences = fmu / "documentation" / "licenses" / "mujoco"  # the library it redistributes, under Apache-2.0
+            licences.mkdir(parents=True)
+            for licence in _mujoco_licences():
+                shutil.copy2(licence, licences / licence.name)
             resources = fmu / "resources" / RIG_FILE
             write_rig(resources, rig)
             mujoco.mj_saveModel(rig.model, str(resources / "model.mjb"), None)

@@ -58,6 +58,7 @@ def test_every_native_fmu_carries_a_binary_for_each_platform_and_mujoco_beside_i
             assert bool(mujoco) == (name in WITH_MUJOCO), f"{name} on {p.name}: {sorted(mujoco)}"
             assert f"{p.name}: " in build
         assert {n.split("/")[1] for n in names if n.startswith("binaries/")} == {p.folder(version) for p in platforms}
+        assert ("documentation/licenses/mujoco/LICENSE" in names) == (name in WITH_MUJOCO), f"{name} redistributes MuJoCo without its licence"
         assert validate_fmu(str(fmu)) == [], name
         assert set(supported_platforms(str(fmu))) >= {"linux64", "win64", "darwin64"}
         if version == 3:
