@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import os
 import shutil
@@ -88,15 +89,36 @@ def project_fmu_dir(progress=None, rig="paper", trajectory=None, native: bool = 
 
 
 def _publish(target: Path, fill) -> None:
-    """Make ``target`` by ``fill``-ing a staging folder beside it and renaming it into place (another process may win)."""
+    """Make ``target`` by ``fill``-ing a staging folder beside it and renaming it into place. Processes that want
+    the same ``target`` at once build it once: the others wait for it (a lock file beside it, where the system
+    has ``fcntl``) and take it as built."""
     target.parent.mkdir(parents=True, exist_ok=True)
-    staging = Path(tempfile.mkdtemp(prefix=".fmus-", dir=target.parent))
-    try:
-        fill(staging)
+    with _locked(target.with_name(f".{target.name}.lock")):
+        if target.exists():  # another process built it while this one waited
+            return
+        staging = Path(tempfile.mkdtemp(prefix=".fmus-", dir=target.parent))
         try:
-            os.replace(staging, target)
-        except OSError:  # another process built them first
-            shutil.rmtree(staging, ignore_errors=True)
-    finally:
-        if staging.exists():
-            shutil.rmtree(staging, ignore_errors=True)
+            fill(staging)
+            try:
+                os.replace(staging, target)
+            except OSError:  # another process built them first
+                shutil.rmtree(staging, ignore_errors=True)
+        finally:
+            if staging.exists():
+                shutil.rmtree(staging, ignore_errors=True)
+
+
+@contextlib.contextmanager
+def _locked(path: Path):
+    """An exclusive lock on the file ``path`` while the block runs (none where the system has no ``fcntl``)."""
+    try:
+        import fcntl
+    except ImportError:  # Windows: builds of the same target may run twice, and one of them is kept
+        yield
+        return
+    with open(path, "a") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
