@@ -34,6 +34,7 @@ __all__ = [
     "cflags",
     "compile_shared",
     "compiler",
+    "compiler_environment",
     "host_platform",
     "mujoco_include",
     "mujoco_library",
@@ -182,6 +183,14 @@ def compiler_identity(platform: Platform | None = None) -> str:
     return " ".join([f"zig {version('ziglang')}", *command[4:]])
 
 
+def compiler_environment(command: Sequence[str]) -> dict[str, str] | None:
+    """The environment to run the compiler ``command`` in: for zig cc, this one with zig's cache where every
+    build of this project keeps what zig builds once per target (its C library); None (this one) otherwise."""
+    if command[0] != sys.executable:
+        return None
+    return {**os.environ, "ZIG_GLOBAL_CACHE_DIR": os.environ.get("ZIG_GLOBAL_CACHE_DIR", str(cache_root() / "zig"))}
+
+
 def _link(platform: Platform | None, libraries: Sequence[Path], rpath: str, target: Path) -> list[str]:
     """The link arguments of a shared library for ``platform`` (None: this machine with its own compiler)."""
     system = platform.system if platform is not None else {"win32": "windows"}.get(sys.platform, sys.platform)
@@ -216,10 +225,7 @@ def compile_shared(sources: list[Path], target: Path, include: list[Path], libra
     with tempfile.TemporaryDirectory(prefix="msk-cc-") as tmp:
         built = Path(tmp) / target.name
         full = [*command, *flags, "-shared", *(f"-I{d}" for d in include), *map(str, sources), *extra, "-o", str(built), *_link(platform, libraries, rpath, target)]
-        environment = None
-        if command[0] == sys.executable:  # zig keeps what it builds once (the C library of each target) in its cache
-            environment = {**os.environ, "ZIG_GLOBAL_CACHE_DIR": os.environ.get("ZIG_GLOBAL_CACHE_DIR", str(cache_root() / "zig"))}
-        done = subprocess.run(full, check=False, capture_output=True, text=True, env=environment)
+        done = subprocess.run(full, check=False, capture_output=True, text=True, env=compiler_environment(command))
         if done.returncode != 0:
             lines = done.stderr.strip().splitlines() or ["(no message)"]
             first = next((line for line in lines if "error" in line), lines[0])

@@ -11,19 +11,43 @@ from pathlib import Path
 
 import numpy as np
 
-from tests.fmus.host.plan import run_capturing_the_master, write_plan
-from tests.fmus.host.toolchain import from_host_path, host_command, host_environment, host_path
+from tests.fmus.host.plan import LOOP_HOST, run_capturing_the_master, write_plan
+from tests.fmus.host.toolchain import build_host, from_host_path, host_command, host_environment, host_path
 
-__all__ = ["drive_rows", "run_loop", "step_fmu"]
+__all__ = ["FMI_HOST", "assert_loop_alike", "build_hosts", "drive", "drive_rows", "run_loop", "step_fmu"]
+
+#: The tests' one-FMU host.
+FMI_HOST = Path(__file__).parent / "host" / "fmi_host.c"
+
+
+def drive(name: str, md, k: int) -> dict[str, float]:
+    """The inputs at step k: every input around its start value, each its own sinusoid (the Plant: voltages of 0.5 to 2 V)."""
+    inputs = [v for v in md.modelVariables if v.causality == "input"]
+    amplitude = 1.5 if name == "Plant" else 0.05
+    return {v.name: float(v.start) + amplitude * math.sin(2e-2 * k * (1 + j % 5) + j) for j, v in enumerate(inputs)}
 
 
 def drive_rows(name: str, md, steps: int) -> tuple[list, np.ndarray]:
-    """The FMU's inputs and, per step, their values: each its own sinusoid about its start value (the
-    Plant's voltages 0.5 to 2 V about their start, the others 0.05 about theirs)."""
+    """The FMU's inputs and, per step, their values of :func:`drive`."""
     inputs = [v for v in md.modelVariables if v.causality == "input"]
-    amplitude = 1.5 if name == "Plant" else 0.05
-    rows = [[float(v.start) + amplitude * math.sin(2e-2 * k * (1 + j % 5) + j) for j, v in enumerate(inputs)] for k in range(steps)]
-    return inputs, np.array(rows).reshape(steps, len(inputs))
+    return inputs, np.array([list(drive(name, md, k).values()) for k in range(steps)]).reshape(steps, len(inputs))
+
+
+def build_hosts(folder: Path, target: str) -> dict[str | None, Path]:
+    """fmi_host for this machine (key None) and for ``target``, and loop_host for ``target`` (key ``"loop"``), built in ``folder``."""
+    return {None: build_host(FMI_HOST, folder / "here"), target: build_host(FMI_HOST, folder, target), "loop": build_host(LOOP_HOST, folder, target)}
+
+
+def assert_loop_alike(ours, rows: np.ndarray, recorded: list[str], pose_bound: float, series_bound: float) -> None:
+    """The host's rows equal this master's result ``ours``: the same times, the poses and rates (``plant.alpha``,
+    ``plant.omega``) within ``pose_bound``, every other recorded series within ``series_bound`` of 1 + its largest
+    magnitude; and the run kept its trajectory."""
+    np.testing.assert_array_equal(rows[:, 0], ours.time)
+    for k, name in enumerate(recorded, start=1):
+        series = ours.series[name]
+        bound = pose_bound if name.startswith(("plant.alpha[", "plant.omega[")) else series_bound * (1.0 + np.max(np.abs(series)))
+        np.testing.assert_allclose(rows[:, k], series, rtol=0, atol=bound, err_msg=name)
+    assert not ours.metrics["diverged"] and ours.metrics["mean_error"] < 0.05
 
 
 def _run(command: list[str], target: str | None, cwd: Path, timeout: float) -> subprocess.CompletedProcess:

@@ -20,6 +20,7 @@ from fmpy.validation import validate_fmu
 from cosim.cli import main
 from cosim.fmucache import project_fmu_dir
 from fmus.native import NATIVE_FMUS, TIME
+from tests.fmus.cross import drive
 
 HOST_SOURCE = Path(__file__).parent / "host" / "fmi_host.c"
 TYPES = {"Real": "Float64", "Integer": "Int32"}
@@ -116,13 +117,6 @@ def test_fmpy_simulates_each_fmi3_native_fmu_alone_like_its_fmi2_build(fmi3_dirs
         np.testing.assert_array_equal(fmi3[column], fmi2[column], err_msg=column)
 
 
-def _drive(name: str, md, k: int) -> dict[str, float]:
-    """The inputs at step k: every input around its start value, each its own sinusoid (the Plant: voltages of 0.5 to 2 V)."""
-    inputs = [v for v in md.modelVariables if v.causality == "input"]
-    amplitude = 1.5 if name == "Plant" else 0.05
-    return {v.name: float(v.start) + amplitude * math.sin(2e-2 * k * (1 + j % 5) + j) for j, v in enumerate(inputs)}
-
-
 PARAMETERS = {"Plant": {"noise_force": 0.1, "noise_omega": 0.01}, "DSC": {"Lambda1": 20.0}, "DSCMuscles": {"mu1": 0.02}}
 
 
@@ -140,7 +134,7 @@ def test_an_fmi3_native_fmu_steps_bit_for_bit_like_its_fmi2_build(fmi3_dirs, fmi
     three.slave.exitInitializationMode()
     rows2, rows3 = [], []
     for k in range(400):
-        inputs = _drive(name, two.md, k)
+        inputs = drive(name, two.md, k)
         two.set(inputs)
         three.slave.setFloat64([three.vr[n] for n in inputs], list(inputs.values()))
         two.slave.doStep(k * 1e-3, 1e-3)
@@ -273,7 +267,7 @@ def test_the_c_hosts_fmi3_variant_runs_each_native_fmu_like_fmpy_with_no_python(
     step, steps = float(md.defaultExperiment.stepSize), 300
     inputs = [v for v in md.modelVariables if v.causality == "input"]
     outputs = [v for v in md.modelVariables if v.causality == "output" and v.type == "Float64"] + [v for v in md.modelVariables if v.name == TIME]
-    rows = np.array([list(_drive(name, md, k).values()) for k in range(steps)]).reshape(steps, len(inputs))
+    rows = np.array([list(drive(name, md, k).values()) for k in range(steps)]).reshape(steps, len(inputs))
     (tmp_path / "in.csv").write_text("\n".join(",".join(repr(float(x)) for x in row) for row in rows) + "\n")
     folder = tmp_path / name
     with zipfile.ZipFile(fmu) as archive:

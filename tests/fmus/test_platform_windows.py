@@ -18,12 +18,10 @@ import pytest
 
 from cosim.fmucache import project_fmu_dir
 from fmus.native import NATIVE_FMUS
-from tests.fmus.cross import run_loop, step_fmu
-from tests.fmus.host.plan import LOOP_HOST
-from tests.fmus.host.toolchain import build_host, missing_runner
+from tests.fmus.cross import assert_loop_alike, build_hosts, run_loop, step_fmu
+from tests.fmus.host.toolchain import missing_runner
 
 TARGET = "x86_64-windows"
-HOST = Path(__file__).parent / "host" / "fmi_host.c"
 pytestmark = pytest.mark.skipif(missing_runner(TARGET) is not None, reason=f"Windows binaries run here under wine: {missing_runner(TARGET)}")
 
 #: The bounds: each FMU's outputs relative to max(1, |value|); the loops' poses and rates (rad, rad/s);
@@ -33,10 +31,7 @@ STEP_BOUND, POSE_BOUND, SERIES_BOUND = 1e-12, 1e-8, 1e-6
 
 @pytest.fixture(scope="module")
 def hosts(tmp_path_factory) -> dict[str | None, Path]:
-    """fmi_host for this machine and for Windows, and loop_host for Windows."""
-    folder = tmp_path_factory.mktemp("hosts")
-    (folder / "here").mkdir()
-    return {None: build_host(HOST, folder / "here"), TARGET: build_host(HOST, folder, TARGET), "loop": build_host(LOOP_HOST, folder, TARGET)}
+    return build_hosts(tmp_path_factory.mktemp("hosts"), TARGET)
 
 
 @pytest.fixture(scope="module")
@@ -65,11 +60,6 @@ def test_the_15_s_loops_of_all_native_fmus_run_from_their_windows_binaries_under
     friction = ("high" if loop == "adsc" else "low") if rig == "paper" else None
     fmus = project_fmu_dir(rig=rig, native=True, platforms=f"x86_64-linux,{TARGET}")
     ours, rows, recorded, mapped = run_loop(hosts["loop"], tmp_path, TARGET, loop=loop, friction=friction, stop_time=15.0, fmu_dir=fmus, layout="bank", rig=rig)
-    np.testing.assert_array_equal(rows[:, 0], ours.time)
-    for k, name in enumerate(recorded, start=1):
-        series = ours.series[name]
-        bound = POSE_BOUND if name.startswith(("plant.alpha[", "plant.omega[")) else SERIES_BOUND * (1.0 + np.max(np.abs(series)))
-        np.testing.assert_allclose(rows[:, k], series, rtol=0, atol=bound, err_msg=name)
+    assert_loop_alike(ours, rows, recorded, POSE_BOUND, SERIES_BOUND)
     assert sum(m.suffix.lower() == ".dll" and m.parent.name == "win64" for m in mapped) >= 5  # the four FMUs' DLLs and MuJoCo's
     assert not [m for m in mapped if "python" in m.name.lower()]
-    assert not ours.metrics["diverged"] and ours.metrics["mean_error"] < 0.05

@@ -12,13 +12,14 @@ import importlib.util
 import os
 import shutil
 import subprocess
-import sys
 from pathlib import Path, PurePosixPath
+
+from plant.toolchain import PLATFORMS, compiler, compiler_environment
 
 __all__ = ["TARGETS", "build_host", "from_host_path", "host_command", "host_environment", "host_path", "missing_runner"]
 
-#: The cross targets, as FMI 3.0 names their platforms, and zig's target for each (glibc 2.28: Debian 10 and later).
-TARGETS = {"x86_64-windows": "x86_64-windows-gnu", "aarch64-linux": "aarch64-linux-gnu.2.28"}
+#: The cross targets, as FMI 3.0 names their platforms (:data:`plant.toolchain.PLATFORMS`: zig's target for each).
+TARGETS = {name: PLATFORMS[name].target for name in ("x86_64-windows", "aarch64-linux")}
 
 #: Where Debian's arm64 C library lives (package libc6-arm64-cross), qemu-aarch64's -L.
 AARCH64_SYSROOT = Path("/usr/aarch64-linux-gnu")
@@ -42,8 +43,8 @@ def build_host(source: Path, folder: Path, target: str | None = None) -> Path:
         command = ["cc", *flags, "-ldl"]
     else:
         libraries = ["-lpsapi"] if target == "x86_64-windows" else ["-ldl"]  # glibc 2.28 still keeps dlopen in libdl
-        command = [sys.executable, "-m", "ziglang", "cc", "-target", TARGETS[target], *flags, *libraries]
-    subprocess.run(command, check=True)
+        command = [*compiler(PLATFORMS[target]), *flags, *libraries]
+    subprocess.run(command, check=True, env=compiler_environment(command))  # zig's cache: the FMUs' builds' own
     return exe
 
 
