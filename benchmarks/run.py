@@ -345,9 +345,9 @@ def _steps(rig, state: tuple, number: int, repeats: int) -> dict:
 
 
 def published(number: int, repeats: int) -> tuple[dict, list[dict], list[dict]]:
-    """On MyoSuite's arm, shoulder and elbow, imported (tests/myoarm.py; 37 muscles, 4 independent joints): the
+    """On MyoSuite's arm, shoulder and elbow, imported (tests/myosuite.py; 37 muscles, 4 independent joints): the
     plant and central steps, ``cosim check dsc``, and the bank loops (Python and native FMUs, 2 s, once)."""
-    from tests.myoarm import shoulder_part
+    from tests.myosuite import shoulder_part
 
     with tempfile.TemporaryDirectory(prefix="bench-myoarm-") as folder:
         part = str(shoulder_part(Path(folder))[1])

@@ -51,7 +51,8 @@ def _outline(kind: int, size: np.ndarray, aabb: np.ndarray) -> np.ndarray | None
 
 
 def pose_geometry(skeleton, pose) -> dict:
-    """A rig's geometry at ``pose`` (world frame, m), from its :class:`~plant.mjskeleton.MuJoCoSkeleton`.
+    """A rig's geometry at ``pose`` (world frame, m): its scene (every body, geom and site of its file) as its
+    :class:`~plant.mjskeleton.MuJoCoSkeleton` places it (:meth:`~plant.mjskeleton.MuJoCoSkeleton.drawn`).
 
     Returns
     -------
@@ -65,8 +66,8 @@ def pose_geometry(skeleton, pose) -> dict:
     """
     import mujoco
 
-    model = skeleton.model
-    data = skeleton.posed(pose)
+    model = skeleton.rig.scene
+    data = skeleton.drawn(pose)
     segments, outlines = [], []
     for b in range(1, model.nbody):
         parent = int(model.body_parentid[b])

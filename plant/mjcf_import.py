@@ -474,7 +474,7 @@ def _load_written(path: Path, edited, source: Path):
         rig = load_rig(path, check_home=False)
     except RigFileError as error:
         raise _refuse(source, f"the translated rig does not load: {str(error).split(': ', 1)[-1]}") from None
-    model = rig.model
+    model = rig.scene
     for name in ("jnt_range", "jnt_axis", "qpos0", "body_pos", "body_quat", "body_mass", "body_inertia", "dof_armature", "site_pos", "geom_size"):
         if not np.allclose(getattr(model, name), getattr(edited, name), rtol=1e-5, atol=1e-9):  # the writer keeps 6 digits
             raise _refuse(source, f"MuJoCo's writer changed {name} of the translated model; please report this file")

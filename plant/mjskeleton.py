@@ -12,7 +12,7 @@ the ``C = -S(H omega)`` of docs/model.md section 1.
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -75,6 +75,7 @@ class MuJoCoSkeleton:
         self._pose, self._rates = np.zeros(rig.nq), np.zeros(rig.nv)
         self._out = SkeletonTerms(np.zeros((nv, nv)), np.zeros((nv, nv, nv)), np.zeros(nv), np.zeros(m), np.zeros((m, nv)))
         self._scratch = (np.zeros(rig.nq), np.zeros((nv, nv)))
+        self._scene: Any = None  # the scene's MjData, made when first drawn
         self._pose_pointer = self._pose.ctypes.data
         self._pointers = tuple(a.ctypes.data for a in (*self._out, *self._scratch))
 
@@ -106,6 +107,17 @@ class MuJoCoSkeleton:
         computed, coupled joints placed from their sources. Valid until the next call."""
         self._forward(pose, q_dot)
         return self.data
+
+    def drawn(self, pose):
+        """The rig's scene (:attr:`~plant.rig.Rig.scene`: every body, geom and site of its file) as an
+        ``MjData`` at ``pose``: frames and tendon paths computed. Valid until the next call."""
+        if self._scene is None:
+            self._scene = self._mujoco.MjData(self.rig.scene)
+        scene, d = self.rig.scene, self._scene
+        d.qpos[:] = self.posed(pose).qpos
+        self._mujoco.mj_kinematics(scene, d)
+        self._mujoco.mj_tendon(scene, d)
+        return d
 
     def _reduced(self, A: np.ndarray) -> np.ndarray:
         """``A J`` (the last axis over MuJoCo's dofs to the rig's) with ``J = dq_MuJoCo/dq`` at the pose set."""

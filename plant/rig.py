@@ -53,6 +53,7 @@ import numpy as np
 
 from .names import name_unnamed
 from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, RK4_STABILITY_LIMIT, MotorDrive, MuscleParameters, RigParameters, check_range, check_tendon_friction, parallel_axis
+from .physics import cached_physics_model, physics_model
 
 __all__ = ["RIGS", "Coupling", "Joint", "Rig", "RigFileError", "load_rig", "stable_substeps"]
 
@@ -121,7 +122,7 @@ class Rig:
     """A validated musculoskeletal rig: the MuJoCo model, its muscles, joints and parameters.
 
     Build one with :func:`load_rig`. It is immutable: :meth:`replace` and :meth:`with_friction`
-    return new rigs that share the (never modified) MuJoCo model. Everything that simulates or
+    return new rigs that share the (never modified) MuJoCo models. Everything that simulates or
     controls the rig (the plant, the controllers' models, the trajectory) builds its own
     ``MjData`` from :attr:`model`.
 
@@ -132,6 +133,11 @@ class Rig:
     path : Path or None
         The file it was read from.
     model : mujoco.MjModel
+        The physics model (:func:`plant.physics.physics_model`): the file's joints, tendons and what
+        their paths use, with static bodies fused into their parents. Body and site ids, and a site's
+        frame, are this model's.
+    scene : mujoco.MjModel
+        The file's model with every body, geom and site, for drawing (same joints and ``qpos``).
     joints : tuple of Joint
         The independent joints in MuJoCo's order (the order of ``qpos`` and ``qvel`` without couplings).
     couplings : tuple of Coupling
@@ -166,17 +172,15 @@ class Rig:
         tendon_friction: str = "loss",
         l_dot_eps: float = 0.005,
         assets: Mapping[str, bytes] | None = None,
+        scene=None,
     ) -> None:
         self.model = model
+        self.scene = model if scene is None else scene
         self.name = name
         self.path = path
         self.text = text
         self.assets = dict(sorted((assets or {}).items()))
-        digest = hashlib.sha256(text.encode())
-        for relative, data in self.assets.items():
-            digest.update(relative.encode())
-            digest.update(data)
-        self.digest = digest.hexdigest()
+        self.digest = self.file_digest(text, self.assets)
         self.joints, self.couplings = _layout(model)
         self.muscle_names = tuple(model.tendon(i).name for i in range(model.ntendon))
         self.muscle = {k: _frozen(muscle[k]) for k in MUSCLE_FIELDS}
@@ -184,6 +188,15 @@ class Rig:
         self.home = _frozen(home)
         self.tendon_friction = check_tendon_friction(tendon_friction)
         self.l_dot_eps = check_range("l_dot_eps", l_dot_eps, RigParameters.field_info()["l_dot_eps"]["range"], "m/s")
+
+    @staticmethod
+    def file_digest(text: str, assets: Mapping[str, bytes] | None = None) -> str:
+        """SHA-256 of a rig file's text and its assets (by their relative paths): :attr:`digest`."""
+        digest = hashlib.sha256(text.encode())
+        for relative, data in sorted((assets or {}).items()):
+            digest.update(relative.encode())
+            digest.update(data)
+        return digest.hexdigest()
 
     def __deepcopy__(self, memo) -> Rig:
         return self  # immutable, and its MuJoCo model is never modified
@@ -320,6 +333,7 @@ class Rig:
             tendon_friction=self.tendon_friction,
             l_dot_eps=self.l_dot_eps,
             assets=self.assets,
+            scene=self.scene,
         )
 
     def muscle_parameters(self, i: int) -> MuscleParameters:
@@ -347,7 +361,7 @@ class Rig:
                 friction[name] = _broadcast(name, value, self.nv, self.dof_names, "degree of freedom")
             else:
                 raise ValueError(f"unknown rig parameter {name!r}; known: {sorted(MUSCLE_FIELDS + JOINT_FRICTION_FIELDS + tuple(tendon))}")
-        return Rig(self.model, name=self.name, path=self.path, text=self.text, muscle=muscle, joint_friction=friction, home=self.home, assets=self.assets, **tendon)
+        return Rig(self.model, name=self.name, path=self.path, text=self.text, muscle=muscle, joint_friction=friction, home=self.home, assets=self.assets, scene=self.scene, **tendon)
 
     def with_friction(self, friction: str | None) -> Rig:
         """The rig at a friction preset (``"low"`` or ``"high"``: ``tau_s``, ``tau_c`` for every dof and ``mu_c`` for every muscle); ``None`` or ``"file"`` keeps the file's values."""
@@ -365,10 +379,14 @@ class Rig:
         from .mjcf import paper_mjcf
 
         text = paper_mjcf(params)
-        model = mujoco.MjModel.from_xml_string(text)
+        scene = mujoco.MjModel.from_xml_string(text)
+        model = physics_model(mujoco.MjSpec.from_string(text), scene)
         muscle = {k: np.full(params.n_muscles, float(getattr(params, k))) for k in MUSCLE_FIELDS}
         friction = {k: np.full(model.nv, float(getattr(params, k))) for k in JOINT_FRICTION_FIELDS}
-        return cls(model, name="paper", path=None, text=text, muscle=muscle, joint_friction=friction, home=np.array(model.qpos0), tendon_friction=params.tendon_friction, l_dot_eps=params.l_dot_eps)
+        return cls(
+            model, name="paper", path=None, text=text, muscle=muscle, joint_friction=friction, home=np.array(model.qpos0),
+            tendon_friction=params.tendon_friction, l_dot_eps=params.l_dot_eps, scene=scene,
+        )  # fmt: skip
 
     # -- the RK4 stability bound (docs/model.md section 1, generalised) ------------------------------------
 
@@ -668,23 +686,23 @@ def load_rig(rig: str | Path | Rig, check_home: bool = True) -> Rig:
     text = path.read_text()
     assets = _asset_files(path, source)
     try:  # the text and its assets alone: what an FMU carries
-        model = mujoco.MjModel.from_xml_string(text, assets=assets)
-        if _has_unnamed(model):  # every element the rig addresses gets a name MuJoCo knows (plant.names)
-            spec = mujoco.MjSpec.from_string(text, assets=assets)
-            name_unnamed(spec)
-            model = spec.compile()
+        spec = mujoco.MjSpec.from_string(text, assets=assets)
+        name_unnamed(spec)  # every element the rig addresses gets a name MuJoCo knows (plant.names)
+        scene = spec.compile()
     except ValueError as error:
         if "include" in str(error).lower():
             raise _refuse(source, "includes other files (<include>); a rig is one MJCF file", hint=True) from None
         raise _refuse(source, f"not a valid MJCF model: {_first_line(error)}") from None
-    joints, _ = _validate_model(model, source)
+    _validate_model(scene, source)
+    model = cached_physics_model(spec, scene, Rig.file_digest(text, assets))
+    joints, _ = _layout(model, source)
     muscle_names = tuple(model.tendon(i).name for i in range(model.ntendon))
     muscle, friction, tendon = _overrides(model, source, muscle_names, joints)
     key = next((k for k in range(model.nkey) if model.key(k).name == "home"), None)
     home = np.array(model.key_qpos[key]) if key is not None else np.array(model.qpos0)
     home = _independent(joints, home)
     name = _model_name(model)
-    loaded = Rig(model, name=path.stem if name in ("", "MuJoCo Model") else name, path=path, text=text, muscle=muscle, joint_friction=friction, home=home, assets=assets, **tendon)
+    loaded = Rig(model, name=path.stem if name in ("", "MuJoCo Model") else name, path=path, text=text, muscle=muscle, joint_friction=friction, home=home, assets=assets, scene=scene, **tendon)
     if check_home:
         from .statics import check_pose_holdable
 
@@ -693,13 +711,6 @@ def load_rig(rig: str | Path | Rig, check_home: bool = True) -> Rig:
         except ValueError as error:
             raise _refuse(source, f"home pose: {error}") from None
     return loaded
-
-
-def _has_unnamed(model) -> bool:
-    """Whether a body (but the world), joint, site or tendon of the model has no name."""
-    return any(not model.body(b).name for b in range(1, model.nbody)) or any(
-        not getattr(model, kind)(k).name for kind, n in (("joint", model.njnt), ("site", model.nsite), ("tendon", model.ntendon)) for k in range(n)
-    )
 
 
 def _model_name(model) -> str:

@@ -2,7 +2,7 @@
 part, the clavicle, scapula and humerus rotations following the shoulder's elevation and plane.
 
 The vendored files are the published ones (tests/data/README.md); their meshes are not vendored, so
-the tests drop the visuals with MjSpec first (tests/myoarm.py): the skeleton and the muscles stay as
+the tests drop the visuals with MjSpec first (tests/myosuite.py): the skeleton and the muscles stay as
 published.
 """
 
@@ -13,7 +13,7 @@ import pytest
 from cosim.direct import run_direct
 from plant import load_rig
 from plant.mjskeleton import MuJoCoSkeleton
-from tests.myoarm import KEPT, shoulder_part
+from tests.myosuite import KEPT, shoulder_part
 
 
 @pytest.fixture(scope="module")

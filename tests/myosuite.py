@@ -1,6 +1,8 @@
-"""MyoSuite's arm as vendored in tests/data (its meshes are not): a mesh-free copy, and its shoulder-elbow part.
+"""MyoSuite's arm and hand as vendored in tests/data (their meshes are not): mesh-free copies, the arm's
+shoulder-elbow part and the hand's index finger.
 
-Used by the tests (tests/cosim/test_myoarm.py) and the benchmarks (a published part of 37 muscles).
+Used by the tests (tests/cosim/test_myoarm.py, tests/plant/test_physics_model.py) and the benchmarks
+(published parts of 37 and 7 muscles).
 """
 
 from __future__ import annotations
@@ -8,20 +10,24 @@ from __future__ import annotations
 from pathlib import Path
 
 ARM = Path(__file__).resolve().parent / "data" / "myosuite" / "arm" / "myoarm.xml"
+HAND = Path(__file__).resolve().parent / "data" / "myosuite" / "hand" / "myohand.xml"
 #: The part: the shoulder's plane and elevation, its rotation and the elbow; 11 joints follow the first two.
 KEPT = ["elv_angle", "shoulder_elv", "shoulder_rot", "elbow_flexion"]
 #: Where the kept joints start (deg): the arm hangs at 0, the elevation's lower bound.
 START = {"shoulder_elv": 30.0, "elbow_flexion": 30.0}
+#: The hand's index finger: its knuckle's flexion and abduction and the two finger joints (7 muscles cross them).
+INDEX = ["mcp2_flexion", "mcp2_abduction", "pm2_flexion", "md2_flexion"]
 
 
-def without_meshes(folder: Path) -> Path:
-    """The arm with its mesh geoms, meshes, textures and materials dropped (MjSpec): visuals only, every
-    body carries its own <inertial>; the skeleton and the muscles stay as published."""
+def without_meshes(folder: Path, source: Path = ARM) -> Path:
+    """A model (default the arm) with its mesh geoms, meshes, textures and materials dropped (MjSpec): visuals
+    only where every moving body carries its own <inertial> (the arm's and the hand's do); the skeleton and
+    the muscles stay as published. Written as ``folder/<source's name>``."""
     import mujoco
 
     from plant.mjcf_import import _defaults
 
-    spec = mujoco.MjSpec.from_file(str(ARM))
+    spec = mujoco.MjSpec.from_file(str(source))
     for default in _defaults(spec):
         default.geom.material = default.site.material = default.tendon.material = ""
     for geom in list(spec.geoms):
@@ -33,7 +39,7 @@ def without_meshes(folder: Path) -> Path:
         element.material = ""
     for element in [*spec.meshes, *spec.textures, *spec.materials]:
         spec.delete(element)
-    path = Path(folder) / "myoarm.xml"
+    path = Path(folder) / source.name
     path.write_text(spec.to_xml())
     return path
 
@@ -45,3 +51,12 @@ def shoulder_part(folder: Path):
     source = without_meshes(folder)
     report = import_rig(source, Path(folder) / "shoulder.xml", joints=KEPT, pose=START)
     return source, Path(folder) / "shoulder.xml", report
+
+
+def index_part(folder: Path):
+    """Import the hand's index-finger part into ``folder``: the mesh-free source, the rig file and the import's report."""
+    from cosim.rig_import import import_rig
+
+    source = without_meshes(folder, HAND)
+    report = import_rig(source, Path(folder) / "index.xml", joints=INDEX)
+    return source, Path(folder) / "index.xml", report

@@ -1,0 +1,89 @@
+"""The physics model of a rig: its MJCF model without what neither moves nor pulls.
+
+A rig file is a scene: a published model cut to a part keeps the bones, meshes and markers of the
+whole body, welded where they were. The plant computes the skeleton's kinematics, mass matrix,
+bias torques and tendon paths (``mj_kinematics``, ``mj_comPos``, ``mj_tendon``, ``mj_makeM``,
+``mj_rne``), and each of them pays for every body, geom and site of the model. The physics model
+leaves out, with MuJoCo's own passes over the model's ``MjSpec``:
+
+- contact pairs and exclusions, and sensors (the plant computes no contacts and reads no sensors);
+- the sites that no tendon passes through or wraps beside (a wrapping geom's side site);
+- the geoms that no tendon wraps around (``MjSpec.discard_visual``, with every geom first made
+  non-colliding; a body whose inertia came from a discarded geom keeps it as its explicit inertial);
+- the bodies that no joint moves relative to their parent (``MjSpec.fuse_static``): each becomes a
+  frame of its parent, its mass and inertia merged into the parent's, its sites and wrapping geoms
+  carried along in the parent's frame.
+
+What stays has the file's joints in the file's order (the same ``qpos`` and ``qvel``), its tendons,
+and every site and geom a tendon path uses, by name. Tendon lengths, the muscle Jacobian, ``H`` and
+``tau_G`` equal the scene's to rounding (bit for bit where nothing is fused; tests/plant/test_physics_model.py).
+Drawing uses the scene (:attr:`plant.rig.Rig.scene`), where every geom and site of the file is.
+
+MuJoCo deletes a site from a spec in about a millisecond, so a published part's physics model takes
+0.1-0.4 s to make: :func:`cached_physics_model` makes it once, kept as MuJoCo's binary model in
+``cache_root()/physics-<code>/<rig digest>.mjb`` (``<code>``: this module's and plant/names.py's
+sources and MuJoCo's version), and every later load reads it (about a millisecond).
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import os
+from pathlib import Path
+
+__all__ = ["cached_physics_model", "physics_model"]
+
+_WRAP_SITE, _WRAP_SPHERE, _WRAP_CYLINDER = 3, 4, 5  # mjtWrap
+
+
+def physics_model(spec, scene):
+    """The physics model (``mujoco.MjModel``) of a rig whose ``spec`` (an ``MjSpec``, every element the rig
+    addresses named; it is changed) compiled to ``scene``."""
+    used = set()
+    for w in range(scene.nwrap):
+        kind = int(scene.wrap_type[w])
+        if kind == _WRAP_SITE:
+            used.add(scene.site(int(scene.wrap_objid[w])).name)
+        elif kind in (_WRAP_SPHERE, _WRAP_CYLINDER) and scene.wrap_prm[w] >= 0:
+            used.add(scene.site(int(scene.wrap_prm[w])).name)
+    for element in [*spec.pairs, *spec.excludes, *spec.sensors, *(s for s in spec.sites if s.name not in used)]:
+        spec.delete(element)
+    for geom in spec.geoms:
+        geom.contype = geom.conaffinity = 0
+    spec.discard_visual()
+    spec.fuse_static()
+    return spec.compile()
+
+
+@functools.cache
+def _code_digest() -> str:
+    import mujoco
+
+    digest = hashlib.sha256(mujoco.__version__.encode())
+    for path in (Path(__file__), Path(__file__).with_name("names.py")):
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def cached_physics_model(spec, scene, digest: str):
+    """:func:`physics_model` of the rig whose file (and assets) have ``digest``: read from the cache, else made and kept."""
+    import mujoco
+
+    from .toolchain import cache_root
+
+    path = cache_root() / f"physics-{_code_digest()}" / f"{digest[:32]}.mjb"
+    if path.is_file():
+        try:
+            return mujoco.MjModel.from_binary_path(str(path))
+        except ValueError:  # a damaged file: made again
+            pass
+    model = physics_model(spec, scene)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        partial = path.with_name(f".{path.name}.{os.getpid()}")
+        mujoco.mj_saveModel(model, str(partial), None)
+        os.replace(partial, path)
+    except OSError:  # a read-only cache: made, not kept
+        pass
+    return model
