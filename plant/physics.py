@@ -20,9 +20,10 @@ and every site and geom a tendon path uses, by name. Tendon lengths, the muscle 
 Drawing uses the scene (:attr:`plant.rig.Rig.scene`), where every geom and site of the file is.
 
 MuJoCo deletes a site from a spec in about a millisecond, so a published part's physics model takes
-0.1-0.4 s to make: :func:`cached_physics_model` makes it once, kept as MuJoCo's binary model in
-``cache_root()/physics-<code>/<rig digest>.mjb`` (``<code>``: this module's and plant/names.py's
-sources and MuJoCo's version), and every later load reads it (about a millisecond).
+0.1-0.4 s to make: :func:`plant.rig.load_rig` makes it once, kept as MuJoCo's binary model in
+``cache_root()/physics-<code>/<rig digest>.mjb`` (:func:`keep_physics_model`; ``<code>``: the sources
+that make and validate it and MuJoCo's version), and every later load reads it (about a millisecond)
+without compiling the scene, which is compiled when first drawn.
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ import hashlib
 import os
 from pathlib import Path
 
-__all__ = ["cached_physics_model", "physics_model"]
+__all__ = ["keep_physics_model", "kept_physics_model", "physics_model", "scene_spec"]
 
 _WRAP_SITE, _WRAP_SPHERE, _WRAP_CYLINDER = 3, 4, 5  # mjtWrap
 
@@ -56,34 +57,55 @@ def physics_model(spec, scene):
     return spec.compile()
 
 
+def scene_spec(text: str, assets=None):
+    """The ``MjSpec`` of a rig file's text (and its assets), every element the rig addresses named (:mod:`plant.names`)."""
+    import mujoco
+
+    from .names import name_unnamed
+
+    spec = mujoco.MjSpec.from_string(text, assets=assets or {})
+    name_unnamed(spec)
+    return spec
+
+
 @functools.cache
 def _code_digest() -> str:
+    """This module's, plant/names.py's and plant/rig.py's sources (what a kept model was made and validated by) and MuJoCo's version."""
     import mujoco
 
     digest = hashlib.sha256(mujoco.__version__.encode())
-    for path in (Path(__file__), Path(__file__).with_name("names.py")):
-        digest.update(path.read_bytes())
+    for name in ("physics.py", "names.py", "rig.py"):
+        digest.update(Path(__file__).with_name(name).read_bytes())
     return digest.hexdigest()[:16]
 
 
-def cached_physics_model(spec, scene, digest: str):
-    """:func:`physics_model` of the rig whose file (and assets) have ``digest``: read from the cache, else made and kept."""
-    import mujoco
-
+def _kept_path(digest: str) -> Path:
     from .toolchain import cache_root
 
-    path = cache_root() / f"physics-{_code_digest()}" / f"{digest[:32]}.mjb"
-    if path.is_file():
-        try:
-            return mujoco.MjModel.from_binary_path(str(path))
-        except ValueError:  # a damaged file: made again
-            pass
-    model = physics_model(spec, scene)
+    return cache_root() / f"physics-{_code_digest()}" / f"{digest[:32]}.mjb"
+
+
+def kept_physics_model(digest: str):
+    """The physics model kept for the rig file (and assets) of ``digest``, or None."""
+    import mujoco
+
+    path = _kept_path(digest)
+    try:
+        return mujoco.MjModel.from_binary_path(str(path)) if path.is_file() else None
+    except ValueError:  # a damaged file: made again
+        return None
+
+
+def keep_physics_model(model, digest: str):
+    """Keep ``model`` as the physics model of the rig file of ``digest`` (a read-only cache keeps nothing); returns it."""
+    import mujoco
+
+    path = _kept_path(digest)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         partial = path.with_name(f".{path.name}.{os.getpid()}")
         mujoco.mj_saveModel(model, str(partial), None)
         os.replace(partial, path)
-    except OSError:  # a read-only cache: made, not kept
+    except OSError:
         pass
     return model

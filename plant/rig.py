@@ -51,9 +51,8 @@ from typing import Any
 
 import numpy as np
 
-from .names import name_unnamed
 from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, RK4_STABILITY_LIMIT, MotorDrive, MuscleParameters, RigParameters, check_range, check_tendon_friction, parallel_axis
-from .physics import cached_physics_model, physics_model
+from .physics import keep_physics_model, kept_physics_model, physics_model, scene_spec
 
 __all__ = ["RIGS", "Coupling", "Joint", "Rig", "RigFileError", "load_rig", "stable_substeps"]
 
@@ -137,7 +136,8 @@ class Rig:
         their paths use, with static bodies fused into their parents. Body and site ids, and a site's
         frame, are this model's.
     scene : mujoco.MjModel
-        The file's model with every body, geom and site, for drawing (same joints and ``qpos``).
+        The file's model with every body, geom and site, for drawing (same joints and ``qpos``;
+        compiled when first asked for).
     joints : tuple of Joint
         The independent joints in MuJoCo's order (the order of ``qpos`` and ``qvel`` without couplings).
     couplings : tuple of Coupling
@@ -175,7 +175,7 @@ class Rig:
         scene=None,
     ) -> None:
         self.model = model
-        self.scene = model if scene is None else scene
+        self._scene = scene
         self.name = name
         self.path = path
         self.text = text
@@ -188,6 +188,17 @@ class Rig:
         self.home = _frozen(home)
         self.tendon_friction = check_tendon_friction(tendon_friction)
         self.l_dot_eps = check_range("l_dot_eps", l_dot_eps, RigParameters.field_info()["l_dot_eps"]["range"], "m/s")
+
+    @property
+    def scene(self):
+        """The file's whole model (``mujoco.MjModel``), compiled when first asked for (drawing)."""
+        if self._scene is None:
+            self._scene = scene_spec(self.text, self.assets).compile()
+        return self._scene
+
+    def __getstate__(self) -> dict:
+        """Pickled without the scene (a published model's compiled meshes run to tens of MB): compiled again where drawn."""
+        return {**self.__dict__, "_scene": None}
 
     @staticmethod
     def file_digest(text: str, assets: Mapping[str, bytes] | None = None) -> str:
@@ -333,7 +344,7 @@ class Rig:
             tendon_friction=self.tendon_friction,
             l_dot_eps=self.l_dot_eps,
             assets=self.assets,
-            scene=self.scene,
+            scene=self._scene,
         )
 
     def muscle_parameters(self, i: int) -> MuscleParameters:
@@ -361,7 +372,7 @@ class Rig:
                 friction[name] = _broadcast(name, value, self.nv, self.dof_names, "degree of freedom")
             else:
                 raise ValueError(f"unknown rig parameter {name!r}; known: {sorted(MUSCLE_FIELDS + JOINT_FRICTION_FIELDS + tuple(tendon))}")
-        return Rig(self.model, name=self.name, path=self.path, text=self.text, muscle=muscle, joint_friction=friction, home=self.home, assets=self.assets, scene=self.scene, **tendon)
+        return Rig(self.model, name=self.name, path=self.path, text=self.text, muscle=muscle, joint_friction=friction, home=self.home, assets=self.assets, scene=self._scene, **tendon)
 
     def with_friction(self, friction: str | None) -> Rig:
         """The rig at a friction preset (``"low"`` or ``"high"``: ``tau_s``, ``tau_c`` for every dof and ``mu_c`` for every muscle); ``None`` or ``"file"`` keeps the file's values."""
@@ -374,13 +385,13 @@ class Rig:
     @classmethod
     def from_parameters(cls, params: RigParameters) -> Rig:
         """The paper rig with the parameters of a :class:`~plant.RigParameters` (geometry, inertia, every scalar)."""
-        import mujoco
 
         from .mjcf import paper_mjcf
 
         text = paper_mjcf(params)
-        scene = mujoco.MjModel.from_xml_string(text)
-        model = physics_model(mujoco.MjSpec.from_string(text), scene)
+        spec = scene_spec(text)
+        scene = spec.compile()
+        model = physics_model(spec, scene)
         muscle = {k: np.full(params.n_muscles, float(getattr(params, k))) for k in MUSCLE_FIELDS}
         friction = {k: np.full(model.nv, float(getattr(params, k))) for k in JOINT_FRICTION_FIELDS}
         return cls(
@@ -674,7 +685,6 @@ def load_rig(rig: str | Path | Rig, check_home: bool = True) -> Rig:
     """
     if isinstance(rig, Rig):
         return rig
-    import mujoco
 
     if isinstance(rig, str) and rig in RIGS:
         path = RIGS[rig]
@@ -685,16 +695,18 @@ def load_rig(rig: str | Path | Rig, check_home: bool = True) -> Rig:
     source = str(path)
     text = path.read_text()
     assets = _asset_files(path, source)
-    try:  # the text and its assets alone: what an FMU carries
-        spec = mujoco.MjSpec.from_string(text, assets=assets)
-        name_unnamed(spec)  # every element the rig addresses gets a name MuJoCo knows (plant.names)
-        scene = spec.compile()
-    except ValueError as error:
-        if "include" in str(error).lower():
-            raise _refuse(source, "includes other files (<include>); a rig is one MJCF file", hint=True) from None
-        raise _refuse(source, f"not a valid MJCF model: {_first_line(error)}") from None
-    _validate_model(scene, source)
-    model = cached_physics_model(spec, scene, Rig.file_digest(text, assets))
+    digest = Rig.file_digest(text, assets)
+    model, scene = kept_physics_model(digest), None
+    if model is None:
+        try:  # the text and its assets alone: what an FMU carries
+            spec = scene_spec(text, assets)
+            scene = spec.compile()
+        except ValueError as error:
+            if "include" in str(error).lower():
+                raise _refuse(source, "includes other files (<include>); a rig is one MJCF file", hint=True) from None
+            raise _refuse(source, f"not a valid MJCF model: {_first_line(error)}") from None
+        _validate_model(scene, source)
+        model = keep_physics_model(physics_model(spec, scene), digest)  # kept once validated: a kept model is valid
     joints, _ = _layout(model, source)
     muscle_names = tuple(model.tendon(i).name for i in range(model.ntendon))
     muscle, friction, tendon = _overrides(model, source, muscle_names, joints)
