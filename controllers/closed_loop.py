@@ -66,9 +66,11 @@ class ClosedLoop:
         self.plant = Plant(plant_rig, alpha0=trajectory.at(0.0)[0] if alpha0 is None else alpha0)
         drives = [model_rig.muscle_parameters(i) for i in range(plant_rig.n_muscles)]
         self.central: CFCCentral | DSCCentral
-        #: The muscle controllers of the loop: CFC's force controllers or DSC's muscle-level laws (the other list empty).
-        self.force_controllers = [ForceController(drive, cfc) for drive in drives] if loop == "cfc" else []
-        self.dsc_muscles = [DSCMuscle(drive, dsc) for drive in drives] if loop != "cfc" else []
+        #: The muscle controllers of the loop, one bank of every muscle stepped by one call: CFC's force
+        #: controllers or DSC's muscle-level laws (a muscle computes the same numbers alone or in a bank).
+        self.bank: ForceController | DSCMuscle = ForceController(drives, cfc, n=len(drives)) if loop == "cfc" else DSCMuscle(drives, dsc, n=len(drives))
+        #: Whether the muscle controllers are CFC's force controllers (else DSC's muscle-level laws).
+        self.force_law = isinstance(self.bank, ForceController)
         if loop == "cfc":
             self.central = CFCCentral(model_rig, cfc)
         else:
@@ -79,11 +81,6 @@ class ClosedLoop:
         #: The central controller's held outputs: ``f_d`` (CFC) or ``phi1`` and ``phi2_ffw`` (DSC).
         self.held: tuple[np.ndarray, ...] = (np.zeros(m),) if loop == "cfc" else (np.zeros(m), np.zeros(m))
         self.alpha_d, self.omega_d, self.omega_dot_d = trajectory.at(0.0)
-
-    @property
-    def muscles(self) -> list[ForceController] | list[DSCMuscle]:
-        """The loop's muscle controllers, one per muscle (:attr:`force_controllers` or :attr:`dsc_muscles`)."""
-        return self.force_controllers or self.dsc_muscles
 
     @property
     def central_step(self) -> float:
@@ -98,18 +95,31 @@ class ClosedLoop:
         else:
             self.held = central.step(p.alpha, p.omega, p.f, self.alpha_d, self.omega_d, self.omega_dot_d, self.central_step)
 
+    def muscle_states(self) -> list[np.ndarray]:
+        """Each muscle's controller state as the law of that muscle alone holds it (force: the integral and the
+        filter; DSC: ``s1``, ``s2`` and whether the filters have started), copies."""
+        b = self.bank
+        if isinstance(b, ForceController):
+            return list(np.column_stack([b.integral, b.filtered]))
+        return list(np.column_stack([b.s1, b.s2, np.full(b.n, float(b.started))]))
+
+    def set_muscle_states(self, states) -> None:
+        """Set every muscle's controller state (rows as :meth:`muscle_states` gives them; DSC's filters start together)."""
+        b, rows = self.bank, np.asarray(states, dtype=float).reshape(len(states), -1)
+        if isinstance(b, ForceController):
+            b.integral[:], b.filtered[:] = rows[:, 0], rows[:, 1]
+        else:
+            b.s1[:], b.s2[:] = rows[:, 0], rows[:, 1]
+            b.started = bool(rows[0, -1])
+
     def muscle_tick(self) -> np.ndarray:
         """The muscle controllers from the held central outputs and the plant's outputs: :attr:`v` (V)."""
-        p, v, h = self.plant, self.v, self.h
-        if self.force_controllers:
-            (f_d,) = self.held
-            for i, controller in enumerate(self.force_controllers):
-                v[i] = controller.step(f_d[i : i + 1], p.f[i : i + 1], h)[0]
+        p, bank = self.plant, self.bank
+        if isinstance(bank, ForceController):
+            self.v[:] = bank.step(self.held[0], p.f, self.h)
         else:
-            phi1, phi2_ffw = self.held
-            for i, muscle in enumerate(self.dsc_muscles):
-                v[i] = muscle.step(phi1[i : i + 1], phi2_ffw[i : i + 1], p.f[i : i + 1], p.theta_dot[i : i + 1], h)[0]
-        return v
+            self.v[:] = bank.step(self.held[0], self.held[1], p.f, p.theta_dot, self.h)
+        return self.v
 
     def control(self, k: int) -> np.ndarray:
         """The controllers of tick ``k`` (time ``k h``): the central one when its period divides ``k``, then the muscles'.

@@ -83,6 +83,10 @@ class DSCMuscle(CompiledLaw):
         """Whether the filters have started (they start at their inputs on the first step)."""
         return bool(self._law.started)
 
+    @started.setter
+    def started(self, value: bool) -> None:
+        self._law.started = int(bool(value))
+
     def reset(self) -> None:
         self.s1[:] = 0.0
         self.s2[:] = 0.0

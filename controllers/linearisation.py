@@ -29,7 +29,7 @@ from plant.mjskeleton import integrate_pose, pose_difference
 from plant.muscles import spring_stiffness
 
 from .adaptive import AdaptiveDSCCentral
-from .cfc import CFCCentral, ForceController
+from .cfc import CFCCentral
 from .closed_loop import ClosedLoop
 
 __all__ = ["PeriodJacobian", "period_jacobian", "snapshot"]
@@ -61,14 +61,13 @@ def snapshot(closed: ClosedLoop) -> tuple:
     central = closed.central
     filtered = getattr(central, "omega_filtered", None)
     central_state = central.state.copy() if isinstance(central, AdaptiveDSCCentral) else (None if filtered is None else filtered.copy())
-    return closed.plant.x.copy(), [m.state.copy() for m in closed.muscles], central_state
+    return closed.plant.x.copy(), closed.muscle_states(), central_state
 
 
 def _restore(closed: ClosedLoop, snapshot: tuple, time: float) -> None:
     x, muscles, central_state = snapshot
     closed.plant.set_state(x, time)
-    for law, state in zip(closed.muscles, muscles):
-        law.set_state(state)
+    closed.set_muscle_states(muscles)
     if isinstance(closed.central, AdaptiveDSCCentral):
         closed.central.set_state(central_state)
     elif isinstance(closed.central, CFCCentral):
@@ -84,11 +83,12 @@ class _Coordinates:
         self.rig = rig
         self.nq, self.nv, self.m = rig.nq, rig.nv, rig.n_muscles
         x, muscles, central_state = nominal
-        self.muscle_slots = [np.flatnonzero(np.isfinite(s[:-1] if not isinstance(law, ForceController) else s)) for law, s in zip(closed.muscles, muscles)]
+        self.muscle_slots = [np.flatnonzero(np.isfinite(s if closed.force_law else s[:-1])) for s in muscles]
         labels: list[tuple[str, int | tuple[str, int]]] = [("pose", j) for j in range(self.nv)]
         labels += [("velocity", j) for j in range(self.nv)]
         labels += [("spindle", i) for i in range(self.m)] + [("spindle rate", i) for i in range(self.m)]
-        labels += [(name, i) for i, (law, slots) in enumerate(zip(closed.muscles, self.muscle_slots)) for name in _muscle_state_names(law)[: slots.size]]
+        names = ("force integral", "force filter") if closed.force_law else ("s1", "s2")
+        labels += [(name, i) for i, slots in enumerate(self.muscle_slots) for name in names[: slots.size]]
         central = closed.central
         self.bases: list[np.ndarray] = []
         if isinstance(central, AdaptiveDSCCentral) and (central.adaptive.Gamma_JF > 0.0 or central.adaptive.Gamma_MF > 0.0):
@@ -176,10 +176,6 @@ def period_jacobian(closed: ClosedLoop, k0: int, nominal: tuple) -> PeriodJacobi
         plus, minus = image(e), image(-e)
         J[:, i] = coordinates.offset(plus, minus) / (2.0 * STEP)
     return PeriodJacobian(t, J, coordinates.labels, forces, voltages, L, stiffness)
-
-
-def _muscle_state_names(law) -> tuple[str, ...]:
-    return ("force integral", "force filter") if isinstance(law, ForceController) else ("s1", "s2")
 
 
 def _direction(activations: np.ndarray) -> np.ndarray:

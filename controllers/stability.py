@@ -274,6 +274,8 @@ def loop_stability(
     spacing: float = POSE_SPACING,
     stop_time: float | None = None,
     spread_runs: int = SPREAD_RUNS,
+    executor=None,
+    batches: int = 2,
 ) -> LoopStability:
     """Analyse ``loop`` (``"cfc"``, ``"dsc"``, ``"adsc"``) on ``rig`` at ``friction`` as it runs.
 
@@ -303,12 +305,16 @@ def loop_stability(
     the force; they compensate the tendon loss) and its joint networks held at the run's velocity;
     the adaptive laws' nonlinear failures (the switching driving the voltages into their limits)
     show in that run.
+
+    ``executor`` (a ``concurrent.futures.Executor``: a process pool, a Dask client's ``get_executor()``)
+    runs the nudged runs while the run itself goes on here, then the linearisations in ``batches``
+    batches (one per worker); the result is the same to the bit as without it.
     """
     from plant import load_rig
 
     from .closed_loop import ClosedLoop
     from .feasibility import default_trajectory
-    from .linearisation import period_jacobian, snapshot
+    from .linearisation import snapshot
 
     missing = [name for name, gains in {"cfc": cfc, "dsc": dsc, "adaptive": adaptive}.items() if gains is None and name in LOOP_GAINS.get(loop, ())]
     if missing:
@@ -316,11 +322,15 @@ def loop_stability(
     model_rig = load_rig(rig)
     plant_rig = model_rig.with_friction(friction)
     trajectory = trajectory or default_trajectory(model_rig).trajectory
+    setting = (loop, plant_rig, model_rig, trajectory, (cfc, dsc, adaptive), central_step, muscle_step)
     actual = ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc, dsc, adaptive, central_step=central_step, muscle_step=muscle_step)
-    frozen = None if adaptive is None else adaptive.replace(Gamma_JF=0.0, Gamma_MF=0.0, Sigma=0.0)
-    smooth = ClosedLoop(loop, _smooth(plant_rig), model_rig, trajectory, cfc, dsc, frozen, central_step=central_step, muscle_step=muscle_step)
     duration = float(getattr(trajectory, "duration", 15.0)) if stop_time is None else float(stop_time)
     every = actual.every
+    ticks = round(duration / actual.h) + 1
+    nudged = [np.array(actual.plant.alpha0, dtype=float) for _ in range(spread_runs)]
+    for k, alpha0 in enumerate(nudged, start=1):  # the last entry (a hinge angle or a quaternion's) moved by k units in the last place of 1
+        alpha0[-1] += k * np.spacing(1.0)
+    spread_runs_ahead = [executor.submit(_nudged_error, setting, alpha0, ticks) for alpha0 in nudged] if executor is not None else []
     wanted = {every * round(t / central_step) for t in np.arange(0.0, duration + 1e-9, spacing)}
     nominal: dict[int, tuple] = {}
 
@@ -328,45 +338,58 @@ def loop_stability(
         if k in wanted:
             nominal[k] = snapshot(actual)
 
-    ticks = round(duration / actual.h) + 1
     lost_at, errors = actual.run_judged(ticks, before)
     largest = int(np.argmax(errors))
-    spread = tuple(float(np.mean(run.run_judged(ticks)[1])) for run in _nudged(loop, plant_rig, model_rig, trajectory, (cfc, dsc, adaptive), actual, spread_runs))
+    points = [(k, nominal[k]) for k in sorted(k for k in nominal if lost_at is None or k * actual.h < lost_at)]
+    if executor is None:
+        spread = tuple(_nudged_error(setting, alpha0, ticks) for alpha0 in nudged)
+        poses = _linearised(setting, points)
+    else:
+        shares = max(1, min(len(points), int(batches)))
+        ahead = [executor.submit(_linearised, setting, points[b::shares]) for b in range(shares)]
+        spread = tuple(float(f.result()) for f in spread_runs_ahead)
+        poses = sorted((p for f in ahead for p in f.result()), key=lambda p: p.time)
+    times = np.array([p.time for p in poses])
+    dwell = np.diff(np.concatenate([[times[0]], 0.5 * (times[1:] + times[:-1]), [times[-1]]])) if len(times) > 1 else np.array([spacing])
+    amplification = _amplification([(p.growth, d) for p, d in zip(poses, dwell) if not p.saturated])
+    conditions = check_stability(dsc, rig=model_rig, trajectory=trajectory) if loop != "cfc" else None
+    return LoopStability(
+        loop, model_rig.name, tuple(poses), amplification, actual.central_step, actual.h, lost_at, float(np.mean(errors)), conditions, spread, float(errors[largest]), largest * actual.central_step
+    )
+
+
+def _nudged_error(setting: tuple, alpha0: np.ndarray, ticks: int) -> float:
+    """Mean error (rad) over ``ticks`` of the loop of ``setting`` run from the initial pose ``alpha0`` (its own, nudged)."""
+    from .closed_loop import ClosedLoop
+
+    loop, plant_rig, model_rig, trajectory, (cfc, dsc, adaptive), central_step, muscle_step = setting
+    nudged = ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc, dsc, adaptive, alpha0=alpha0, central_step=central_step, muscle_step=muscle_step)
+    return float(np.mean(nudged.run_judged(ticks)[1]))
+
+
+def _linearised(setting: tuple, points: list) -> list[PoseStability]:
+    """The linearised loop of ``setting`` (without the friction that switches, the adaptive laws' learning off) at each
+    ``(tick, snapshot)`` of its run in ``points``."""
+    from .closed_loop import ClosedLoop
+    from .linearisation import period_jacobian
+
+    loop, plant_rig, model_rig, trajectory, (cfc, dsc, adaptive), central_step, muscle_step = setting
+    frozen = None if adaptive is None else adaptive.replace(Gamma_JF=0.0, Gamma_MF=0.0, Sigma=0.0)
+    smooth = ClosedLoop(loop, _smooth(plant_rig), model_rig, trajectory, cfc, dsc, frozen, central_step=central_step, muscle_step=muscle_step)
     f_max = drive_force_limit(plant_rig)
     v_max = plant_rig.muscle["V_max"]
     poses = []
-    for k0 in sorted(k for k in nominal if lost_at is None or k * actual.h < lost_at):
+    for k0, state in points:
         if isinstance(smooth.central, AdaptiveDSCCentral):  # the joint networks' compensation held at the run's velocity: it switches with its sign
-            smooth.central.hold_joint_activations(nominal[k0][0][model_rig.nq : model_rig.nq + model_rig.nv])
-        pj = period_jacobian(smooth, k0, nominal[k0])
+            smooth.central.hold_joint_activations(state[0][model_rig.nq : model_rig.nq + model_rig.nv])
+        pj = period_jacobian(smooth, k0, state)
         values, vectors = np.linalg.eig(pj.J)
         worst = int(np.argmax(np.abs(values)))
         joints, muscles = _mode_location(pj, vectors[:, worst], plant_rig)
         radius = max(float(abs(values[worst])), 1e-300)
         frequency = abs(float(np.angle(values[worst]))) / (2.0 * math.pi * smooth.central_step)
         poses.append(PoseStability(pj.time, radius, frequency, joints, muscles, float(np.max(pj.voltages / v_max)), float(np.max(pj.forces / f_max)), smooth.central_step))
-    times = np.array([p.time for p in poses])
-    dwell = np.diff(np.concatenate([[times[0]], 0.5 * (times[1:] + times[:-1]), [times[-1]]])) if len(times) > 1 else np.array([spacing])
-    amplification = _amplification([(p.growth, d) for p, d in zip(poses, dwell) if not p.saturated])
-    conditions = check_stability(dsc, rig=model_rig, trajectory=trajectory) if loop != "cfc" else None
-    return LoopStability(
-        loop, model_rig.name, tuple(poses), amplification, smooth.central_step, smooth.h, lost_at, float(np.mean(errors)), conditions, spread, float(errors[largest]), largest * actual.central_step
-    )
-
-
-def _nudged(loop, plant_rig, model_rig, trajectory, gains: tuple, actual, n: int) -> list:
-    """``n`` loops like ``actual`` from its initial pose with its last entry (a hinge angle or a quaternion's) moved by
-    ``k`` units in the last place of 1 (2.2e-16 rad), ``k = 1 .. n``."""
-    from .closed_loop import ClosedLoop
-
-    loops = []
-    alpha0 = np.array(actual.plant.alpha0, dtype=float)
-    for k in range(1, n + 1):
-        nudged = alpha0.copy()
-        nudged[-1] += k * np.spacing(1.0)
-        cfc, dsc, adaptive = gains
-        loops.append(ClosedLoop(loop, plant_rig, model_rig, trajectory, cfc, dsc, adaptive, alpha0=nudged, central_step=actual.central_step, muscle_step=actual.h))
-    return loops
+    return poses
 
 
 def _amplification(growths: list[tuple[float, float]]) -> float:

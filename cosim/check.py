@@ -48,11 +48,28 @@ def gains_from_overrides(loop: str, overrides: Mapping[str, Value], rig) -> dict
     return {key: gain.replace(**changes[key]) for key, gain in gains.items()}
 
 
-def check_loop(loop: str, rig, friction: str | None = None, overrides: Mapping[str, Value] | None = None, trajectory=None, **options) -> tuple[dict, LoopStability]:
+def check_loop(
+    loop: str, rig, friction: str | None = None, overrides: Mapping[str, Value] | None = None, trajectory=None, workers: int = 1, scheduler: str | None = None, **options
+) -> tuple[dict, LoopStability]:
     """The gains ``loop`` runs with on ``rig`` (:func:`gains_from_overrides`) and the verdict of
     :func:`controllers.stability.loop_stability` on them (``options``: its ``spacing``, ``stop_time``, ...).
 
     ``friction`` is a preset (``"low"``, ``"high"``, ``"none"``) or None for the rig file's values.
+    ``workers`` > 1 runs the nudged runs and the linearisations on a Dask local cluster of that many
+    processes (the sweeps'), or on the cluster at ``scheduler``; the verdict is the same to the bit.
     """
+    if isinstance(workers, bool) or int(workers) != workers or workers < 1:
+        raise ValueError(f"workers must be an integer >= 1, got {workers!r}")
     gains = gains_from_overrides(loop, overrides or {}, rig)
-    return gains, loop_stability(loop, rig, friction, trajectory=trajectory, **options, **gains)
+    if workers == 1 and scheduler is None:
+        return gains, loop_stability(loop, rig, friction, trajectory=trajectory, **options, **gains)
+    from .studies.sweep import _client
+
+    client, cluster = _client(scheduler, int(workers))
+    try:
+        batches = len(client.scheduler_info()["workers"]) if scheduler else int(workers)
+        return gains, loop_stability(loop, rig, friction, trajectory=trajectory, executor=client.get_executor(pure=False), batches=batches, **options, **gains)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()

@@ -461,6 +461,8 @@ def main(argv=None) -> int:
     check.add_argument("--trajectory", default=None, help="a CSV table of joint coordinates over time (default: the rig's default trajectory)")
     check.add_argument("--gains", default=None, metavar="FILE", help="a gain set from cosim tune (best_gains.json), applied before --set")
     check.add_argument("--set", action="append", default=[], metavar="COMPONENT.GAIN=VALUE", help="a gain, as cosim run --set takes it (dsc.Lambda1=20, muscles.mu1=0.002; repeatable)")
+    check.add_argument("--workers", type=int, default=1, help="processes of a Dask local cluster for the nudged runs and the linearisations (default 1: this process alone)")
+    check.add_argument("--scheduler", default=None, metavar="ADDRESS", help="a running Dask scheduler to use instead of a local cluster")
 
     tune = commands.add_parser("tune", help="gains that track on a rig under sensor noise, optionally within a voltage-noise budget (on Dask)")
     tune.add_argument("loop", choices=("cfc", "dsc", "adsc"))
@@ -686,7 +688,7 @@ def _check(args) -> int:
         rig = load_rig(args.rig)
         overrides = {**(load_gains(args.gains, "bank") if args.gains else {}), **parse_set(args.set)}
         trajectory = load_trajectory(rig, args.trajectory) if args.trajectory else None
-        gains, result = check_loop(args.loop, rig, None if args.friction == "file" else args.friction, overrides, trajectory)
+        gains, result = check_loop(args.loop, rig, None if args.friction == "file" else args.friction, overrides, trajectory, workers=args.workers, scheduler=args.scheduler)
     except (ValueError, FileNotFoundError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2

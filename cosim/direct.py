@@ -156,7 +156,7 @@ def run_direct(
     return DirectResult(
         **{k: np.array(val) for k, val in rows.items()},
         rig=plant_rig,
-        controllers={"central": closed.central, "muscles": closed.muscles},
+        controllers={"central": closed.central, "muscles": closed.bank},
         trajectory_scale=scale,
         trajectory_note=note,
         blew_up_at=blew_up_at,

@@ -51,6 +51,21 @@ def test_check_takes_a_tuned_gain_file(tmp_path, capsys):
     assert "Lambda1=12.0, K_d=25.0" in out and "mu1=0.008" in out and "Gamma_JF=1.0" in out
 
 
+def test_a_check_on_workers_gives_the_same_verdict_to_the_bit():
+    """The nudged runs and the linearisations on a Dask local cluster of two processes: every number as in this process."""
+    from cosim.check import check_loop
+
+    options = {"stop_time": 3.0, "spacing": 0.5}
+    _, alone = check_loop("adsc", "arm", "high", **options)
+    _, shared = check_loop("adsc", "arm", "high", workers=2, **options)
+    assert len(alone.poses) == 7 and shared == alone
+
+
+def test_check_refuses_workers_below_one(capsys):
+    assert cli(["check", "dsc", "--workers", "0"]) == 2
+    assert "workers must be an integer >= 1, got 0" in capsys.readouterr().err
+
+
 def test_muscle_gains_are_one_value_for_every_muscle():
     gains = gains_from_overrides("dsc", {"muscle1.mu2": 0.004, "muscle2.mu2": 0.004}, "paper")
     assert gains["dsc"].mu2 == 0.004 and gains["dsc"].mu1 == rig_gains("paper").dsc.mu1
