@@ -600,7 +600,17 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="1 s loops, one repeat: a smoke run for CI")
     parser.add_argument("--out", default="benchmarks/results.json", help="JSON file to write (default: benchmarks/results.json)")
     parser.add_argument("--against", metavar="REV", default=None, help="also run the 15 s loops (bank, in process) at this git commit, side by side in this run")
+    parser.add_argument("--published", metavar="REV", default=None, help="only the published models (benchmarks/published.py) at this git commit and at this tree, side by side")
     args = parser.parse_args(argv)
+    if args.published:
+        from .published import published_against, published_table
+
+        rows = published_against(args.published)
+        print(published_table(rows))
+        out = Path(args.out if args.out != parser.get_default("out") else "benchmarks/published.json")
+        out.write_text(json.dumps({"against": args.published, "rows": rows}, indent=2) + "\n")
+        print(f"\nwrote {out}")
+        return 0
     results = measure(args.quick)
     if args.against:
         results["against"] = against(args.against, 1.0 if args.quick else 15.0, 1 if args.quick else 3)
