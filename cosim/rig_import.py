@@ -10,12 +10,12 @@ from pathlib import Path
 __all__ = ["check_drives", "import_rig"]
 
 
-def import_rig(source: str | Path, destination: str | Path, joints=None, pose=None, muscles=None, parameters=None):
-    """:func:`plant.import_mjcf` (a part of the model: ``joints``, ``pose``, ``muscles``; the drives' ``parameters``)
-    with :func:`check_drives`: the report, or ``RigFileError`` (nothing written)."""
+def import_rig(source: str | Path, destination: str | Path, joints=None, pose=None, muscles=None, parameters=None, key=None):
+    """:func:`plant.import_mjcf` (a part of the model: ``joints``, ``pose``, ``muscles``, the keyframe ``key``; the
+    drives' ``parameters``) with :func:`check_drives`: the report, or ``RigFileError`` (nothing written)."""
     from plant import import_mjcf
 
-    return import_mjcf(source, destination, check=check_drives, joints=joints, pose=pose, muscles=muscles, parameters=parameters)
+    return import_mjcf(source, destination, check=check_drives, joints=joints, pose=pose, muscles=muscles, parameters=parameters, key=key)
 
 
 def check_drives(rig, report) -> None:

@@ -14,9 +14,10 @@ report of every element and what became of it (docs/rigs.md, "Bring a published 
   carry no force in the published model either); a file without actuators keeps every tendon;
 - **dropped**: tendon ranges, contacts (geoms' ``contype``/``conaffinity``, pairs, excludes),
   planes, lights, cameras, textures and materials, sensors, keyframes other than ``home``;
-- **refused**, with the element and the reason: free and slide joints, joint springs, equality
-  constraints, actuators on joints or fixed tendons, fixed tendons, tendon springs, dampers and
-  friction, gravity compensation, flexes and plugins;
+- **refused**, with the element and the reason: free joints (a part, ``--joints``, welds a free
+  root), slide joints that no joint equality couples to another joint, joint springs, equality
+  constraints other than joint couplings, actuators on joints or fixed tendons, fixed tendons,
+  tendon springs, dampers and friction, gravity compensation, flexes and plugins;
 - **the drive must be able to do the work** (``cosim import-rig``, :func:`cosim.rig_import.import_rig`,
   which knows the controllers' trajectories): the default trajectory is checked with the statics QP
   within the drives' limits; a home pose the drives cannot hold is refused naming the muscles and
@@ -38,7 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .mjcf_part import chain_root, joint_couplings, keep_part
+from .mjcf_part import chain_root, joint_couplings, keep_part, use_key
 from .names import name_unnamed
 from .parameters import RigParameters
 from .rig import RigFileError
@@ -119,12 +120,13 @@ def import_mjcf(
     pose: Mapping[str, float] | None = None,
     muscles: Sequence[str] | None = None,
     parameters: Mapping[str, float] | None = None,
+    key: str | None = None,
 ) -> ImportReport:
     """Read the MJCF file ``source`` and write it as a rig to ``destination`` (``.xml``), with its report.
 
     Writes ``destination``, its assets in ``<stem>_assets/`` beside it, and ``<stem>.import.md``.
-    ``joints`` keeps those joints and welds the others at ``pose`` (deg per hinge; default the model's
-    home), keeping the muscles that cross a kept joint on its workspace, or the ``muscles`` named
+    ``joints`` keeps those joints and welds the others (a free root too) at ``pose`` (deg per hinge; default
+    the model's home, or the keyframe ``key``: its name or its index), keeping the muscles that cross a kept joint on its workspace, or the ``muscles`` named
     (:mod:`plant.mjcf_part`). ``parameters`` (``{"msk:V_max": 48.0, "msk:K:flexor": 8000.0}``) set the
     rig's ``msk:`` parameters, for every muscle or joint or for the one named, over the file's and the
     translation's, before the checks. ``check(rig, report)``, when given, looks at the translated rig before anything is written and
@@ -152,9 +154,17 @@ def import_mjcf(
         raise _refuse(source, f"not a valid MJCF model: {' '.join(str(error).split())}") from None
     report = ImportReport(source, destination)
     _check_asset_files(spec, source)
-    _refuse_unmodelled(spec, source)
+    _refuse_unmodelled(spec, source, joints)
     spatial = _spatial_tendons(spec)
     actuated = _replace_actuators(spec, report, source, spatial)
+    held = None
+    if key is not None:  # before the keyframes other than home are dropped
+        if joints is None:
+            raise _refuse(source, f"--key {key}: a keyframe places the joints --joints welds; give --joints too")
+        try:
+            held = use_key(spec, key)
+        except ValueError as error:
+            raise _refuse(source, str(error)) from None
     _drop(spec, report)
     numerics = _fold_coupled_friction(spec, _translate_joints(spec, report, source), report)
     _tendons(spec, report, source, actuated, spatial)
@@ -164,6 +174,7 @@ def import_mjcf(
             report.part, dropped, welded = keep_part(spec, joints, pose, muscles)
         except ValueError as error:
             raise _refuse(source, str(error)) from None
+        report.part[:0] = [held] if held else []
         gone = {*dropped, *welded}
 
         def of_gone(name: str) -> bool:  # a parameter of one element that is no more: msk:PARAM:NAME
@@ -213,15 +224,21 @@ def import_mjcf(
     return report
 
 
-def _refuse_unmodelled(spec, source: Path) -> None:
+def _refuse_unmodelled(spec, source: Path, joints: Sequence[str] | None) -> None:
     import mujoco
 
+    coupled = set(joint_couplings(spec))
     for joint in spec.joints:
         kind = _enum(joint.type)
-        if kind in ("free", "slide"):
+        label = joint.name or "(unnamed)"
+        if kind == "free" and (joints is None or joint.name in joints):
             raise _refuse(
-                source, f"joint '{joint.name or '(unnamed)'}' is a {kind} joint; a rig has ball and hinge joints only (a {kind} joint would move the skeleton in ways the muscles' model does not know)"
+                source,
+                f"joint '{label}' is a free joint; a rig is held in the world: --joints J1,J2,... keeps a part and welds the free root"
+                " at the model's home pose (or at a keyframe, --key)" + (" (a free joint cannot be kept)" if joints is not None else ""),
             )
+        if kind == "slide" and joint.name not in coupled:
+            raise _refuse(source, f"joint '{label}' is a slide joint that follows no other joint; a rig's joints are ball and hinge joints, and slide joints that a joint equality couples to one")
         if np.any(np.asarray(joint.stiffness) != 0.0):
             raise _refuse(source, f"joint '{joint.name}' has a spring (stiffness = {_scalar(joint.stiffness):g}); the plant has no passive joint springs")
     for k, equality in enumerate(spec.equalities):
@@ -338,17 +355,19 @@ def _translate_joints(spec, report: ImportReport, source: Path) -> list[tuple[st
     numerics: list[tuple[str, float]] = []
     frictionless = True
     for joint in spec.joints:
+        slide = joint.type == mujoco.mjtJoint.mjJNT_SLIDE  # a coupled translation: a force, folded into its source's torque
+        per_rate, force, what = ("N s/m", "N", "forces") if slide else ("N m s/rad", "N m", "torques")
         damping = np.asarray(joint.damping, dtype=float)
         if np.any(damping[1:] != 0.0):
             raise _refuse(source, f"joint '{joint.name}' has nonlinear damping {damping.tolist()}; the plant's viscous friction is linear (msk:mu_v)")
         if damping[0] != 0.0:
             numerics.append((f"msk:mu_v:{joint.name}", float(damping[0])))
-            report.translated.append(f"joint `{joint.name}` damping {damping[0]:g} N m s/rad -> viscous friction `msk:mu_v:{joint.name}`")
+            report.translated.append(f"joint `{joint.name}` damping {damping[0]:g} {per_rate} -> viscous friction `msk:mu_v:{joint.name}`")
         joint.damping = np.zeros_like(damping)
         if joint.frictionloss != 0.0:
             frictionless = False
             numerics += [(f"msk:tau_c:{joint.name}", float(joint.frictionloss)), (f"msk:tau_s:{joint.name}", float(joint.frictionloss))]
-            report.translated.append(f"joint `{joint.name}` frictionloss {joint.frictionloss:g} N m -> Coulomb and stiction torques `msk:tau_c:{joint.name}`, `msk:tau_s:{joint.name}`")
+            report.translated.append(f"joint `{joint.name}` frictionloss {joint.frictionloss:g} {force} -> Coulomb and stiction {what} `msk:tau_c:{joint.name}`, `msk:tau_s:{joint.name}`")
             joint.frictionloss = 0.0
         if joint.armature != 0.0:
             report.kept.append(f"joint `{joint.name}` armature {joint.armature:g} kg m^2: part of the mass matrix of the plant and of the controllers' models")

@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["chain_root", "joint_couplings", "keep_part"]
+__all__ = ["chain_root", "joint_couplings", "keep_part", "use_key"]
 
 #: A moment arm (m) below which a muscle is taken not to cross a joint (MuJoCo gives 1e-25 for none).
 CROSSING = 1e-9
@@ -31,9 +31,10 @@ SAMPLES = 200
 
 def keep_part(spec, joints: Sequence[str] | None, pose: Mapping[str, float] | None, muscles: Sequence[str] | None) -> tuple[list[str], list[str], set[str]]:
     """Weld every joint of ``spec`` (a ``mujoco.MjSpec``, every element named) but ``joints`` (all when None) at
-    ``pose`` (deg per welded hinge, default the home pose), then keep the muscles (spatial tendons) named in
-    ``muscles``, or those that cross a kept joint; a kept hinge in ``pose`` starts there (the rig's home). Returns the report's lines, the muscles dropped and the
-    joints welded. Raises ``ValueError`` naming a joint, muscle or pose entry that is not there or not allowed."""
+    ``pose`` (deg per welded hinge, default the home pose: :func:`use_key` makes a keyframe it), then keep the
+    muscles (spatial tendons) named in ``muscles``, or those that cross a kept joint; a kept hinge in ``pose``
+    starts there (the rig's home). Returns the report's lines, the muscles dropped and the joints welded. Raises
+    ``ValueError`` naming a joint, muscle or pose entry that is not there or not allowed."""
 
     names = [j.name for j in spec.joints]
     tendons = [t.name for t in spec.tendons]
@@ -139,6 +140,27 @@ def _home(spec, model) -> np.ndarray:
     return np.array(key.qpos, dtype=float) if key is not None and len(key.qpos) == model.nq else np.array(model.qpos0)
 
 
+def use_key(spec, key: str) -> str:
+    """Make the keyframe ``key`` (its name, or its index among the model's keyframes) the model's ``home``: the pose a
+    part's welded joints are held at and its kept ones start from. Returns the report's line; ``ValueError`` names
+    the keyframes there are when ``key`` is none of them."""
+    keys = list(spec.keys)
+    chosen = next((k for k in keys if k.name == key), None)
+    if chosen is None and key.isdigit() and int(key) < len(keys):
+        chosen = keys[int(key)]
+    if chosen is None:
+        names = ", ".join(f"{i} ({k.name})" if k.name else str(i) for i, k in enumerate(keys)) or "none"
+        raise ValueError(f"--key names '{key}', which is no keyframe of the model; its keyframes (index and name): {names}")
+    size = spec.compile().nq
+    if len(chosen.qpos) != size:
+        raise ValueError(f"--key {key}: the keyframe holds {len(chosen.qpos)} joint positions, the model {size}")
+    for other in [k for k in keys if k is not chosen and k.name == "home"]:
+        spec.delete(other)
+    label = f"`{chosen.name}`" if chosen.name else f"#{keys.index(chosen)}"
+    chosen.name = "home"
+    return f"keyframe {label} is the pose the welded joints are held at and the kept ones start from (--key)"
+
+
 def _weld(spec, welded: set[str], pose: Mapping[str, float], coupled: Mapping[str, tuple[str | None, np.ndarray]]) -> list[str]:
     """Weld the joints ``welded`` at their home values (or ``pose``, deg, for hinges; a ``coupled`` one where its
     source is welded, ``q0 + sum_k a_k (s - s0)^k``) into their bodies."""
@@ -161,7 +183,16 @@ def _weld(spec, welded: set[str], pose: Mapping[str, float], coupled: Mapping[st
             source = coupled[name][0]
             _follow(model, values, name, *coupled[name])
             how = f" (follows `{source}`)" if source else " (fixed by its coupling)"
-        shown = f"{math.degrees(values[adr]):.4g} deg" if kind == mujoco.mjtJoint.mjJNT_HINGE else f"quaternion {np.round(values[adr : adr + 4], 4).tolist()}"
+        if kind == mujoco.mjtJoint.mjJNT_FREE:
+            where = f"position {np.round(values[adr : adr + 3], 4).tolist()} m, orientation quaternion {np.round(values[adr + 3 : adr + 7], 4).tolist()}"
+            lines.append(f"free joint `{name}` welded: body `{model.body(int(model.jnt_bodyid[j.id])).name}` held in the world at {where}{how}, gravity as published")
+            continue
+        if kind == mujoco.mjtJoint.mjJNT_HINGE:
+            shown = f"{math.degrees(values[adr]):.4g} deg"
+        elif kind == mujoco.mjtJoint.mjJNT_SLIDE:
+            shown = f"{values[adr]:.4g} m"
+        else:
+            shown = f"quaternion {np.round(values[adr : adr + 4], 4).tolist()}"
         lines.append(f"joint `{name}` welded at {shown}{how}")
     for body in spec.bodies[1:]:
         if any(joint.name in welded for joint in body.joints):
@@ -172,7 +203,7 @@ def _weld(spec, welded: set[str], pose: Mapping[str, float], coupled: Mapping[st
     kept_entries = [k for n in kept for k in _pose_entries(model, n)]
     for key in spec.keys:  # the keyframe keeps the kept joints' entries
         key.qpos = home[kept_entries]
-        key.qvel, key.act, key.ctrl = [], [], []
+        key.qvel, key.act, key.ctrl, key.mpos, key.mquat = [], [], [], [], []
     lines.insert(0, f"joints kept: {', '.join(f'`{n}`' for n in kept)}; every other joint welded (it moves no more)")
     return lines
 
@@ -198,7 +229,7 @@ def _pose_entries(model, joint: str) -> range:
 
     j = model.joint(joint).id
     start = int(model.jnt_qposadr[j])
-    return range(start, start + (4 if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_BALL else 1))
+    return range(start, start + {mujoco.mjtJoint.mjJNT_FREE: 7, mujoco.mjtJoint.mjJNT_BALL: 4}.get(model.jnt_type[j], 1))
 
 
 def _rotation(quat: np.ndarray) -> np.ndarray:
@@ -223,6 +254,12 @@ def _weld_body(spec, model, body, welded: set[str], values: np.ndarray) -> None:
 
     b = body.id
     R, t, q = np.eye(3), np.zeros(3), np.array([1.0, 0.0, 0.0, 0.0])  # T: x -> R x + t, R = R(q)
+    free = [joint for joint in body.joints if model.jnt_type[joint.id] == mujoco.mjtJoint.mjJNT_FREE]
+    if free:  # the body's frame in the world is the free joint's position and orientation: held there
+        adr = int(model.jnt_qposadr[free[0].id])
+        body.pos, body.quat = values[adr : adr + 3], values[adr + 3 : adr + 7] / np.linalg.norm(values[adr + 3 : adr + 7])
+        body.alt.type = mujoco.mjtOrientation.mjORIENTATION_QUAT
+        return
     for joint in body.joints:
         j = joint.id
         anchor, axis = np.array(model.jnt_pos[j]), np.array(model.jnt_axis[j])
@@ -230,6 +267,9 @@ def _weld_body(spec, model, body, welded: set[str], values: np.ndarray) -> None:
             joint.pos, joint.axis = R @ anchor + t, R @ axis
             continue
         adr = int(model.jnt_qposadr[j])
+        if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_SLIDE:  # W: x -> x + axis (s - s0)
+            t = R @ (axis * float(values[adr] - model.qpos0[adr])) + t
+            continue
         if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE:
             w = np.zeros(4)
             mujoco.mju_axisAngle2Quat(w, axis, float(values[adr] - model.qpos0[adr]))
@@ -277,6 +317,8 @@ def _select_muscles(spec, muscles: Sequence[str] | None) -> list[str]:
             if k:
                 for j in range(model.njnt):
                     adr = model.jnt_qposadr[j]
+                    if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_SLIDE:  # a coupled translation: held at home
+                        continue
                     if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE:
                         low, high = model.jnt_range[j] if model.jnt_limited[j] else (home[adr] - math.pi / 2, home[adr] + math.pi / 2)
                         qpos[adr] = rng.uniform(low, high)

@@ -32,7 +32,8 @@ A rig file is an ordinary MJCF model:
   (:attr:`Rig.couplings`, docs/model.md "Coupled joints"). Inactive equalities are ignored, as
   MuJoCo does.
 
-Refused, with an error naming the file and the element: free and slide joints, other equality
+Refused, with an error naming the file and the element: free joints, slide joints that follow no
+joint (a slide joint that a joint equality couples to another is part of the couplings), other equality
 constraints, actuators, fixed tendons, tendon limits, ``<include>`` (a rig is one file), assets
 outside the rig's folder, and MuJoCo's own passive elements that would count twice (joint
 ``damping``, ``frictionloss``, ``stiffness``; tendon ``stiffness``, ``damping``,
@@ -99,7 +100,8 @@ class Joint:
 
 @dataclass(frozen=True)
 class Coupling:
-    """A hinge that follows another (MuJoCo's joint equality): ``q = q0 + sum_k a_k (s - s0)^k``.
+    """A hinge or slide joint that follows another (MuJoCo's joint equality): ``q = q0 + sum_k a_k (s - s0)^k``
+    (rad, or m for a slide joint).
 
     ``source`` is the hinge ``s`` it follows (None: ``q`` is fixed at ``q0 + a0``); ``qpos``, ``dof``
     and ``source_qpos``, ``source_dof`` are MuJoCo's addresses (-1 for no source).
@@ -538,11 +540,14 @@ def _refuse(source: str, message: str, hint: bool = False) -> RigFileError:
 def _validate_model(model, source: str) -> tuple[tuple[Joint, ...], tuple[Coupling, ...]]:
     """Refuse what the plant does not model, or would model twice (with the import's way out); the model's
     joints and couplings (:func:`_layout`)."""
+    layout = _layout(model, source)
+    coupled = {c.joint for c in layout[1]}
     for j in range(model.njnt):
         name = model.joint(j).name or f"#{j + 1}"
         kind = _JOINT_TYPES[int(model.jnt_type[j])]
-        if kind not in ("ball", "hinge"):
-            raise _refuse(source, f"joint '{name}' is a {kind} joint; a rig has ball and hinge joints only")
+        if kind not in ("ball", "hinge") and not (kind == "slide" and name in coupled):
+            follows = " that follows no other joint" if kind == "slide" else ""
+            raise _refuse(source, f"joint '{name}' is a {kind} joint{follows}; a rig has ball and hinge joints, and slide joints a joint equality couples to one", hint=kind == "free")
         if kind == "ball" and model.jnt_limited[j] and model.jnt_range[j][0] != 0.0:
             raise _refuse(source, f"ball joint '{name}' has range {model.jnt_range[j].tolist()} rad; a ball joint's range is 0 and its largest rotation")
         if model.jnt_limited[j] and not model.jnt_range[j][0] < model.jnt_range[j][1]:
@@ -562,7 +567,6 @@ def _validate_model(model, source: str) -> tuple[tuple[Joint, ...], tuple[Coupli
     for e in range(model.neq):
         if model.eq_type[e] != _EQ_JOINT:
             raise _refuse(source, f"equality constraint '{model.eq(e).name or f'#{e + 1}'}' is not a joint equality; a rig's only constraints are joint couplings")
-    layout = _layout(model, source)
     if model.nu:
         raise _refuse(source, f"actuator '{model.actuator(0).name or '#1'}' found; the muscles are the rig's only actuators (spatial tendons)", hint=True)
     if model.ntendon == 0:
