@@ -22,7 +22,7 @@ import numpy as np
 
 from .trajectory import RigTrajectory
 
-__all__ = ["DefaultTrajectory", "InfeasibleTrajectory", "TrajectoryCheck", "check_trajectory", "default_trajectory"]
+__all__ = ["MIN_PEAK_DEG", "MIN_SCALE", "DefaultTrajectory", "InfeasibleTrajectory", "NoMotion", "TrajectoryCheck", "check_trajectory", "default_trajectory"]
 
 
 class InfeasibleTrajectory(ValueError):
@@ -142,6 +142,14 @@ def _key(rig, duration: float) -> tuple:
 
 #: The share of the largest feasible amplitude a shrunk default trajectory takes (:func:`default_trajectory`).
 SHRINK_MARGIN = 0.8
+#: A default trajectory shrunk below this share of its workspace-fitted amplitude, or with no joint's peak
+#: reaching :data:`MIN_PEAK_DEG`, moves too little to test a loop: it is refused (:class:`NoMotion`).
+MIN_SCALE = 0.1
+MIN_PEAK_DEG = 2.0
+
+
+class NoMotion(InfeasibleTrajectory):
+    """A default trajectory the drives can follow only at an amplitude too small to test a loop."""
 
 
 def default_trajectory(rig, duration: float = 15.0) -> DefaultTrajectory:
@@ -158,6 +166,10 @@ def default_trajectory(rig, duration: float = 15.0) -> DefaultTrajectory:
     ------
     InfeasibleTrajectory
         When even the home pose cannot be held (no factor works).
+    NoMotion
+        When the feasible amplitude is below :data:`MIN_SCALE` of the fitted one or no joint's peak reaches
+        :data:`MIN_PEAK_DEG`: the line names what limits it (the time, pose, torque and muscles at their
+        limits at full amplitude) and the options that help.
     """
     key = _key(rig, duration)
     if key in _DEFAULTS:
@@ -178,6 +190,12 @@ def default_trajectory(rig, duration: float = 15.0) -> DefaultTrajectory:
                 high = middle
         scale = math.floor(SHRINK_MARGIN * low) / 100.0
         peaks = ", ".join(f"{name} {m.peak_deg * scale:.3g} deg" for name, m in full.motions.items())
+        if scale < MIN_SCALE or all(abs(m.peak_deg * scale) < MIN_PEAK_DEG for m in full.motions.values()):
+            raise NoMotion(
+                f"the default trajectory moves too little to test a loop: the muscles follow it at {scale:.0%} of its amplitude"
+                f" (peaks: {peaks}; at least {MIN_SCALE:.0%} and one peak of {MIN_PEAK_DEG:g} deg are needed); at full amplitude {error};"
+                " start the part elsewhere (cosim import-rig --pose), change the drives (--set msk:N=..., msk:V_max=...), or give a trajectory (--trajectory FILE)"
+            ) from None
         note = f"the default amplitude is shrunk to {scale:.0%} (peaks: {peaks}) so that the muscles can follow it; at full amplitude {error}"
         result = DefaultTrajectory(full.scaled(scale), scale, note)
     if len(_DEFAULTS) > 64:

@@ -214,6 +214,14 @@ def _run(args) -> int:
         print(m["trajectory_note"])
     if m.get("qp_fallbacks"):
         print(f"the force distribution fell back to the relaxed problem {m['qp_fallbacks']} times")
+    if m.get("reference_still"):
+        print(f"wrote {out / 'results.csv'}, {out / 'metrics.json'} and {out / 'errors.png'}")
+        print(
+            f"the reference does not move (it gets {m['reference_excursion']:.2g} rad from its start at most): the run tests no tracking, and its"
+            " error is no tracking error (exit 4); give a trajectory that moves (--trajectory FILE) or a part that can (cosim import-rig --pose, --set msk:...)",
+            file=sys.stderr,
+        )
+        return watched(4)
     print(f"mean error {m['mean_error']:.5f} rad, RMS {m['rms_error']:.5f} rad, max {m['max_error']:.5f} rad; mean |v| {m['mean_effort']:.3f} V, max |v| {m['max_effort']:.2f} V")
     print(f"wrote {out / 'results.csv'}, {out / 'metrics.json'} and {out / 'errors.png'}")
     if m.get("diverged"):

@@ -63,8 +63,12 @@ class DirectResult:
 
     def metrics(self) -> dict[str, float]:
         """Mean, RMS and max of :attr:`angle_error` (rad), the mean and max of each joint's error, mean and peak ``|v|`` (V),
+        the reference's ``reference_excursion`` and ``reference_still`` (:func:`cosim.metrics.tracking_metrics`),
         and whether the run lost its trajectory (``diverged``, ``diverged_at``, ``saturated_fraction``: :class:`cosim.metrics.Divergence`)."""
+        from .metrics import STILL_REFERENCE, reference_excursion
+
         e, v = self.angle_error, np.abs(self.v)
+        excursion = reference_excursion(self.alpha_d, self.rig.joints)
         out = {
             "mean_error": float(e.mean()),
             "rms_error": float(np.sqrt(np.mean(e * e))),
@@ -72,6 +76,8 @@ class DirectResult:
             "mean_effort": float(v.mean()),
             "max_effort": float(v.max()),
             "trajectory_scale": self.trajectory_scale,
+            "reference_excursion": excursion,
+            "reference_still": excursion < STILL_REFERENCE,
         }
         per_joint = self.joint_errors
         for j, column in zip(self.rig.joints, per_joint.T):

@@ -12,7 +12,19 @@ import numpy as np
 
 from controllers.divergence import SATURATION_HELD, Divergence
 
-__all__ = ["METRIC_UNITS", "PAPER_JOINTS", "SATURATION_HELD", "Divergence", "StreamingMetrics", "error_rotation_vectors", "error_vectors", "joint_errors", "tracking_metrics"]
+__all__ = [
+    "METRIC_UNITS",
+    "PAPER_JOINTS",
+    "SATURATION_HELD",
+    "STILL_REFERENCE",
+    "Divergence",
+    "StreamingMetrics",
+    "error_rotation_vectors",
+    "error_vectors",
+    "joint_errors",
+    "reference_excursion",
+    "tracking_metrics",
+]
 
 #: Units of every metric, as written into metrics.json's companion text.
 METRIC_UNITS = {
@@ -25,7 +37,11 @@ METRIC_UNITS = {
     "voltage_noise": "V",
     "diverged_at": "s",
     "saturated_fraction": "1",
+    "reference_excursion": "rad",
 }
+#: A reference whose pose never gets this far (rad) from where it starts does not move: its run tests no
+#: tracking, and its metrics say so (``reference_still``) instead of standing for a tracking error.
+STILL_REFERENCE = 1e-3
 
 
 def error_rotation_vectors(alpha: np.ndarray, alpha_d: np.ndarray) -> np.ndarray:
@@ -81,13 +97,24 @@ def _combined(per_joint: np.ndarray) -> np.ndarray:
     return per_joint[:, 0] if per_joint.shape[1] == 1 else np.sqrt(np.sum(per_joint**2, axis=1))
 
 
+def reference_excursion(alpha_d, joints=None, start=None) -> float:
+    """The largest distance (rad, measured as the position error ``e``) of the reference poses ``alpha_d`` (samples,
+    nq) from ``start`` (default their first)."""
+    alpha_d = np.atleast_2d(np.asarray(alpha_d, dtype=float))
+    start = alpha_d[:1] if start is None else np.atleast_2d(np.asarray(start, dtype=float))
+    return float(np.max(_combined(joint_errors(np.repeat(start, len(alpha_d), axis=0), alpha_d, joints or PAPER_JOINTS))))
+
+
 def tracking_metrics(alpha, omega, alpha_d, omega_d, v, joints=None, time=None, divergence: Divergence | None = None) -> dict[str, float]:
     """Position error ``e`` (mean, RMS, max, rad) and per joint (``mean_error_<joint>``, ``max_error_<joint>``),
     mean velocity error ``|omega - omega_d|`` (rad/s) and control effort (mean and max ``|v|`` over muscles and samples, V);
+    the reference's largest distance from its start (``reference_excursion``, rad, measured as ``e``) and whether
+    it stays within :data:`STILL_REFERENCE` of it (``reference_still``: no tracking was tested);
     with ``time`` (s) and a fresh ``divergence``, also ``diverged``, ``diverged_at`` and ``saturated_fraction``.
     """
     joints = joints or PAPER_JOINTS
     per_joint = joint_errors(alpha, alpha_d, joints)
+    excursion = reference_excursion(alpha_d, joints)
     e = _combined(per_joint)
     v = np.abs(np.asarray(v))
     out = {
@@ -97,6 +124,8 @@ def tracking_metrics(alpha, omega, alpha_d, omega_d, v, joints=None, time=None, 
         "mean_velocity_error": float(np.mean(np.linalg.norm(np.asarray(omega) - np.asarray(omega_d), axis=1))),
         "mean_effort": float(np.mean(v)),
         "max_effort": float(np.max(v)),
+        "reference_excursion": excursion,
+        "reference_still": excursion < STILL_REFERENCE,
     }
     for j, column in zip(joints, per_joint.T):
         out[f"mean_error_{j.name}"] = float(np.mean(column))
@@ -120,6 +149,8 @@ class StreamingMetrics:
         self.sum_v = self.max_v = 0.0
         self.sum_j = np.zeros(len(self.joints))
         self.max_j = np.zeros(len(self.joints))
+        self.start: np.ndarray | None = None  # the reference's first pose
+        self.excursion = 0.0
 
     def update(self, alpha, omega, alpha_d, omega_d, v, time=None) -> None:
         per_joint = joint_errors(alpha, alpha_d, self.joints)
@@ -138,6 +169,9 @@ class StreamingMetrics:
         self.max_v = max(self.max_v, float(v.max()))
         self.sum_j += per_joint.sum(axis=0)
         self.max_j = np.maximum(self.max_j, per_joint.max(axis=0))
+        if self.start is None:
+            self.start = np.atleast_2d(np.asarray(alpha_d, dtype=float))[:1].copy()
+        self.excursion = max(self.excursion, reference_excursion(alpha_d, self.joints, self.start))
 
     def result(self) -> dict[str, float]:
         out = {
@@ -147,6 +181,8 @@ class StreamingMetrics:
             "mean_velocity_error": self.sum_w / self.n,
             "mean_effort": self.sum_v / self.n_v,
             "max_effort": self.max_v,
+            "reference_excursion": self.excursion,
+            "reference_still": self.excursion < STILL_REFERENCE,
         }
         for j, total, peak in zip(self.joints, self.sum_j, self.max_j):
             out[f"mean_error_{j.name}"] = float(total / self.n)

@@ -20,8 +20,9 @@ def import_rig(source: str | Path, destination: str | Path, joints=None, pose=No
 
 def check_drives(rig, report) -> None:
     """The statics QP within the drives' limits at home and along the default trajectory, into the report;
-    ``ValueError`` (the reason) when the drives cannot hold the home pose."""
-    from controllers.feasibility import InfeasibleTrajectory, check_trajectory, default_trajectory
+    ``ValueError`` (the reason) when the drives cannot hold the home pose, or follow the default trajectory
+    only at an amplitude too small to test a loop (:class:`controllers.feasibility.NoMotion`)."""
+    from controllers.feasibility import InfeasibleTrajectory, NoMotion, check_trajectory, default_trajectory
     from plant.statics import drive_force_limit
 
     limit = drive_force_limit(rig)
@@ -29,6 +30,8 @@ def check_drives(rig, report) -> None:
         default = default_trajectory(rig)
         home = check_trajectory(rig, default.trajectory.scaled(0.0))
         along = check_trajectory(rig, default.trajectory)
+    except NoMotion as error:
+        raise ValueError(str(error)) from None
     except (InfeasibleTrajectory, ValueError) as error:
         raise ValueError(
             f"the drives cannot hold the home pose: {error} (cosim import-rig: --set msk:PARAM=VALUE or msk:PARAM:MUSCLE=VALUE sets a drive; --joints and --pose keep a part at another pose)"
