@@ -356,7 +356,9 @@ def main(argv=None) -> int:
         "--set", action="append", default=[], metavar="msk:PARAM[:ELEMENT]=VALUE", help="set a rig parameter before the checks (repeatable): msk:V_max=48 for every muscle, msk:K:flexor=8000 for one"
     )
     import_rig.add_argument("--muscles", default=None, metavar="M1,M2,...", help="keep these muscles only (default: every muscle that crosses a kept joint somewhere on its range)")
-    import_rig.add_argument("--key", default=None, metavar="NAME|INDEX", help="with --joints: the keyframe (its name, or its index) at which the welded joints (a free root too) are held and the kept ones start")
+    import_rig.add_argument(
+        "--key", default=None, metavar="NAME|INDEX", help="with --joints: the keyframe (its name, or its index) at which the welded joints (a free root too) are held and the kept ones start"
+    )
 
     run = commands.add_parser("run", help="run a closed loop through its FMUs")
     run.add_argument("loop", help="cfc, dsc, adsc, or a path to an .ssd file")
