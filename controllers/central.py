@@ -5,12 +5,15 @@ Each central law (:class:`~controllers.cfc.CFCCentral`, :class:`~controllers.dsc
 ``controllers/native/msk_central.c`` (:class:`~controllers.compiled.CentralRecord`): the model's
 terms, the laws of eqs. 13-16, 46-51 and 59 and the force distribution of eq. 14 run compiled, the
 code the native CFC, DSC and AdaptiveDSC FMUs run. The law's state (the rate filter, the networks'
-weights, the failed muscles, the count of relaxed distributions) lives in the record's arrays.
+weights, the failed muscles, the count of relaxed distributions, eq. 14's active set that warm-starts
+the next step's distribution) lives in the record's arrays.
 """
 
 from __future__ import annotations
 
 from typing import Any
+
+import numpy as np
 
 from .compiled import CentralRecord
 from .model import RigModel
@@ -41,6 +44,11 @@ class CentralController:
         raise NotImplementedError
 
     @property
+    def active_set(self) -> np.ndarray:
+        """Eq. 14's active set at the last step (m, ``msk_central.h``), the next step's warm start (the law's own array; zeros: a cold start)."""
+        return self.record.active_set
+
+    @property
     def fallbacks(self) -> int:
         """How many steps used the relaxed force distribution (no admissible forces made the torque)."""
         return int(self.record.struct.fallbacks)
@@ -53,6 +61,7 @@ class CentralController:
         self.fallbacks = 0
         self.disabled[:] = False
         self.record.struct.filtered = 0
+        self.active_set[:] = 0  # the next distribution starts cold: a run repeats exactly
 
     def _run(self, h: float, alpha, omega, f, alpha_d, omega_d, omega_dot_d) -> None:
         """One compiled step at these inputs, with the current gains."""
@@ -68,6 +77,7 @@ class CentralController:
             "theta_jf": r.theta_jf.copy(),
             "theta_mf": r.theta_mf.copy(),
             "disabled": r.disabled.copy(),
+            "active_set": r.active_set.copy(),
             "fallbacks": self.fallbacks,
             "held_jf": r.held_jf.copy() if r.holding else None,
             **{name: value.copy() for name, value in r.outputs.items()},
@@ -77,6 +87,7 @@ class CentralController:
         """Put back what :meth:`snapshot` returned."""
         r = self.record
         r.omega_filtered[:], r.theta_jf[:], r.theta_mf[:], r.disabled[:] = snapshot["omega_filtered"], snapshot["theta_jf"], snapshot["theta_mf"], snapshot["disabled"]
+        r.active_set[:] = snapshot["active_set"]
         r.struct.filtered = snapshot["filtered"]
         self.fallbacks = snapshot["fallbacks"]
         r.hold(snapshot["held_jf"])

@@ -83,6 +83,7 @@ class CentralLaw(ctypes.Structure):
         ("Gamma_JF", c_double), ("Gamma_MF", c_double), ("Sigma", c_double), ("Theta_max_JF", c_double), ("Theta_max_MF", c_double), ("r_dead", c_double),
         ("n_jf", c_int), ("n_mf", c_int), ("c_jf", _D), ("w_jf", _D), ("c_mf", _D), ("w_mf", _D), ("held_jf", _D),
         ("omega_filtered", _D), ("filtered", c_int), ("theta_jf", _D), ("theta_mf", _D), ("disabled", ctypes.POINTER(ctypes.c_ubyte)), ("fallbacks", c_int),
+        ("active_set", ctypes.POINTER(ctypes.c_ubyte)),
         ("alpha", _D), ("omega", _D), ("f", _D), ("alpha_d", _D), ("omega_d", _D), ("omega_dot_d", _D),
         ("f_d", _D), ("phi1", _D), ("phi2_ffw", _D), ("tau_F_hat", _D), ("f_F_hat", _D),
         ("H", _D), ("dH", _D), ("tau_G", _D), ("l", _D), ("L", _D), ("work", _D),
@@ -102,7 +103,7 @@ def central_library() -> ctypes.CDLL:
         (
             ("msk_central_work_size", [c_int, c_int, c_int, c_int, c_int], ctypes.c_size_t),
             ("msk_force_distribution_work_size", [c_int, c_int], ctypes.c_size_t),
-            ("msk_force_distribution", [c_int, c_int, *[ctypes.c_void_p] * 6], c_int),
+            ("msk_force_distribution", [c_int, c_int, *[ctypes.c_void_p] * 7], c_int),
             ("msk_cfc_step", [law, c_double], c_int),
             ("msk_dsc_step", [law, c_double], c_int),
             ("msk_adsc_step", [law, c_double], c_int),
@@ -141,6 +142,8 @@ class CentralRecord:
         #: The joint networks' held activations (used while :attr:`holding`).
         self.held_jf = np.zeros((nv, n_jf))
         self.disabled = np.zeros(m, dtype=bool)
+        #: Eq. 14's active set at the last step, the next one's warm start (zeros: a cold start; ``msk_central.h``).
+        self.active_set = np.zeros(m, dtype=np.uint8)
         self.inputs = {name: np.zeros(sizes[size]) for name, size in CENTRAL_INPUTS}
         self.outputs = {"f_d": np.zeros(m), "phi1": np.zeros(m), "phi2_ffw": np.zeros(m), "tau_F_hat": np.zeros(nv), "f_F_hat": np.zeros(m)}
         self.terms = {"H": np.zeros((nv, nv)), "dH": np.zeros((nv, nv, nv)), "tau_G": np.zeros(nv), "l": np.zeros(m), "L": np.zeros((m, nv))}
@@ -150,7 +153,7 @@ class CentralRecord:
             skeleton=ctypes.addressof(model.skeleton.kernel.struct), K=pointer(self.K), f_min=pointer(self.f_min), dh_step=DH_STEP,
             n_jf=n_jf, n_mf=n_mf, c_jf=c_jf, w_jf=w_jf, c_mf=c_mf, w_mf=w_mf,
             omega_filtered=pointer(self.omega_filtered), theta_jf=pointer(self.theta_jf), theta_mf=pointer(self.theta_mf),
-            disabled=self.disabled.ctypes.data_as(ctypes.POINTER(ctypes.c_ubyte)), work=pointer(self.work),
+            disabled=self.disabled.ctypes.data_as(ctypes.POINTER(ctypes.c_ubyte)), active_set=self.active_set.ctypes.data_as(ctypes.POINTER(ctypes.c_ubyte)), work=pointer(self.work),
             **{k: pointer(v) for k, v in (*self.inputs.items(), *self.outputs.items(), *self.terms.items())},
         )  # fmt: skip
         self.ref = ctypes.byref(self.struct)

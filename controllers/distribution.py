@@ -16,9 +16,12 @@ class ForceDistribution:
     errors. Every use of the fallback is counted in :attr:`fallbacks`.
 
     Both are ``msk_force_distribution`` of ``controllers/native/msk_central.c``, the code the central
-    laws and their native FMUs run: the plant kernel's eq. 14 solver (Goldfarb and Idnani's dual
-    active-set method, quadprog's algorithm) and an active-set method for the relaxed problem. The
-    tests check both against quadprog and daqp.
+    laws and their native FMUs run: the plant kernel's eq. 14 solver and an active-set method for the
+    relaxed problem. Each call starts from the last call's active set (:attr:`active_set`, which forces
+    sit on their bound), a warm start that settles in one or two solves of ``n x n`` where the
+    problem changed little, and falls back to the cold solve (Goldfarb and Idnani's dual active-set
+    method) where it does not: the same forces to the solver's rounding. :meth:`reset` forgets it.
+    The tests check both against quadprog and daqp.
 
     Parameters
     ----------
@@ -31,8 +34,14 @@ class ForceDistribution:
 
         self.f_min: np.ndarray | float = np.array(f_min, dtype=float) if np.ndim(f_min) else float(f_min)
         self.fallbacks = 0
+        #: The last call's active set (``msk_central.h``; empty: none, the next call starts cold).
+        self.active_set = np.zeros(0, dtype=np.uint8)
         self._call = central_library().msk_force_distribution
         self._size = central_library().msk_force_distribution_work_size
+
+    def reset(self) -> None:
+        """Forget the last active set: the next call starts cold, as the first did."""
+        self.active_set = np.zeros(0, dtype=np.uint8)
 
     def __call__(self, L: np.ndarray, tau: np.ndarray, disabled: np.ndarray | None = None) -> np.ndarray:
         """Forces (N) for Jacobian ``L`` (m x n) and torque ``tau`` (N m); always finite.
@@ -44,8 +53,10 @@ class ForceDistribution:
         tau = np.ascontiguousarray(tau, dtype=float)
         f_min = np.ascontiguousarray(np.broadcast_to(np.asarray(self.f_min, dtype=float), (m,)))
         mask = None if disabled is None else np.ascontiguousarray(disabled, dtype=np.uint8)
+        if self.active_set.shape != (m,):  # another number of muscles: a cold start
+            self.active_set = np.zeros(m, dtype=np.uint8)
         f, work = np.zeros(m), np.zeros(self._size(m, n))
-        status = self._call(m, n, L.ctypes.data, tau.ctypes.data, f_min.ctypes.data, None if mask is None else mask.ctypes.data, f.ctypes.data, work.ctypes.data)
+        status = self._call(m, n, L.ctypes.data, tau.ctypes.data, f_min.ctypes.data, None if mask is None else mask.ctypes.data, self.active_set.ctypes.data, f.ctypes.data, work.ctypes.data)
         if status < 0:
             raise ValueError("force distribution got a non-finite muscle Jacobian or torque")
         self.fallbacks += status

@@ -57,17 +57,19 @@ class PeriodJacobian:
 
 
 def snapshot(closed: ClosedLoop) -> tuple:
-    """The loop's whole state: the plant's, the muscle controllers' and the central controller's."""
+    """The loop's whole state: the plant's, the muscle controllers' and the central controller's (with eq. 14's
+    active set, the next distribution's warm start: a restored loop rounds as the run did, wherever it is restored)."""
     central = closed.central
     filtered = getattr(central, "omega_filtered", None)
     central_state = central.state.copy() if isinstance(central, AdaptiveDSCCentral) else (None if filtered is None else filtered.copy())
-    return closed.plant.x.copy(), closed.muscle_states(), central_state
+    return closed.plant.x.copy(), closed.muscle_states(), central_state, central.active_set.copy()
 
 
 def _restore(closed: ClosedLoop, snapshot: tuple, time: float) -> None:
-    x, muscles, central_state = snapshot
+    x, muscles, central_state, active_set = snapshot
     closed.plant.set_state(x, time)
     closed.set_muscle_states(muscles)
+    closed.central.active_set[:] = active_set
     if isinstance(closed.central, AdaptiveDSCCentral):
         closed.central.set_state(central_state)
     elif isinstance(closed.central, CFCCentral):
@@ -82,7 +84,7 @@ class _Coordinates:
         self.closed, self.nominal = closed, nominal
         self.rig = rig
         self.nq, self.nv, self.m = rig.nq, rig.nv, rig.n_muscles
-        x, muscles, central_state = nominal
+        x, muscles, central_state, _ = nominal
         self.muscle_slots = [np.flatnonzero(np.isfinite(s if closed.force_law else s[:-1])) for s in muscles]
         labels: list[tuple[str, int | tuple[str, int]]] = [("pose", j) for j in range(self.nv)]
         labels += [("velocity", j) for j in range(self.nv)]
@@ -115,8 +117,8 @@ class _Coordinates:
         return len(self.labels)
 
     def state(self, dx: np.ndarray) -> tuple:
-        """The snapshot at ``nominal + dx``."""
-        x, muscles, central_state = self.nominal
+        """The snapshot at ``nominal + dx`` (eq. 14's active set the nominal's)."""
+        x, muscles, central_state, active_set = self.nominal
         nq, nv = self.nq, self.nv
         x = x.copy()
         integrate_pose(self.rig, x[:nq], dx[:nv])
@@ -132,12 +134,12 @@ class _Coordinates:
             central_state = central_state + np.asarray(self.bases).T @ dx[k:]
         elif self.filtered:
             central_state = central_state + dx[k:]
-        return x, laws, central_state
+        return x, laws, central_state, active_set
 
     def offset(self, snapshot: tuple, reference: tuple) -> np.ndarray:
         """Local coordinates of ``snapshot`` relative to ``reference``."""
-        x, muscles, central_state = snapshot
-        x0, muscles0, central0 = reference
+        x, muscles, central_state, _ = snapshot
+        x0, muscles0, central0, _ = reference
         nq = self.nq
         dq = pose_difference(self.rig, x[:nq], x0[:nq])
         parts = [dq, x[nq:] - x0[nq:]]

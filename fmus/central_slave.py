@@ -1,4 +1,4 @@
-"""The central controller FMUs' shared body: gains re-read when set, a known muscle failure applied, the QP's state kept."""
+"""The central controller FMUs' shared body: gains re-read when set, a known muscle failure applied, the QP's state (its fallbacks and warm start) kept."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ __all__ = ["CentralSlave"]
 class CentralSlave(TableSlave):
     """Subclasses build ``self.gains`` (a GainReader) and ``self.law`` in ``initialize`` and write outputs in ``_publish(law, h)``."""
 
-    requirements = ("numpy", "scipy", "qpsolvers", "quadprog", "mujoco")
+    requirements = ("numpy", "scipy", "mujoco")
 
     def _publish(self, law, h: float) -> None:
         raise NotImplementedError
@@ -22,8 +22,9 @@ class CentralSlave(TableSlave):
         self._publish(self.law, h)
 
     def internal_state(self) -> dict:
-        return {"fallbacks": self.law.fallbacks, "disabled": self.law.disabled.tolist()}
+        return {"fallbacks": self.law.fallbacks, "disabled": self.law.disabled.tolist(), "active_set": self.law.active_set.tolist()}
 
     def restore_internal_state(self, state: dict) -> None:
         self.law.fallbacks = state["fallbacks"]
         self.law.disabled[:] = state["disabled"]
+        self.law.active_set[:] = state["active_set"]  # the warm start of the next distribution, as saved

@@ -26,7 +26,7 @@ class MuscleLevelSlave(TableSlave):
     input_names: ClassVar[Sequence[str]]
     per_muscle: ClassVar[bool] = True
     uses_rig = True
-    requirements = ("numpy", "scipy", "qpsolvers", "quadprog", "mujoco")
+    requirements = ("numpy", "scipy", "mujoco")
 
     @classmethod
     def parameter_variables(cls, rig) -> list[Variable]:

@@ -25,7 +25,7 @@ class Plant(TableSlave):
     feedthrough = False
     uses_rig = True
     input_kind = "voltage input"
-    requirements = ("numpy", "scipy", "qpsolvers", "quadprog", "mujoco")
+    requirements = ("numpy", "scipy", "mujoco")
 
     @classmethod
     def variables(cls, rig) -> list[Variable]:

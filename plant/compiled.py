@@ -13,6 +13,7 @@ else ``cc``, ``gcc`` or ``clang``, the first found, else ``zig cc`` (:mod:`plant
 
 from __future__ import annotations
 
+import copy
 import ctypes
 import functools
 import hashlib
@@ -81,11 +82,12 @@ def kernel_library() -> ctypes.CDLL:
             ("msk_muscle_state", [p, c_void_p], None),
             ("msk_plant_step", [p, c_void_p, c_void_p, c_double, c_int], c_int),
             ("msk_model_terms", [p, c_void_p, c_double, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p], None),
-            ("msk_least_norm_forces", [c_int, c_int, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p], c_int),
+            ("msk_least_norm_forces", [c_int, c_int, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p], c_int),
             ("msk_least_norm_forces_work_size", [c_int, c_int], ctypes.c_size_t),
             ("msk_largest_generalized_eigenvalue", [c_int, c_void_p, c_void_p, c_void_p], c_double),
             ("msk_expand", [p, c_void_p, c_void_p], None),
             ("msk_coupled_work_size", [c_int, c_int, c_int], ctypes.c_size_t),
+            ("msk_mass_model", [c_void_p], None),
         ),
         mujoco=True,
     )
@@ -101,7 +103,7 @@ class _Struct(ctypes.Structure):
         ("model", c_void_p), ("data", c_void_p), ("nq", c_int), ("nv", c_int), ("m", c_int), ("njoint", c_int),
         ("joints", POINTER(c_int)), ("mus", _D), ("fr", _D), ("l_rest", _D), ("active", _D), ("f", _D), ("l", _D), ("L", _D),
         ("torque", _D), ("acc", _D), ("work", _D), ("x_next", _D), ("v_prev", _D), ("stats", _D),
-        ("ncouple", c_int), ("mj_joints", POINTER(c_int)), ("couple", POINTER(c_int)), ("coef", _D), ("full", _D),
+        ("ncouple", c_int), ("mj_joints", POINTER(c_int)), ("couple", POINTER(c_int)), ("coef", _D), ("full", _D), ("mass_model", c_void_p),
     ]  # fmt: skip
 
 
@@ -134,11 +136,15 @@ class KernelPlant:
         self.v_prev, self.stats = np.zeros(m), np.zeros(3)
         self.mj_joints, self.couple, self.coef, self.full = coupling_tables(rig)
         self.coupled = bool(rig.couplings)
+        #: The model whose kinematics computes the bodies' frames alone (``msk_mass_model``): the model terms' perturbed poses.
+        self.mass_model = copy.copy(rig.model)
+        self.lib.msk_mass_model(self.mass_model._address)
         names = ("mus", "fr", "l_rest", "active", "f", "l", "L", "torque", "acc", "work", "x_next", "v_prev", "stats", "coef", "full")
         arrays = {name: getattr(self, name).ctypes.data_as(_D) for name in names}
         self.struct = _Struct(
             rig.model._address, self.data._address, nq, nv, m, len(self.joints), self.joints.ctypes.data_as(POINTER(c_int)), **arrays,
             ncouple=len(rig.couplings), mj_joints=self.mj_joints.ctypes.data_as(POINTER(c_int)), couple=self.couple.ctypes.data_as(POINTER(c_int)),
+            mass_model=self.mass_model._address,
         )  # fmt: skip
         self.ref = ctypes.byref(self.struct)
 
@@ -160,11 +166,22 @@ def coupling_tables(rig) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray
     return mj_joints, couple, coef, np.zeros(size)
 
 
-def least_norm_forces(L: np.ndarray, tau: np.ndarray, lo: np.ndarray) -> np.ndarray | None:
-    """The kernel's eq. 14: ``min |f|^2`` s.t. ``-L^T f = tau``, ``f >= lo`` (``msk_least_norm_forces``); None when infeasible."""
+def least_norm_forces(L: np.ndarray, tau: np.ndarray, lo: ArrayLike, hi: ArrayLike | None = None, active_set: np.ndarray | None = None) -> np.ndarray | None:
+    """The kernel's eq. 14: ``min |f|^2`` s.t. ``-L^T f = tau``, ``lo <= f <= hi`` (N; ``hi`` None: no upper
+    bounds) for the muscle Jacobian ``L`` (m x n, m/rad) and the torque ``tau`` (N m): ``msk_least_norm_forces``.
+
+    ``active_set`` (m bytes, ``numpy.uint8``; optional) is a warm start: where it places every force (an
+    earlier solve's), the solve starts from it; it returns the solution's (zeros when none). None when
+    infeasible.
+    """
     m, n = L.shape
     L, tau = np.ascontiguousarray(L, dtype=float), np.ascontiguousarray(tau, dtype=float)
     lo = np.ascontiguousarray(np.broadcast_to(np.asarray(lo, dtype=float), (m,)))
+    upper = None if hi is None else np.ascontiguousarray(np.broadcast_to(np.asarray(hi, dtype=float), (m,)))
+    if active_set is not None and (active_set.dtype != np.uint8 or active_set.shape != (m,) or not active_set.flags.c_contiguous):
+        raise ValueError(f"active_set must be a contiguous uint8 array of the {m} muscles, got {active_set.dtype} of shape {active_set.shape}")
     f, work = np.zeros(m), np.zeros(kernel_library().msk_least_norm_forces_work_size(m, n))
-    status = kernel_library().msk_least_norm_forces(m, n, L.ctypes.data, tau.ctypes.data, lo.ctypes.data, f.ctypes.data, work.ctypes.data)
+    status = kernel_library().msk_least_norm_forces(
+        m, n, L.ctypes.data, tau.ctypes.data, lo.ctypes.data, None if upper is None else upper.ctypes.data, None if active_set is None else active_set.ctypes.data, f.ctypes.data, work.ctypes.data
+    )
     return None if status else f

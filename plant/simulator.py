@@ -90,7 +90,7 @@ class Plant:
         if substeps is not None and (isinstance(substeps, bool) or not float(substeps).is_integer() or int(substeps) < 1):
             raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
         self.alpha0 = check_pose(rig, rig.home if alpha0 is None else alpha0)
-        self.f0 = rig_pretension(rig, self.alpha0, solver="kernel")  # the native Plant FMU's solver: one pretension
+        self.f0 = rig_pretension(rig, self.alpha0)
         #: ``lambda_max(H^-1 B)`` (1/s) of the friction near rest at the initial pose: the RK4 bound, computed once.
         self.friction_rate = rig.friction_rate(self.alpha0, self.f0)
         self.automatic_substeps = substeps is None

@@ -5,7 +5,6 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
-import quadprog
 
 from .friction import tendon_transmission
 from .muscles import muscle_jacobian
@@ -19,31 +18,11 @@ __all__ = ["HOLDING_SHARE", "Shortfall", "check_pose_holdable", "drive_force_lim
 HOLDING_SHARE = 0.5
 
 
-def _quadprog(L: np.ndarray, tau: np.ndarray, f_min, f_max=None) -> np.ndarray | None:
-    """Eq. 14 with quadprog itself: ``min 1/2 f^T f`` s.t. ``C^T f >= b``, the first n (torques) as equalities.
+def minimum_norm_forces(L: np.ndarray, tau: np.ndarray, f_min) -> np.ndarray | None:
+    """Solve eq. 14: ``min |f|^2`` s.t. ``-L^T f = tau``, ``f >= f_min``, with the kernel's solver.
 
-    Skips qpsolvers' conversions and checks (~30 us a call here); the tests
-    check it against qpsolvers' daqp. ``f_max`` (N, per muscle) adds upper bounds.
-    """
-    m, n = L.shape
-    rows = n + m if f_max is None else n + 2 * m
-    C = np.empty((m, rows))
-    C[:, :n] = -L
-    C[:, n : n + m] = np.eye(m)
-    b = np.empty(rows)
-    b[:n] = tau
-    b[n : n + m] = f_min  # a number, or one bound per muscle
-    if f_max is not None:
-        C[:, n + m :] = -np.eye(m)
-        b[n + m :] = -np.asarray(f_max, dtype=float)
-    try:
-        return quadprog.solve_qp(np.eye(m), np.zeros(m), C, b, n)[0]
-    except ValueError:  # "constraints are inconsistent, no solution"
-        return None
-
-
-def minimum_norm_forces(L: np.ndarray, tau: np.ndarray, f_min, solver: str = "quadprog") -> np.ndarray | None:
-    """Solve eq. 14: ``min |f|^2`` s.t. ``-L^T f = tau``, ``f >= f_min``.
+    The one eq. 14 solver of the project (``msk_least_norm_forces`` of ``plant/native/msk_plant.c``),
+    the code the central laws and the native FMUs run; the tests check it against quadprog.
 
     Parameters
     ----------
@@ -53,32 +32,15 @@ def minimum_norm_forces(L: np.ndarray, tau: np.ndarray, f_min, solver: str = "qu
         Joint torque to produce (N m).
     f_min : float or ndarray (m,)
         Lower bound on every force, or on each (N).
-    solver : str
-        ``"quadprog"`` (default), ``"kernel"`` (the plant's compiled kernel, the code the native
-        Plant FMU runs) or another :mod:`qpsolvers` solver name.
 
     Returns
     -------
     ndarray of shape (m,) or None
         The forces (N), or ``None`` when the problem is infeasible.
     """
-    if solver == "quadprog":
-        return _quadprog(L, np.asarray(tau, dtype=float), f_min)
-    if solver == "kernel":
-        from .compiled import least_norm_forces
+    from .compiled import least_norm_forces
 
-        return least_norm_forces(L, tau, f_min)
-    import qpsolvers  # only for other solvers: it imports scipy.sparse (~0.2 s)
-
-    m = L.shape[0]
-    return qpsolvers.solve_qp(
-        P=np.eye(m),
-        q=np.zeros(m),
-        A=-L.T,
-        b=np.asarray(tau, dtype=float),
-        lb=np.broadcast_to(np.asarray(f_min, dtype=float), (m,)).copy(),
-        solver=solver,
-    )
+    return least_norm_forces(L, tau, f_min)
 
 
 def static_pretension(skeleton: SphericalJoint, alpha: np.ndarray, params: RigParameters) -> np.ndarray:
@@ -101,12 +63,13 @@ def static_pretension(skeleton: SphericalJoint, alpha: np.ndarray, params: RigPa
     return f_link / transmission
 
 
-def rig_pretension(rig, pose, solver: str = "quadprog") -> np.ndarray:
+def rig_pretension(rig, pose) -> np.ndarray:
     """Muscle forces ``f_0`` (N) that hold a :class:`~plant.rig.Rig` at rest at ``pose``.
 
     The minimum-norm solution of eq. 14 for the gravity torque with each muscle's tendon loss
     (eq. 58): ``-L^T ((1 - mu_c) f_0) = tau_G``, ``f_0 >= f_min``; under the coulomb reading
-    there is no friction at rest, ``-L^T f_0 = tau_G``. ``solver``: as :func:`minimum_norm_forces`.
+    there is no friction at rest, ``-L^T f_0 = tau_G``. The kernel's solver (:func:`minimum_norm_forces`),
+    as the native Plant FMU's: one pretension.
 
     Raises
     ------
@@ -120,7 +83,7 @@ def rig_pretension(rig, pose, solver: str = "quadprog") -> np.ndarray:
     # the loss reading: f_link = (1 - mu_c) f, also at rest; the coulomb reading: no friction at rest
     transmission = 1.0 - rig.muscle["mu_c"] if rig.tendon_friction == "loss" else np.ones(rig.n_muscles)
     # -L^T f_link = tau_G, f_link >= transmission f_min
-    f_link = minimum_norm_forces(terms.L, terms.tau_G, transmission * rig.muscle["f_min"], solver)
+    f_link = minimum_norm_forces(terms.L, terms.tau_G, transmission * rig.muscle["f_min"])
     if f_link is None:
         torques = ", ".join(f"{n} {t:.4g}" for n, t in zip(rig.dof_names, terms.tau_G))
         raise ValueError(
@@ -158,8 +121,11 @@ def holding_forces(rig, L: np.ndarray, tau: np.ndarray) -> np.ndarray | None:
 
 
 def minimum_norm_forces_bounded(L: np.ndarray, tau: np.ndarray, f_min, f_max) -> np.ndarray | None:
-    """Eq. 14 with upper bounds too: ``min |f|^2`` s.t. ``-L^T f = tau``, ``f_min <= f <= f_max``; None when infeasible."""
-    return _quadprog(L, np.asarray(tau, dtype=float), f_min, f_max)
+    """Eq. 14 with upper bounds too: ``min |f|^2`` s.t. ``-L^T f = tau``, ``f_min <= f <= f_max`` (N; the kernel's
+    solver, as :func:`minimum_norm_forces`); None when infeasible."""
+    from .compiled import least_norm_forces
+
+    return least_norm_forces(L, tau, f_min, f_max)
 
 
 class Shortfall(NamedTuple):

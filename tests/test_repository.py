@@ -155,3 +155,36 @@ def test_the_layers_import_downward_only():
     above = {"plant": ("controllers", "fmus", "cosim", "benchmarks"), "controllers": ("fmus", "cosim", "benchmarks")}
     back = {module: sorted(d for d in deps if d.split(".")[0] in above[module.split(".")[0]]) for module, deps in graph.items() if module.split(".")[0] in above}
     assert {module: deps for module, deps in back.items() if deps} == {}
+
+
+def test_nothing_at_run_time_needs_quadprog_or_qpsolvers():
+    """quadprog (GPL-2.0-or-later) and qpsolvers (LGPL-3.0) are the test extra's references for eq. 14, not run-time
+    dependencies: not in the package's dependencies nor an FMU's requirements, and with both made unimportable a
+    plant, a central law, a rig's pretension and the feasibility check's bounded forces run (the kernel's solver)."""
+    import subprocess
+    import sys
+    import tomllib
+
+    from fmus.central_slave import CentralSlave
+    from fmus.muscle_slave import MuscleLevelSlave
+    from fmus.plant_fmu import Plant
+    from fmus.reference_fmu import Reference
+
+    dependencies = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["dependencies"]
+    assert not [d for d in dependencies if re.match(r"(quadprog|qpsolvers)\b", d)]
+    assert not [(s.__name__, r) for s in (CentralSlave, MuscleLevelSlave, Plant, Reference) for r in s.requirements if r in ("quadprog", "qpsolvers")]
+    script = (
+        "import sys; sys.modules['quadprog'] = sys.modules['qpsolvers'] = None\n"
+        "import numpy as np\n"
+        "from controllers.dsc import DSCCentral\n"
+        "from controllers.feasibility import default_trajectory\n"
+        "from plant import Plant, load_rig, rig_pretension\n"
+        "from plant.statics import holding_forces\n"
+        "rig = load_rig('arm'); plant = Plant(rig); plant.step(plant.holding_voltage, 1e-3)\n"
+        "a, w, wd = default_trajectory(rig).trajectory.at(1.0)\n"
+        "phi1, _ = DSCCentral(rig).step(a, w, plant.f, a, w, wd, 5e-3)\n"
+        "terms = DSCCentral(rig).model.terms(a)\n"
+        "assert holding_forces(rig, terms.L, terms.tau_G) is not None and np.all(rig_pretension(rig, rig.home) > 0) and np.all(np.isfinite(phi1))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=ROOT, timeout=600)
+    assert done.returncode == 0, done.stderr[-2000:]

@@ -219,30 +219,41 @@ static void relaxed(int m, int nv, const double *L, const double *tau, const dou
     for (int i = 0; i < m; i++) f[i] = lo[i] + g[i];
 }
 
-size_t msk_force_distribution_work_size(int m, int nv) { return (size_t)(m * nv + 2 * m) + relaxed_work_size(m) + msk_least_norm_forces_work_size(m, nv); }
+/* The kept muscles' L, bounds, forces and active set (m bytes in m doubles), the relaxed problem's and eq. 14's scratch. */
+size_t msk_force_distribution_work_size(int m, int nv) { return (size_t)(m * nv + 3 * m) + relaxed_work_size(m) + msk_least_norm_forces_work_size(m, nv); }
 
-int msk_force_distribution(int m, int nv, const double *L, const double *tau, const double *f_min, const unsigned char *disabled, double *f, double *work)
+int msk_force_distribution(int m, int nv, const double *L, const double *tau, const double *f_min, const unsigned char *disabled, unsigned char *set, double *f, double *work)
 {
     if (!all_finite(m * nv, L) || !all_finite(nv, tau)) return -1;
     double *kept_L = work, *kept_lo = kept_L + m * nv, *kept_f = kept_lo + m, *qp = kept_f + m, *least_norm = qp + relaxed_work_size(m);
-    int k = 0, relaxed_used = 0;
+    unsigned char *kept_set = set ? (unsigned char *)(least_norm + msk_least_norm_forces_work_size(m, nv)) : NULL;
+    int k = 0, relaxed_used = 0, same_muscles = 1;
     for (int i = 0; i < m; i++) {
-        if (disabled && disabled[i]) continue;
+        int off = disabled && disabled[i];
+        if (set) same_muscles &= off == (set[i] == MSK_OFF);
+        if (off) continue;
         memcpy(kept_L + k * nv, L + i * nv, nv * sizeof(double));
+        if (set) kept_set[k] = set[i];
         kept_lo[k++] = f_min[i];
     }
-    if (k == 0 || msk_least_norm_forces(k, nv, kept_L, tau, kept_lo, kept_f, least_norm) || !all_finite(k, kept_f)) {
+    if (set && !same_muscles) memset(kept_set, MSK_UNKNOWN, (size_t)k); /* a muscle disabled or enabled: a cold start */
+    if (k == 0 || msk_least_norm_forces(k, nv, kept_L, tau, kept_lo, NULL, kept_set, kept_f, least_norm) || !all_finite(k, kept_f)) {
         relaxed_used = 1;
         if (k > 0) relaxed(k, nv, kept_L, tau, kept_lo, kept_f, qp);
     }
-    for (int i = 0, j = 0; i < m; i++) f[i] = disabled && disabled[i] ? 0.0 : kept_f[j++];
+    for (int i = 0, j = 0; i < m; i++) {
+        int off = disabled && disabled[i];
+        f[i] = off ? 0.0 : kept_f[j];
+        if (set) set[i] = relaxed_used ? MSK_UNKNOWN : off ? MSK_OFF : kept_set[j];
+        j += !off;
+    }
     return relaxed_used;
 }
 
 int msk_distribute(msk_central *law, const double *tau, double *f)
 {
     scratch s = scratch_of(law);
-    int status = msk_force_distribution(law->skeleton->m, law->skeleton->nv, law->L, tau, law->f_min, law->disabled, f, s.distribution);
+    int status = msk_force_distribution(law->skeleton->m, law->skeleton->nv, law->L, tau, law->f_min, law->disabled, law->active_set, f, s.distribution);
     if (status < 0) return 1;
     law->fallbacks += status;
     return 0;

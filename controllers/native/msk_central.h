@@ -4,8 +4,8 @@
  *
  * The controller's model of the rig is a skeleton of the plant's kernel (msk_plant.h: its MuJoCo
  * model and data; the skeleton fields only), evaluated with the kernel's msk_model_terms; the force
- * distribution of eq. 14 is the kernel's msk_least_norm_forces, with a relaxed bounded least-squares
- * problem when no admissible forces make the torque. Equation numbers are the paper's; the model
+ * distribution of eq. 14 is the kernel's msk_least_norm_forces, warm-started from the last step's active
+ * set, with a relaxed bounded least-squares problem when no admissible forces make the torque. Equation numbers are the paper's; the model
  * document is docs/model.md.
  *
  * One record holds a law's model, gains, state, inputs and outputs (every array the caller's),
@@ -43,6 +43,8 @@ typedef struct {
     double *theta_jf, *theta_mf; /* nv x n_jf and m x n_mf weights */
     const unsigned char *disabled; /* m: 1 for a muscle known to have failed (no force, no torque) */
     int fallbacks;               /* steps that used the relaxed distribution */
+    unsigned char *active_set;   /* m: eq. 14's active set at the last step (msk_least_norm_forces' places, MSK_OFF for a
+                                  * disabled muscle), the next step's warm start; zeros (MSK_UNKNOWN) for a cold start */
     /* inputs */
     const double *alpha, *omega, *f, *alpha_d, *omega_d, *omega_dot_d;
     /* outputs: CFC f_d (m, N); DSC phi1 (m, N) and phi2_ffw (m, N/s); adaptive also tau_F_hat (nv, N m), f_F_hat (m, N) */
@@ -64,15 +66,22 @@ void msk_pose_error(const msk_plant *skeleton, const double *alpha, const double
  * p_b its rows of H q_dot (plant.mjskeleton.christoffel_coriolis). */
 void msk_coriolis(const msk_plant *skeleton, const double *H, const double *dH, const double *q_dot, double *C);
 
+/* A disabled muscle's place in a law's active set. */
+#define MSK_OFF 4
+
 /* Eq. 14 for the muscles not disabled (disabled may be NULL): min |f|^2 s.t. -L^T f = tau, f >= f_min
  * (L: m x nv row-major); where no admissible forces make tau, the relaxed problem
  * min |L^T f + tau|^2 + eps |f|^2 s.t. f >= f_min, eps = 1e-6 max(|L|_F^2, 1e-12) (the closest torque
- * the muscles can make). Disabled muscles get 0 N. Returns 0 (eq. 14 solved), 1 (the relaxed
- * problem's forces) or -1 (L or tau not finite; f unchanged). work: msk_force_distribution_work_size. */
-int msk_force_distribution(int m, int nv, const double *L, const double *tau, const double *f_min, const unsigned char *disabled, double *f, double *work);
+ * the muscles can make). Disabled muscles get 0 N. set (m, NULL: none) carries eq. 14's active set from
+ * one call to the next: on entry the last call's, the warm start (none where a muscle was disabled or
+ * enabled since, or the last call was relaxed), on return this call's (zeros after a relaxed one).
+ * Returns 0 (eq. 14 solved), 1 (the relaxed problem's forces) or -1 (L or tau not finite; f and set
+ * unchanged). work: msk_force_distribution_work_size. */
+int msk_force_distribution(int m, int nv, const double *L, const double *tau, const double *f_min, const unsigned char *disabled, unsigned char *set, double *f, double *work);
 size_t msk_force_distribution_work_size(int m, int nv);
 
-/* msk_force_distribution on the law's model, the relaxed steps counted in fallbacks; for the muscles not disabled: min |f|^2 s.t. -L^T f = tau, f >= f_min; where no admissible
+/* msk_force_distribution on the law's model, warm-started from its active_set (and keeping this step's there),
+ * the relaxed steps counted in fallbacks; for the muscles not disabled: min |f|^2 s.t. -L^T f = tau, f >= f_min; where no admissible
  * forces make tau, the relaxed problem min |L^T f + tau|^2 + eps |f|^2 s.t. f >= f_min (counted in
  * fallbacks). Disabled muscles get 0 N. Returns 0, or 1 when L or tau is not finite. */
 int msk_distribute(msk_central *law, const double *tau, double *f);

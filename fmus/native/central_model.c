@@ -40,13 +40,13 @@ typedef struct {
     double now;
     double values[MSK_NVARS];
     double omega_filtered[MSK_NV], theta_jf[AT_LEAST_ONE(MSK_NV * NJF)], theta_mf[AT_LEAST_ONE(MSK_NM * NMF)];
-    unsigned char disabled[MSK_NM];
+    unsigned char disabled[MSK_NM], active_set[MSK_NM]; /* active_set: eq. 14's at the last step, the next one's warm start */
     int filtered, fallbacks;
 } snapshot;
 
 typedef struct {
     msk_instance base; /* first: the model layer (msk_fmu.c) works on it */
-    mjModel *pristine, *model;
+    mjModel *pristine, *model, *mass_model; /* mass_model: the model's copy for the mass matrices (msk_mass_model) */
     mjData *data;
     snapshot s;
     int joints[3 * (MSK_NQ + 1)], njoint;
@@ -84,7 +84,7 @@ static int law_step(instance *c, snapshot *s, double h)
     msk_central *law = &c->law;
     for (int k = 0; k < MSK_NVARS; k++)
         if (c->targets[k]) *c->targets[k] = c->s.values[k];
-    law->omega_filtered = s->omega_filtered, law->theta_jf = s->theta_jf, law->theta_mf = s->theta_mf, law->disabled = s->disabled;
+    law->omega_filtered = s->omega_filtered, law->theta_jf = s->theta_jf, law->theta_mf = s->theta_mf, law->disabled = s->disabled, law->active_set = s->active_set;
     law->filtered = s->filtered, law->fallbacks = s->fallbacks;
 #if MSK_LAW == MSK_LAW_CFC
     int failed = msk_cfc_step(law, h);
@@ -120,8 +120,10 @@ int msk_model_start(msk_instance *base)
     if (!failed) failed = read_gains(c, MSK_ERROR);
     if (!failed) {
         for (int i = 0; i < MSK_NM; i++) c->K[i] = raw[MSK_F_K][i], c->f_min[i] = raw[MSK_F_F_MIN][i];
+        c->mass_model = mj_copyModel(c->mass_model, c->model); /* NULL (out of memory): the model's own kinematics */
+        if (c->mass_model) msk_mass_model(c->mass_model);
         c->skeleton = (msk_plant){.model = c->model, .data = c->data, .nq = MSK_NQ, .nv = MSK_NV, .m = MSK_NM, .njoint = c->njoint, .joints = c->joints, /* the skeleton's fields only */
-                                  .ncouple = MSK_NCOUPLE, .mj_joints = MJ_JOINTS, .couple = COUPLE, .coef = COEF, .full = c->full};
+                                  .ncouple = MSK_NCOUPLE, .mj_joints = MJ_JOINTS, .couple = COUPLE, .coef = COEF, .full = c->full, .mass_model = c->mass_model};
         msk_central *law = &c->law;
         law->skeleton = &c->skeleton, law->K = c->K, law->f_min = c->f_min, law->dh_step = MSK_DH_STEP;
         law->n_jf = NJF, law->n_mf = NMF, law->c_jf = network[0], law->w_jf = network[1], law->c_mf = network[2], law->w_mf = network[3];
@@ -129,7 +131,7 @@ int msk_model_start(msk_instance *base)
         law->f_d = c->f_d, law->phi1 = c->phi1, law->phi2_ffw = c->phi2_ffw, law->tau_F_hat = c->tau_F_hat, law->f_F_hat = c->f_F_hat;
         law->H = c->H, law->dH = c->dH, law->tau_G = c->tau_G, law->l = c->l, law->L = c->L, law->work = c->work;
         memset(c->s.omega_filtered, 0, sizeof c->s.omega_filtered), memset(c->s.theta_jf, 0, sizeof c->s.theta_jf), memset(c->s.theta_mf, 0, sizeof c->s.theta_mf);
-        memset(c->s.disabled, 0, sizeof c->s.disabled);
+        memset(c->s.disabled, 0, sizeof c->s.disabled), memset(c->s.active_set, 0, sizeof c->s.active_set); /* a cold start: a run repeats exactly */
         c->s.filtered = 0, c->s.fallbacks = 0;
         /* the first outputs: one step of a copy of the law from the initial inputs */
         snapshot copy = c->s;
@@ -174,6 +176,7 @@ void msk_model_free(msk_instance *base)
 {
     instance *c = (instance *)base;
     mj_deleteData(c->data);
+    if (c->mass_model) mj_deleteModel(c->mass_model);
     mj_deleteModel(c->model);
     mj_deleteModel(c->pristine);
     free(c->work);

@@ -119,7 +119,7 @@ static int initialise(instance *c)
         transmission[i] = tendon == 1 ? 1.0 - raw[MSK_F_MU_C][i] : 1.0;
         lo[i] = transmission[i] * raw[MSK_F_F_MIN][i];
     }
-    if (msk_least_norm_forces(MSK_NM, MSK_NV, c->L, tau_G, lo, f0, work)) {
+    if (msk_least_norm_forces(MSK_NM, MSK_NV, c->L, tau_G, lo, NULL, NULL, f0, work)) {
         char torques[512] = "";
         for (int j = 0; j < MSK_NV; j++) snprintf(torques + strlen(torques), sizeof torques - strlen(torques), "%s%.4g", j ? ", " : "", tau_G[j]);
         return msk_log(&c->base.host, MSK_ERROR, "the muscles cannot hold the pose alpha0: it needs the joint torques [%s] N m against gravity, and no muscle forces >= f_min produce them", torques), 1;

@@ -147,14 +147,18 @@ static void reduced_mass_matrix(const msk_plant *p, double *H)
     const int nv = p->nv, nvf = p->model->nv;
     coupled_work w = coupled_scratch(p);
     mj_fullM(p->model, p->data, w.Hf);
-    for (int k = 0; k < nvf; k++) {
-        for (int j = 0; j < nv; j++) w.HJ[k * nv + j] = 0.0;
-        for (int l = 0; l < nvf; l++) {
-            double h = w.Hf[k * nvf + l];
-            if (h != 0.0)
-                for (int j = 0; j < nv; j++) w.HJ[k * nv + j] += h * w.J[l * nv + j];
+    /* HJ = H_MuJoCo J over J's nonzero entries (J is sparse: a coupled dof follows one source), each sum in the
+     * order of l and without its zero products: the same to the bit as the dense product */
+    for (int i = 0; i < nvf * nv; i++) w.HJ[i] = 0.0;
+    for (int l = 0; l < nvf; l++)
+        for (int j = 0; j < nv; j++) {
+            double g = w.J[l * nv + j];
+            if (g != 0.0)
+                for (int k = 0; k < nvf; k++) {
+                    double h = w.Hf[k * nvf + l];
+                    if (h != 0.0) w.HJ[k * nv + j] += h * g;
+                }
         }
-    }
     for (int i = 0; i < nv * nv; i++) H[i] = 0.0;
     for (int k = 0; k < nvf; k++)
         for (int a = 0; a < nv; a++) {
@@ -342,12 +346,19 @@ static void perturb(const msk_plant *p, const double *x, int dof, double eps, do
     }
 }
 
-static void mass_matrix(const msk_plant *p, const double *pose, double *H)
+void msk_mass_model(mjModel *copy)
+{
+    for (int b = 0; b < copy->nbody; b++) copy->body_geomnum[b] = 0;
+    for (int s = 0; s < copy->nsite; s++) copy->site_sameframe[s] = mjSAMEFRAME_BODY;
+}
+
+/* H at `pose`, from the kinematics of `model` (the rig's, or its msk_mass_model: the same H) */
+static void mass_matrix(const msk_plant *p, const mjModel *model, const double *pose, double *H)
 {
     set_pose(p, pose);
-    mj_kinematics(p->model, p->data);
-    mj_comPos(p->model, p->data);
-    mj_makeM(p->model, p->data);
+    mj_kinematics(model, p->data);
+    mj_comPos(model, p->data);
+    mj_makeM(model, p->data);
     if (p->ncouple)
         reduced_mass_matrix(p, H);
     else
@@ -357,14 +368,15 @@ static void mass_matrix(const msk_plant *p, const double *pose, double *H)
 void msk_model_terms(const msk_plant *p, const double *pose, double eps, double *H, double *dH, double *tau_G, double *l, double *L, double *scratch, double *Hs)
 {
     const int nv = p->nv;
+    const mjModel *bodies = p->mass_model ? p->mass_model : p->model; /* the perturbed poses need H alone */
     for (int k = 0; k < nv; k++) {
         perturb(p, pose, k, eps, scratch);
-        mass_matrix(p, scratch, H);
+        mass_matrix(p, bodies, scratch, H);
         perturb(p, pose, k, -eps, scratch);
-        mass_matrix(p, scratch, Hs);
+        mass_matrix(p, bodies, scratch, Hs);
         for (int i = 0; i < nv * nv; i++) dH[k * nv * nv + i] = (H[i] - Hs[i]) / (2.0 * eps);
     }
-    mass_matrix(p, pose, H);
+    mass_matrix(p, p->model, pose, H); /* the full kinematics: the tendons' paths follow */
     mj_tendon(p->model, p->data);
     tendons(p, l, L);
     set_rates(p, NULL);
@@ -420,18 +432,22 @@ void msk_cholesky_solve(int n, const double *R, double *b)
  * bound whose multiplier would turn negative leaving the active set on the way. The active normals
  * N = Q [R; 0] are kept as an orthogonal Q and an upper triangular R, updated by Givens rotations.
  *
- * Constraint c < nv is the torque equality -L[:, c] . f = tau[c], c >= nv the bound f[c - nv] >= lo. */
+ * Constraint c < nv is the torque equality -L[:, c] . f = tau[c], nv <= c < nv + m the bound
+ * f[c - nv] >= lo, nv + m <= c < nv + 2m (with upper bounds) the bound f[c - nv - m] <= hi. */
 
 typedef struct {
     int m, nv, q;
-    const double *L, *tau, *lo;
+    const double *L, *tau, *lo, *hi; /* hi NULL: no upper bounds */
     double *Q, *R, *d, *z, *r, *u, *active; /* active: the constraints in the active set, as doubles */
 } dual_set;
 
-/* the normal of constraint c, signed: -L[:, c] for an equality, e_i for a bound */
+/* the normal of constraint c, signed: -L[:, c] for an equality, e_i for a lower bound, -e_i for an upper one */
 static void normal(const dual_set *a, int c, double sign, double *n)
 {
-    for (int i = 0; i < a->m; i++) n[i] = c < a->nv ? -sign * a->L[i * a->nv + c] : (i == c - a->nv ? sign : 0.0);
+    const int m = a->m, nv = a->nv;
+    for (int i = 0; i < m; i++) n[i] = c < nv ? -sign * a->L[i * nv + c] : 0.0;
+    if (c >= nv + m) n[c - nv - m] = -sign;
+    else if (c >= nv) n[c - nv] = sign;
 }
 
 /* (x, y) <- (c x + s y, -s x + c y) */
@@ -514,9 +530,17 @@ static int is_active(const dual_set *a, int c)
     return 0;
 }
 
+/* the bound of constraint c >= nv and the force it bounds */
+static double bound_of(const dual_set *a, int c, int *i)
+{
+    *i = c - a->nv < a->m ? c - a->nv : c - a->nv - a->m;
+    return c - a->nv < a->m ? a->lo[*i] : a->hi[*i];
+}
+
 /* slack of constraint c at f (its normal with the sign +1) */
 static double slack(const dual_set *a, int c, const double *f)
 {
+    if (c >= a->nv + a->m) return a->hi[c - a->nv - a->m] - f[c - a->nv - a->m];
     if (c >= a->nv) return f[c - a->nv] - a->lo[c - a->nv];
     double s = -a->tau[c];
     for (int i = 0; i < a->m; i++) s -= a->L[i * a->nv + c] * f[i];
@@ -545,59 +569,141 @@ static int admissible(const dual_set *a, const double *f)
     if (!isfinite(torques)) return 0;
     for (int c = 0; c < a->nv; c++)
         if (!(fabs(slack(a, c, f)) <= 1e-9 * torques)) return 0;
-    for (int i = 0; i < a->m; i++)
+    for (int i = 0; i < a->m; i++) {
         if (!(f[i] - a->lo[i] >= -1e-9 * fmax(1.0, fabs(a->lo[i])))) return 0;
+        if (a->hi && !(a->hi[i] - f[i] >= -1e-9 * fmax(1.0, fabs(a->hi[i])))) return 0;
+    }
     return 1;
 }
 
-size_t msk_least_norm_forces_work_size(int m, int nv) { return (void)nv, (size_t)MSK_LEAST_NORM_WORK(m, nv); }
-
-int msk_least_norm_forces(int m, int nv, const double *L, const double *tau, const double *lo, double *f, double *work)
+/* The cold solve: Goldfarb and Idnani's method from f = 0; 0 (and, with set, the active bounds) or 1. */
+static int dual_active_set(dual_set *a, double *f, unsigned char *set, double *n)
 {
-    dual_set a = {m, nv, 0, L, tau, lo, work, work + m * m, work + 2 * m * m, 0, 0, 0, 0};
-    a.z = a.d + m, a.r = a.z + m, a.u = a.r + m, a.active = a.u + m;
-    double *n = a.active + m;
-    for (int i = 0; i < m * m; i++) a.Q[i] = i % (m + 1) == 0 ? 1.0 : 0.0;
+    const int m = a->m, nv = a->nv, bounds = a->hi ? 2 * m : m;
+    for (int i = 0; i < m * m; i++) a->Q[i] = i % (m + 1) == 0 ? 1.0 : 0.0;
     for (int i = 0; i < m; i++) f[i] = 0.0;
     const double tol = 1e-12;
-    for (int iteration = 0; iteration < 10 * (m + nv) + 20; iteration++) {
+    for (int iteration = 0; iteration < 10 * (bounds + nv) + 20; iteration++) {
         /* the constraint to add: the first torque equality not met, else the most violated bound */
         int p = -1;
-        double s = 0.0, torques = torque_scale(&a, f);
+        double s = 0.0, torques = torque_scale(a, f);
         for (int c = 0; c < nv && p < 0; c++) {
-            double sl = slack(&a, c, f);
-            if (fabs(sl) > tol * torques && !is_active(&a, c)) p = c, s = sl;
+            double sl = slack(a, c, f);
+            if (fabs(sl) > tol * torques && !is_active(a, c)) p = c, s = sl;
         }
-        for (int c = nv; c < nv + m && (p < 0 || p >= nv); c++) {
-            double sl = slack(&a, c, f);
-            if (sl < -tol * fmax(1.0, fabs(lo[c - nv])) && (p < 0 || sl < s) && !is_active(&a, c)) p = c, s = sl;
+        for (int c = nv; c < nv + bounds && (p < 0 || p >= nv); c++) {
+            int i;
+            double sl = slack(a, c, f), bound = bound_of(a, c, &i);
+            if (sl < -tol * fmax(1.0, fabs(bound)) && (p < 0 || sl < s) && !is_active(a, c)) p = c, s = sl;
         }
-        if (p < 0) return admissible(&a, f) ? 0 : 1;
+        if (p < 0) {
+            if (!admissible(a, f)) return 1;
+            if (set) {
+                for (int i = 0; i < m; i++) set[i] = MSK_FREE;
+                for (int j = 0; j < a->q; j++) {
+                    int c = (int)a->active[j], i;
+                    if (c < nv) continue; /* a torque */
+                    bound_of(a, c, &i);
+                    set[i] = c < nv + m ? MSK_AT_LO : MSK_AT_HI;
+                }
+            }
+            return 0;
+        }
         double sign = s > 0.0 ? -1.0 : 1.0, up = 0.0; /* an equality above its value is met from the other side */
         s *= sign;
-        normal(&a, p, sign, n);
+        normal(a, p, sign, n);
         double nn = 0.0;
         for (int i = 0; i < m; i++) nn += n[i] * n[i];
         for (int drops = 0; drops <= m + 1; drops++) {
-            double zz = directions(&a, n), t1 = INFINITY;
+            double zz = directions(a, n), t1 = INFINITY;
             int k = -1;
-            for (int j = 0; j < a.q; j++)
-                if (a.active[j] >= nv && a.r[j] > 0.0 && a.u[j] / a.r[j] < t1) t1 = a.u[j] / a.r[j], k = j;
+            for (int j = 0; j < a->q; j++)
+                if (a->active[j] >= nv && a->r[j] > 0.0 && a->u[j] / a->r[j] < t1) t1 = a->u[j] / a->r[j], k = j;
             int dependent = zz <= 1e-20 * nn;
             double t2 = dependent ? INFINITY : -s / zz, t = fmin(t1, t2);
             if (!isfinite(t)) return 1; /* no step: the constraints cannot all hold */
             if (!dependent)
-                for (int i = 0; i < m; i++) f[i] += t * a.z[i];
-            for (int j = 0; j < a.q; j++) a.u[j] -= t * a.r[j];
+                for (int i = 0; i < m; i++) f[i] += t * a->z[i];
+            for (int j = 0; j < a->q; j++) a->u[j] -= t * a->r[j];
             up += t;
             if (!dependent) s += t * zz;
             if (t2 <= t1) {
-                add(&a, p, up);
+                add(a, p, up);
                 break;
             }
-            drop(&a, k);
+            drop(a, k);
         }
     }
+    return 1;
+}
+
+/* The warm solve from the active set of an earlier solve (set: each force free or held at a bound). With
+ * the held forces f_B at their bounds, eq. 14's stationarity f = -L lambda + mu_lo - mu_hi (the bounds'
+ * multipliers, >= 0, zero on the free forces) and its torque give the free forces f_F = -L_F lambda with
+ * (L_F^T L_F) lambda = tau + L_B^T f_B, nv equations. y = -L lambda then places every force: beyond a
+ * bound, held there (a free force outside its bounds, or a held one whose multiplier keeps its sign);
+ * inside both, free. The solve repeats until the set does (the primal-dual active-set method): one or
+ * two solves of nv x nv where eq. 14 changed little since the set was found, and then f meets the KKT
+ * conditions as the cold solve's does, the same forces to rounding. Returns 0 and f (set: the new active
+ * set), or 1 when the set keeps changing, L_F^T L_F is singular or ill-conditioned, or f does not meet
+ * the constraints (the cold solve then decides). */
+static int warm_active_set(const dual_set *a, double *f, unsigned char *set, double *G, double *lambda)
+{
+    const int m = a->m, nv = a->nv;
+    for (int round = 0; round < nv + 8; round++) {
+        int free_forces = 0;
+        for (int k = 0; k < nv * nv; k++) G[k] = 0.0;
+        for (int k = 0; k < nv; k++) lambda[k] = a->tau[k];
+        for (int i = 0; i < m; i++) {
+            const double *row = a->L + i * nv;
+            if (set[i] == MSK_FREE) {
+                free_forces++;
+                for (int j = 0; j < nv; j++)
+                    for (int k = 0; k <= j; k++) G[j * nv + k] += row[j] * row[k];
+            } else {
+                double held = set[i] == MSK_AT_LO ? a->lo[i] : a->hi[i];
+                for (int k = 0; k < nv; k++) lambda[k] += row[k] * held;
+            }
+        }
+        if (free_forces < nv) return 1;
+        double largest = 0.0;
+        for (int j = 0; j < nv; j++) largest = fmax(largest, G[j * nv + j]);
+        if (msk_cholesky(nv, G)) return 1; /* it reads the lower triangle */
+        for (int j = 0; j < nv; j++) /* a pivot at rounding's size: L_F^T L_F is as good as singular */
+            if (!(G[j * nv + j] * G[j * nv + j] > 1e-10 * largest)) return 1;
+        msk_cholesky_solve(nv, G, lambda);
+        int changed = 0;
+        for (int i = 0; i < m; i++) {
+            double y = 0.0;
+            for (int k = 0; k < nv; k++) y -= a->L[i * nv + k] * lambda[k];
+            double tol_lo = 1e-12 * fmax(1.0, fabs(a->lo[i])), tol_hi = a->hi ? 1e-12 * fmax(1.0, fabs(a->hi[i])) : 0.0;
+            unsigned char place = set[i]; /* within rounding of a bound, a force stays where it is */
+            if (y < a->lo[i] - tol_lo) place = MSK_AT_LO;
+            else if (a->hi && y > a->hi[i] + tol_hi) place = MSK_AT_HI;
+            else if (y > a->lo[i] + tol_lo && (!a->hi || y < a->hi[i] - tol_hi)) place = MSK_FREE;
+            changed |= place != set[i];
+            set[i] = place;
+            f[i] = place == MSK_AT_LO ? a->lo[i] : place == MSK_AT_HI ? a->hi[i] : y;
+        }
+        if (!changed) return !admissible(a, f);
+    }
+    return 1;
+}
+
+size_t msk_least_norm_forces_work_size(int m, int nv) { return (size_t)MSK_LEAST_NORM_WORK(m, nv); }
+
+int msk_least_norm_forces(int m, int nv, const double *L, const double *tau, const double *lo, const double *hi, unsigned char *set, double *f, double *work)
+{
+    dual_set a = {m, nv, 0, L, tau, lo, hi, work, work + m * m, work + 2 * m * m, 0, 0, 0, 0};
+    a.z = a.d + m, a.r = a.z + m, a.u = a.r + m, a.active = a.u + m;
+    double *n = a.active + m, *G = n + m, *lambda = G + nv * nv;
+    int bounds_meet = 1; /* no force can be both at least lo and at most a lower hi */
+    for (int i = 0; i < m && hi; i++) bounds_meet &= lo[i] <= hi[i];
+    int warm = bounds_meet && set != NULL;
+    for (int i = 0; i < m && warm; i++) warm = set[i] == MSK_FREE || set[i] == MSK_AT_LO || (hi && set[i] == MSK_AT_HI);
+    if (warm && !warm_active_set(&a, f, set, G, lambda)) return 0;
+    if (bounds_meet && !dual_active_set(&a, f, set, n)) return 0;
+    if (set) memset(set, MSK_UNKNOWN, (size_t)m);
     return 1;
 }
 

@@ -55,7 +55,13 @@ typedef struct {
                            * source's qpos and dof address, in MuJoCo's vectors (source -1: fixed at q0 + a0) */
     const double *coef;   /* ncouple x 7: q0, s0, a0 ... a4 */
     double *full;         /* MSK_COUPLED_WORK(model->nv, nv, m) scratch */
+    const mjModel *mass_model; /* NULL, or a copy of model made msk_mass_model: msk_model_terms' perturbed poses use it */
 } msk_plant;
+
+/* Turn a copy of a rig's model (mj_copyModel) into one whose kinematics computes the bodies' frames alone: no
+ * geom's frame (each body's geom count 0), every site's its body's. mj_kinematics, mj_comPos and mj_makeM on it
+ * give the mass matrix to the bit, without the frames that only the tendons' paths need. */
+void msk_mass_model(mjModel *copy);
 
 /* Scratch of a coupled rig (doubles): J and H J (nvf x nv each), H of MuJoCo's dofs, L over them, a bias, the reduced H. */
 #define MSK_COUPLED_WORK(nvf, nv, m) (2 * (nvf) * (nv) + (nvf) * (nvf) + (m) * (nvf) + (nvf) + (nv) * (nv))
@@ -77,15 +83,25 @@ void msk_rk4(const msk_plant *p, double *x, const double *v_in, double h, int su
 int msk_plant_step(const msk_plant *p, double *x, const double *v_in, double h, int substeps);
 
 /* H (nv x nv), dH (nv x nv x nv, dH[k] = dH/dq_k by central differences of step eps, body axes for
- * a ball), tau_G (nv), l and L at `pose`. scratch: nq, Hs: nv x nv. Uses p's skeleton fields only. */
+ * a ball; on p's mass_model when it has one), tau_G (nv), l and L at `pose`. scratch: nq, Hs: nv x nv.
+ * Uses p's skeleton fields only. */
 void msk_model_terms(const msk_plant *p, const double *pose, double eps, double *H, double *dH, double *tau_G, double *l, double *L, double *scratch, double *Hs);
 
-/* Eq. 14 without upper bounds: min 1/2 |f|^2 s.t. -L^T f = tau, f >= lo (L: m x nv row-major), by
- * Goldfarb and Idnani's dual active-set method (quadprog's). Returns 0 and f, or 1 when no admissible
- * f exists (or it was not found). work: msk_least_norm_forces_work_size(m, nv) doubles. */
-int msk_least_norm_forces(int m, int nv, const double *L, const double *tau, const double *lo, double *f, double *work);
-/* Its scratch (doubles): Q and R (m x m each), five vectors of m and a constraint's normal (m). */
-#define MSK_LEAST_NORM_WORK(m, nv) (2 * (m) * (m) + 6 * (m)) /* nv: the torques, kept for the signature */
+/* Where a force is in a solution of eq. 14 (its active set): free, held at its lower or at its upper bound;
+ * MSK_UNKNOWN: no solution known. */
+enum { MSK_UNKNOWN, MSK_FREE, MSK_AT_LO, MSK_AT_HI };
+
+/* Eq. 14: min 1/2 |f|^2 s.t. -L^T f = tau, lo <= f <= hi (L: m x nv row-major; hi NULL: no upper bounds).
+ * Cold, by Goldfarb and Idnani's dual active-set method (quadprog's); warm, when every entry of `set` (m)
+ * places a force (the active set of an earlier solve, e.g. the last control step's), by the primal-dual
+ * active-set method from it, one or two nv x nv solves where the problem changed little, with the cold
+ * solve where it does not settle. set (NULL: none) returns the solution's active set, MSK_UNKNOWN where
+ * there is none. Returns 0 and f, or 1 when no admissible f exists (or it was not found).
+ * work: msk_least_norm_forces_work_size(m, nv) doubles. */
+int msk_least_norm_forces(int m, int nv, const double *L, const double *tau, const double *lo, const double *hi, unsigned char *set, double *f, double *work);
+/* Its scratch (doubles): Q and R (m x m each), five vectors of m, a constraint's normal (m); the warm
+ * solve's L_F^T L_F (nv x nv) and multipliers (nv). */
+#define MSK_LEAST_NORM_WORK(m, nv) (2 * (m) * (m) + 6 * (m) + (nv) * ((nv) + 1))
 size_t msk_least_norm_forces_work_size(int m, int nv);
 
 /* Cholesky factor (lower, in place) of the n x n symmetric matrix A; 1 if A is not positive definite. */

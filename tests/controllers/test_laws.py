@@ -9,7 +9,7 @@ from controllers.orientation import orientation_error, rotation_angle
 from controllers.stability import check_stability
 from plant import RigParameters, SphericalJoint, muscle_jacobian
 from plant import quaternion as quat
-from plant.statics import minimum_norm_forces
+from tests.quadprog_reference import quadprog_forces
 
 PARAMS = RigParameters()
 JOINT = SphericalJoint.from_parameters(PARAMS)
@@ -26,13 +26,16 @@ def feasible_instances(n, seed=0):
 
 
 def test_qp_meets_the_torque_and_the_bounds_and_agrees_with_quadprog_and_daqp():
+    import qpsolvers
+
     distribution = ForceDistribution(PARAMS.f_min)
     for L, tau in feasible_instances(100):
         f = distribution(L, tau)
         np.testing.assert_allclose(-L.T @ f, tau, atol=1e-8)
         assert np.all(f >= PARAMS.f_min - 1e-9)
-        np.testing.assert_allclose(f, minimum_norm_forces(L, tau, PARAMS.f_min, "quadprog"), rtol=1e-9, atol=1e-9)
-        np.testing.assert_allclose(f, minimum_norm_forces(L, tau, PARAMS.f_min, "daqp"), atol=1e-6)
+        np.testing.assert_allclose(f, quadprog_forces(L, tau, PARAMS.f_min), rtol=1e-9, atol=1e-9)
+        daqp = qpsolvers.solve_qp(P=np.eye(5), q=np.zeros(5), A=-L.T, b=tau, lb=np.full(5, PARAMS.f_min), solver="daqp")
+        np.testing.assert_allclose(f, daqp, atol=1e-6)
     assert distribution.fallbacks == 0
 
 
@@ -54,6 +57,67 @@ def test_relaxed_fallback_is_the_bounded_least_squares_solution_of_quadprog_on_r
         eps = 1e-6 * max(float(np.sum(L * L)), 1e-12)
         expected = qpsolvers.solve_qp(P=L @ L.T + eps * np.eye(m), q=L @ tau, lb=np.full(m, 2.0), solver="quadprog")
         np.testing.assert_allclose(f, expected, rtol=1e-7, atol=1e-7 * max(1.0, float(np.abs(expected).max())), err_msg=f"trial {trial}")
+
+
+def test_the_warm_started_distribution_gives_the_cold_forces_and_a_dropped_muscle_starts_cold():
+    """Poses and torques that drift as along a trajectory, a tendon failing half-way, an infeasible torque: each call's
+    forces are those of a distribution that starts cold every time, and the kept active set forgets what no longer holds."""
+    rng = np.random.default_rng(11)
+    warm, cold = ForceDistribution(PARAMS.f_min), ForceDistribution(PARAMS.f_min)
+    rotation, f = rng.normal(scale=0.3, size=3), rng.uniform(PARAMS.f_min + 1.0, 60.0, PARAMS.n_muscles)
+    disabled = np.zeros(PARAMS.n_muscles, dtype=bool)
+    for step in range(200):
+        rotation, f = rotation + rng.normal(scale=3e-3, size=3), np.clip(f + rng.normal(scale=0.5, size=PARAMS.n_muscles), PARAMS.f_min, None)
+        L = muscle_jacobian(JOINT, quat.from_rotation_vector(rotation), PARAMS)
+        disabled[2] = step >= 100
+        tau = -L.T @ np.where(disabled, 0.0, f)
+        if step == 150:
+            tau = np.array([50.0, 0.0, 0.0])  # beyond what four muscles pull
+        cold.reset()
+        got, expected = warm(L, tau, disabled), cold(L, tau, disabled)
+        np.testing.assert_allclose(got, expected, rtol=0, atol=1e-9 * max(1.0, np.abs(expected).max()), err_msg=f"step {step}")
+        assert got[2] == 0.0 if disabled[2] else got[2] >= PARAMS.f_min - 1e-9
+        if step == 150:
+            assert not warm.active_set.any()  # after the relaxed problem: the next call starts cold
+        else:
+            assert (warm.active_set[2] == 4) == disabled[2]  # MSK_OFF: a disabled muscle's place
+    assert warm.fallbacks == cold.fallbacks == 1
+
+
+@pytest.mark.parametrize("law", ["cfc", "dsc", "adsc"])
+def test_a_reset_central_law_repeats_its_run_to_the_bit_and_a_restored_one_continues_it(law):
+    """The active set that warm-starts eq. 14 is state: a reset clears it (a new run is the first one again, to the
+    bit) and a snapshot carries it (a restored law steps as the original does)."""
+    from controllers.adaptive import AdaptiveDSCCentral
+    from controllers.cfc import CFCCentral
+    from controllers.dsc import DSCCentral
+    from controllers.trajectory import ReferenceTrajectory
+
+    central = {"cfc": CFCCentral, "dsc": DSCCentral, "adsc": AdaptiveDSCCentral}[law](PARAMS)
+    trajectory = ReferenceTrajectory()
+
+    def run(times) -> np.ndarray:
+        outputs = []
+        for t in times:
+            a_d, w_d, wd_d = trajectory.at(t)
+            alpha, omega = quat.multiply(a_d, quat.from_rotation_vector([0.01, -0.02, 0.005])), w_d + 0.01
+            if law == "cfc":
+                outputs.append(central.step(alpha, omega, a_d, w_d, wd_d))
+            else:
+                outputs.append(np.concatenate(central.step(alpha, omega, np.full(5, 10.0), a_d, w_d, wd_d, 5e-3)))
+        return np.array(outputs)
+
+    times = np.arange(0.0, 1.0, 5e-3)
+    first = run(times)
+    assert central.active_set.any()  # the next step would start warm
+    central.reset()
+    np.testing.assert_array_equal(run(times), first)
+    central.reset()
+    run(times[:100])
+    saved = central.snapshot()
+    rest = run(times[100:])
+    central.restore(saved)
+    np.testing.assert_array_equal(run(times[100:]), rest)
 
 
 def test_infeasible_torque_takes_the_counted_fallback_and_gives_finite_forces():

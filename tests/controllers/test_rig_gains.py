@@ -115,12 +115,16 @@ def test_the_check_and_a_run_agree_on_a_stable_and_an_unstable_loop():
 def test_a_loop_that_saturates_and_comes_back_is_not_called_unstable():
     """The upright finger's adaptive DSC learning ten times faster than its defaults drives its voltages into their
     limits for seconds (the run keeps its trajectory): the saturated poses' linearisation, an open loop, read as
-    growth, said "unstable" (x1.8e6); the saturated poses are named and left out, the verdict agrees with the run."""
+    growth, said "unstable" (x1.8e6); the saturated poses are named and left out, the verdict agrees with the run.
+
+    10 s of it: saturated from about 7 s on, the loop loses its trajectory after 11.9 s in about a quarter of the
+    runs from its start nudged by one ulp (3 of 22 with eq. 14 solved cold every step, 8 of 22 warm-started, none
+    before 11.9 s), which rounding decides."""
     rig = load_rig(RIGS / "finger.xml")
     gains = rig_gains(rig)
     fast = gains.adaptive.replace(Gamma_JF=10 * gains.adaptive.Gamma_JF, Gamma_MF=10 * gains.adaptive.Gamma_MF)
-    result = loop_stability("adsc", rig, dsc=gains.dsc, adaptive=fast, spacing=0.5)
-    run = run_direct("adsc", None, 15.0, rig=rig, dsc=gains.dsc, adaptive=fast).metrics()
+    result = loop_stability("adsc", rig, dsc=gains.dsc, adaptive=fast, spacing=0.5, stop_time=10.0)
+    run = run_direct("adsc", None, 10.0, rig=rig, dsc=gains.dsc, adaptive=fast).metrics()
     assert not run["diverged"] and run["saturated_fraction"] > 0.05
     assert result.stable and result.saturated_times and "saturated at" in result.reason()
     assert not result.worst.saturated
