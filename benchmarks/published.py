@@ -105,10 +105,22 @@ def _forget(cache: Path) -> None:
         shutil.rmtree(kept, ignore_errors=True)
 
 
+#: Compiles a tree's kernel and laws into its cache before anything is timed.
+_COMPILE = """
+import sys
+sys.meta_path[:] = [f for f in sys.meta_path if "editable" not in type(f).__module__.lower()]
+sys.path.insert(0, sys.argv[1])
+from controllers.compiled import central_library, muscle_library
+from plant.compiled import kernel_library
+kernel_library(), central_library(), muscle_library()
+"""
+
+
 def _measure(tree: Path, cache: Path, work: Path, source: Path, options: list[str]) -> dict:
     """Every quantity of one model at one code tree."""
     env = {**os.environ, "PYTHONPATH": str(tree), "MSK_COSIM_CACHE": str(cache)}
     python = [sys.executable]
+    subprocess.run([*python, "-c", _COMPILE, str(tree)], env=env, check=True, capture_output=True)
     rig = work / f"{source.stem}-rig.xml"
     row: dict[str, float | None] = {}
     _forget(cache)
