@@ -60,6 +60,8 @@ def check_loop(
     """
     if isinstance(workers, bool) or int(workers) != workers or workers < 1:
         raise ValueError(f"workers must be an integer >= 1, got {workers!r}")
+    if trajectory is not None:
+        _refuse_still(trajectory, rig)
     gains = gains_from_overrides(loop, overrides or {}, rig)
     if workers == 1 and scheduler is None:
         return gains, loop_stability(loop, rig, friction, trajectory=trajectory, **options, **gains)
@@ -73,3 +75,19 @@ def check_loop(
         client.close()
         if cluster is not None:
             cluster.close()
+
+
+def _refuse_still(trajectory, rig) -> None:
+    """``ValueError`` when ``trajectory``'s pose never leaves its start (:data:`cosim.metrics.STILL_REFERENCE`): a check of
+    it would report a regulation error as the loop's tracking error."""
+    import numpy as np
+
+    from plant import load_rig
+
+    from .metrics import STILL_REFERENCE, reference_excursion
+
+    duration = float(getattr(trajectory, "duration", 15.0))
+    poses = np.array([trajectory.at(t)[0] for t in np.linspace(0.0, duration, 301)])
+    excursion = reference_excursion(poses, load_rig(rig).joints)
+    if excursion < STILL_REFERENCE:
+        raise ValueError(f"the trajectory does not move (it gets {excursion:.2g} rad from its start at most): a check of it tests no tracking; give one that moves")

@@ -108,6 +108,8 @@ def run_point(point: Point, fmu_dir: str) -> dict:
         row.update({m: v for m, v in result.metrics.items() if m not in row})  # the per-joint errors, whether it diverged
         if result.metrics.get("diverged"):
             row.update(status="diverged", error=f"lost its trajectory at t = {result.metrics['diverged_at']:.3f} s")
+        elif result.metrics.get("reference_still"):  # no tracking was tested: its error is no tracking error
+            row.update({m: float("nan") for m in METRICS if m.endswith("error")}, status="still", error="the reference does not move")
     except Exception as error:  # a failed run is a row, and its master is not reused
         broken = _MASTERS.pop(key, None)
         if broken is not None:

@@ -40,3 +40,10 @@ def test_a_moving_reference_is_a_tracking_test():
 
     metrics = run_direct("dsc", stop_time=1.0).metrics()
     assert metrics["reference_still"] is False and metrics["reference_excursion"] > 0.01
+
+
+def test_a_check_of_a_reference_that_does_not_move_is_refused(tmp_path, capsys):
+    table = tmp_path / "still.csv"
+    table.write_text("time,shoulder_rx,shoulder_ry,shoulder_rz\n0,0.1,0,0\n1,0.1,0,0\n2,0.1,0,0\n")
+    assert cli(["check", "dsc", "--trajectory", str(table)]) == 2
+    assert "the trajectory does not move (it gets 0 rad from its start at most)" in capsys.readouterr().err
