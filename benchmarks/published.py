@@ -90,10 +90,11 @@ def models(folder: Path) -> list[tuple[str, Path, list[str]]]:
     ]
 
 
-def _wall(command: list[str], env: dict) -> float:
-    """Wall time (s) of a whole process; its failure is an error naming the command."""
+def _wall(command: list[str], env: dict, cwd: Path) -> float:
+    """Wall time (s) of a whole process in ``cwd`` (never a code tree: ``python -m`` imports from there first); its
+    failure is an error naming the command."""
     start = time.perf_counter()
-    done = subprocess.run(command, env=env, capture_output=True, text=True)
+    done = subprocess.run(command, env=env, cwd=cwd, capture_output=True, text=True)
     if done.returncode not in (0, 1):  # a check that says lost exits 1 and is still a measurement
         raise RuntimeError(f"{' '.join(command)} failed ({done.returncode}): {done.stderr.strip()[-500:]}")
     return time.perf_counter() - start
@@ -120,24 +121,24 @@ def _measure(tree: Path, cache: Path, work: Path, source: Path, options: list[st
     """Every quantity of one model at one code tree."""
     env = {**os.environ, "PYTHONPATH": str(tree), "MSK_COSIM_CACHE": str(cache)}
     python = [sys.executable]
-    subprocess.run([*python, "-c", _COMPILE, str(tree)], env=env, check=True, capture_output=True)
+    subprocess.run([*python, "-c", _COMPILE, str(tree)], env=env, cwd=work, check=True, capture_output=True)
     rig = work / f"{source.stem}-rig.xml"
     row: dict[str, float | None] = {}
     _forget(cache)
-    row["import"] = _wall([*python, "-m", "cosim", "import-rig", str(source), "--out", str(rig), *options], env)
+    row["import"] = _wall([*python, "-m", "cosim", "import-rig", str(source), "--out", str(rig), *options], env, work)
     _forget(cache)
-    row["gains"] = float(subprocess.run([*python, "-c", _CHILD, str(tree), "gains", str(rig)], env=env, check=True, capture_output=True, text=True).stdout)
-    steps = subprocess.run([*python, "-c", _CHILD, str(tree), "steps", str(rig)], env=env, check=True, capture_output=True, text=True).stdout.split()
+    row["gains"] = float(subprocess.run([*python, "-c", _CHILD, str(tree), "gains", str(rig)], env=env, cwd=work, check=True, capture_output=True, text=True).stdout)
+    steps = subprocess.run([*python, "-c", _CHILD, str(tree), "steps", str(rig)], env=env, cwd=work, check=True, capture_output=True, text=True).stdout.split()
     row["plant_us"], row["central_us"] = float(steps[0]), float(steps[1])
     check = [*python, "-m", "cosim", "check", "dsc", "--rig", str(rig)]
-    _wall(check, env)
-    row["check"] = _wall(check, env)
-    has_workers = "--workers" in subprocess.run([*python, "-m", "cosim", "check", "--help"], env=env, capture_output=True, text=True).stdout
-    row["check_workers"] = _wall([*check, "--workers", "2"], env) if has_workers else None
+    _wall(check, env, work)
+    row["check"] = _wall(check, env, work)
+    has_workers = "--workers" in subprocess.run([*python, "-m", "cosim", "check", "--help"], env=env, cwd=work, capture_output=True, text=True).stdout
+    row["check_workers"] = _wall([*check, "--workers", "2"], env, work) if has_workers else None
     for key, native in (("loop_python", []), ("loop_native", ["--native"])):
         run = [*python, "-m", "cosim", "run", "dsc", "--rig", str(rig), "--layout", "bank", *native]
-        _wall([*run, "--stop-time", "0.05", "--out", str(work / "warm")], env)
-        row[key] = _wall([*run, "--stop-time", "15", "--out", str(work / key)], env)
+        _wall([*run, "--stop-time", "0.05", "--out", str(work / "warm")], env, work)
+        row[key] = _wall([*run, "--stop-time", "15", "--out", str(work / key)], env, work)
     return row
 
 

@@ -65,7 +65,7 @@ class DirectResult:
         """Mean, RMS and max of :attr:`angle_error` (rad), the mean and max of each joint's error, mean and peak ``|v|`` (V),
         the reference's ``reference_excursion`` and ``reference_still`` (:func:`cosim.metrics.tracking_metrics`),
         and whether the run lost its trajectory (``diverged``, ``diverged_at``, ``saturated_fraction``: :class:`cosim.metrics.Divergence`)."""
-        from .metrics import STILL_REFERENCE, reference_excursion
+        from .metrics import reference_excursion, still_reference
 
         e, v = self.angle_error, np.abs(self.v)
         excursion = reference_excursion(self.alpha_d, self.rig.joints)
@@ -77,7 +77,7 @@ class DirectResult:
             "max_effort": float(v.max()),
             "trajectory_scale": self.trajectory_scale,
             "reference_excursion": excursion,
-            "reference_still": excursion < STILL_REFERENCE,
+            "reference_still": still_reference(excursion, float(self.time[-1] - self.time[0]) if len(self.time) else None),
         }
         per_joint = self.joint_errors
         for j, column in zip(self.rig.joints, per_joint.T):

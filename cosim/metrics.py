@@ -17,12 +17,14 @@ __all__ = [
     "PAPER_JOINTS",
     "SATURATION_HELD",
     "STILL_REFERENCE",
+    "STILL_WINDOW",
     "Divergence",
     "StreamingMetrics",
     "error_rotation_vectors",
     "error_vectors",
     "joint_errors",
     "reference_excursion",
+    "still_reference",
     "tracking_metrics",
 ]
 
@@ -42,6 +44,14 @@ METRIC_UNITS = {
 #: A reference whose pose never gets this far (rad) from where it starts does not move: its run tests no
 #: tracking, and its metrics say so (``reference_still``) instead of standing for a tracking error.
 STILL_REFERENCE = 1e-3
+#: A reference is judged still over at least this much of a run (s): a shorter run (a smoke test) cannot tell a
+#: reference that stands from one that starts slowly.
+STILL_WINDOW = 1.0
+
+
+def still_reference(excursion: float, duration: float | None) -> bool:
+    """Whether a run of ``duration`` (s; None: unknown) whose reference got ``excursion`` (rad) from its start tested no tracking."""
+    return duration is not None and duration >= STILL_WINDOW and excursion < STILL_REFERENCE
 
 
 def error_rotation_vectors(alpha: np.ndarray, alpha_d: np.ndarray) -> np.ndarray:
@@ -109,7 +119,8 @@ def tracking_metrics(alpha, omega, alpha_d, omega_d, v, joints=None, time=None, 
     """Position error ``e`` (mean, RMS, max, rad) and per joint (``mean_error_<joint>``, ``max_error_<joint>``),
     mean velocity error ``|omega - omega_d|`` (rad/s) and control effort (mean and max ``|v|`` over muscles and samples, V);
     the reference's largest distance from its start (``reference_excursion``, rad, measured as ``e``) and whether
-    it stays within :data:`STILL_REFERENCE` of it (``reference_still``: no tracking was tested);
+    it stays within :data:`STILL_REFERENCE` of it over at least :data:`STILL_WINDOW` (``reference_still``: no
+    tracking was tested; ``time`` tells the run's length);
     with ``time`` (s) and a fresh ``divergence``, also ``diverged``, ``diverged_at`` and ``saturated_fraction``.
     """
     joints = joints or PAPER_JOINTS
@@ -125,7 +136,7 @@ def tracking_metrics(alpha, omega, alpha_d, omega_d, v, joints=None, time=None, 
         "mean_effort": float(np.mean(v)),
         "max_effort": float(np.max(v)),
         "reference_excursion": excursion,
-        "reference_still": excursion < STILL_REFERENCE,
+        "reference_still": still_reference(excursion, None if time is None or len(time) == 0 else float(time[-1] - time[0])),
     }
     for j, column in zip(joints, per_joint.T):
         out[f"mean_error_{j.name}"] = float(np.mean(column))
@@ -151,6 +162,8 @@ class StreamingMetrics:
         self.max_j = np.zeros(len(self.joints))
         self.start: np.ndarray | None = None  # the reference's first pose
         self.excursion = 0.0
+        self.first_time: float | None = None
+        self.duration: float | None = None  # from the first sample to the last (s), when times are given
 
     def update(self, alpha, omega, alpha_d, omega_d, v, time=None) -> None:
         per_joint = joint_errors(alpha, alpha_d, self.joints)
@@ -169,6 +182,9 @@ class StreamingMetrics:
         self.max_v = max(self.max_v, float(v.max()))
         self.sum_j += per_joint.sum(axis=0)
         self.max_j = np.maximum(self.max_j, per_joint.max(axis=0))
+        if time is not None and len(time):
+            self.first_time = float(time[0]) if self.first_time is None else self.first_time
+            self.duration = float(time[-1]) - self.first_time
         if self.start is None:
             self.start = np.atleast_2d(np.asarray(alpha_d, dtype=float))[:1].copy()
         self.excursion = max(self.excursion, reference_excursion(alpha_d, self.joints, self.start))
@@ -182,7 +198,7 @@ class StreamingMetrics:
             "mean_effort": self.sum_v / self.n_v,
             "max_effort": self.max_v,
             "reference_excursion": self.excursion,
-            "reference_still": self.excursion < STILL_REFERENCE,
+            "reference_still": still_reference(self.excursion, self.duration),
         }
         for j, total, peak in zip(self.joints, self.sum_j, self.max_j):
             out[f"mean_error_{j.name}"] = float(total / self.n)

@@ -40,6 +40,8 @@ def test_a_moving_reference_is_a_tracking_test():
 
     metrics = run_direct("dsc", stop_time=1.0).metrics()
     assert metrics["reference_still"] is False and metrics["reference_excursion"] > 0.01
+    smoke = run_direct("dsc", stop_time=0.05).metrics()  # too short to tell: a smoke test's run is no still reference
+    assert smoke["reference_excursion"] < 1e-3 and smoke["reference_still"] is False
 
 
 def test_a_check_of_a_reference_that_does_not_move_is_refused(tmp_path, capsys):
