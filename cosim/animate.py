@@ -1,17 +1,22 @@
-"""A run watched: ``cosim animate RUN_DIR [--out run.mp4|run.gif|frame.png] [--fps 30] [--speed 1] [--at T] [--rig R]``.
+"""A run watched: ``cosim animate RUN_DIR [--out run.mp4|run.gif|frame.png] [--fps 30] [--speed 1] [--at T] [--rig R]
+[--renderer mujoco|matplotlib] [--camera AZ,EL[,DIST]|NAME]``.
 
-The rig moves through the poses the plant recorded (``plant.alpha`` in ``results.csv``), drawn
-with the still drawing's geometry (:func:`cosim.draw.pose_geometry`) in a front view (x-z) and a
-top view (x-y); each muscle's path is coloured by its force (``plant.f``, :func:`force_colours`:
-slack, pretension, near its drive's limit); the reference pose (``reference.alpha_d``) is a faint
-ghost; below, the angle error ``e`` (rad, docs/model.md section 5) with a cursor at the frame's
-time, and the time from which a run lost its trajectory (``diverged_at``) marked. Several runs
-go side by side (``cosim reproduce --animate``: the five scenarios).
+The rig moves through the poses the plant recorded (``plant.alpha`` in ``results.csv``); each
+muscle is coloured by its force (``plant.f``, :func:`~cosim.panels.force_colours`: slack,
+pretension, near its drive's limit); the reference pose (``reference.alpha_d``) is a ghost;
+below, the angle error ``e`` (rad, docs/model.md section 5) with a cursor at the frame's time, and
+the time from which a run lost its trajectory (``diverged_at``) marked. Several runs go side by
+side (``cosim reproduce --animate``: the five scenarios). Two drawings show it, framed alike on
+what moves (:mod:`cosim.framing`):
 
-Frames are drawn by blitting on matplotlib's Agg canvas: the axes, the error curves and the
-legend are drawn once, each frame redraws only what moves. MP4 is written by the ffmpeg that
-imageio-ffmpeg ships (``pip install imageio-ffmpeg``), GIF by Pillow (at 0.6 of the MP4's size);
-no display is needed.
+- MuJoCo's renderer (:class:`cosim.render.RenderedAnimation`), with the rig's meshes and
+  materials, where an OpenGL context can be had (:mod:`cosim.opengl`);
+- otherwise, saying why in one line, matplotlib (:class:`RunAnimation`): the still drawing's
+  geometry (:func:`cosim.draw.pose_geometry`) in a front view (x-z) and a top view (x-y).
+
+Frames are drawn by blitting on matplotlib's Agg canvas (what does not move drawn once) and
+stream to the writer: MP4 by the ffmpeg that imageio-ffmpeg ships (``pip install imageio-ffmpeg``),
+GIF by Pillow (at 0.6 of the MP4's size), one frame after the other; no display is needed.
 """
 
 from __future__ import annotations
@@ -27,9 +32,12 @@ from typing import Any
 
 import numpy as np
 
+from .panels import LIMIT_COLOUR, NEAR_LIMIT, RENDERERS, SLACK_COLOUR, SLACK_FORCE, ErrorArtists, check_renderer, clock, error_panel, force_colours, legend, matplotlib_instead, nearest_samples
+
 __all__ = [
     "LIMIT_COLOUR",
     "NEAR_LIMIT",
+    "RENDERERS",
     "SLACK_COLOUR",
     "SLACK_FORCE",
     "ErrorArtists",
@@ -46,44 +54,18 @@ __all__ = [
     "read_run",
 ]
 
-#: Below this force (N) a muscle is slack (drawn thin, in :data:`SLACK_COLOUR`).
-SLACK_FORCE = 0.5
-#: From this share of its drive's holding force (:func:`plant.statics.drive_force_limit`) a muscle is near its limit (red).
-NEAR_LIMIT = 0.9
-#: RGBA of a slack muscle and of one near its limit (and of the lost time's marks).
-SLACK_COLOUR = (0.72, 0.72, 0.72, 1.0)
-LIMIT_COLOUR = (0.84, 0.15, 0.16, 1.0)
-#: The share of matplotlib's ``plasma`` map spanned from the pretension (its start) to near the limit.
-TAUT_RANGE = (0.0, 0.8)
 #: The views of a run: (title, horizontal world axis, vertical world axis).
 VIEWS = {"front": ("front view (x-z)", 0, 2), "top": ("top view (x-y)", 0, 1)}
-#: Pixels per inch of an MP4's frames (a one-run figure is 10.24 x 5.76 in: 1024 x 576 px); a GIF's are 0.6 of them.
+#: Pixels per inch of an MP4's frames (a one-run figure is 10.24 x 5.76 in: 1024 x 576 px); a GIF's are :data:`GIF_SCALE` of them.
 MP4_DPI = 100
-GIF_DPI = 60
+GIF_SCALE = 0.6
+GIF_DPI = MP4_DPI * GIF_SCALE
 SUFFIXES = (".mp4", ".gif", ".png")
 
 
 def mp4_available() -> bool:
     """Whether MP4 can be written here: imageio-ffmpeg (which ships its own ffmpeg) is installed."""
     return importlib.util.find_spec("imageio_ffmpeg") is not None
-
-
-def force_colours(forces, f_min, f_limit) -> np.ndarray:
-    """Each muscle's colour (RGBA, shape (m, 4)) for its force (N): slack below :data:`SLACK_FORCE`
-    (:data:`SLACK_COLOUR`); from its pretension ``f_min`` (N) up to :data:`NEAR_LIMIT` of its drive's
-    holding force ``f_limit`` (N) along matplotlib's ``plasma`` map on a log scale (blue at ``f_min``,
-    orange near the limit); red (:data:`LIMIT_COLOUR`) from there on. A pretension below the slack
-    force counts from the slack force."""
-    from matplotlib import colormaps
-
-    f = np.atleast_1d(np.asarray(forces, dtype=float))
-    low = np.maximum(np.broadcast_to(np.asarray(f_min, dtype=float), f.shape), SLACK_FORCE)
-    high = NEAR_LIMIT * np.broadcast_to(np.asarray(f_limit, dtype=float), f.shape)
-    share = np.log(np.maximum(f, low) / low) / np.log(np.maximum(high / low, 1.0 + 1e-9))
-    colours = colormaps["plasma"](TAUT_RANGE[0] + (TAUT_RANGE[1] - TAUT_RANGE[0]) * np.clip(share, 0.0, 1.0))
-    colours[f >= high] = LIMIT_COLOUR
-    colours[~(f >= SLACK_FORCE)] = SLACK_COLOUR  # a non-finite force too
-    return colours
 
 
 def frame_times(start: float, stop: float, fps: float = 30.0, speed: float = 1.0) -> np.ndarray:
@@ -145,6 +127,11 @@ class RunMotion:
         from .metrics import joint_errors
 
         return np.sqrt(np.sum(joint_errors(self.alpha, self.alpha_d, self.rig.joints) ** 2, axis=1))
+
+    @property
+    def poses(self) -> np.ndarray:
+        """Every pose the run shows: the plant's, then the reference's, (n or 2 n, nq); what a view must hold."""
+        return self.alpha if self.alpha_d is None else np.vstack([self.alpha, self.alpha_d])
 
 
 def _columns(header: list[str], base: str, n: int) -> list[int] | None:
@@ -249,16 +236,12 @@ class _Frame:
     sample: int
 
 
-def _frames(motion: RunMotion, times: np.ndarray) -> list[_Frame]:
-    """The geometry of ``motion`` at the recorded sample nearest each of ``times`` (s); after its end, its last."""
+def _frames(motion: RunMotion, samples: np.ndarray) -> list[_Frame]:
+    """The geometry of ``motion`` at each of the recorded ``samples`` (indices)."""
     from plant.mjskeleton import MuJoCoSkeleton
 
     from .draw import pose_geometry, strokes
 
-    t = motion.time
-    later = np.clip(np.searchsorted(t, times), 0, len(t) - 1)
-    earlier = np.maximum(later - 1, 0)
-    samples = np.where(np.abs(t[earlier] - times) <= np.abs(t[later] - times), earlier, later)
     skeleton = MuJoCoSkeleton(motion.rig)
     frames = []
     for k in samples:
@@ -270,18 +253,6 @@ def _frames(motion: RunMotion, times: np.ndarray) -> list[_Frame]:
             ghost_links, ghost_outlines = strokes(ghost["segments"]), strokes(ghost["outlines"])
         frames.append(_Frame(links, outlines, paths, joints, ghost_links, ghost_outlines, int(k)))
     return frames
-
-
-def _limits(frames: list[_Frame], a: int, b: int) -> tuple[tuple[float, float], tuple[float, float]]:
-    """Axis limits (m) that hold every frame's drawing on the world axes ``a`` (horizontal) and ``b`` (vertical), equal in span."""
-    parts = [p for f in frames for p in (f.links, f.outlines, f.joints, *f.paths, f.ghost_links, f.ghost_outlines) if p is not None]
-    points = np.vstack(parts)[:, [a, b]]
-    finite = points[np.all(np.isfinite(points), axis=1)]
-    if not len(finite):
-        finite = np.zeros((1, 2))
-    low, high = finite.min(axis=0), finite.max(axis=0)
-    centre, half = (low + high) / 2.0, max(float(np.max(high - low)) / 2.0 * 1.1, 0.02)
-    return (centre[0] - half, centre[0] + half), (centre[1] - half, centre[1] + half)
 
 
 @dataclass
@@ -304,21 +275,14 @@ class ViewArtists:
         return [a for a in (self.ghost_links, self.ghost_outlines, self.links, self.outlines, self.muscles, self.joints, self.clock) if a is not None]
 
 
-@dataclass
-class ErrorArtists:
-    """The moving artists of a run's error panel: the time ``cursor`` and the ``dot`` on the curve ``error`` (rad per sample, or None)."""
-
-    cursor: Any
-    dot: Any
-    error: np.ndarray | None
-
-
 class RunAnimation:
-    """The figure of one or more runs side by side and its frames, drawn by blitting on an Agg canvas.
+    """The figure of one or more runs side by side and its frames, drawn with matplotlib by blitting on an Agg canvas.
 
     One run: its front and top views above its angle error; several: each run's front view above
-    its angle error, one column each. :meth:`draw` draws a frame and returns its pixels; ``views``
-    holds each run's :class:`ViewArtists` by view name, ``errors`` each run's :class:`ErrorArtists`.
+    its angle error, one column each. The views hold what moves over the run (the reach of
+    :class:`cosim.framing.Reach`, the reference's too), as MuJoCo's renderer frames it. :meth:`draw`
+    draws a frame and returns its pixels; ``views`` holds each run's :class:`ViewArtists` by view
+    name, ``errors`` each run's :class:`~cosim.panels.ErrorArtists`.
 
     Parameters
     ----------
@@ -333,7 +297,10 @@ class RunAnimation:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
 
+        from plant.mjskeleton import MuJoCoSkeleton
         from plant.statics import drive_force_limit
+
+        from .framing import Reach
 
         if not motions:
             raise ValueError("give at least one run to animate")
@@ -344,28 +311,36 @@ class RunAnimation:
         self.canvas = FigureCanvasAgg(self.figure)
         gap = 0.25 if len(self.motions) == 1 else 0.4
         grid = self.figure.add_gridspec(2, len(names) * len(self.motions), height_ratios=(3.3, 1.2), left=0.07, right=0.98, bottom=0.16, top=0.9, wspace=gap, hspace=0.35)
-        self.frames = [_frames(m, self.times) for m in self.motions]
+        samples = [nearest_samples(m.time, self.times) for m in self.motions]
+        self.frames = [_frames(m, k) for m, k in zip(self.motions, samples)]
+        reaches = [Reach(m.rig).over(MuJoCoSkeleton(m.rig), m.poses) for m in self.motions]
         self._bounds = [(m.rig.muscle["f_min"], drive_force_limit(m.rig)) for m in self.motions]
         self.views: list[dict[str, ViewArtists]] = []
         self.errors: list[ErrorArtists] = []
-        for r, (motion, frames) in enumerate(zip(self.motions, self.frames)):
+        start = min(float(m.time[0]) for m in self.motions)
+        end = max(float(m.time[-1]) for m in self.motions)
+        for r, (motion, reach) in enumerate(zip(self.motions, reaches)):
             views = {}
             for v, name in enumerate(names):
-                views[name] = self._view(self.figure.add_subplot(grid[0, r * len(names) + v]), name, motion, frames, first=v == 0)
+                views[name] = self._view(self.figure.add_subplot(grid[0, r * len(names) + v]), name, motion, reach, first=v == 0)
             self.views.append(views)
-            self.errors.append(self._error_panel(self.figure.add_subplot(grid[1, r * len(names) : (r + 1) * len(names)]), motion))
-        self._legend(len(self.motions) == 1)
+            self.errors.append(error_panel(self.figure.add_subplot(grid[1, r * len(names) : (r + 1) * len(names)]), motion, start, end))
+        legend(self.figure, {"color": "0.45", "lw": 7, "alpha": 0.25}, ncol=5)
+        if len(self.motions) == 1:
+            self.figure.suptitle(self.motions[0].label, x=0.07, y=0.985, ha="left", fontsize=11)
         self.canvas.draw()  # everything that does not move, once
         # a little beyond each axes: an antialiased line clipped at its edge paints the edge's pixels too
         self._backgrounds = [self.canvas.copy_from_bbox(ax.bbox.padded(2)) for ax in self.figure.axes]
 
-    def _view(self, ax, name: str, motion: RunMotion, frames: list[_Frame], first: bool) -> ViewArtists:
-        """A view's axes, fixed to hold every frame, and its moving artists (animated: left out of the background)."""
+    def _view(self, ax, name: str, motion: RunMotion, reach: np.ndarray, first: bool) -> ViewArtists:
+        """A view's axes, fixed to hold the run's reach, and its moving artists (animated: left out of the background)."""
         from matplotlib.collections import LineCollection
         from matplotlib.lines import Line2D
 
+        from .framing import axis_limits
+
         title, a, b = VIEWS[name]
-        xlim, ylim = _limits(frames, a, b)
+        xlim, ylim = axis_limits(reach, a, b)
         ax.set_xlim(*xlim)
         ax.set_ylim(*ylim)
         ax.set_aspect("equal", adjustable="box")
@@ -385,51 +360,9 @@ class RunAnimation:
             ax.add_line(line)
         muscles = LineCollection([], lw=2.2, animated=True)
         ax.add_collection(muscles, autolim=False)
-        clock = ax.text(0.03, 0.97, "", transform=ax.transAxes, va="top", fontsize=9, animated=True, bbox={"facecolor": "white", "alpha": 0.8, "lw": 0}) if first else None
+        clock_text = ax.text(0.03, 0.97, "", transform=ax.transAxes, va="top", fontsize=9, animated=True, bbox={"facecolor": "white", "alpha": 0.8, "lw": 0}) if first else None
         ghost_links, ghost_outlines, links, outlines, joints = lines
-        return ViewArtists((a, b), links, outlines, joints, ghost_links, ghost_outlines, muscles, clock)
-
-    def _error_panel(self, ax, motion: RunMotion) -> ErrorArtists:
-        """The angle error over the run (drawn once), the lost time shaded, and a cursor that moves."""
-        e = motion.angle_error
-        start = min(float(m.time[0]) for m in self.motions)
-        end = max(float(m.time[-1]) for m in self.motions)
-        ax.set_xlim(start, end if end > start else start + 1.0)
-        ax.set_xlabel("time (s)", fontsize=9)
-        ax.set_ylabel("angle error (rad)", fontsize=9)
-        ax.grid(alpha=0.3)
-        ax.tick_params(labelsize=8)
-        if e is None:
-            ax.text(0.5, 0.5, "no reference recorded (reference.alpha_d)", transform=ax.transAxes, ha="center", va="center", fontsize=9)
-        else:
-            ax.plot(motion.time, e, color="k", lw=1)
-            top = float(np.nanmax(e)) if np.any(np.isfinite(e)) else 1.0
-            ax.set_ylim(0.0, 1.1 * top if top > 0 else 1.0)
-        if motion.diverged_at is not None:
-            ax.axvspan(motion.diverged_at, end, color=LIMIT_COLOUR, alpha=0.12, lw=0)
-            ax.axvline(motion.diverged_at, color=LIMIT_COLOUR, ls="--", lw=1)
-            ax.text(motion.diverged_at, 0.95, f" lost at {motion.diverged_at:.2f} s", transform=ax.get_xaxis_transform(), color=LIMIT_COLOUR, va="top", fontsize=8)
-        cursor = ax.axvline(float(self.times[0]), color="tab:green", lw=1.5, animated=True)
-        dot = ax.plot([], [], "o", color="tab:green", ms=5, animated=True)[0]
-        return ErrorArtists(cursor, dot, e)
-
-    def _legend(self, one: bool) -> None:
-        """The muscles' colours and the ghost, below the panels (drawn once)."""
-        from matplotlib import colormaps
-        from matplotlib.lines import Line2D
-
-        plasma = colormaps["plasma"]
-        entries = [
-            (SLACK_COLOUR, 1.0, f"muscle slack (< {SLACK_FORCE:g} N)"),
-            (plasma(TAUT_RANGE[0]), 2.2, "at its pretension f_min"),
-            (plasma(float(np.mean(TAUT_RANGE))), 2.2, "taut (colour: log of force)"),
-            (LIMIT_COLOUR, 2.2, f">= {NEAR_LIMIT:.0%} of its drive's holding force"),
-        ]
-        handles = [Line2D([], [], color=c, lw=w) for c, w, _ in entries] + [Line2D([], [], color="0.45", lw=7, alpha=0.25)]
-        labels = [text for *_, text in entries] + ["the reference pose"]
-        self.figure.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=len(labels), fontsize=8, frameon=False)
-        if one:
-            self.figure.suptitle(self.motions[0].label, x=0.07, y=0.985, ha="left", fontsize=11)
+        return ViewArtists((a, b), links, outlines, joints, ghost_links, ghost_outlines, muscles, clock_text)
 
     @property
     def size(self) -> tuple[int, int]:
@@ -458,21 +391,20 @@ class RunAnimation:
                     view.ghost_links.set_data(frame.ghost_links[:, a], frame.ghost_links[:, b])
                     view.ghost_outlines.set_data(frame.ghost_outlines[:, a], frame.ghost_outlines[:, b])
                 if view.clock is not None:
-                    lost = motion.diverged_at is not None and t >= motion.diverged_at
-                    view.clock.set_text(f"t = {t:.2f} s" + (f", lost its trajectory at {motion.diverged_at:.2f} s" if lost else ""))
+                    text, lost = clock(t, motion.diverged_at)
+                    view.clock.set_text(text)
                     view.clock.set_color(LIMIT_COLOUR if lost else "k")
                 for artist in view.artists():
                     artist.axes.draw_artist(artist)
-            error.cursor.set_xdata([t, t])
-            if error.error is not None:
-                error.dot.set_data([motion.time[frame.sample]], [error.error[frame.sample]])
-            error.cursor.axes.draw_artist(error.cursor)
-            error.dot.axes.draw_artist(error.dot)
+            error.draw(t, motion.time, frame.sample)
         return np.asarray(self.canvas.buffer_rgba())
+
+    def close(self) -> None:
+        """Nothing to free: matplotlib's figure goes with this object."""
 
 
 class _Mp4:
-    """Frames to an H.264 MP4 through the ffmpeg imageio-ffmpeg ships."""
+    """Frames to an H.264 MP4 through the ffmpeg imageio-ffmpeg ships, each sent as it is drawn."""
 
     def __init__(self, path: Path, size: tuple[int, int], fps: float) -> None:
         import imageio_ffmpeg
@@ -488,20 +420,27 @@ class _Mp4:
 
 
 class _Gif:
-    """Frames to a looping GIF with Pillow, each frame on its own palette."""
+    """Frames to a looping GIF with Pillow, each frame on its own palette and written as it is drawn
+    (Pillow's GIF helpers ``getheader`` and ``getdata``: its ``save_all`` would hold the whole video)."""
 
     def __init__(self, path: Path, size: tuple[int, int], fps: float) -> None:
-        self.path, self.fps = path, fps
-        self._frames: list[Any] = []
+        self.duration = round(1000.0 / fps)  # ms
+        self._file = open(path, "wb")
+        self._started = False
 
     def write(self, rgba: np.ndarray) -> None:
-        from PIL import Image
+        from PIL import GifImagePlugin, Image
 
-        self._frames.append(Image.fromarray(rgba[:, :, :3]).quantize(256, method=Image.Quantize.FASTOCTREE))
+        frame = Image.fromarray(rgba[:, :, :3]).quantize(256, method=Image.Quantize.FASTOCTREE)
+        if not self._started:
+            header, _ = GifImagePlugin.getheader(frame, info={"loop": 0, "duration": self.duration})
+            self._file.write(b"".join(header))
+            self._started = True
+        self._file.write(b"".join(GifImagePlugin.getdata(frame, duration=self.duration, include_color_table=True)))
 
     def close(self) -> None:
-        if self._frames:
-            self._frames[0].save(self.path, save_all=True, append_images=self._frames[1:], duration=round(1000.0 / self.fps), loop=0)
+        self._file.write(b";")
+        self._file.close()
 
 
 def _video_kind(out: Path) -> str:
@@ -517,16 +456,36 @@ def _video_kind(out: Path) -> str:
 @dataclass(frozen=True)
 class Video:
     """What :func:`animate` wrote: its ``path``, the number of ``frames`` (one for a PNG), their ``fps``, the
-    simulated ``span`` (s) they show and the wall time the writing took (``seconds``)."""
+    simulated ``span`` (s) they show, the wall time the writing took (``seconds``), the ``renderer`` that drew
+    them (one of :data:`RENDERERS`) and, where matplotlib drew them because MuJoCo's renderer could not, ``note``: why."""
 
     path: Path
     frames: int
     fps: float
     span: float
     seconds: float
+    renderer: str = "matplotlib"
+    note: str = ""
 
 
-def animate(motions: Sequence[RunMotion], out: str | Path, fps: float = 30.0, speed: float = 1.0, at: float | None = None) -> Video:
+def _animation(motions: Sequence[RunMotion], times: np.ndarray, kind: str, renderer: str | None, camera) -> tuple[Any, str, str]:
+    """The animation that draws the frames, its renderer's name, and why matplotlib draws them where MuJoCo's renderer was wanted but cannot."""
+    from .framing import check_camera
+    from .opengl import OpenGLUnavailable
+    from .render import RenderedAnimation
+
+    check_renderer(renderer)
+    for motion in motions:
+        check_camera(motion.rig, camera)
+    if renderer != "matplotlib":
+        try:
+            return RenderedAnimation(motions, times, 1.0 if kind != "gif" else GIF_SCALE, camera), "mujoco", ""
+        except OpenGLUnavailable as error:
+            return RunAnimation(motions, times, MP4_DPI if kind != "gif" else GIF_DPI), "matplotlib", matplotlib_instead(renderer, error)
+    return RunAnimation(motions, times, MP4_DPI if kind != "gif" else GIF_DPI), "matplotlib", ""
+
+
+def animate(motions: Sequence[RunMotion], out: str | Path, fps: float = 30.0, speed: float = 1.0, at: float | None = None, renderer: str | None = None, camera: str | None = None) -> Video:
     """Write runs (side by side when several) as a video, MP4 or GIF by ``out``'s suffix, or one frame as PNG.
 
     Parameters
@@ -540,15 +499,24 @@ def animate(motions: Sequence[RunMotion], out: str | Path, fps: float = 30.0, sp
         Simulated seconds per second of video (> 0; 1 plays the run in real time).
     at : float, optional
         For a PNG: the simulated time (s) of its frame; default the runs' end.
+    renderer : {"mujoco", "matplotlib"}, optional
+        Who draws the frames; default MuJoCo's renderer where an OpenGL context can be had
+        (:func:`cosim.opengl.find_opengl`), else matplotlib, saying why in :attr:`Video.note`.
+    camera : str, optional
+        The view (:func:`cosim.framing.parse_camera`): ``"AZIMUTH,ELEVATION[,DISTANCE]"`` (deg, deg, m)
+        or the name of a camera in the rig; default the one that frames what moves (:func:`cosim.framing.frame_view`).
 
     Returns
     -------
     Video
-        ``out``, its frames and the time it took.
+        ``out``, its frames, the time it took, and who drew them.
     """
-    clock = time.perf_counter()
+    from .framing import parse_camera
+
+    clock_start = time.perf_counter()
     out = Path(out)
     kind = _video_kind(out)
+    view = parse_camera(camera)
     start = min(float(m.time[0]) for m in motions)
     stop = max(float(m.time[-1]) for m in motions)
     times = frame_times(start, stop, fps, speed)
@@ -557,20 +525,23 @@ def animate(motions: Sequence[RunMotion], out: str | Path, fps: float = 30.0, sp
         if not start <= at <= stop:
             raise ValueError(f"--at {at:g} s is outside the run's recorded {start:g} to {stop:g} s")
         times = np.array([at])
-    out.parent.mkdir(parents=True, exist_ok=True)
-    animation = RunAnimation(motions, times, MP4_DPI if kind != "gif" else GIF_DPI)
-    if kind == "png":
-        from PIL import Image
-
-        Image.fromarray(animation.draw(0)[:, :, :3]).save(out)
-        return Video(out, 1, fps, 0.0, time.perf_counter() - clock)
-    writer = _Mp4(out, animation.size, fps) if kind == "mp4" else _Gif(out, animation.size, fps)
+    animation, drawn_by, note = _animation(motions, times, kind, renderer, view)
     try:
-        for k in range(len(times)):
-            writer.write(animation.draw(k))
+        out.parent.mkdir(parents=True, exist_ok=True)
+        if kind == "png":
+            from PIL import Image
+
+            Image.fromarray(animation.draw(0)[:, :, :3]).save(out)
+            return Video(out, 1, fps, 0.0, time.perf_counter() - clock_start, drawn_by, note)
+        writer = _Mp4(out, animation.size, fps) if kind == "mp4" else _Gif(out, animation.size, fps)
+        try:
+            for k in range(len(times)):
+                writer.write(animation.draw(k))
+        finally:
+            writer.close()
     finally:
-        writer.close()
-    return Video(out, len(times), fps, stop - start, time.perf_counter() - clock)
+        animation.close()
+    return Video(out, len(times), fps, stop - start, time.perf_counter() - clock_start, drawn_by, note)
 
 
 def default_out(run_dir: str | Path) -> Path:
@@ -578,9 +549,15 @@ def default_out(run_dir: str | Path) -> Path:
     return Path(run_dir) / ("run.mp4" if mp4_available() else "run.gif")
 
 
-def animate_run(run_dir: str | Path, out: str | Path | None = None, fps: float = 30.0, speed: float = 1.0, rig=None, at: float | None = None) -> Video:
+def animate_run(
+    run_dir: str | Path, out: str | Path | None = None, fps: float = 30.0, speed: float = 1.0, rig=None, at: float | None = None, renderer: str | None = None, camera: str | None = None
+) -> Video:
     """:func:`animate` one run folder (:func:`read_run`) to ``out`` (default :func:`default_out`)."""
-    frame_times(0.0, 0.0, fps, speed)  # bad fps or speed: refused before the folder is read
+    from .framing import parse_camera
+
+    frame_times(0.0, 0.0, fps, speed)  # bad fps, speed, out, renderer or camera: refused before the folder is read
     target = default_out(run_dir) if out is None else Path(out)
     _video_kind(target)
-    return animate([read_run(run_dir, rig)], target, fps, speed, at)
+    check_renderer(renderer)
+    parse_camera(camera)
+    return animate([read_run(run_dir, rig)], target, fps, speed, at, renderer, camera)

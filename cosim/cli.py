@@ -506,7 +506,8 @@ def main(argv=None) -> int:
     study.add_argument("--minutes", type=float, default=None, help="fairness: stop searching after this many minutes (between rounds), then select on the held-out seeds")
 
     animate = commands.add_parser(
-        "animate", help="watch a run: the rig moving through its recorded poses, muscles coloured by force, the reference pose as a ghost, the angle error beside it (MP4, GIF or one PNG frame)"
+        "animate",
+        help="watch a run: the rig moving through its recorded poses as MuJoCo's renderer draws it (or matplotlib), framed on what moves, muscles coloured by force, the reference pose as a ghost, the angle error below (MP4, GIF or one PNG frame)",
     )
     animate.add_argument("run_dir", metavar="RUN_DIR", help="a folder cosim run wrote (results.csv, metrics.json)")
     animate.add_argument(
@@ -518,16 +519,23 @@ def main(argv=None) -> int:
     animate.add_argument("--speed", type=float, default=1.0, help="simulated seconds per second of video (default 1: real time; 0.25 plays it four times slower)")
     animate.add_argument("--at", type=float, default=None, metavar="T", help="for a .png: the simulated time (s) of its frame (default: the run's end)")
     animate.add_argument("--rig", default=None, help="the run's rig (paper, arm or an MJCF file) where its metrics.json does not say where it is (a run from before cosim animate)")
+    view_options(animate)
 
-    draw = commands.add_parser("draw", help="draw a rig at its home pose (3D, front and top view) as PNG")
+    draw = commands.add_parser("draw", help="draw a rig at its home pose as PNG: as MuJoCo's renderer draws it, or in 3D, front and top views with matplotlib")
     draw.add_argument("--out", default="rig.png", help="PNG file (default: rig.png)")
     draw.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
+    view_options(draw)
 
     demo = commands.add_parser("demo", help="run the Plant FMU alone under a voltage profile and plot it")
     demo.add_argument("--out", default="results/demo", help="output folder (default: results/demo)")
     demo.add_argument("--stop-time", type=float, default=3.0, help="simulated time (s)")
 
     args = parser.parse_args(argv)
+    from .opengl import mujoco_gl_problem
+
+    if mujoco_gl_problem():  # MuJoCo would refuse to import, with a traceback
+        print(f"error: {mujoco_gl_problem()}", file=sys.stderr)
+        return 2
     from plant.compiled import KernelError
 
     try:
@@ -650,16 +658,22 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             print(f"wrote {Path(args.out) / 'best_gains.json'} (cosim run --gains, cosim check --gains), {Path(args.out) / 'tune.json'} and {Path(args.out) / 'tune_runs.json'}")
         return 0 if best["gains"] else 1
     if args.command == "animate":
-        return _animate(args.run_dir, args.out, args.fps, args.speed, args.rig, args.at)
+        return _animate(args.run_dir, args.out, args.fps, args.speed, args.rig, args.at, args.renderer, args.camera)
     if args.command == "draw":
         from plant import RigFileError
 
         from .draw import draw_rig
 
         try:
-            print(draw_rig(args.out, args.rig))
+            drawing = draw_rig(args.out, args.rig, args.renderer, args.camera)
         except RigFileError as error:
             parser.error(str(error))
+        except ValueError as error:
+            print(f"error: {error}", file=sys.stderr)
+            return 2
+        if drawing.note:
+            print(f"note: {drawing.note}")
+        print(drawing.path)
         return 0
     if args.command == "demo":
         from .demo import plant_demo
@@ -671,15 +685,35 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     return 2
 
 
-def _animate(run_dir, out=None, fps: float = 30.0, speed: float = 1.0, rig=None, at: float | None = None) -> int:
-    """``cosim animate RUN_DIR [--out F] [--fps N] [--speed S] [--rig R] [--at T]`` (and ``cosim run --animate``): exit 0, or 2 for bad input."""
+def view_options(command) -> None:
+    """``--renderer`` and ``--camera``, shared by ``cosim animate`` and ``cosim draw``."""
+    from .panels import RENDERERS
+
+    command.add_argument(
+        "--renderer",
+        choices=RENDERERS,
+        default=None,
+        help="who draws: MuJoCo's renderer (the rig's meshes and materials; needs an OpenGL context: EGL, OSMesa or GLFW, or as MUJOCO_GL says) or matplotlib's lines; default MuJoCo's where it can draw, else matplotlib, saying why",
+    )
+    command.add_argument(
+        "--camera",
+        default=None,
+        metavar="AZ,EL[,DIST]|NAME",
+        help="the view: azimuth and elevation (deg) and optionally the distance (m) of MuJoCo's free camera, aimed at what moves; or the name of a camera in the rig; default the direction where what moves shows most, as close as holds it",
+    )
+
+
+def _animate(run_dir, out=None, fps: float = 30.0, speed: float = 1.0, rig=None, at: float | None = None, renderer: str | None = None, camera: str | None = None) -> int:
+    """``cosim animate RUN_DIR [--out F] [--fps N] [--speed S] [--rig R] [--at T] [--renderer R] [--camera C]`` (and ``cosim run --animate``): exit 0, or 2 for bad input."""
     from .animate import animate_run
 
     try:
-        video = animate_run(run_dir, out, fps, speed, rig, at)
+        video = animate_run(run_dir, out, fps, speed, rig, at, renderer, camera)
     except ValueError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
+    if video.note:
+        print(f"note: {video.note}")
     if video.frames == 1:
         print(f"wrote {video.path} in {video.seconds:.1f} s")
     else:

@@ -1,5 +1,8 @@
-"""Any rig drawn at its home pose, like the paper's Fig. 2: ``cosim draw [--rig R]``.
+"""Any rig drawn at its home pose, like the paper's Fig. 2: ``cosim draw [--rig R] [--renderer mujoco|matplotlib] [--camera C]``.
 
+Where an OpenGL context can be had, MuJoCo's renderer draws it with the meshes and materials of
+its file, framed on what moves (:func:`cosim.render.render_rig`). Otherwise, saying why, or with
+``--renderer matplotlib``, matplotlib draws a 3D, a front and a top view of the same part.
 Everything comes from the rig file through MuJoCo: the links (the segments from each body's
 joint to its children's, and the body's capsules and cylinders), the outlines of its other geoms
 (spheres and ellipsoids as their three principal ellipses; boxes, meshes and anything else as
@@ -10,11 +13,12 @@ any pose: the still drawing and the animation of a run (:mod:`cosim.animate`) sh
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-__all__ = ["draw_rig", "pose_geometry", "rig_drawing", "strokes"]
+__all__ = ["Drawing", "draw_rig", "pose_geometry", "rig_drawing", "strokes"]
 
 #: Points on each ellipse of a sphere's or an ellipsoid's outline.
 ELLIPSE_POINTS = 25
@@ -100,7 +104,9 @@ def rig_drawing(rig, pose=None) -> dict:
     return {**geometry, "joint_names": [j.name for j in rig.joints], "muscle_names": list(rig.muscle_names), "name": rig.name}
 
 
-def _view(ax, g, axes, colours, label_muscles: bool) -> None:
+def _view(ax, g, axes, colours, label_muscles: bool, reach: np.ndarray) -> None:
+    from .framing import axis_limits
+
     for s in g["segments"]:
         ax.plot(s[:, axes[0]], s[:, axes[1]], color="tab:blue", lw=7, alpha=0.3, solid_capstyle="round")
     for o in g["outlines"]:
@@ -108,37 +114,84 @@ def _view(ax, g, axes, colours, label_muscles: bool) -> None:
     for i, (path, c) in enumerate(zip(g["paths"], colours), start=1):
         ax.plot(path[:, axes[0]], path[:, axes[1]], color=c, lw=2, marker="o", ms=3)
         if label_muscles:
-            ax.text(path[0, axes[0]], path[0, axes[1]], f" {i}", color=c, fontsize=9, weight="bold")
+            ax.text(path[0, axes[0]], path[0, axes[1]], f" {i}", color=c, fontsize=9, weight="bold", clip_on=True)
     ax.plot(g["joints"][:, axes[0]], g["joints"][:, axes[1]], "ko", ms=6)
+    xlim, ylim = axis_limits(reach, *axes)
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
     ax.set_aspect("equal")
     ax.grid(alpha=0.3)
 
 
-def draw_rig(path: str | Path = "rig.png", rig="paper") -> Path:
-    """A 3D view, a front view (x-z) and a top view (x-y) of a rig at its home pose, muscles numbered in file order, as PNG."""
+@dataclass(frozen=True)
+class Drawing:
+    """What :func:`draw_rig` wrote: its ``path``, the ``renderer`` that drew it and, where matplotlib drew it because
+    MuJoCo's renderer could not, ``note``: why."""
+
+    path: Path
+    renderer: str
+    note: str = ""
+
+
+def draw_rig(path: str | Path = "rig.png", rig="paper", renderer: str | None = None, camera: str | None = None) -> Drawing:
+    """A rig at its home pose as PNG, framed on what moves (:mod:`cosim.framing`): as MuJoCo's renderer draws it
+    (:func:`cosim.render.render_rig`), or, with ``renderer="matplotlib"`` or without an OpenGL context (saying why
+    in :attr:`Drawing.note`), a 3D view, a front view (x-z) and a top view (x-y), muscles numbered in file order.
+
+    ``camera`` is ``--camera``'s text (:func:`cosim.framing.parse_camera`); refused in one line (ValueError) where
+    it is malformed or names no camera of the rig, as is a ``renderer`` that is none of :data:`cosim.panels.RENDERERS`."""
+    from plant import load_rig
+
+    from .framing import check_camera, parse_camera
+    from .opengl import OpenGLUnavailable
+    from .panels import check_renderer, matplotlib_instead
+    from .render import render_rig
+
+    check_renderer(renderer)
+    view = parse_camera(camera)
+    rig = load_rig(rig)
+    check_camera(rig, view)
+    note = ""
+    if renderer != "matplotlib":
+        try:
+            return Drawing(render_rig(path, rig, view), "mujoco")
+        except OpenGLUnavailable as error:
+            note = matplotlib_instead(renderer, error)
+    return Drawing(_plot_rig(path, rig), "matplotlib", note)
+
+
+def _plot_rig(path: str | Path, rig) -> Path:
+    """The matplotlib drawing of :func:`draw_rig`: 3D, front and top views, the limits holding what moves."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from plant import load_rig
+    from plant.mjskeleton import MuJoCoSkeleton
 
-    rig = load_rig(rig)
+    from .framing import MARGIN, Reach
+
     g = rig_drawing(rig)
+    reach = Reach(rig).over(MuJoCoSkeleton(rig), rig.home)
     colours = plt.cm.tab10(np.arange(len(g["paths"])) % 10)
     fig = plt.figure(figsize=(14, 5))
     ax = fig.add_subplot(1, 3, 1, projection="3d")
+    low, high = np.nanmin(reach, axis=0), np.nanmax(reach, axis=0)
+    centre, span = (high + low) / 2, float(np.max(high - low)) / 2 * MARGIN + 0.02
+
+    def inside(points: np.ndarray) -> np.ndarray:
+        """``points`` with those outside the 3D view's box left out (NaN): matplotlib's 3D axes do not clip."""
+        return np.where(np.all(np.abs(points - centre) <= span, axis=1)[:, None], points, np.nan)
+
     for s in g["segments"]:
-        ax.plot(*s.T, color="tab:blue", lw=6, alpha=0.3)
+        ax.plot(*inside(s).T, color="tab:blue", lw=6, alpha=0.3)
     for o in g["outlines"]:
-        ax.plot(*o.T, color="tab:blue", lw=1, alpha=0.6)
+        ax.plot(*inside(o).T, color="tab:blue", lw=1, alpha=0.6)
     for i, (p, c) in enumerate(zip(g["paths"], colours), start=1):
-        ax.plot(*p.T, color=c, lw=2, marker="o", ms=3)
-        ax.text(*p[0], f" {i}", color=c, fontsize=10, weight="bold")
-    ax.scatter(*g["joints"].T, color="k", s=30)
-    points = np.vstack([np.vstack(g["paths"])] + g["segments"] + g["outlines"])
-    low, high = np.nanmin(points, axis=0), np.nanmax(points, axis=0)
-    centre, span = (high + low) / 2, float(np.max(high - low)) / 2 + 0.02
+        ax.plot(*inside(p).T, color=c, lw=2, marker="o", ms=3)
+        if np.all(np.isfinite(inside(p[:1]))):
+            ax.text(*p[0], f" {i}", color=c, fontsize=10, weight="bold")
+    ax.scatter(*inside(g["joints"]).T, color="k", s=30)
     ax.set_xlim(centre[0] - span, centre[0] + span)
     ax.set_ylim(centre[1] - span, centre[1] + span)
     ax.set_zlim(centre[2] - span, centre[2] + span)
@@ -148,12 +201,12 @@ def draw_rig(path: str | Path = "rig.png", rig="paper") -> Path:
     ax.set_zlabel("z (m)")
     ax.set_title(f"rig '{g['name']}' at its home pose")
     front = fig.add_subplot(1, 3, 2)
-    _view(front, g, (0, 2), colours, True)
+    _view(front, g, (0, 2), colours, True, reach)
     front.set_xlabel("x (m)")
     front.set_ylabel("z (m)")
     front.set_title("front view (x-z): joints (black), links, muscle paths")
     top = fig.add_subplot(1, 3, 3)
-    _view(top, g, (0, 1), colours, True)
+    _view(top, g, (0, 1), colours, True, reach)
     top.set_xlabel("x (m)")
     top.set_ylabel("y (m)")
     top.set_title("top view (x-y)")

@@ -113,7 +113,7 @@ def reproduce(out: str | Path = "results", stop_time: float = 15.0, workers: int
         summary[s.friction][s.loop] = results[s.key].metrics
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     plot_scenarios([(s.label, results[s.key]) for s in SCENARIOS], out / "fig3.png")
-    draw_rig(out / "rig.png", rig_model)
+    draw_rig(out / "rig.png", rig_model, renderer="matplotlib")  # the same three views on every machine, OpenGL or not
     tensions = {s.key: tension(results[s.key]) for s in SCENARIOS}
     report = _report(summary, {s.key: results[s.key].metrics for s in ATTRIBUTION}, stop_time, wall, tensions, None if rig == "paper" else rig_model)
     readings = {tendon_friction: {k: results[k].metrics for k in READINGS}, other: {k: results[f"{k}-{other}"].metrics for k in READINGS}}

@@ -113,7 +113,7 @@ def test_an_imported_rig_with_meshes_animates(tmp_path, capsys):
     assert main(["animate", str(run)]) == 2
     error = capsys.readouterr().err
     assert error.count("\n") == 1 and "no longer exists" in error and "--rig" in error
-    assert main(["animate", str(run), "--rig", str(tmp_path / "moved" / "meshed.xml"), "--out", str(tmp_path / "frame.png"), "--at", "0.5"]) == 0
+    assert main(["animate", str(run), "--rig", str(tmp_path / "moved" / "meshed.xml"), "--out", str(tmp_path / "frame.png"), "--at", "0.5", "--renderer", "matplotlib"]) == 0
     assert Image.open(tmp_path / "frame.png").size == (1024, 576)
 
 
