@@ -12,7 +12,7 @@ from pathlib import Path
 
 ARM = Path(__file__).resolve().parent / "data" / "myosuite" / "arm" / "myoarm.xml"
 HAND = Path(__file__).resolve().parent / "data" / "myosuite" / "hand" / "myohand.xml"
-#: The meshes vendored (MyoHub/myo_sim's meshes/ at 2cef885): the index finger's proximal, middle and distal phalanges.
+#: The meshes vendored (MyoHub/myo_sim's meshes/ at 2cef885): the index finger's phalanges (kept here) and the legs' (tests/myolegs.py).
 MESHES = Path(__file__).resolve().parent / "data" / "myosuite" / "meshes"
 #: The part: the shoulder's plane and elevation, its rotation and the elbow; 11 joints follow the first two.
 KEPT = ["elv_angle", "shoulder_elv", "shoulder_rot", "elbow_flexion"]
