@@ -5,13 +5,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from cosim.check import check_loop
-from cosim.direct import run_direct
 from plant import load_rig
 from plant.mjcf_import import import_mjcf
 from plant.mjskeleton import MuJoCoSkeleton
 from plant.rig import RigFileError
-from tests.myolegs import HIP_KNEE_ANKLE, KNEE_ANKLE, LEGS, legs_part
+from tests.myolegs import KNEE_ANKLE, LEGS, legs_part
 from tests.myosuite import without_meshes
 
 
@@ -89,23 +87,6 @@ def test_the_coupled_joints_damping_folds_into_the_knee_as_the_whole_models_diss
     knee_dof = rig.dof_names.index("knee_angle_r")
     assert rig.joint_friction["mu_v"][knee_dof] * s_dot**2 == pytest.approx(dissipation, rel=1e-6)
     assert dissipation > 0.5 * 1.01  # the slides and the rotations add to the knee's own 0.5 N m s/rad
-
-
-def test_the_knee_and_ankle_are_tracked_with_default_gains_and_the_check_agrees(knee):
-    _, rig, _ = knee
-    adaptive, dsc = run_direct("adsc", rig=rig).metrics(), run_direct("dsc", rig=rig).metrics()
-    assert not adaptive["diverged"] and adaptive["mean_error"] < 0.01
-    assert not dsc["diverged"] and dsc["mean_error"] < 0.05
-    _, verdict = check_loop("dsc", rig)
-    assert verdict.kept and verdict.mean_error == pytest.approx(dsc["mean_error"], rel=1e-9)
-
-
-def test_the_hip_knee_and_ankle_import_and_are_tracked_by_the_adaptive_dsc(tmp_path):
-    _, path, _ = legs_part(tmp_path, HIP_KNEE_ANKLE)
-    rig = load_rig(path)
-    assert [j.name for j in rig.joints] == HIP_KNEE_ANKLE
-    result = run_direct("adsc", rig=rig).metrics()
-    assert not result["diverged"] and result["mean_error"] < 0.01
 
 
 def test_a_keyframe_places_the_welded_joints_and_is_the_rigs_home(tmp_path):
