@@ -12,6 +12,7 @@ from collections.abc import Mapping
 
 from controllers.gains import AdaptiveGains, CFCGains, DSCGains, loop_defaults
 from controllers.stability import LoopStability, loop_stability
+from plant import load_rig
 
 from .system import Value
 
@@ -60,34 +61,36 @@ def check_loop(
     """
     if isinstance(workers, bool) or int(workers) != workers or workers < 1:
         raise ValueError(f"workers must be an integer >= 1, got {workers!r}")
+    rig = load_rig(rig)  # once: the gains, the still-reference check and the analysis share it
     if trajectory is not None:
-        _refuse_still(trajectory, rig)
+        _refuse_still(trajectory, rig.joints)
     gains = gains_from_overrides(loop, overrides or {}, rig)
-    if workers == 1 and scheduler is None:
-        return gains, loop_stability(loop, rig, friction, trajectory=trajectory, **options, **gains)
-    from .studies.sweep import _client
-
-    client, cluster = _client(scheduler, int(workers))
+    client = cluster = executor = None
+    batches = 1
     try:
-        batches = len(client.scheduler_info()["workers"]) if scheduler else int(workers)
-        return gains, loop_stability(loop, rig, friction, trajectory=trajectory, executor=client.get_executor(pure=False), batches=batches, **options, **gains)
+        if workers > 1 or scheduler is not None:
+            from .studies.sweep import _client
+
+            client, cluster = _client(scheduler, int(workers))
+            executor = client.get_executor(pure=False)
+            batches = len(client.scheduler_info()["workers"]) if scheduler else int(workers)
+        return gains, loop_stability(loop, rig, friction, trajectory=trajectory, executor=executor, batches=batches, **options, **gains)
     finally:
-        client.close()
+        if client is not None:
+            client.close()
         if cluster is not None:
             cluster.close()
 
 
-def _refuse_still(trajectory, rig) -> None:
-    """``ValueError`` when ``trajectory``'s pose never leaves its start (:data:`cosim.metrics.STILL_REFERENCE`): a check of
-    it would report a regulation error as the loop's tracking error."""
+def _refuse_still(trajectory, joints) -> None:
+    """``ValueError`` when ``trajectory``'s pose (of the rig's ``joints``) never leaves its start
+    (:data:`cosim.metrics.STILL_REFERENCE`): a check of it would report a regulation error as the loop's tracking error."""
     import numpy as np
-
-    from plant import load_rig
 
     from .metrics import STILL_REFERENCE, reference_excursion
 
     duration = float(getattr(trajectory, "duration", 15.0))
     poses = np.array([trajectory.at(t)[0] for t in np.linspace(0.0, duration, 301)])
-    excursion = reference_excursion(poses, load_rig(rig).joints)
+    excursion = reference_excursion(poses, joints)
     if excursion < STILL_REFERENCE:
         raise ValueError(f"the trajectory does not move (it gets {excursion:.2g} rad from its start at most): a check of it tests no tracking; give one that moves")
