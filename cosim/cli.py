@@ -490,20 +490,26 @@ def main(argv=None) -> int:
     study = commands.add_parser("study", help="studies of many runs on Dask")
     study.add_argument(
         "name",
-        choices=("friction", "fairness", "gains"),
-        help="friction: error over tendon friction and stiction; fairness: each controller at its best under noise, by budget; gains: the paper rig's gains against each rig's derived defaults, and the check against the runs",
+        choices=("friction", "fairness", "gains", "calibrate"),
+        help="friction: error over tendon friction and stiction; fairness: each controller at its best under noise, by budget; gains: the paper rig's gains against each rig's derived defaults, and the check against the runs; calibrate: which of the quantities the paper leaves open reproduce its table",
     )
-    study.add_argument("--out", default=None, help="output folder (default: results/friction or docs/fairness)")
+    study.add_argument("--out", default=None, help="output folder (default: results/friction, docs/fairness, docs/gains or docs/calibration)")
     study.add_argument("--scheduler", default=None, metavar="ADDRESS")
     study.add_argument("--workers", type=int, default=2)
     study.add_argument("--stop-time", type=float, default=15.0)
     study.add_argument("--quick", action="store_true", help="a small, short version (friction: a 3 x 3 grid; fairness: few candidates, 2 s runs)")
     study.add_argument("--rig", default="paper", help="paper, arm or the path of an MJCF rig file (default: paper)")
-    study.add_argument("--tendon-friction", choices=("loss", "coulomb"), default="loss", help="friction: the reading of eq. 58 (default loss)")
+    study.add_argument("--tendon-friction", choices=("loss", "coulomb"), default=None, help="friction: the reading of eq. 58 (default loss); calibrate: search under this reading only (default: both)")
+    study.add_argument("--bound", action="append", default=[], metavar="NAME=LOW,HIGH", help="calibrate: search a quantity within these bounds instead of the study's (repeatable)")
     study.add_argument("--resume", action="store_true", help="friction: skip the runs friction.jsonl already holds (fairness always continues its Optuna journal)")
-    study.add_argument("--trials", type=int, default=None, help="fairness: trials per search (default 300); a rerun with more resumes the journal and adds them")
-    study.add_argument("--max-trials", type=int, default=None, help="fairness: then up to this many per search for the pairs whose two searches still disagree (default: --trials)")
-    study.add_argument("--minutes", type=float, default=None, help="fairness: stop searching after this many minutes (between rounds), then select on the held-out seeds")
+    study.add_argument("--trials", type=int, default=None, help="fairness, calibrate: trials per search (default 300, 400); a rerun with more resumes the journal and adds them")
+    study.add_argument("--max-trials", type=int, default=None, help="fairness, calibrate: then up to this many per search for the pairs (fits) whose two searches still disagree (default: --trials)")
+    study.add_argument(
+        "--minutes",
+        type=float,
+        default=None,
+        help="fairness, calibrate: stop searching after this many minutes (between rounds), then select on the held-out seeds (calibrate: run the held-out presets)",
+    )
 
     animate = commands.add_parser(
         "animate",
@@ -601,6 +607,8 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         from .studies.friction import friction_study
         from .studies.sweep import SweepInterrupted
 
+        if args.name == "calibrate":
+            return _calibrate(args)
         if args.name == "gains":
             from .studies.gains import gains_study
 
@@ -632,7 +640,7 @@ def _command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                 args.quick,
                 log=lambda s: print(s, end="" if s.startswith("\r") else "\n", file=sys.stderr, flush=True),
                 rig=args.rig,
-                tendon_friction=args.tendon_friction,
+                tendon_friction=args.tendon_friction or "loss",
                 resume=args.resume,
             )
         except SweepInterrupted as stopped:
@@ -718,6 +726,36 @@ def _animate(run_dir, out=None, fps: float = 30.0, speed: float = 1.0, rig=None,
         print(f"wrote {video.path} in {video.seconds:.1f} s")
     else:
         print(f"wrote {video.path}: {video.frames} frames at {fps:g} fps, {video.span:g} s of the run at {speed:g}x, in {video.seconds:.1f} s")
+    return 0
+
+
+def _calibrate(args) -> int:
+    """``cosim study calibrate``: the search of the paper's open quantities (:mod:`cosim.studies.calibrate`)."""
+    from .studies.calibrate import READINGS, calibrate_study, parse_bounds
+
+    if args.rig != "paper":
+        print(f"error: --rig {args.rig}: the study calibrates the paper's reference rig, whose table it fits; it takes no other rig", file=sys.stderr)
+        return 2
+    try:
+        bounds = parse_bounds(args.bound)
+    except ValueError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    readings = (args.tendon_friction,) if args.tendon_friction else READINGS
+    out = args.out or "docs/calibration"
+    calibrate_study(
+        out,
+        args.quick,
+        args.scheduler,
+        args.workers,
+        log=lambda s: print(s, file=sys.stderr, flush=True),
+        trials=args.trials,
+        max_trials=args.max_trials,
+        minutes=args.minutes,
+        readings=readings,
+        bounds=bounds,
+    )
+    print((Path(out) / "REPORT.md").read_text())
     return 0
 
 
