@@ -89,21 +89,29 @@ RIG_QUANTITIES: tuple[Quantity, ...] = (
     Quantity("omega_eps", 0.001, 0.05, True, 0.01, "rad/s"),
 )
 
-#: The gains, per controller, in the wide log-scale spaces of the fair comparison (:data:`cosim.studies.tune.SPACES`).
+#: Each gain is searched within this factor of the shipped default, either way (as ``cosim tune`` searches, :data:`cosim.studies.tune.LOCAL`).
+LOCAL = 10.0
+
+
+def _local(name: str, default: float, unit: str, low: float | None = None) -> Quantity:
+    return Quantity(name, low if low is not None else default / LOCAL, default * LOCAL, True, default, unit)
+
+
+#: The gains, per controller, around the shipped defaults (docs/controllers.md); the dead zone down to where it is off (the paper's law has none).
 GAIN_QUANTITIES: tuple[Quantity, ...] = (
-    Quantity("cfc.P", 1.0, 1e5, True, 100.0, "1/s2"),
-    Quantity("cfc.D", 0.3, 1e3, True, 20.0, "1/s"),
-    Quantity("cfc.kp", 0.01, 100.0, True, 1.0, "V/N"),
-    Quantity("cfc.ki", 0.01, 1e3, True, 10.0, "V/(N s)"),
-    Quantity("dsc.Lambda1", 0.3, 1e3, True, 10.0, "1/s"),
-    Quantity("dsc.K_d", 0.3, 1e4, True, 20.0, "1/s"),
-    Quantity("dsc.Lambda2", 0.05, 1e4, True, 50.0, "1/s"),
-    Quantity("dsc.Lambda3", 0.5, 1e4, True, 200.0, "1/s"),
-    Quantity("dsc.mu1", 1e-4, 10.0, True, 0.01, "s"),
-    Quantity("dsc.mu2", 1e-4, 10.0, True, 0.005, "s"),
-    Quantity("adsc.Gamma_JF", 0.02, 200.0, True, 2.0, "1"),
-    Quantity("adsc.Gamma_MF", 20.0, 2e5, True, 2000.0, "1"),
-    Quantity("adsc.r_dead", 1e-7, 1.0, True, 0.02, "rad/s"),
+    _local("cfc.P", 100.0, "1/s2"),
+    _local("cfc.D", 20.0, "1/s"),
+    _local("cfc.kp", 1.0, "V/N"),
+    _local("cfc.ki", 10.0, "V/(N s)"),
+    _local("dsc.Lambda1", 10.0, "1/s"),
+    _local("dsc.K_d", 20.0, "1/s"),
+    _local("dsc.Lambda2", 50.0, "1/s"),
+    _local("dsc.Lambda3", 200.0, "1/s"),
+    _local("dsc.mu1", 0.01, "s"),
+    _local("dsc.mu2", 0.005, "s"),
+    _local("adsc.Gamma_JF", 2.0, "1"),
+    _local("adsc.Gamma_MF", 2000.0, "1"),
+    _local("adsc.r_dead", 0.02, "rad/s", low=1e-6),
 )
 
 #: The five scenarios of the paper's table: (loop, friction preset).
@@ -112,6 +120,8 @@ SCENARIOS: dict[str, tuple[str, str]] = {"low-cfc": ("cfc", "low"), "low-dsc": (
 FITS: dict[str, tuple[str, ...]] = {"all": tuple(SCENARIOS), "high": ("high-cfc", "high-dsc", "high-adsc"), "low": ("low-cfc", "low-dsc")}
 #: At each preset the controllers' mean |v| may differ by at most this factor (the paper's "similar control effort").
 EFFORT_SPAN = 1.5
+#: The error (rad) a run that could not run counts with in the objective (its trial is infeasible).
+FAILED_ERROR = 10.0
 #: Trials added at a time to a fit whose two searches disagree.
 EXTEND = 60
 #: Two searches agree when their best ``exp(rms)`` factors are within this ratio.
@@ -255,12 +265,14 @@ def factors(errors: Mapping[str, float], keys: Sequence[str]) -> dict[str, float
 
 
 def constraints(values: Mapping[str, float], runs: Mapping[str, dict]) -> dict[str, float]:
-    """The protocol's constraints of one trial, met when <= 0: efforts within :data:`EFFORT_SPAN` at each preset, every run kept, the insertions on the link."""
-    out = {"kept": float(sum(not r["kept"] for r in runs.values())), "insertions": _values(values)["insertions.z"] - _values(values)["link.length"]}
+    """The protocol's constraints of one trial, met when <= 0: every run ran and kept its trajectory, the insertions on the link, efforts within :data:`EFFORT_SPAN` at each preset."""
+    q = _values(values)
+    out = {"kept": float(sum("failed" in r or not r["kept"] for r in runs.values())), "insertions": q["insertions.z"] - q["link.length"]}
     for friction in ("low", "high"):
-        efforts = [r["mean_effort"] for k, r in runs.items() if SCENARIOS[k][1] == friction]
-        if len(efforts) > 1:
-            out[f"effort_{friction}"] = max(efforts) / max(min(efforts), 1e-9) - EFFORT_SPAN
+        here = [r for k, r in runs.items() if SCENARIOS[k][1] == friction]
+        if len(here) > 1:
+            efforts = [r.get("mean_effort", math.nan) for r in here]
+            out[f"effort_{friction}"] = max(efforts) / max(min(efforts), 1e-9) - EFFORT_SPAN if all(map(math.isfinite, efforts)) else 1.0
     return out
 
 
@@ -296,8 +308,13 @@ def _space(fit: str, bounds: Mapping[str, tuple[float, float]]) -> list[Quantity
 
 
 def _tag(space: Sequence[Quantity], keys: Sequence[str], reading: str, stop_time: float) -> str:
-    text = json.dumps({"space": [(q.name, q.low, q.high, q.log) for q in space], "keys": list(keys), "reading": reading, "stop_time": stop_time, "span": EFFORT_SPAN, "version": 1})
+    text = json.dumps({"space": [(q.name, q.low, q.high, q.log) for q in space], "keys": list(keys), "reading": reading, "stop_time": stop_time, "span": EFFORT_SPAN, "version": 2})
     return hashlib.sha1(text.encode()).hexdigest()[:8]
+
+
+def _factor(trial) -> float:
+    """A completed trial's ``exp(rms ln(error / paper))``."""
+    return math.exp(math.sqrt(trial.value or 0.0))
 
 
 class Search:
@@ -333,19 +350,16 @@ class Search:
         return [self.study.ask(self.distributions) for _ in range(n)]
 
     def tell(self, trial, runs: dict[str, dict]) -> None:
-        from optuna.trial import TrialState
 
         trial.set_user_attr("runs", runs)
         failed = [r["failed"] for r in runs.values() if "failed" in r]
-        if failed:
+        if failed:  # a rig that cannot run the trajectory: infeasible, and the sampler learns where
             trial.set_user_attr("failed", failed[0])
-            self.study.tell(trial, state=TrialState.FAIL)
-            return
         found = constraints(trial.params, runs)
         trial.set_user_attr("constraints", list(found.values()))
         for key, value in found.items():
             trial.set_constraint(key, value)
-        self.study.tell(trial, misfit({k: r["mean_error"] for k, r in runs.items()}, self.keys))
+        self.study.tell(trial, misfit({k: r.get("mean_error", FAILED_ERROR) for k, r in runs.items()}, self.keys))
 
     def feasible(self) -> list:
         """The completed trials that meet every constraint, in order."""
@@ -361,7 +375,7 @@ class Search:
     def best_factor(self) -> float:
         """The best feasible trial's ``exp(rms)`` factor (inf while none is feasible)."""
         best = self.best()
-        return math.exp(math.sqrt(float(best.value))) if best is not None else math.inf
+        return _factor(best) if best is not None else math.inf
 
     def best_so_far(self) -> list[float]:
         """The best feasible ``exp(rms)`` factor after each trial."""
@@ -370,7 +384,7 @@ class Search:
         best, out = math.inf, []
         for t in self.study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.FAIL)):
             if t.state == TrialState.COMPLETE and max(t.user_attrs["constraints"]) <= 0.0:
-                best = min(best, math.exp(math.sqrt(float(t.value))))
+                best = min(best, _factor(t))
             out.append(best)
         return out
 
@@ -512,7 +526,7 @@ def _profiles(group: Sequence[Search], space: Sequence[Quantity], bins: int = 12
         best = [math.inf] * bins
         for t in trials:
             k = min(int(np.searchsorted(edges, t.params[q.name], side="right")) - 1, bins - 1)
-            best[max(k, 0)] = min(best[max(k, 0)], math.exp(math.sqrt(float(t.value))))
+            best[max(k, 0)] = min(best[max(k, 0)], _factor(t))
         centres = np.sqrt(edges[:-1] * edges[1:]) if q.log else (edges[:-1] + edges[1:]) / 2
         out[q.name] = {"centres": [float(c) for c in centres], "best": [None if not math.isfinite(b) else float(b) for b in best]}
     return out
