@@ -344,7 +344,7 @@ class Search:
     def done(self) -> int:
         from optuna.trial import TrialState
 
-        return len(self.study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.FAIL)))
+        return len(self.study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)))  # a FAIL: asked by a process that was stopped
 
     def ask(self, n: int) -> list:
         return [self.study.ask(self.distributions) for _ in range(n)]
@@ -382,8 +382,8 @@ class Search:
         from optuna.trial import TrialState
 
         best, out = math.inf, []
-        for t in self.study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.FAIL)):
-            if t.state == TrialState.COMPLETE and max(t.user_attrs["constraints"]) <= 0.0:
+        for t in self.study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)):
+            if max(t.user_attrs["constraints"]) <= 0.0:
                 best = min(best, _factor(t))
             out.append(best)
         return out
@@ -502,7 +502,7 @@ def _best_of(group: Sequence[Search]):
 
 
 def _importances(group: Sequence[Search]) -> dict[str, float]:
-    """fANOVA importances of the quantities for the objective over both searches' feasible trials (Optuna's evaluator)."""
+    """PED-ANOVA importances of the quantities (Optuna's evaluator: how differently each is distributed among the best trials than among all) over both searches' feasible trials."""
     import optuna
 
     trials = [t for s in group for t in s.feasible()]
@@ -511,8 +511,8 @@ def _importances(group: Sequence[Search]) -> dict[str, float]:
     pooled = optuna.create_study(direction="minimize")
     pooled.add_trials(trials)
     try:
-        found = optuna.importance.get_param_importances(pooled, evaluator=optuna.importance.FanovaImportanceEvaluator(seed=0))
-    except (RuntimeError, ValueError):
+        found = optuna.importance.get_param_importances(pooled, evaluator=optuna.importance.PedAnovaImportanceEvaluator())
+    except (ImportError, RuntimeError, ValueError):  # too few distinct trials
         return {}
     return {k: float(v) for k, v in found.items()}
 
@@ -763,7 +763,7 @@ def _report(study: dict) -> str:
         "",
         "## What the fit needs",
         "",
-        "fANOVA importance of each quantity for the objective, over both searches' feasible trials of each five-number fit; the profiles show the best factor reached with a quantity in each part of its range.",
+        "PED-ANOVA importance of each quantity for the objective (Optuna's: how differently it is distributed among the best tenth of the trials than among all), over both searches' feasible trials of each five-number fit; the profiles show the best factor reached with a quantity in each part of its range.",
         "",
     ]
     fits = [(n, e) for n, e in study["fits"].items() if e["fit"] == "all" and e["importances"]]
