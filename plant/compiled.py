@@ -88,6 +88,7 @@ def kernel_library() -> ctypes.CDLL:
             ("msk_expand", [p, c_void_p, c_void_p], None),
             ("msk_coupled_work_size", [c_int, c_int, c_int], ctypes.c_size_t),
             ("msk_mass_model", [c_void_p], None),
+            ("msk_length_offset", [c_void_p], c_void_p),
         ),
         mujoco=True,
     )
@@ -104,6 +105,7 @@ class _Struct(ctypes.Structure):
         ("joints", POINTER(c_int)), ("mus", _D), ("fr", _D), ("l_rest", _D), ("active", _D), ("f", _D), ("l", _D), ("L", _D),
         ("torque", _D), ("acc", _D), ("work", _D), ("x_next", _D), ("v_prev", _D), ("stats", _D),
         ("ncouple", c_int), ("mj_joints", POINTER(c_int)), ("couple", POINTER(c_int)), ("coef", _D), ("full", _D), ("mass_model", c_void_p),
+        ("length_offset", c_void_p), ("posed", _D),
     ]  # fmt: skip
 
 
@@ -134,17 +136,19 @@ class KernelPlant:
         self.f, self.l, self.L = np.zeros(m), np.zeros(m), np.zeros((m, nv))
         self.torque, self.acc, self.work, self.x_next = np.zeros(nv), np.zeros(nv), np.zeros((6, n)), np.zeros(n)
         self.v_prev, self.stats = np.zeros(m), np.zeros(3)
+        #: The pose whose kinematics and tendons the data holds (``posed`` of ``msk_plant.h``: the first entry 1 when valid).
+        self.posed = np.zeros(nq + 1)
         self.mj_joints, self.couple, self.coef, self.full = coupling_tables(rig)
         self.coupled = bool(rig.couplings)
         #: The model whose kinematics computes the bodies' frames alone (``msk_mass_model``): the model terms' perturbed poses.
         self.mass_model = copy.copy(rig.model)
         self.lib.msk_mass_model(self.mass_model._address)
-        names = ("mus", "fr", "l_rest", "active", "f", "l", "L", "torque", "acc", "work", "x_next", "v_prev", "stats", "coef", "full")
+        names = ("mus", "fr", "l_rest", "active", "f", "l", "L", "torque", "acc", "work", "x_next", "v_prev", "stats", "coef", "full", "posed")
         arrays = {name: getattr(self, name).ctypes.data_as(_D) for name in names}
         self.struct = _Struct(
             rig.model._address, self.data._address, nq, nv, m, len(self.joints), self.joints.ctypes.data_as(POINTER(c_int)), **arrays,
             ncouple=len(rig.couplings), mj_joints=self.mj_joints.ctypes.data_as(POINTER(c_int)), couple=self.couple.ctypes.data_as(POINTER(c_int)),
-            mass_model=self.mass_model._address,
+            mass_model=self.mass_model._address, length_offset=self.lib.msk_length_offset(rig.model._address),
         )  # fmt: skip
         self.ref = ctypes.byref(self.struct)
 

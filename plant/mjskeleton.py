@@ -17,6 +17,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from . import quaternion as quat
+from .physics import tendon_length_offset
 
 __all__ = ["MuJoCoSkeleton", "SkeletonTerms", "christoffel_coriolis", "integrate_pose", "pose_difference"]
 
@@ -76,6 +77,9 @@ class MuJoCoSkeleton:
         self._out = SkeletonTerms(np.zeros((nv, nv)), np.zeros((nv, nv, nv)), np.zeros(nv), np.zeros(m), np.zeros((m, nv)))
         self._scratch = (np.zeros(rig.nq), np.zeros((nv, nv)))
         self._scene: Any = None  # the scene's MjData, made when first drawn
+        offset = tendon_length_offset(rig.model)
+        #: The tendons' constant lengths beyond their paths in the physics model (:func:`plant.physics.tendon_length_offset`), or None.
+        self.length_offset = offset if offset.any() else None
         self._pose_pointer = self._pose.ctypes.data
         self._pointers = tuple(a.ctypes.data for a in (*self._out, *self._scratch))
 
@@ -104,7 +108,8 @@ class MuJoCoSkeleton:
 
     def posed(self, pose, q_dot=None):
         """This skeleton's ``MjData`` at ``pose`` (and ``q_dot``): positions, frames and tendon paths
-        computed, coupled joints placed from their sources. Valid until the next call."""
+        computed, coupled joints placed from their sources. Valid until the next call. Its ``ten_length`` is
+        the physics model's paths' (:meth:`tendon_lengths` adds the stretches they leave out)."""
         self._forward(pose, q_dot)
         return self.data
 
@@ -148,9 +153,10 @@ class MuJoCoSkeleton:
         return christoffel_coriolis(terms.H, terms.dH, np.asarray(q_dot, dtype=float), self.balls)
 
     def tendon_lengths(self, pose) -> np.ndarray:
-        """Muscle lengths ``l`` (m) along their paths (via points, wrapping)."""
+        """Muscle lengths ``l`` (m) along their paths (via points, wrapping), with the constant stretches the
+        physics model leaves out (:func:`plant.physics.tendon_length_offset`)."""
         self._forward(pose)
-        return np.array(self.data.ten_length)
+        return np.array(self.data.ten_length) if self.length_offset is None else self.data.ten_length + self.length_offset
 
     def muscle_jacobian(self, pose) -> np.ndarray:
         """``L = dl/dq`` (m/rad), shape (m, nv), from MuJoCo's sparse tendon Jacobian."""

@@ -7,7 +7,8 @@ A rig file is an ordinary MJCF model:
   drawing only: the plant computes no contacts.
 - **Muscles**: every ``<spatial>`` tendon is one muscle, in file order, from its origin site via
   any via-point sites (and wrapping geoms) to its insertion site. Its length is MuJoCo's
-  ``ten_length`` and its row of the muscle Jacobian ``L = dl/dq`` MuJoCo's tendon Jacobian.
+  ``ten_length`` (plus the constant stretches its physics model leaves out, :mod:`plant.physics`) and
+  its row of the muscle Jacobian ``L = dl/dq`` MuJoCo's tendon Jacobian.
 - **Parameters** (docs/model.md section 2) default to the reference rig's. Override them in ``<custom>``:
   ``<numeric name="msk:K" data="4000"/>`` for the whole rig, ``<numeric name="msk:K:flexor"
   data="6000"/>`` for the muscle (tendon) named ``flexor``. Muscle parameters are
@@ -53,7 +54,7 @@ from typing import Any
 import numpy as np
 
 from .parameters import FRICTION_PRESETS, JOINT_FRICTION_FIELDS, MUSCLE_FIELDS, RK4_STABILITY_LIMIT, MotorDrive, MuscleParameters, RigParameters, check_range, check_tendon_friction, parallel_axis
-from .physics import keep_physics_model, kept_physics_model, physics_model, scene_spec
+from .physics import keep_physics_model, kept_physics_model, offset_sites, physics_model, scene_spec
 
 __all__ = ["RIGS", "Coupling", "Joint", "Rig", "RigFileError", "load_rig", "stable_substeps"]
 
@@ -294,7 +295,9 @@ class Rig:
         (as :meth:`body_inertial` gives them), sites' positions (body frame, m). The muscle and friction
         parameters are kept. Each value is validated (mass > 0, ``H`` symmetric and its central inertia
         positive definite). Values equal to the rig's own leave its model as it is (no rounding through
-        the inertia's decomposition): an FMU given its rig's start values computes what the library does."""
+        the inertia's decomposition): an FMU given its rig's start values computes what the library does.
+        A site that ends a stretch of a path its physics model leaves out (:func:`plant.physics.offset_sites`)
+        stays where it is: moving it is refused."""
         import copy
 
         import mujoco
@@ -303,6 +306,12 @@ class Rig:
             gravity = None
         bodies = {b: v for b, v in (bodies or {}).items() if not all(np.array_equal(np.asarray(x, dtype=float), np.asarray(y)) for x, y in zip(v, self.body_inertial(b)))}
         sites = {k: v for k, v in (sites or {}).items() if not np.array_equal(np.asarray(v, dtype=float), self.site_position(k))}
+        fixed = sorted(offset_sites(self.model) & set(sites))
+        if fixed:
+            raise ValueError(
+                f"site '{fixed[0]}' ends a stretch of a tendon path fixed to one body, whose constant length the physics model "
+                f"carries (plant/physics.py): it stays where the rig file puts it (move it in the file), got {np.asarray(sites[fixed[0]], dtype=float).tolist()}"
+            )
         if gravity is None and not bodies and not sites:
             return self
         model = copy.copy(self.model)

@@ -124,6 +124,7 @@ class Plant:
             raise ValueError(f"fail_muscle must be in [0, {rig.n_muscles}], got {self.failure.muscle}")
         self._checked_step = math.nan
         self._x_ptr = self.x.ctypes.data
+        self._kernel_step = self._kernel.lib.msk_plant_step
         self._v_last: np.ndarray | None = None
         self._v_ptr = 0
         self.reset()
@@ -253,13 +254,14 @@ class Plant:
         v = np.ascontiguousarray(v, dtype=float)
         if v.shape != (self._m,):
             raise ValueError(f"v must have {self.rig.n_muscles} entries, got shape {v.shape}")
-        self.check_step(h)
-        if self.failure is not None and self.active[self.failure.muscle - 1] and self.failure.due(self.time):
-            self.active[self.failure.muscle - 1] = 0.0
+        if h != self._checked_step:  # a step size checked already (finite, stable) is not checked again
+            self.check_step(h)
+        failure = self.failure
+        if failure is not None and self.active[failure.muscle - 1] and failure.due(self.time):
+            self.active[failure.muscle - 1] = 0.0
         if v is not self._v_last:  # a caller stepping from one buffer (an FMU) gets its address once
             self._v_last, self._v_ptr = v, v.ctypes.data
-        k = self._kernel
-        status = k.lib.msk_plant_step(k.ref, self._x_ptr, self._v_ptr, h, self.substeps)
+        status = self._kernel_step(self._kernel.ref, self._x_ptr, self._v_ptr, h, self.substeps)
         if status == 1:
             bad = ", ".join(f"v[{i + 1}] = {v[i]}" for i in np.flatnonzero(~np.isfinite(v)))
             raise ValueError(f"non-finite voltage input {bad}")

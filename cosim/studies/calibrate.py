@@ -118,7 +118,7 @@ GAIN_QUANTITIES: tuple[Quantity, ...] = (
 SCENARIOS: dict[str, tuple[str, str]] = {"low-cfc": ("cfc", "low"), "low-dsc": ("dsc", "low"), "high-cfc": ("cfc", "high"), "high-dsc": ("dsc", "high"), "high-adsc": ("adsc", "high")}
 #: What each fit matches: all five numbers, or one preset's (the other then held out).
 FITS: dict[str, tuple[str, ...]] = {"all": tuple(SCENARIOS), "high": ("high-cfc", "high-dsc", "high-adsc"), "low": ("low-cfc", "low-dsc")}
-#: At each preset the controllers' mean |v| may differ by at most this factor (the paper's "similar control effort").
+#: At each preset the controllers' mean ``|v|`` may differ by at most this factor (the paper's "similar control effort").
 EFFORT_SPAN = 1.5
 #: The error (rad) a run that could not run counts with in the objective (its trial is infeasible).
 FAILED_ERROR = 10.0

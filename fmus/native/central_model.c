@@ -123,7 +123,8 @@ int msk_model_start(msk_instance *base)
         c->mass_model = mj_copyModel(c->mass_model, c->model); /* NULL (out of memory): the model's own kinematics */
         if (c->mass_model) msk_mass_model(c->mass_model);
         c->skeleton = (msk_plant){.model = c->model, .data = c->data, .nq = MSK_NQ, .nv = MSK_NV, .m = MSK_NM, .njoint = c->njoint, .joints = c->joints, /* the skeleton's fields only */
-                                  .ncouple = MSK_NCOUPLE, .mj_joints = MJ_JOINTS, .couple = COUPLE, .coef = COEF, .full = c->full, .mass_model = c->mass_model};
+                                  .ncouple = MSK_NCOUPLE, .mj_joints = MJ_JOINTS, .couple = COUPLE, .coef = COEF, .full = c->full, .mass_model = c->mass_model,
+                                  .length_offset = msk_length_offset(c->model)};
         msk_central *law = &c->law;
         law->skeleton = &c->skeleton, law->K = c->K, law->f_min = c->f_min, law->dh_step = MSK_DH_STEP;
         law->n_jf = NJF, law->n_mf = NMF, law->c_jf = network[0], law->w_jf = network[1], law->c_mf = network[2], law->w_mf = network[3];

@@ -55,7 +55,7 @@ typedef struct {
     int joints[3 * (MSK_NQ + 1)], njoint;
     double full[MSK_COUPLED_SCRATCH]; /* the kernel's scratch of a rig with coupled joints */
     double mus[MSK_MUSCLE_ROWS * MSK_NM], fr[MSK_FRICTION_ROWS * MSK_NV], l_rest[MSK_NM];
-    double f[MSK_NM], l[MSK_NM], L[MSK_NM * MSK_NV], torque[MSK_NV], acc[MSK_NV], work[6 * N_STATE], x_next[N_STATE];
+    double f[MSK_NM], l[MSK_NM], L[MSK_NM * MSK_NV], torque[MSK_NV], acc[MSK_NV], work[6 * N_STATE], x_next[N_STATE], posed[MSK_NQ + 1];
     double measured[MSK_NQ + MSK_NV + 2 * MSK_NM], draw[2 * MSK_NV + 2 * MSK_NM], voltage_noise;
     msk_plant plant;
     msk_sensors sensors;
@@ -84,7 +84,8 @@ static int initialise(instance *c)
     mjModel *m = c->model;
     msk_plant *p = &c->plant;
     *p = (msk_plant){m, c->data, MSK_NQ, MSK_NV, MSK_NM, c->njoint, c->joints, c->mus, c->fr, c->l_rest, c->s.active, c->f, c->l, c->L, c->torque, c->acc, c->work, c->x_next, c->s.v_prev, c->s.stats,
-                     MSK_NCOUPLE, MJ_JOINTS, COUPLE, COEF, c->full};
+                     MSK_NCOUPLE, MJ_JOINTS, COUPLE, COEF, c->full, NULL, msk_length_offset(m), c->posed};
+    c->posed[0] = 0.0; /* the model's parameters are new: nothing computed on it yet */
     /* integer parameters */
     int tendon = (int)msk_role_value(&c->base, MSK_ROLE_TENDON_FRICTION, 0), mode = (int)msk_role_value(&c->base, MSK_ROLE_FAIL_MODE, 0);
     double seed = msk_role_value(&c->base, MSK_ROLE_NOISE_SEED, 0);

@@ -136,6 +136,15 @@ int msk_apply_rig(const msk_host *host, const mjModel *pristine, mjModel *m, mjD
     }
     for (int b = 0; b < nbody && !failed; b++)
         if (touched[b]) failed = set_body(host, m, b, mj_id2name(m, mjOBJ_BODY, b), mass[b], &com[3 * b], &H[9 * b]);
+    int ends = mj_name2id(m, mjOBJ_NUMERIC, "msk_tendon_offset_sites"); /* sites whose place the tendons' constant lengths assume */
+    for (int k = 0; ends >= 0 && k < m->numeric_size[ends] && !failed; k++) {
+        int s = (int)m->numeric_data[m->numeric_adr[ends] + k];
+        if (s >= 0 && s < nsite && placed[s] && (site[3 * s] != pristine->site_pos[3 * s] || site[3 * s + 1] != pristine->site_pos[3 * s + 1] || site[3 * s + 2] != pristine->site_pos[3 * s + 2])) {
+            msk_log(host, MSK_ERROR, "%s: site '%s' ends a stretch of a tendon path fixed to one body, whose constant length the physics model carries: it stays where the rig file puts it (%.17g, %.17g, %.17g), got (%.17g, %.17g, %.17g)",
+                    placer[s], mj_id2name(m, mjOBJ_SITE, s), pristine->site_pos[3 * s], pristine->site_pos[3 * s + 1], pristine->site_pos[3 * s + 2], site[3 * s], site[3 * s + 1], site[3 * s + 2]);
+            failed = 1;
+        }
+    }
     for (int s = 0; s < nsite && !failed; s++)
         if (placed[s])
             for (int k = 0; k < 3; k++) m->site_pos[3 * s + k] = site[3 * s + k];

@@ -13,12 +13,15 @@ static double spring(const msk_plant *p, double delta, int i)
     return MUS(p, MSK_K, i) * delta + MUS(p, MSK_K_NL, i) * delta * delta;
 }
 
-/* Regularised Stribeck torque (N m) of degree of freedom j at velocity w (rad/s), eq. 57. */
+/* Regularised Stribeck torque (N m) of degree of freedom j at velocity w (rad/s), eq. 57. Where tau_s = tau_c the
+ * Stribeck term's weight is 0 and its exponential is not computed, and where both are 0 (a published model's
+ * import: viscous friction alone) neither is the tanh that 0 scales: the same numbers to the bit. */
 static double friction(const msk_plant *p, double w, int j)
 {
-    double tau_c = FR(p, MSK_TAU_C, j);
-    double stribeck = tau_c + (FR(p, MSK_TAU_S, j) - tau_c) * exp(-pow(fabs(w / FR(p, MSK_OMEGA_S, j)), FR(p, MSK_DELTA_S, j)));
-    return tanh(w / FR(p, MSK_OMEGA_EPS, j)) * stribeck + FR(p, MSK_MU_V, j) * w;
+    double tau_c = FR(p, MSK_TAU_C, j), excess = FR(p, MSK_TAU_S, j) - tau_c, viscous = FR(p, MSK_MU_V, j) * w;
+    if (excess == 0.0 && tau_c == 0.0) return viscous;
+    double stribeck = excess == 0.0 ? tau_c + excess : tau_c + excess * exp(-pow(fabs(w / FR(p, MSK_OMEGA_S, j)), FR(p, MSK_DELTA_S, j)));
+    return tanh(w / FR(p, MSK_OMEGA_EPS, j)) * stribeck + viscous;
 }
 
 /* Fraction of muscle i's force that reaches the skeleton (eq. 58): 1 - mu_c (loss), or
@@ -98,25 +101,25 @@ static void set_rates(const msk_plant *p, const double *q_dot)
     }
 }
 
-size_t msk_coupled_work_size(int nvf, int nv, int m) { return (size_t)MSK_COUPLED_WORK(nvf, nv, m); }
+size_t msk_coupled_work_size(int nvf, int nv, int m) { return (void)m, (size_t)MSK_COUPLED_WORK(nvf, nv, m); }
+
+/* The data's kinematics no longer those msk_muscle_state left (see posed in msk_plant.h). */
+static void forget_pose(const msk_plant *p)
+{
+    if (p->posed) p->posed[0] = 0.0;
+}
+
+const double *msk_length_offset(const mjModel *m)
+{
+    int k = mj_name2id(m, mjOBJ_NUMERIC, "msk_tendon_length_offset");
+    return k >= 0 && m->numeric_size[k] == m->ntendon ? m->numeric_data + m->numeric_adr[k] : NULL;
+}
 
 void msk_expand(const msk_plant *p, const double *alpha, const double *q_dot)
 {
+    forget_pose(p);
     set_pose(p, alpha);
     set_rates(p, q_dot);
-}
-
-/* out (rows x nv) = A (rows x nvf) J, with the coupled rig's J. */
-static void times_jacobian(const msk_plant *p, int rows, const double *A, double *out)
-{
-    const int nv = p->nv, nvf = p->model->nv;
-    for (int i = 0; i < rows * nv; i++) out[i] = 0.0;
-    for (int i = 0; i < rows; i++)
-        for (int k = 0; k < nvf; k++) {
-            double a = A[i * nvf + k];
-            if (a != 0.0)
-                for (int j = 0; j < nv; j++) out[i * nv + j] += a * p->full[k * nv + j];
-        }
 }
 
 /* out (nv) = J^T v (nvf), with the coupled rig's J. */
@@ -128,16 +131,16 @@ static void jacobian_transpose_times(const msk_plant *p, const double *v, double
         for (int j = 0; j < nv; j++) out[j] += p->full[k * nv + j] * v[k];
 }
 
-/* The coupled rig's scratch (MSK_COUPLED_WORK): J, MuJoCo's H, H J, L over MuJoCo's dofs, a bias, the reduced H. */
+/* The coupled rig's scratch (MSK_COUPLED_WORK): J, MuJoCo's H, H J, a bias, the reduced H. */
 typedef struct {
-    double *J, *Hf, *HJ, *Lf, *bias, *H;
+    double *J, *Hf, *HJ, *bias, *H;
 } coupled_work;
 
 static coupled_work coupled_scratch(const msk_plant *p)
 {
     const int nv = p->nv, nvf = p->model->nv;
     coupled_work w;
-    w.J = p->full, w.Hf = w.J + nvf * nv, w.HJ = w.Hf + nvf * nvf, w.Lf = w.HJ + nvf * nv, w.bias = w.Lf + p->m * nvf, w.H = w.bias + nvf;
+    w.J = p->full, w.Hf = w.J + nvf * nv, w.HJ = w.Hf + nvf * nvf, w.bias = w.HJ + nvf * nv, w.H = w.bias + nvf;
     return w;
 }
 
@@ -168,30 +171,43 @@ static void reduced_mass_matrix(const msk_plant *p, double *H)
         }
 }
 
-/* Tendon lengths and the dense muscle Jacobian L = dl/dq from MuJoCo's sparse ten_J (coupled: over
- * MuJoCo's dofs, then times J). */
+/* Tendon lengths (with the model's constant stretches, length_offset) and the dense muscle Jacobian L = dl/dq
+ * from MuJoCo's sparse ten_J; coupled, L = ten_J J from ten_J's nonzeros in their column order (the dense product's
+ * sums, term for term). */
 static void tendons(const msk_plant *p, double *l, double *L)
 {
     const mjModel *m = p->model;
     const mjData *d = p->data;
-    const int width = m->nv;
-    double *dense = p->ncouple ? coupled_scratch(p).Lf : L;
+    const int nv = p->ncouple ? p->nv : m->nv;
     for (int i = 0; i < p->m; i++) {
-        l[i] = d->ten_length[i];
-        for (int j = 0; j < width; j++) dense[i * width + j] = 0.0;
-        int a = m->ten_J_rowadr[i];
-        for (int k = 0; k < m->ten_J_rownnz[i]; k++) dense[i * width + m->ten_J_colind[a + k]] = d->ten_J[a + k];
+        l[i] = p->length_offset ? d->ten_length[i] + p->length_offset[i] : d->ten_length[i];
+        double *row = L + i * nv;
+        for (int j = 0; j < nv; j++) row[j] = 0.0;
+        const int a = m->ten_J_rowadr[i], nnz = m->ten_J_rownnz[i];
+        if (!p->ncouple) {
+            for (int k = 0; k < nnz; k++) row[m->ten_J_colind[a + k]] = d->ten_J[a + k];
+            continue;
+        }
+        for (int k = 0; k < nnz; k++) {
+            const double g = d->ten_J[a + k];
+            if (g == 0.0) continue;
+            const double *J = p->full + m->ten_J_colind[a + k] * nv;
+            for (int j = 0; j < nv; j++) row[j] += g * J[j];
+        }
     }
-    if (p->ncouple) times_jacobian(p, p->m, dense, L);
 }
 
 void msk_muscle_state(const msk_plant *p, const double *x)
 {
-    set_pose(p, x);
-    mj_kinematics(p->model, p->data);
-    mj_comPos(p->model, p->data);
-    mj_tendon(p->model, p->data);
-    tendons(p, p->l, p->L);
+    double *posed = p->posed;
+    if (!posed || posed[0] != 1.0 || memcmp(posed + 1, x, p->nq * sizeof(double))) {
+        set_pose(p, x);
+        mj_kinematics(p->model, p->data);
+        mj_comPos(p->model, p->data);
+        mj_tendon(p->model, p->data);
+        tendons(p, p->l, p->L);
+        if (posed) posed[0] = 1.0, memcpy(posed + 1, x, p->nq * sizeof(double));
+    }
     const int theta = p->nq + p->nv;
     for (int i = 0; i < p->m; i++) p->f[i] = p->active[i] * spring(p, p->l[i] + MUS(p, MSK_R_S, i) * x[theta + i] - p->l_rest[i], i);
 }
@@ -355,6 +371,7 @@ void msk_mass_model(mjModel *copy)
 /* H at `pose`, from the kinematics of `model` (the rig's, or its msk_mass_model: the same H) */
 static void mass_matrix(const msk_plant *p, const mjModel *model, const double *pose, double *H)
 {
+    forget_pose(p);
     set_pose(p, pose);
     mj_kinematics(model, p->data);
     mj_comPos(model, p->data);

@@ -56,15 +56,28 @@ typedef struct {
     const double *coef;   /* ncouple x 7: q0, s0, a0 ... a4 */
     double *full;         /* MSK_COUPLED_WORK(model->nv, nv, m) scratch */
     const mjModel *mass_model; /* NULL, or a copy of model made msk_mass_model: msk_model_terms' perturbed poses use it */
+    /* m: the constant length (m) each tendon has beyond its path in the model, added to every length (a physics
+     * model's numeric msk_tendon_length_offset, plant/physics.py: msk_length_offset gives it); NULL: none. */
+    const double *length_offset;
+    /* nq + 1 scratch, or NULL (no reuse): posed[0] 1 when the data's kinematics, tendons, l and L are those of the
+     * pose posed[1:] (what the last msk_muscle_state left), 0 when anything else touched them. msk_muscle_state (and
+     * so msk_derivative) at that pose computes the forces alone: after a step the outputs were computed at the new
+     * state, where the next step's first RK4 stage starts. */
+    double *posed;
 } msk_plant;
+
+/* The constant length beyond its path of each tendon of a physics model (its numeric msk_tendon_length_offset, of
+ * ntendon entries), or NULL where the model has none. */
+const double *msk_length_offset(const mjModel *m);
 
 /* Turn a copy of a rig's model (mj_copyModel) into one whose kinematics computes the bodies' frames alone: no
  * geom's frame (each body's geom count 0), every site's its body's. mj_kinematics, mj_comPos and mj_makeM on it
  * give the mass matrix to the bit, without the frames that only the tendons' paths need. */
 void msk_mass_model(mjModel *copy);
 
-/* Scratch of a coupled rig (doubles): J and H J (nvf x nv each), H of MuJoCo's dofs, L over them, a bias, the reduced H. */
-#define MSK_COUPLED_WORK(nvf, nv, m) (2 * (nvf) * (nv) + (nvf) * (nvf) + (m) * (nvf) + (nvf) + (nv) * (nv))
+/* Scratch of a coupled rig (doubles): J and H J (nvf x nv each), H of MuJoCo's dofs, a bias, the reduced H (the m
+ * muscles take none: their L is made from MuJoCo's sparse rows). */
+#define MSK_COUPLED_WORK(nvf, nv, m) (2 * (nvf) * (nv) + (nvf) * (nvf) + (nvf) + (nv) * (nv))
 size_t msk_coupled_work_size(int nvf, int nv, int m);
 
 /* MuJoCo's qpos, qvel and qacc (and, coupled, J = dq_MuJoCo/dq in p->full) of the pose alpha and the rates

@@ -96,7 +96,7 @@ def test_the_objective_factors_and_constraints_by_hand():
 def test_bad_bounds_get_one_line(text, says, capsys):
     from cosim.cli import main as cli
 
-    with pytest.raises(ValueError, match="^--bound ") as error:
+    with pytest.raises(ValueError, match=r"^--bound ") as error:
         parse_bounds([text])
     assert says in str(error.value) and "\n" not in str(error.value)
     assert cli(["study", "calibrate", "--bound", text, "--out", "unused"]) == 2

@@ -357,6 +357,66 @@ def test_the_native_plant_equals_the_python_plant_on_rigs_written_to_be_hard(rig
     assert np.abs(np.array(slaves[0].get(poses)) - start).max() > 1e-4  # the rig moved
 
 
+def test_the_native_fmus_equal_the_python_ones_on_a_published_part(tmp_path, open_slave, c_host):
+    """MyoHand's index part (tests/myosuite.py), whose physics model leaves out the stretches of its paths fixed to one
+    body and carries their constant lengths: the native Plant FMU (in FMPy and in the C host with no Python) and the
+    native DSC give the Python FMUs' outputs, the muscle lengths the scene's; moving a site that ends such a stretch is
+    refused by both Plant FMUs, naming the parameter and the site."""
+    from fmus.build import build_fmu
+    from fmus.native import build_native
+    from plant.mjskeleton import MuJoCoSkeleton
+    from plant.physics import offset_sites, tendon_length_offset
+    from tests.myosuite import index_part
+
+    (tmp_path / "hand").mkdir()
+    path = index_part(tmp_path / "hand")[1]
+    rig = load_rig(path)
+    assert tendon_length_offset(rig.model).max() > 1e-3
+    for name in ("Plant", "DSC"):
+        build_fmu(name, tmp_path / "python", path)
+    build_native(tmp_path / "native", path, names=("Plant", "DSC"), python_fmus=tmp_path / "python")
+    slaves = [open_slave("Plant", label, folder=tmp_path / label) for label in ("python", "native")]
+    m = rig.n_muscles
+    outputs = [v.name for v in slaves[0].md.modelVariables if v.causality == "output"]
+    hold = slaves[0].get([f"v[{i}]" for i in range(1, m + 1)])
+    for s in slaves:
+        s.initialize()
+    volts = [{f"v[{i}]": hold[i - 1] + 0.5 * np.sin(0.02 * k * i) for i in range(1, m + 1)} for k in range(300)]
+    for k, v in enumerate(volts):
+        for s in slaves:
+            s.set(v)
+            s.slave.doStep(k * 1e-3, 1e-3)
+    python, native = (np.array(s.get(outputs)) for s in slaves)
+    np.testing.assert_allclose(native, python, rtol=1e-9, atol=1e-12)
+    pose = np.array(slaves[1].get([f"alpha[{k}]" for k in range(1, rig.nq + 1)]))
+    scene = MuJoCoSkeleton(rig).drawn(pose)  # the whole scene's paths at the native plant's pose
+    np.testing.assert_allclose(slaves[1].get([f"l[{i}]" for i in range(1, m + 1)]), scene.ten_length, rtol=0, atol=1e-12)
+    assert np.abs(pose - rig.home).max() > 1e-4  # the finger moved
+    rows = tmp_path / "v.csv"
+    rows.write_text("\n".join(",".join(repr(float(x)) for x in v.values()) for v in volts) + "\n")
+    poses = [f"alpha[{k}]" for k in range(1, rig.nq + 1)]
+    out, _ = _run_in_c_host(c_host, tmp_path / "native" / "Plant.fmu", tmp_path / "host" / "Plant", len(volts), volts[0], poses, rows)
+    np.testing.assert_allclose([float(x) for x in out.strip().splitlines()[-1].split(",")], pose, rtol=0, atol=1e-12)
+    dsc = [open_slave("DSC", label, folder=tmp_path / label) for label in ("python", "native")]
+    declared = {v.name for v in dsc[0].md.modelVariables}
+    dsc_outputs = [v.name for v in dsc[0].md.modelVariables if v.causality == "output" and v.type == "Real"]
+    for s in dsc:
+        s.initialize({k: v for k, v in _desired_and_lagging(rig, 0.0).items() if k in declared})
+    for k in range(100):
+        inputs = {n: v for n, v in _desired_and_lagging(rig, 0.3 + k * 5e-3).items() if n in declared}
+        for s in dsc:
+            s.set(inputs)
+            s.slave.doStep(k * 5e-3, 5e-3)
+    np.testing.assert_allclose(*(np.array(s.get(dsc_outputs)) for s in reversed(dsc)), rtol=1e-9, atol=1e-9)
+    end = sorted(offset_sites(rig.model))[0]
+    i = next(i for i in range(m) if rig.muscle_sites(i)[0] == end)
+    for label in ("python", "native"):
+        s = open_slave("Plant", f"moved-{label}", folder=tmp_path / label)
+        with pytest.raises(FMICallException):
+            s.initialize({f"o[{i + 1},1]": float(rig.site_position(end)[0]) + 1e-3})
+        assert f"site '{end}' ends a stretch of a tendon path fixed to one body" in s.log_text(), label
+
+
 def _desired_and_lagging(rig, t: float, lag: float = 0.15) -> dict[str, float]:
     """A central controller's inputs at ``t``: the rig's default motion as desired, the same motion ``lag`` s
     earlier as measured (a pose, rate and forces a loop would give)."""

@@ -13,6 +13,7 @@ from controllers.feasibility import InfeasibleTrajectory, check_trajectory, defa
 from controllers.workspace import margin
 from plant import RigFileError, import_mjcf, load_rig
 from plant.mjskeleton import MuJoCoSkeleton
+from plant.physics import tendon_length_offset
 
 DATA = Path(__file__).resolve().parent.parent / "data"
 FINGER = DATA / "myosuite" / "finger" / "myofinger_v0.xml"
@@ -209,8 +210,8 @@ def _site_positions(model, qpos) -> dict[str, np.ndarray]:
 def test_a_part_of_a_model_moves_as_the_whole_model_with_the_other_joints_held(tmp_path):
     """MyoSuite's finger with its MCP flexion and PIP kept, the abduction welded at 5 deg (--pose) and the DIP at
     home: at random angles of the kept joints every site of the part is where the whole model puts it with the
-    welded joints held, and every kept muscle has the whole model's length (to 1 um: MuJoCo's writer keeps six
-    digits of the rig's numbers)."""
+    welded joints held, and every kept muscle has the whole model's length (its physics model's path and the
+    stretches it leaves out; to 1 um: MuJoCo's writer keeps six digits of the rig's numbers)."""
     import mujoco
 
     report = import_mjcf(FINGER, tmp_path / "part.xml", joints=["IFmcp", "IFpip"], pose={"IFadb": 5.0})
@@ -233,7 +234,7 @@ def test_a_part_of_a_model_moves_as_the_whole_model_with_the_other_joints_held(t
             data.qpos[:] = qpos
             mujoco.mj_kinematics(model, data)
             mujoco.mj_tendon(model, data)
-            lengths[id(model)] = {model.tendon(i).name: float(data.ten_length[i]) for i in range(model.ntendon)}
+            lengths[id(model)] = {model.tendon(i).name: float(data.ten_length[i] + tendon_length_offset(model)[i]) for i in range(model.ntendon)}
         for name, length in lengths[id(part.model)].items():
             assert length == pytest.approx(lengths[id(whole)][name], abs=1e-6)
 

@@ -7,7 +7,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from plant import Plant, load_rig
+from plant import MuJoCoSkeleton, Plant, load_rig
+from plant.physics import offset_sites, tendon_length_offset
 from plant.rig import Rig
 from tests.myosuite import index_part, shoulder_part
 
@@ -30,7 +31,8 @@ def on_scene(rig: Rig) -> Rig:
 
 
 def state(model, data, qpos, qvel):
-    """Site positions, tendon lengths and Jacobian, mass matrix and bias torque of a model at a state."""
+    """Site positions, tendon lengths (with the stretches a physics model leaves out) and Jacobian, mass matrix
+    and bias torque of a model at a state."""
     data.qpos[:], data.qvel[:] = qpos, qvel
     mujoco.mj_normalizeQuat(model, data.qpos)
     for stage in (mujoco.mj_kinematics, mujoco.mj_comPos, mujoco.mj_tendon, mujoco.mj_makeM, mujoco.mj_comVel):
@@ -40,7 +42,7 @@ def state(model, data, qpos, qvel):
     bias = np.zeros(model.nv)
     mujoco.mj_rne(model, data, 0, bias)
     sites = {model.site(s).name: data.site_xpos[s].copy() for s in range(model.nsite)}
-    return sites, data.ten_length.copy(), data.ten_J.copy(), H, bias
+    return sites, data.ten_length + tendon_length_offset(model), data.ten_J.copy(), H, bias
 
 
 def compare_at_random_states(rig: Rig, seed: int, count: int = 25, exact: bool = False) -> None:
@@ -63,21 +65,29 @@ def compare_at_random_states(rig: Rig, seed: int, count: int = 25, exact: bool =
 
 @pytest.mark.parametrize("name", ["paper", "arm"])
 def test_the_shipped_rigs_physics_is_their_scenes_to_the_bit(name):
-    """Nothing to fuse on the shipped rigs, only drawing geoms to drop: every number the plant uses is the file's."""
+    """Nothing to fuse on the shipped rigs and no stretch of a path on one body, only drawing geoms to drop: every
+    number the plant uses is the file's."""
     rig = load_rig(name)
     assert rig.model.ngeom == 0 and rig.scene.ngeom > 0 and rig.model.nbody == rig.scene.nbody
+    assert rig.model.nwrap == rig.scene.nwrap and rig.model.nnumeric == rig.scene.nnumeric and not offset_sites(rig.model)  # no path shortened
     for field in ("body_pos", "body_quat", "body_ipos", "body_iquat", "body_mass", "body_inertia", "body_subtreemass", "jnt_axis", "dof_armature", "site_pos", "wrap_objid"):
         np.testing.assert_array_equal(getattr(rig.model, field), getattr(rig.scene, field), err_msg=field)
     compare_at_random_states(rig, seed=1, exact=True)
 
 
-@pytest.mark.parametrize(("part", "bodies", "sites"), [("index", (39, 4), (328, 67)), ("shoulder", (40, 9), (507, 244))])
-def test_a_published_parts_physics_keeps_what_moves_and_pulls_and_equals_its_scene(parts, part, bodies, sites):
-    """Static bodies fused, unused sites and drawing geoms dropped; sites, tendons, H and the bias the scene's to rounding."""
+def wrapping_geoms(model) -> set[int]:
+    return {int(model.wrap_objid[w]) for w in range(model.nwrap) if model.wrap_type[w] in (4, 5)}
+
+
+@pytest.mark.parametrize(("part", "bodies", "sites", "wraps", "geoms"), [("index", (39, 4), (328, 52), (67, 52), (7, 3)), ("shoulder", (40, 9), (507, 148), (258, 159), (47, 20))])
+def test_a_published_parts_physics_keeps_what_moves_and_pulls_and_equals_its_scene(parts, part, bodies, sites, wraps, geoms):
+    """Static bodies fused, unused sites and drawing geoms dropped, the paths' stretches fixed to one body left out
+    (their constant lengths carried); sites, tendon lengths, the Jacobian, H and the bias the scene's to rounding."""
     rig = parts[part]
     assert (rig.scene.nbody, rig.model.nbody) == bodies and (rig.scene.nsite, rig.model.nsite) == sites
-    wrapped = {int(rig.scene.wrap_objid[w]) for w in range(rig.scene.nwrap) if rig.scene.wrap_type[w] in (4, 5)}
-    assert rig.model.ngeom == len(wrapped) < rig.scene.ngeom  # the wrapping geoms only
+    assert (rig.scene.nwrap, rig.model.nwrap) == wraps and (len(wrapping_geoms(rig.scene)), len(wrapping_geoms(rig.model))) == geoms
+    assert rig.model.ngeom == len(wrapping_geoms(rig.model)) < rig.scene.ngeom  # the geoms the paths left wrap around, only
+    assert tendon_length_offset(rig.model).min() >= 0.0 and tendon_length_offset(rig.model).max() > 1e-3
     assert [rig.model.joint(j).name for j in range(rig.model.njnt)] == [rig.scene.joint(j).name for j in range(rig.scene.njnt)]
     compare_at_random_states(rig, seed=2)
 
@@ -99,6 +109,120 @@ def test_a_published_parts_plant_moves_as_on_its_whole_scene(parts, part):
     assert substeps == substeps_scene
     assert np.ptp(whole[:, : rig.nq], axis=0).max() > 0.005  # it moves
     np.testing.assert_allclose(lean, whole, rtol=0, atol=1e-9 * np.abs(whole).max())
+
+
+#: Two links on hinges, a static plate fused into the first: a path with a stretch on the first link around a
+#: cylinder with a side site (left out) and one past a cylinder whose side site is on the world (kept), a path
+#: through a pulley with a stretch in each branch, and a path from a site that the first leaves out.
+RIGID = """<mujoco model="rigid stretches">
+  <worldbody>
+    <site name="o" pos="0 0.01 0.05"/><site name="o2" pos="0 -0.01 0.05"/><site name="far" pos="0 0.05 -0.2"/>
+    <body name="link1">
+      <joint name="j1" type="hinge" axis="1 0 0"/><inertial pos="0 0 -0.15" mass="0.5" diaginertia="0.004 0.004 0.0005"/>
+      <site name="a1" pos="0 0.005 -0.05"/><site name="a2" pos="0 0.005 -0.15"/><site name="side1" pos="0 0.03 -0.1"/>
+      <geom name="cyl" type="cylinder" fromto="-0.02 0 -0.1 0.02 0 -0.1" size="0.01"/>
+      <site name="c1" pos="0 -0.01 -0.05"/><site name="c2" pos="0 -0.015 -0.1"/><site name="c3" pos="0 -0.01 -0.2"/>
+      <site name="c4" pos="0 -0.02 -0.22"/><site name="c5" pos="0 -0.015 -0.25"/>
+      <geom name="cyl2" type="cylinder" fromto="-0.02 0.01 -0.25 0.02 0.01 -0.25" size="0.008"/>
+      <body name="plate" pos="0 0 -0.2">
+        <site name="a3" pos="0 0.012 0"/><site name="a4" pos="0 0.01 -0.08"/>
+        <body name="link2" pos="0 0 -0.1">
+          <joint name="j2" type="hinge" axis="1 0 0"/><inertial pos="0 0 -0.1" mass="0.3" diaginertia="0.002 0.002 0.0003"/>
+          <site name="b" pos="0 0.01 -0.05"/><site name="b2" pos="0 0.005 -0.06"/><site name="d" pos="0 -0.01 -0.05"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <tendon>
+    <spatial name="wrapped"><site site="o"/><site site="a1"/><geom geom="cyl" sidesite="side1"/><site site="a2"/><site site="a3"/>
+      <geom geom="cyl2" sidesite="far"/><site site="a4"/><site site="b"/></spatial>
+    <spatial name="pulleyed"><site site="o2"/><site site="c1"/><site site="c2"/><site site="c3"/><pulley divisor="2"/>
+      <site site="c3"/><site site="c4"/><site site="c5"/><site site="d"/></spatial>
+    <spatial name="shared"><site site="a2"/><site site="b2"/></spatial>
+  </tendon>
+</mujoco>"""
+
+
+def path_of(model, t: int) -> list:
+    """Tendon ``t``'s path: site and geom names, a pulley's divisor."""
+    out = []
+    for w in range(model.tendon_adr[t], model.tendon_adr[t] + model.tendon_num[t]):
+        kind, obj = int(model.wrap_type[w]), int(model.wrap_objid[w])
+        out.append(model.site(obj).name if kind == 3 else model.geom(obj).name if kind in (4, 5) else float(model.wrap_prm[w]))
+    return out
+
+
+def test_a_paths_stretches_fixed_to_one_body_are_left_out_with_their_lengths_kept(tmp_path, monkeypatch):
+    """A wrap around a cylinder with its side site on the link, and a pulley's two branches, each a stretch on one
+    body (across a fused static body): the physics model keeps the stretch's first and last site, the constant
+    rest of its length in the model, and the scene's lengths, Jacobian (finite differences of the lengths agree)
+    and plant run; a wrap whose side site is on another body stays, and so does a site another path starts from."""
+    monkeypatch.setenv("MSK_COSIM_CACHE", str(tmp_path / "cache"))
+    path = tmp_path / "rigid.xml"
+    path.write_text(RIGID)
+    rig = load_rig(path, check_home=False)
+    model, scene = rig.model, rig.scene
+    assert path_of(model, 0) == ["o", "a1", "a3", "cyl2", "a4", "b"] and path_of(scene, 0) == ["o", "a1", "cyl", "a2", "a3", "cyl2", "a4", "b"]
+    assert path_of(model, 1) == ["o2", "c1", "c3", 2.0, "c3", "c5", "d"] and path_of(model, 2) == ["a2", "b2"]
+    assert {model.geom(g).name for g in range(model.ngeom)} == {"cyl2"} and offset_sites(model) == {"a1", "a3", "c1", "c3", "c5"}
+    data = mujoco.MjData(scene)
+    mujoco.mj_forward(scene, data)
+    assert data.ten_wrapnum[0] == 10  # both cylinders really wrap: two tangent points each
+    offset = tendon_length_offset(model)
+    assert offset[0] > 5e-4 and offset[1] > 5e-4 and offset[2] == 0.0
+    compare_at_random_states(rig, seed=4)
+    skeleton, eps = MuJoCoSkeleton(rig), 1e-6
+    for pose in np.random.default_rng(5).uniform(-0.6, 0.6, (5, 2)):
+        L = skeleton.muscle_jacobian(pose)
+        fd = np.column_stack([(skeleton.tendon_lengths(pose + eps * e) - skeleton.tendon_lengths(pose - eps * e)) / (2 * eps) for e in np.eye(2)])
+        np.testing.assert_allclose(L, fd, rtol=0, atol=1e-8)
+        np.testing.assert_allclose(L, MuJoCoSkeleton(on_scene(rig)).muscle_jacobian(pose), rtol=0, atol=1e-15)
+    runs = []
+    for model_rig in (rig, on_scene(rig)):
+        plant = Plant(model_rig, alpha0=[0.3, -0.2], substeps=2)
+        trajectory = []
+        for k in range(300):
+            plant.step(np.full(3, 2.0 * np.sin(0.02 * k)), 1e-3)
+            trajectory.append(np.concatenate([plant.x, plant.l]))
+        runs.append(np.array(trajectory))
+    assert np.ptp(runs[1][:, :2], axis=0).min() > 1e-3  # it moves
+    np.testing.assert_allclose(runs[0], runs[1], rtol=0, atol=1e-12)
+    read = load_rig(path, check_home=False)  # from the cache: the constant lengths and their sites kept in the .mjb
+    assert read.model is not model and np.array_equal(tendon_length_offset(read.model), offset) and offset_sites(read.model) == offset_sites(model)
+
+
+def test_a_site_that_ends_a_left_out_stretch_stays_where_the_file_puts_it(tmp_path):
+    """The constant length assumes the stretch's ends in place: moving one is refused, naming it; other sites move."""
+    path = tmp_path / "rigid.xml"
+    path.write_text(RIGID)
+    rig = load_rig(path, check_home=False)
+    moved = rig.modified(sites={"a4": rig.site_position("a4") + 0.001})
+    assert moved.site_position("a4")[1] == pytest.approx(0.011)
+    assert rig.modified(sites={"a3": rig.site_position("a3")}) is rig
+    with pytest.raises(ValueError, match=r"site 'a3' ends a stretch of a tendon path fixed to one body"):
+        rig.modified(sites={"a3": rig.site_position("a3") + 0.001})
+
+
+@pytest.mark.parametrize("name", ["paper", "index"])
+def test_the_kinematics_a_step_reuses_leave_its_trajectory_to_the_bit(parts, name):
+    """The first RK4 stage of a step reuses the kinematics and tendons of the outputs computed at the end of the
+    last: without the reuse (``posed`` NULL), the same states and lengths to the bit."""
+    rig = load_rig("paper") if name == "paper" else parts[name]
+    runs = []
+    for reuse in (True, False):
+        plant = Plant(rig)
+        if not reuse:
+            plant._kernel.struct.posed = None
+        v = plant.holding_voltage * (1.0 + 0.5 * np.sin(np.arange(rig.n_muscles)))
+        trajectory = []
+        for k in range(400):
+            plant.step(v * (1.0 + 0.5 * np.sin(0.02 * k)), 1e-3)
+            trajectory.append(np.concatenate([plant.x, plant.l, plant.f]))
+        runs.append(np.array(trajectory))
+        if reuse:  # what the next step's first stage finds: the outputs' pose
+            assert plant._kernel.posed[0] == 1.0 and np.array_equal(plant._kernel.posed[1:], plant.alpha)
+    assert np.ptp(runs[0][:, : rig.nq], axis=0).max() > 1e-4
+    np.testing.assert_array_equal(runs[0], runs[1])
 
 
 def test_a_body_whose_inertia_came_from_a_dropped_geom_keeps_it(tmp_path):
