@@ -532,6 +532,31 @@ def _profiles(group: Sequence[Search], space: Sequence[Quantity], bins: int = 12
     return out
 
 
+#: The controllers run at both presets: their error's growth from low to high friction is what a rig has to give.
+BOTH_PRESETS = ("cfc", "dsc")
+
+
+def _growth(group: Sequence[Search]) -> dict[str, list[float]]:
+    """Per controller run at both presets, the range (min, median, max) over both searches' feasible trials of its error at high friction over its error at low."""
+    trials = [t for s in group for t in s.feasible()]
+    out = {}
+    for loop in BOTH_PRESETS:
+        ratios = [
+            t.user_attrs["runs"][f"high-{loop}"]["mean_error"] / t.user_attrs["runs"][f"low-{loop}"]["mean_error"]
+            for t in trials
+            if f"low-{loop}" in t.user_attrs["runs"] and f"high-{loop}" in t.user_attrs["runs"]
+        ]
+        if ratios:
+            out[loop] = [float(np.min(ratios)), float(np.median(ratios)), float(np.max(ratios))]
+    return out
+
+
+def _trial_hours(groups) -> float:
+    """Wall time (h) from the first trial's start to the last trial's end over every search (the journal's, across the runs that continued it)."""
+    times = [(t.datetime_start, t.datetime_complete) for g in groups.values() for s in g for t in s.study.get_trials(deepcopy=False) if t.datetime_start and t.datetime_complete]
+    return (max(b for _, b in times) - min(a for a, _ in times)).total_seconds() / 3600.0 if times else 0.0
+
+
 def _summarise(groups, readings, stop_time, quick, stopped, search_seconds, client, bounds) -> dict:
     """Bests, agreement, importances, profiles; the held-out runs of the one-preset fits (on Dask)."""
     study: dict[str, Any] = {
@@ -541,6 +566,7 @@ def _summarise(groups, readings, stop_time, quick, stopped, search_seconds, clie
         "quick": quick,
         "search_stopped": stopped,
         "search_minutes": search_seconds / 60.0,
+        "trial_hours": _trial_hours(groups),
         "effort_span": EFFORT_SPAN,
         "bounds": {q.name: [q.low, q.high] for q in _space("all", bounds)},
         "log_scale": [q.name for q in _space("all", bounds) if q.log],
@@ -566,6 +592,7 @@ def _summarise(groups, readings, stop_time, quick, stopped, search_seconds, clie
                 for s in group
             ],
             "importances": _importances(group),
+            "growth": _growth(group),
             "profiles": _profiles(group, space),
         }
         if best is not None:
@@ -712,8 +739,8 @@ def _report(study: dict) -> str:
     lines = [
         "# Calibrating the quantities the paper leaves open",
         "",
-        f"`cosim study calibrate`{' --quick' if study['quick'] else ''}: {study['stop_time']:g} s runs, searches stopped by {study['search_stopped']} after "
-        f"{study['search_minutes']:.1f} min. Objective: the mean square of ln(error / paper) over the fitted numbers; factors are exp(max |ln|) "
+        f"`cosim study calibrate`{' --quick' if study['quick'] else ''}: {study['stop_time']:g} s runs; the trials span {study['trial_hours']:.2f} h of wall time "
+        f"(first to last, over every run of the command that continued the journal{_last_run(study)}). Objective: the mean square of ln(error / paper) over the fitted numbers; factors are exp(max |ln|) "
         f"(every number within it) and exp(rms). Protocol: one gain set per controller for both presets, the adaptive DSC on DSC's gains plus its "
         f"adaptation rates and dead zone, mean |v| within x{study['effort_span']:g} at each preset, every run keeps its trajectory.",
         "",
@@ -759,6 +786,11 @@ def _report(study: dict) -> str:
             key, _, reading = label.partition("@")
             error = r.get("mean_error", float("nan"))
             lines.append(f"| {name} | {LABELS[SCENARIOS[key][0]]}, {SCENARIOS[key][1]} | {reading} | {error:.4f} | {_paper(key):g} | {error / _paper(key):.2f} |")
+    lines += ["", "## Growth from low to high friction", "", "Each controller's error at high friction over its error at low, over every trial of the five-number fits that keeps the protocol.", ""]
+    lines += ["| fit | controller | least | median | most | paper |", "| --- | --- | --- | --- | --- | --- |"]
+    for name, e in study["fits"].items():
+        for loop, (least, median, most) in e.get("growth", {}).items():
+            lines.append(f"| {name} | {LABELS[loop]} | {least:.2f} | {median:.2f} | {most:.2f} | {PAPER['high'][loop] / PAPER['low'][loop]:.2f} |")
     lines += [
         "",
         "## What the fit needs",
@@ -775,20 +807,47 @@ def _report(study: dict) -> str:
     return "\n".join(lines)
 
 
+def _last_run(study: dict) -> str:
+    """What the run that wrote the report searched (nothing, when it only reported on a journal)."""
+    return f"; the last searched {study['search_minutes']:.0f} min and stopped by {study['search_stopped']}" if study["search_minutes"] >= 0.5 else ""
+
+
 def answer(study: dict) -> str:
     """The study's answer in one paragraph, from its numbers."""
     fitted = [e for e in study["fits"].values() if "fmu" in e]
     if not fitted:
         return "No set within the bounds met the protocol's constraints."
-    best = min(fitted, key=lambda e: e["fmu_factors"]["max"])
+    best = min(fitted, key=lambda e: e["fmu_factors"]["rms"])
     errors = {k: s["mean_error"] for k, s in best["fmu"].items()}
     worst = max(SCENARIOS, key=lambda k: abs(math.log(errors[k] / _paper(k))))
     factor = best["fmu_factors"]["max"]
-    verdict = "reproduces the paper's table" if factor <= 1.25 else "comes closest to the paper's table"
+    verdict = "reproduces the paper's table with" if factor <= 1.25 else "does not reproduce the paper's table; the closest it comes is"
     bound = f"; its set has {', '.join(best['on_bound'])} on a bound" if best.get("on_bound") else ""
     agreed = "the two searches agree" if best["agree"] else "the two searches do not agree yet"
-    return (
-        f"Under the {best['reading']} reading of eq. 58, a rig within the bounds {verdict} with every number within a factor "
+    text = (
+        f"Under the {best['reading']} reading of eq. 58 (the closer one), a rig within the bounds {verdict} every number within a factor "
         f"{factor:.2f} (rms {best['fmu_factors']['rms']:.2f}); the farthest is {LABELS[SCENARIOS[worst][0]]} at {SCENARIOS[worst][1]} friction, "
-        f"{errors[worst]:.4f} rad against {_paper(worst):g}{bound} ({agreed}, {', '.join(map(str, best['trials']))} trials)."
+        f"{errors[worst]:.4f} rad against {_paper(worst):g}{bound} ({agreed}; {', '.join(map(str, best['trials']))} trials)."
     )
+    alone = {n: e["factors"]["max"] for n, e in study["fits"].items() if e["fit"] != "all" and "factors" in e}
+    if alone:
+        text += " One preset at a time is another matter: " + ", ".join(f"the {n} fit comes within {f:.2f}" for n, f in alone.items()) + "."
+    ranges = {}
+    for loop in BOTH_PRESETS:
+        found = [e["growth"][loop] for e in study["fits"].values() if loop in e.get("growth", {})]
+        if found:
+            ranges[loop] = (min(f[0] for f in found), max(f[2] for f in found))
+
+    def outside(loop: str) -> float:  # how far (in log) the paper's growth lies outside the range the trials span
+        paper, (low, high) = PAPER["high"][loop] / PAPER["low"][loop], ranges[loop]
+        return max(math.log(low / paper), math.log(paper / high), 0.0)
+
+    if ranges and factor > 1.25 and max(map(outside, ranges)) > 0.0:
+        loop = max(ranges, key=outside)
+        paper, (low, high) = PAPER["high"][loop] / PAPER["low"][loop], ranges[loop]
+        bound = f"at least {low:.1f}" if paper < low else f"at most {high:.1f}"
+        text += (
+            f" What one rig and one gain set cannot give is {LABELS[loop]}'s growth from low to high friction: the paper's error grows {paper:.2f} times, "
+            f"and in every trial of the five-number fits that keeps the protocol it grows {bound} times."
+        )
+    return text
