@@ -30,7 +30,9 @@ import tempfile
 import time
 from pathlib import Path
 
-__all__ = ["QUANTITIES", "models", "published_against", "published_table"]
+import numpy as np
+
+__all__ = ["QUANTITIES", "models", "published_against", "published_table", "steps_against"]
 
 ROOT = Path(__file__).resolve().parent.parent
 #: The measured quantities, in the table's order, with their units.
@@ -117,19 +119,34 @@ kernel_library(), central_library(), muscle_library()
 """
 
 
+def _environment(tree: Path, cache: Path) -> dict:
+    return {**os.environ, "PYTHONPATH": str(tree), "MSK_COSIM_CACHE": str(cache)}
+
+
+def _steps(tree: Path, cache: Path, work: Path, rig: Path) -> tuple[float, float]:
+    """One 1 ms plant step and one DSC central step (us), in a process of their own."""
+    out = subprocess.run([sys.executable, "-c", _CHILD, str(tree), "steps", str(rig)], env=_environment(tree, cache), cwd=work, check=True, capture_output=True, text=True).stdout.split()
+    return float(out[0]), float(out[1])
+
+
+def _imported(tree: Path, cache: Path, work: Path, source: Path, options: list[str]) -> tuple[Path, float]:
+    """The model imported at ``tree`` (its kernels compiled first, nothing kept): the rig file and the import's wall time (s)."""
+    env = _environment(tree, cache)
+    subprocess.run([sys.executable, "-c", _COMPILE, str(tree)], env=env, cwd=work, check=True, capture_output=True)
+    rig = work / f"{source.stem}-rig.xml"
+    _forget(cache)
+    return rig, _wall([sys.executable, "-m", "cosim", "import-rig", str(source), "--out", str(rig), *options], env, work)
+
+
 def _measure(tree: Path, cache: Path, work: Path, source: Path, options: list[str]) -> dict:
     """Every quantity of one model at one code tree."""
-    env = {**os.environ, "PYTHONPATH": str(tree), "MSK_COSIM_CACHE": str(cache)}
+    env = _environment(tree, cache)
     python = [sys.executable]
-    subprocess.run([*python, "-c", _COMPILE, str(tree)], env=env, cwd=work, check=True, capture_output=True)
-    rig = work / f"{source.stem}-rig.xml"
     row: dict[str, float | None] = {}
-    _forget(cache)
-    row["import"] = _wall([*python, "-m", "cosim", "import-rig", str(source), "--out", str(rig), *options], env, work)
+    rig, row["import"] = _imported(tree, cache, work, source, options)
     _forget(cache)
     row["gains"] = float(subprocess.run([*python, "-c", _CHILD, str(tree), "gains", str(rig)], env=env, cwd=work, check=True, capture_output=True, text=True).stdout)
-    steps = subprocess.run([*python, "-c", _CHILD, str(tree), "steps", str(rig)], env=env, cwd=work, check=True, capture_output=True, text=True).stdout.split()
-    row["plant_us"], row["central_us"] = float(steps[0]), float(steps[1])
+    row["plant_us"], row["central_us"] = _steps(tree, cache, work, rig)
     check = [*python, "-m", "cosim", "check", "dsc", "--rig", str(rig)]
     _wall(check, env, work)
     row["check"] = _wall(check, env, work)
@@ -160,12 +177,43 @@ def published_against(rev: str) -> list[dict]:
         subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=ROOT, check=False, capture_output=True)
 
 
+def steps_against(rev: str, rounds: int = 7) -> list[dict]:
+    """The plant and central steps alone of each model at ``rev`` and at this tree, the two trees alternating for
+    ``rounds`` rounds (one process each); each row holds the median and every round's figure."""
+    work = Path(tempfile.mkdtemp(prefix="bench-steps-"))
+    tree = work / "tree"
+    subprocess.run(["git", "worktree", "add", "--detach", str(tree), rev], cwd=ROOT, check=True, capture_output=True)
+    rows = []
+    try:
+        for label, source, options in models(work / "sources"):
+            trees = {rev: tree, "this tree": ROOT}
+            rigs = {}
+            for name, code in trees.items():
+                folder = work / f"{label}-{name}".replace(" ", "_")
+                folder.mkdir()
+                rigs[name] = (folder, _imported(code, work / f"cache-{name}".replace(" ", "_"), folder, source, options)[0])
+            figures: dict[str, list[tuple[float, float]]] = {name: [] for name in trees}
+            for k in range(rounds):
+                print(f"published models, steps: {label}, round {k + 1} of {rounds} ...", file=sys.stderr, flush=True)
+                for name, code in trees.items():
+                    folder, rig = rigs[name]
+                    figures[name].append(_steps(code, work / f"cache-{name}".replace(" ", "_"), folder, rig))
+            for name in trees:
+                plant, central = zip(*figures[name])
+                rows.append({"rig": label, "code": name, "plant_us": float(np.median(plant)), "central_us": float(np.median(central)), "rounds": figures[name]})
+        return rows
+    finally:
+        subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=ROOT, check=False, capture_output=True)
+
+
 def published_table(rows: list[dict]) -> str:
     """Markdown: per model and quantity, the earlier commit's figure, this tree's and their ratio."""
     lines = ["| model | quantity | earlier commit | this tree | this / earlier |", "| --- | --- | --- | --- | --- |"]
     for label in dict.fromkeys(row["rig"] for row in rows):
         earlier, now = (row for row in rows if row["rig"] == label)
         for key, unit in QUANTITIES.items():
+            if key not in earlier and key not in now:
+                continue
             before, after = earlier.get(key), now.get(key)
             ratio = f"{after / before:.2f}" if before and after else ""
             lines.append(f"| {label} | {key} | {_figure(before, unit)} | {_figure(after, unit)} | {ratio} |")

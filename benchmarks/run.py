@@ -601,13 +601,15 @@ def main(argv=None) -> int:
     parser.add_argument("--out", default="benchmarks/results.json", help="JSON file to write (default: benchmarks/results.json)")
     parser.add_argument("--against", metavar="REV", default=None, help="also run the 15 s loops (bank, in process) at this git commit, side by side in this run")
     parser.add_argument("--published", metavar="REV", default=None, help="only the published models (benchmarks/published.py) at this git commit and at this tree, side by side")
+    parser.add_argument("--steps", type=int, default=None, metavar="ROUNDS", help="with --published: the plant and central steps alone, the two trees alternating for this many rounds (medians)")
     args = parser.parse_args(argv)
     if args.published:
-        from .published import published_against, published_table
+        from .published import published_against, published_table, steps_against
 
-        rows = published_against(args.published)
+        rows = steps_against(args.published, args.steps) if args.steps else published_against(args.published)
         print(published_table(rows))
-        out = Path(args.out if args.out != parser.get_default("out") else "benchmarks/published.json")
+        default = "benchmarks/published-steps.json" if args.steps else "benchmarks/published.json"
+        out = Path(args.out if args.out != parser.get_default("out") else default)
         out.write_text(json.dumps({"against": args.published, "rows": rows}, indent=2) + "\n")
         print(f"\nwrote {out}")
         return 0
