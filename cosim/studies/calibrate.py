@@ -705,6 +705,7 @@ def _plot_profiles(study: dict, path: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import FormatStrFormatter, NullFormatter
 
     fits = [(n, e) for n, e in study["fits"].items() if e["fit"] == "all"]
     names = list(next(iter(fits))[1]["profiles"]) if fits else []
@@ -719,8 +720,11 @@ def _plot_profiles(study: dict, path: Path) -> None:
                 ax.axvline(entry["values"][name], color="tab:blue" if entry["reading"] == "loss" else "tab:orange", lw=0.8, ls=":")
         if name in study["log_scale"]:
             ax.set_xscale("log")
+            ax.xaxis.set_minor_formatter(NullFormatter())
         if any(b is not None for _, e in fits for b in e["profiles"][name]["best"]):
             ax.set_yscale("log")
+            ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
+            ax.yaxis.set_minor_formatter(FormatStrFormatter("%g"))
         ax.set_title(name, fontsize=8)
         ax.tick_params(labelsize=6)
     for ax in list(axes.flat)[len(names) :]:
