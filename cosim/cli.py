@@ -42,10 +42,10 @@ def parse_set(items: list[str]) -> dict[str, Value]:
 
 
 class Progress:
-    """A one-line progress bar on stderr."""
+    """A one-line progress bar on ``stream`` (default: the process's stderr when the bar is made)."""
 
-    def __init__(self, label: str, stream=sys.stderr) -> None:
-        self.label, self.stream, self.start = label, stream, time.perf_counter()
+    def __init__(self, label: str, stream=None) -> None:
+        self.label, self.stream, self.start = label, stream if stream is not None else sys.stderr, time.perf_counter()
         self.shown = -1
 
     def __call__(self, fraction: float) -> None:
