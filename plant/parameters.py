@@ -20,6 +20,8 @@ __all__ = [
     "FRICTION_PRESETS",
     "JOINT_FRICTION_FIELDS",
     "MUSCLE_FIELDS",
+    "REFERENCE_INSERTION_AZIMUTHS",
+    "REFERENCE_ORIGIN_AZIMUTHS",
     "TENDON_FRICTION",
     "MotorDrive",
     "MuscleParameters",
@@ -28,6 +30,7 @@ __all__ = [
     "check_range",
     "check_tendon_friction",
     "cylinder_inertia",
+    "muscle_ring",
     "parallel_axis",
     "reference_insertions",
     "reference_origins",
@@ -100,19 +103,25 @@ def parallel_axis(mass: float, com) -> np.ndarray:
     return mass * (float(c @ c) * np.eye(3) - np.outer(c, c))
 
 
-def _ring(radius: float, z: float, azimuths_deg) -> np.ndarray:
+#: Azimuths (deg) of the reference rig's muscle origins and insertions, muscles 1-5 (docs/model.md section 2).
+REFERENCE_ORIGIN_AZIMUTHS = (30.0, 150.0, 90.0, 210.0, 330.0)
+REFERENCE_INSERTION_AZIMUTHS = (80.0, 100.0, 90.0, 210.0, 330.0)
+
+
+def muscle_ring(radius: float, z: float, azimuths_deg) -> np.ndarray:
+    """Points (m), one row each, on a ring of ``radius`` about the z axis at height ``z``, at the azimuths given (deg)."""
     a = np.radians(np.asarray(azimuths_deg, dtype=float))
     return np.column_stack([radius * np.cos(a), radius * np.sin(a), np.full(a.shape, z)])
 
 
 def reference_origins() -> np.ndarray:
     """Muscle origins o_i (world, m) of the reference rig (docs/model.md section 2)."""
-    return _ring(0.12, -0.03, [30.0, 150.0, 90.0, 210.0, 330.0])
+    return muscle_ring(0.12, -0.03, REFERENCE_ORIGIN_AZIMUTHS)
 
 
 def reference_insertions() -> np.ndarray:
     """Muscle insertions p_i (body, m) of the reference rig; muscles 1 and 2 are eccentric."""
-    return _ring(0.04, 0.10, [80.0, 100.0, 90.0, 210.0, 330.0])
+    return muscle_ring(0.04, 0.10, REFERENCE_INSERTION_AZIMUTHS)
 
 
 #: Joint and tendon friction of the paper's two scenarios (Section VI), and none at all (viscous damping too).

@@ -41,9 +41,11 @@ from typing import Any
 
 import numpy as np
 
-from plant.parameters import RigParameters, cylinder_inertia
+from plant.parameters import REFERENCE_INSERTION_AZIMUTHS, REFERENCE_ORIGIN_AZIMUTHS, RigParameters, cylinder_inertia, muscle_ring
 
 from .reproduce import LABELS, PAPER
+from .reproduce import SCENARIOS as PAPER_SCENARIOS
+from .tune import BOUND_MARGIN
 
 __all__ = [
     "EFFORT_SPAN",
@@ -114,30 +116,22 @@ GAIN_QUANTITIES: tuple[Quantity, ...] = (
     _local("adsc.r_dead", 0.02, "rad/s", low=1e-6),
 )
 
-#: The five scenarios of the paper's table: (loop, friction preset).
-SCENARIOS: dict[str, tuple[str, str]] = {"low-cfc": ("cfc", "low"), "low-dsc": ("dsc", "low"), "high-cfc": ("cfc", "high"), "high-dsc": ("dsc", "high"), "high-adsc": ("adsc", "high")}
+#: The five scenarios of the paper's table (:data:`cosim.studies.reproduce.SCENARIOS`): key -> (loop, friction preset).
+SCENARIOS: dict[str, tuple[str, str]] = {s.key: (s.loop, s.friction) for s in PAPER_SCENARIOS}
 #: What each fit matches: all five numbers, or one preset's (the other then held out).
 FITS: dict[str, tuple[str, ...]] = {"all": tuple(SCENARIOS), "high": ("high-cfc", "high-dsc", "high-adsc"), "low": ("low-cfc", "low-dsc")}
 #: At each preset the controllers' mean ``|v|`` may differ by at most this factor (the paper's "similar control effort").
 EFFORT_SPAN = 1.5
-#: The error (rad) a run that could not run counts with in the objective (its trial is infeasible).
+#: The error (rad) a run that could not run, or whose error is not finite, counts with in the objective (its trial is infeasible).
 FAILED_ERROR = 10.0
 #: Trials added at a time to a fit whose two searches disagree.
 EXTEND = 60
 #: Two searches agree when their best ``exp(rms)`` factors are within this ratio.
 AGREEMENT = 1.1
-#: Fraction of a quantity's range (in its sampling scale) next to a bound where a best counts as on the bound.
-BOUND_MARGIN = 0.05
-#: Muscle azimuths of the shipped rig (deg), kept: which muscle pulls which way is the rig's layout, not a size.
-ORIGIN_AZIMUTHS = (30.0, 150.0, 90.0, 210.0, 330.0)
-INSERTION_AZIMUTHS = (80.0, 100.0, 90.0, 210.0, 330.0)
+#: The friction's shape: the quantities of eq. 57 the paper leaves open.
+SHAPE = ("omega_s", "delta_s", "mu_v", "omega_eps")
 READINGS = ("loss", "coulomb")
 LOOP_QUANTITIES = {"cfc": ("cfc.",), "dsc": ("dsc.",), "adsc": ("dsc.", "adsc.")}
-
-
-def _ring(radius: float, z: float, azimuths_deg: Sequence[float]) -> np.ndarray:
-    a = np.radians(np.asarray(azimuths_deg, dtype=float))
-    return np.column_stack([radius * np.cos(a), radius * np.sin(a), np.full(a.shape, z)])
 
 
 def _values(values: Mapping[str, float]) -> dict[str, float]:
@@ -152,8 +146,8 @@ def _geometry(values: Mapping[str, float]) -> dict[str, Any]:
         "m": m,
         "c": np.array([0.0, 0.0, h / 2.0]),
         "H": cylinder_inertia(m, h, r),
-        "origins": _ring(q["origins.radius"], q["origins.z"], ORIGIN_AZIMUTHS),
-        "insertions": _ring(q["insertions.radius"], q["insertions.z"], INSERTION_AZIMUTHS),
+        "origins": muscle_ring(q["origins.radius"], q["origins.z"], REFERENCE_ORIGIN_AZIMUTHS),
+        "insertions": muscle_ring(q["insertions.radius"], q["insertions.z"], REFERENCE_INSERTION_AZIMUTHS),
     }
 
 
@@ -161,11 +155,10 @@ def rig_parameters(values: Mapping[str, float], friction: str = "low", reading: 
     """The plant's parameters for ``values`` (quantity name -> value; the shipped rig's elsewhere) at a friction preset and reading of eq. 58.
 
     The link is a solid cylinder jointed at its base (centre of mass at half its length); the
-    muscles keep the shipped rig's azimuths on their rings.
+    muscles keep the shipped rig's azimuths on their rings (which muscle pulls which way is the rig's layout, not a size).
     """
     q = _values(values)
-    shape = {k: q[k] for k in ("omega_s", "delta_s", "mu_v", "omega_eps")}
-    return RigParameters.reference(friction, **_geometry(values), **shape, tendon_friction=reading)
+    return RigParameters.reference(friction, **_geometry(values), **{k: q[k] for k in SHAPE}, tendon_friction=reading)
 
 
 def controller_parameters(values: Mapping[str, float]) -> RigParameters:
@@ -201,7 +194,7 @@ def scenario_run(values: Mapping[str, float], key: str, reading: str, stop_time:
     for name, points in (("o", g["origins"]), ("p", g["insertions"])):
         body.update({f"{name}[{i + 1},{k + 1}]": float(points[i, k]) for i in range(points.shape[0]) for k in range(3)})
     overrides: dict[str, float | int] = {f"plant.{k}": v for k, v in body.items()}
-    overrides.update({f"plant.{k}": float(q[k]) for k in ("omega_s", "delta_s", "mu_v", "omega_eps")})
+    overrides.update({f"plant.{k}": float(q[k]) for k in SHAPE})
     overrides.update({f"{loop}.{k}": v for k, v in body.items()})
     overrides.update(tendon_friction_overrides(reading))
     cfc, dsc, adaptive = gain_sets(values)
@@ -244,7 +237,7 @@ def run_scenario(values: Mapping[str, float], key: str, reading: str, stop_time:
         m = result.metrics()
     except (ValueError, ArithmeticError, RuntimeError, np.linalg.LinAlgError) as failure:
         return {"failed": f"{type(failure).__name__}: {failure}".splitlines()[0][:300]}
-    error = m["mean_error"] if math.isfinite(m["mean_error"]) else 10.0
+    error = m["mean_error"] if math.isfinite(m["mean_error"]) else FAILED_ERROR
     return {"mean_error": float(error), "mean_effort": float(m["mean_effort"]), "max_effort": float(m["max_effort"]), "kept": not m["diverged"]}
 
 
