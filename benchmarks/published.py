@@ -22,12 +22,14 @@ The ratios this tree / ``REV`` are the figures to read: this machine's speed dri
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -159,51 +161,55 @@ def _measure(tree: Path, cache: Path, work: Path, source: Path, options: list[st
     return row
 
 
-def published_against(rev: str) -> list[dict]:
-    """Each model's quantities at ``rev`` and at this tree, side by side (one row per model and tree)."""
-    work = Path(tempfile.mkdtemp(prefix="bench-published-"))
+@contextlib.contextmanager
+def _trees(rev: str, prefix: str) -> Iterator[tuple[Path, dict[str, Path]]]:
+    """A work folder and the two code trees, ``{rev: a git worktree of rev, "this tree": ROOT}``; the worktree removed after."""
+    work = Path(tempfile.mkdtemp(prefix=prefix))
     tree = work / "tree"
     subprocess.run(["git", "worktree", "add", "--detach", str(tree), rev], cwd=ROOT, check=True, capture_output=True)
-    rows = []
     try:
-        for label, source, options in models(work / "sources"):
-            for name, code in ((rev, tree), ("this tree", ROOT)):
-                folder = work / f"{label}-{name}".replace(" ", "_")
-                folder.mkdir()
-                print(f"published models: {label} at {name} ...", file=sys.stderr, flush=True)
-                rows.append({"rig": label, "code": name} | _measure(code, work / f"cache-{name}".replace(" ", "_"), folder, source, options))
-        return rows
+        yield work, {rev: tree, "this tree": ROOT}
     finally:
         subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=ROOT, check=False, capture_output=True)
+
+
+def _places(work: Path, label: str, name: str) -> tuple[Path, Path]:
+    """The folder a model's runs at tree ``name`` work in (made), and that tree's cache folder."""
+    folder = work / f"{label}-{name}".replace(" ", "_")
+    folder.mkdir()
+    return folder, work / f"cache-{name}".replace(" ", "_")
+
+
+def published_against(rev: str) -> list[dict]:
+    """Each model's quantities at ``rev`` and at this tree, side by side (one row per model and tree)."""
+    rows = []
+    with _trees(rev, "bench-published-") as (work, trees):
+        for label, source, options in models(work / "sources"):
+            for name, code in trees.items():
+                folder, cache = _places(work, label, name)
+                print(f"published models: {label} at {name} ...", file=sys.stderr, flush=True)
+                rows.append({"rig": label, "code": name} | _measure(code, cache, folder, source, options))
+    return rows
 
 
 def steps_against(rev: str, rounds: int = 7) -> list[dict]:
     """The plant and central steps alone of each model at ``rev`` and at this tree, the two trees alternating for
     ``rounds`` rounds (one process each); each row holds the median and every round's figure."""
-    work = Path(tempfile.mkdtemp(prefix="bench-steps-"))
-    tree = work / "tree"
-    subprocess.run(["git", "worktree", "add", "--detach", str(tree), rev], cwd=ROOT, check=True, capture_output=True)
     rows = []
-    try:
+    with _trees(rev, "bench-steps-") as (work, trees):
         for label, source, options in models(work / "sources"):
-            trees = {rev: tree, "this tree": ROOT}
-            rigs = {}
-            for name, code in trees.items():
-                folder = work / f"{label}-{name}".replace(" ", "_")
-                folder.mkdir()
-                rigs[name] = (folder, _imported(code, work / f"cache-{name}".replace(" ", "_"), folder, source, options)[0])
+            places = {name: _places(work, label, name) for name in trees}
+            rigs = {name: _imported(code, places[name][1], places[name][0], source, options)[0] for name, code in trees.items()}
             figures: dict[str, list[tuple[float, float]]] = {name: [] for name in trees}
             for k in range(rounds):
                 print(f"published models, steps: {label}, round {k + 1} of {rounds} ...", file=sys.stderr, flush=True)
                 for name, code in trees.items():
-                    folder, rig = rigs[name]
-                    figures[name].append(_steps(code, work / f"cache-{name}".replace(" ", "_"), folder, rig))
+                    folder, cache = places[name]
+                    figures[name].append(_steps(code, cache, folder, rigs[name]))
             for name in trees:
                 plant, central = zip(*figures[name])
                 rows.append({"rig": label, "code": name, "plant_us": float(np.median(plant)), "central_us": float(np.median(central)), "rounds": figures[name]})
-        return rows
-    finally:
-        subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=ROOT, check=False, capture_output=True)
+    return rows
 
 
 def published_table(rows: list[dict]) -> str:
